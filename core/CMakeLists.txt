@@ -1,0 +1,18 @@
+# The GAN-CNMP core: numerics, stroke geometry, model files. No file or console I/O.
+add_library(gancnmp_core STATIC
+  geometry.cpp
+  canonical.cpp
+  shapes.cpp
+  cnmp.cpp
+  discriminator.cpp
+  training.cpp
+  model.cpp
+  model_file.cpp
+  shape_ops.cpp
+  grouping.cpp
+  stroke_json.cpp
+  classify.cpp
+)
+target_include_directories(gancnmp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gancnmp_core PUBLIC eigen_headers nlohmann_headers)
+target_compile_options(gancnmp_core PRIVATE -Wall -Wextra)

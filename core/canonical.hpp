@@ -1,0 +1,44 @@
+// The model's frame. The paper's shapes all start at the top, go clockwise and sit centred at
+// the origin; people start anywhere, go either way, at any place, size, aspect and speed.
+// So every closed stroke is first brought into one canonical form:
+//   1. overshoot past the closing point is trimmed, and the loop is closed;
+//   2. resampled uniformly in arc length (speed no longer matters);
+//   3. mapped per axis so that its bounding box is [-0.5, 0.5]^2, y up (place, size, aspect);
+//   4. turned clockwise and started where the vertical line through the centre meets its top.
+// The model is trained on shapes put through the very same steps, and its output is mapped
+// back with the stored frame, so the result sits where the user drew it, at the same size.
+#pragma once
+
+#include "geometry.hpp"
+
+namespace gancnmp {
+
+// model u = (x - cx) / (2 hx),  v = y_sign * (y - cy) / (2 hy)
+struct Frame {
+  double cx = 0, cy = 0, hx = 0.5, hy = 0.5;
+  double y_sign = 1;  // -1 when the input's y axis points down (screens, Quick, Draw!)
+};
+Point2 to_model(const Frame& f, Point2 p);
+Point2 from_model(const Frame& f, Point2 p);
+// The frame that maps the bounding box of `line` onto [-0.5, 0.5]^2.
+Frame bounding_frame(const Polyline& line, bool y_down);
+
+struct CanonicalLoop {
+  Polyline points;           // M points in the model frame; points.back() == points.front()
+  Frame frame;               // how to map them back
+  bool reversed = false;     // the user went counter-clockwise (as seen on screen)
+  double user_start = 0;     // arc fraction of the canonical loop where the user's stroke began
+  double closure_gap = 0;    // distance between the stroke's (trimmed) ends / its extent
+  double aspect = 1;         // smaller / larger side of the bounding box
+};
+
+// Cuts a stroke that runs on past its starting point at the closest return to the start.
+Polyline trim_overshoot(const Polyline& line);
+
+// Steps 1-4 above; `line` must have at least 2 distinct points and a non-zero size.
+// Aspect below kMinAspect (a line) cannot be framed per axis: aspect reports it and the
+// caller decides; the points are still produced with the short side padded.
+CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down);
+constexpr double kMinAspect = 0.08;
+
+}  // namespace gancnmp

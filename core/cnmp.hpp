@@ -1,0 +1,77 @@
+// The conditional generator of GAN-CNMP: a Conditional Neural Movement Primitive.
+//
+//   encoder h : (t, x, y) -> 128 -> ReLU -> 128 -> ReLU -> 128      one row per observation
+//   aggregate : r = mean of h over the observations of a drawing
+//   decoder g : (r, t_q) = 129 -> 128 -> ReLU -> 128 -> ReLU -> 128 -> ReLU -> 4
+//   output    : mu = out[0:2], sigma = softplus(out[2:4]) + sigma_floor
+//
+// Two exact rewrites make it cheap without changing the maths:
+//  * the encoder's last layer is linear, so mean(h2 W3 + b3) = mean(h2) W3 + b3: it runs once
+//    per drawing instead of once per observation;
+//  * the decoder's first layer splits as [r, t] W1 = r W1[0:128] + t W1[128]: the r part is
+//    shared by all queries of a drawing and computed once.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "layers.hpp"
+#include "rng.hpp"
+#include "tensor.hpp"
+
+namespace gancnmp {
+
+struct CnmpShape {
+  int hidden = 128;          // width of every hidden layer and of the latent r
+  double sigma_floor = 1e-3;  // sigma never goes below this (in the model frame)
+};
+
+template <class S> struct Cnmp {
+  CnmpShape shape;
+  std::vector<DenseLayout> encoder;  // 3->H, H->H, H->H
+  std::vector<DenseLayout> decoder;  // (H+1)->H, H->H, H->H, H->4
+  std::vector<DenseLayout> encoder_hidden;  // encoder[0..1]: run on every observation
+  std::vector<DenseLayout> decoder_rest;    // decoder[1..3]: after the split first layer
+  std::vector<S> params;             // every weight, one flat buffer
+  std::vector<S> grads;              // same layout as params
+
+  explicit Cnmp(CnmpShape s = {});
+  // PyTorch's nn.Linear default: U(-1/sqrt(in), 1/sqrt(in)) for W and b.
+  void init(Rng& rng);
+  void zero_grad();
+  std::size_t param_count() const { return params.size(); }
+};
+
+// A batch of B drawings: each has its own observations and T query times.
+template <class S> struct CnmpBatch {
+  Mat<S> obs;                   // [sum_b n_b, 3] rows (t, x, y), drawing by drawing
+  std::vector<int> obs_count;   // n_b >= 1 for each drawing
+  Mat<S> query_t;               // [B*T, 1], drawing-major
+  int queries_per_drawing = 0;  // T
+  int drawings() const { return static_cast<int>(obs_count.size()); }
+};
+
+// Everything the backward pass needs from the forward pass.
+template <class S> struct CnmpCache {
+  MlpCache<S> enc;  // h1, h2 for every observation
+  Mat<S> h_mean;    // [B, H] mean of h2 per drawing
+  Mat<S> r;         // [B, H] latent per drawing
+  Mat<S> d1;        // [B*T, H] decoder first hidden layer (after ReLU)
+  MlpCache<S> dec;  // the remaining decoder layers: d2, d3, out [B*T, 4]
+  Mat<S> mu;        // [B*T, 2]
+  Mat<S> sigma;     // [B*T, 2]
+};
+
+// Latent r [B, H] only (the encoder half).
+template <class S> void cnmp_encode(const Cnmp<S>& net, const CnmpBatch<S>& batch, CnmpCache<S>& cache);
+// Full forward: fills cache.mu and cache.sigma.
+template <class S> void cnmp_forward(const Cnmp<S>& net, const CnmpBatch<S>& batch, CnmpCache<S>& cache);
+// Adds dL/dparams to net.grads, given dL/dmu and dL/dsigma [B*T, 2].
+template <class S>
+void cnmp_backward(Cnmp<S>& net, const CnmpBatch<S>& batch, const CnmpCache<S>& cache, const Mat<S>& d_mu,
+                   const Mat<S>& d_sigma);
+
+extern template struct Cnmp<float>;
+extern template struct Cnmp<double>;
+
+}  // namespace gancnmp

@@ -1,0 +1,44 @@
+#include "discriminator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gancnmp {
+
+template <class S> Discriminator<S>::Discriminator(int points) : window_points(points) {
+  const std::size_t n = layout_dense_stack({2 * points, 16, 16, 4, 1}, layers);
+  params.assign(n, S(0));
+  grads.assign(n, S(0));
+}
+
+template <class S> void Discriminator<S>::init(Rng& rng) {
+  for (const DenseLayout& l : layers) {
+    const double bound = 1.0 / std::sqrt(static_cast<double>(l.in));
+    for (std::size_t i = 0; i < l.size(); ++i) params[l.offset + i] = static_cast<S>(rng.uniform(-bound, bound));
+  }
+}
+
+template <class S> void Discriminator<S>::zero_grad() { std::fill(grads.begin(), grads.end(), S(0)); }
+
+template <class S>
+void discriminator_forward(const Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache) {
+  mlp_forward(d.params, d.layers, windows, cache.mlp, /*relu_on_last=*/false);
+}
+
+template <class S>
+void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, const DiscriminatorCache<S>& cache,
+                            const Mat<S>& d_logits, Mat<S>* d_windows) {
+  Mat<S> d_out = d_logits;
+  mlp_backward(d.params, d.grads, d.layers, windows, cache.mlp, d_out, d_windows, /*relu_on_last=*/false);
+}
+
+template struct Discriminator<float>;
+template struct Discriminator<double>;
+template void discriminator_forward(const Discriminator<float>&, const Mat<float>&, DiscriminatorCache<float>&);
+template void discriminator_forward(const Discriminator<double>&, const Mat<double>&, DiscriminatorCache<double>&);
+template void discriminator_backward(Discriminator<float>&, const Mat<float>&, const DiscriminatorCache<float>&,
+                                     const Mat<float>&, Mat<float>*);
+template void discriminator_backward(Discriminator<double>&, const Mat<double>&, const DiscriminatorCache<double>&,
+                                     const Mat<double>&, Mat<double>*);
+
+}  // namespace gancnmp

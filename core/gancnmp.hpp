@@ -1,0 +1,27 @@
+// The public entry point of the GAN-CNMP core: include this one header to use the library.
+//
+//   geometry.hpp    strokes, polylines, arc-length resampling, input limits and checks
+//   canonical.hpp   the model's frame: closed loop, bounding box, clockwise, start at the top
+//   shapes.hpp      the paper's shapes and human-like strokes made from them
+//   layers.hpp      dense layer, ReLU, MLP: forward and backward side by side
+//   cnmp.hpp        the conditional generator (encoder, mean, decoder)
+//   discriminator.hpp, losses.hpp, adam.hpp   the rest of GAN-CNMP training
+//   training.hpp    data pool, batches, one training step, checkpoint state
+//   model.hpp, model_file.hpp   a trained model and its JSON file
+//   shape_ops.hpp   auto-correct, auto-complete, latent
+//   grouping.hpp    shapes drawn in several strokes
+//   classify.hpp    model-free measures (nearest ideal shape, shape error)
+//   stroke_json.hpp the JSON Lines stroke format of the tools
+#pragma once
+
+#include "canonical.hpp"
+#include "classify.hpp"
+#include "errors.hpp"
+#include "geometry.hpp"
+#include "grouping.hpp"
+#include "model.hpp"
+#include "model_file.hpp"
+#include "shape_ops.hpp"
+#include "shapes.hpp"
+#include "stroke_json.hpp"
+#include "training.hpp"

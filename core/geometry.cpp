@@ -1,0 +1,182 @@
+#include "geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "errors.hpp"
+
+namespace gancnmp {
+
+void validate_stroke(const Stroke& stroke, const char* what) {
+  const std::string name(what);
+  if (stroke.empty()) throw InputError(name + " is empty: it needs at least 2 points");
+  if (stroke.size() == 1) throw InputError(name + " has only one point: it needs at least 2");
+  if (stroke.size() > kMaxStrokePoints)
+    throw InputError(name + " has " + std::to_string(stroke.size()) + " points; the limit is " +
+                     std::to_string(kMaxStrokePoints));
+  double last_t = -INFINITY;
+  for (std::size_t i = 0; i < stroke.size(); ++i) {
+    const StrokePoint& p = stroke[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      throw InputError(name + " point " + std::to_string(i) + " has a coordinate that is not a finite number");
+    if (std::fabs(p.x) > kMaxCoordinate || std::fabs(p.y) > kMaxCoordinate)
+      throw InputError(name + " point " + std::to_string(i) + " is out of range: coordinates must be within +-1e7");
+    if (std::isinf(p.t)) throw InputError(name + " point " + std::to_string(i) + " has an infinite time");
+    if (!std::isnan(p.t)) {
+      if (p.t < last_t)
+        throw InputError(name + " point " + std::to_string(i) + " has a time earlier than the point before it");
+      last_t = p.t;
+    }
+  }
+  double min_x = stroke[0].x, max_x = min_x, min_y = stroke[0].y, max_y = min_y;
+  for (const StrokePoint& p : stroke) {
+    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
+    min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
+  }
+  const double size = std::max(max_x - min_x, max_y - min_y);
+  const double scale = std::max({std::fabs(min_x), std::fabs(max_x), std::fabs(min_y), std::fabs(max_y), 1.0});
+  if (size <= 1e-9 * scale) throw InputError(name + " has zero size: all its points are at the same place");
+}
+
+Polyline positions(const Stroke& stroke) {
+  Polyline out;
+  out.reserve(stroke.size());
+  for (const StrokePoint& p : stroke)
+    if (out.empty() || p.x != out.back().x || p.y != out.back().y) out.push_back({p.x, p.y});
+  return out;
+}
+
+double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double path_length(const Polyline& line) {
+  double len = 0;
+  for (std::size_t i = 1; i < line.size(); ++i) len += distance(line[i - 1], line[i]);
+  return len;
+}
+
+double extent(const Polyline& line) {
+  if (line.empty()) return 0;
+  double min_x = line[0].x, max_x = min_x, min_y = line[0].y, max_y = min_y;
+  for (const Point2& p : line) {
+    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
+    min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
+  }
+  return std::max(max_x - min_x, max_y - min_y);
+}
+
+Polyline resample_open(const Polyline& line, int n) {
+  Polyline out;
+  if (line.empty() || n <= 0) return out;
+  out.reserve(n);
+  std::vector<double> cum(line.size(), 0.0);
+  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + distance(line[i - 1], line[i]);
+  const double total = cum.back();
+  if (total <= 0 || n == 1) {
+    out.assign(n, line[0]);
+    return out;
+  }
+  std::size_t seg = 0;
+  for (int k = 0; k < n; ++k) {
+    const double s = total * k / (n - 1);
+    while (seg + 2 < line.size() && cum[seg + 1] < s) ++seg;
+    const double len = cum[seg + 1] - cum[seg];
+    const double a = len > 0 ? std::clamp((s - cum[seg]) / len, 0.0, 1.0) : 0.0;
+    out.push_back({line[seg].x + a * (line[seg + 1].x - line[seg].x), line[seg].y + a * (line[seg + 1].y - line[seg].y)});
+  }
+  out.back() = line.back();
+  return out;
+}
+
+Polyline resample_closed(const Polyline& line, int n) {
+  Polyline loop = line;
+  if (!loop.empty() && (loop.back().x != loop.front().x || loop.back().y != loop.front().y)) loop.push_back(loop.front());
+  Polyline out = resample_open(loop, n);
+  if (!out.empty()) out.back() = out.front();
+  return out;
+}
+
+Point2 point_on_loop(const Polyline& loop, double s) {
+  s -= std::floor(s);
+  const double total = path_length(loop);
+  double target = s * total, acc = 0;
+  for (std::size_t i = 1; i < loop.size(); ++i) {
+    const double len = distance(loop[i - 1], loop[i]);
+    if (acc + len >= target && len > 0) {
+      const double a = (target - acc) / len;
+      return {loop[i - 1].x + a * (loop[i].x - loop[i - 1].x), loop[i - 1].y + a * (loop[i].y - loop[i - 1].y)};
+    }
+    acc += len;
+  }
+  return loop.empty() ? Point2{} : loop.back();
+}
+
+Polyline rotate_loop(const Polyline& loop, double s) {
+  s -= std::floor(s);
+  const double total = path_length(loop);
+  const double target = s * total;
+  double acc = 0;
+  for (std::size_t i = 1; i < loop.size(); ++i) {
+    const double len = distance(loop[i - 1], loop[i]);
+    if (acc + len >= target && len > 0) {
+      const double a = (target - acc) / len;
+      const Point2 start{loop[i - 1].x + a * (loop[i].x - loop[i - 1].x), loop[i - 1].y + a * (loop[i].y - loop[i - 1].y)};
+      Polyline out{start};
+      out.insert(out.end(), loop.begin() + static_cast<long>(i), loop.end());
+      out.insert(out.end(), loop.begin() + 1, loop.begin() + static_cast<long>(i));
+      out.push_back(start);
+      return out;
+    }
+    acc += len;
+  }
+  return loop;
+}
+
+namespace {
+double segment_distance(Point2 p, Point2 a, Point2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  const double u = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
+}
+}  // namespace
+
+double windowed_curve_distance(const Polyline& a, const Polyline& b, int window) {
+  const int n = static_cast<int>(b.size()) - 1;  // segments of the closed loop b
+  if (a.empty() || n < 1) return INFINITY;
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    double best = INFINITY;
+    for (int k = -window; k <= window; ++k) {
+      const int j = ((static_cast<int>(i) + k) % n + n) % n;
+      best = std::min(best, segment_distance(a[i], b[j], b[j + 1]));
+    }
+    sum += best;
+  }
+  return sum / static_cast<double>(a.size());
+}
+
+double distance_to_polyline(Point2 p, const Polyline& line) {
+  if (line.size() == 1) return distance(p, line[0]);
+  double best = INFINITY;
+  for (std::size_t i = 1; i < line.size(); ++i) best = std::min(best, segment_distance(p, line[i - 1], line[i]));
+  return best;
+}
+
+double mean_distance_to_curve(const Polyline& a, const Polyline& b) {
+  if (a.empty() || b.empty()) return INFINITY;
+  double sum = 0;
+  for (const Point2& p : a) sum += distance_to_polyline(p, b);
+  return sum / static_cast<double>(a.size());
+}
+
+double signed_area(const Polyline& loop) {
+  double area = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Point2 a = loop[i], b = loop[(i + 1) % loop.size()];
+    area += a.x * b.y - b.x * a.y;
+  }
+  return 0.5 * area;
+}
+
+}  // namespace gancnmp

@@ -1,0 +1,60 @@
+// Plain 2-D polyline geometry: strokes, arc-length resampling, distances.
+// No model knowledge here; canonical.hpp builds the model's frame on top of it.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace gancnmp {
+
+struct Point2 {
+  double x = 0, y = 0;
+};
+using Polyline = std::vector<Point2>;
+
+// One sample of a user's stroke: position and time in milliseconds (NaN when unknown).
+struct StrokePoint {
+  double x = 0, y = 0, t = 0;
+};
+using Stroke = std::vector<StrokePoint>;
+
+// Limits on outside data (documented in README "Limits"); beyond them input is refused.
+constexpr std::size_t kMaxStrokePoints = 100000;
+constexpr std::size_t kMaxGroupStrokes = 256;
+constexpr double kMaxCoordinate = 1e7;
+
+// Throws InputError naming the problem: empty, one point, NaN/infinite, out of range,
+// too many points, decreasing times, or zero size. `what` names it in the message.
+void validate_stroke(const Stroke& stroke, const char* what = "stroke");
+
+// The positions of a stroke with consecutive duplicate points removed.
+Polyline positions(const Stroke& stroke);
+
+double distance(Point2 a, Point2 b);
+double path_length(const Polyline& line);
+// Largest side of the bounding box.
+double extent(const Polyline& line);
+
+// n points uniformly spaced in arc length along an open polyline, both ends included.
+Polyline resample_open(const Polyline& line, int n);
+// n points uniformly spaced in arc length around the loop closed back to line[0];
+// the last point equals the first.
+Polyline resample_closed(const Polyline& line, int n);
+// The point at arc fraction s (taken modulo 1) around a closed loop (last point == first).
+Point2 point_on_loop(const Polyline& loop, double s);
+
+// The same loop (last point == first) started at arc fraction s instead; last == first again.
+Polyline rotate_loop(const Polyline& loop, double s);
+// Mean over a's points of the distance to the nearest segment of b within `window` indices
+// of the same position (both loops of the same length, aligned in time): a cheap curve
+// distance for outputs that follow their input.
+double windowed_curve_distance(const Polyline& a, const Polyline& b, int window);
+
+// Distance from p to the nearest point of the polyline's segments.
+double distance_to_polyline(Point2 p, const Polyline& line);
+// Mean over a's points of their distance to polyline b (not symmetric).
+double mean_distance_to_curve(const Polyline& a, const Polyline& b);
+// Signed area (shoelace), positive for counter-clockwise in a y-up frame.
+double signed_area(const Polyline& loop);
+
+}  // namespace gancnmp

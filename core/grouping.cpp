@@ -1,0 +1,110 @@
+#include "grouping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "errors.hpp"
+
+namespace gancnmp {
+
+namespace {
+
+void check_group(const std::vector<Stroke>& strokes) {
+  if (strokes.empty()) throw InputError("group has no strokes");
+  if (strokes.size() > kMaxGroupStrokes)
+    throw InputError("group has " + std::to_string(strokes.size()) + " strokes; the limit is " +
+                     std::to_string(kMaxGroupStrokes));
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    if (strokes[i].empty()) throw InputError("stroke " + std::to_string(i) + " of the group is empty");
+    for (const StrokePoint& p : strokes[i])
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > kMaxCoordinate || std::fabs(p.y) > kMaxCoordinate)
+        throw InputError("stroke " + std::to_string(i) + " of the group has a coordinate that is not a finite number within +-1e7");
+    total += strokes[i].size();
+  }
+  if (total > kMaxStrokePoints)
+    throw InputError("group has " + std::to_string(total) + " points; the limit is " + std::to_string(kMaxStrokePoints));
+}
+
+Point2 first(const Stroke& s) { return {s.front().x, s.front().y}; }
+Point2 last(const Stroke& s) { return {s.back().x, s.back().y}; }
+
+Polyline bounding_corners(const std::vector<Stroke>& strokes) {
+  Polyline all;
+  for (const Stroke& s : strokes)
+    for (const StrokePoint& p : s) all.push_back({p.x, p.y});
+  return all;
+}
+
+}  // namespace
+
+Stroke join_strokes(const std::vector<Stroke>& strokes) {
+  check_group(strokes);
+  Stroke chain = strokes[0];
+  for (std::size_t i = 1; i < strokes.size(); ++i) {
+    Stroke next = strokes[i];
+    const Point2 end = last(chain), start = first(chain);
+    const double gap_at_end = std::min(distance(end, first(next)), distance(end, last(next)));
+    // Only the first stroke's direction is free: the second may fit its beginning better.
+    if (i == 1 && std::min(distance(start, first(next)), distance(start, last(next))) < gap_at_end)
+      std::reverse(chain.begin(), chain.end());
+    if (distance(last(chain), last(next)) < distance(last(chain), first(next))) std::reverse(next.begin(), next.end());
+    chain.insert(chain.end(), next.begin(), next.end());
+  }
+  for (StrokePoint& p : chain) p.t = NAN;
+  return chain;
+}
+
+bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule) {
+  const Stroke joined = join_strokes(group);
+  const Polyline line = positions(joined);
+  const double size = extent(line);
+  if (size <= 0 || line.size() < 3) return false;
+  return distance(line.front(), line.back()) < rule.closed_gap * size && path_length(line) > 2.5 * size;
+}
+
+bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule) {
+  if (group.empty() || next.empty()) return false;
+  check_group(group);
+  check_group({next});
+  if (group_is_closed(group, rule)) return false;
+  const double t_end = group.back().back().t, t_next = next.front().t;
+  if (std::isfinite(t_end) && std::isfinite(t_next) && t_next - t_end > rule.max_pause_ms) return false;
+  const double size = std::max(extent(bounding_corners(group)), extent(bounding_corners({next})));
+  // The open ends of the shape in progress, as joined so far.
+  const Stroke chain = join_strokes(group);
+  double gap = INFINITY;
+  for (Point2 a : {first(chain), last(chain)})
+    for (Point2 b : {first(next), last(next)}) gap = std::min(gap, distance(a, b));
+  return gap < rule.join_distance * size;
+}
+
+std::vector<std::vector<int>> group_strokes(const std::vector<Stroke>& strokes, const GroupingRule& rule) {
+  if (strokes.size() > 4 * kMaxGroupStrokes)
+    throw InputError("drawing has " + std::to_string(strokes.size()) + " strokes; the limit is " +
+                     std::to_string(4 * kMaxGroupStrokes));
+  std::vector<std::vector<int>> groups;
+  std::vector<Stroke> current;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    if (strokes[i].empty()) throw InputError("stroke " + std::to_string(i) + " is empty");
+    if (!current.empty() && current.size() < kMaxGroupStrokes && continues_group(current, strokes[i], rule)) {
+      current.push_back(strokes[i]);
+      groups.back().push_back(static_cast<int>(i));
+    } else {
+      current = {strokes[i]};
+      groups.push_back({static_cast<int>(i)});
+    }
+  }
+  return groups;
+}
+
+ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {
+  return correct(model, join_strokes(strokes), o);
+}
+
+ShapeResult complete_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {
+  return complete(model, join_strokes(strokes), o);
+}
+
+}  // namespace gancnmp

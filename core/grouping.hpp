@@ -1,0 +1,39 @@
+// Shapes drawn in several strokes: people lift the pen (a diamond as two V's, a triangle as
+// three lines, a square as two L's). The strokes of one shape are joined into one trajectory
+// and corrected as one stroke; a drawing of several shapes is split into groups.
+//
+// The rule (simple and tunable, see GroupingRule): a stroke joins the shape in progress when
+// that shape is still open, the stroke starts or ends near one of its open ends, and the pen
+// was not lifted for too long. A group that closes finishes its shape.
+#pragma once
+
+#include <vector>
+
+#include "geometry.hpp"
+#include "shape_ops.hpp"
+
+namespace gancnmp {
+
+struct GroupingRule {
+  double join_distance = 0.3;  // endpoint gap allowed, as a fraction of the larger extent
+  double max_pause_ms = 2000;  // longest pen-up between strokes of one shape (if times known)
+  double closed_gap = 0.2;     // a trajectory whose ends are this close (of its extent) is closed
+};
+
+// The strokes joined in drawing order into one stroke: each stroke is turned round where that
+// connects it better to the trajectory so far (the first one too, when the second stroke
+// fits its start better); pen-up gaps become straight segments. Times are dropped (NaN).
+// Throws InputError for an empty group, too many strokes, or a bad stroke.
+Stroke join_strokes(const std::vector<Stroke>& strokes);
+
+bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule = {});
+bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule = {});
+
+// Splits a drawing (strokes in drawing order) into groups of stroke indices, one per shape.
+std::vector<std::vector<int>> group_strokes(const std::vector<Stroke>& strokes, const GroupingRule& rule = {});
+
+// Correct / complete a group of strokes as one shape.
+ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o = {});
+ShapeResult complete_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o = {});
+
+}  // namespace gancnmp

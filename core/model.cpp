@@ -1,0 +1,23 @@
+#include "model.hpp"
+
+#include "canonical.hpp"
+#include "shape_ops.hpp"
+
+namespace gancnmp {
+
+Polyline canonical_target(ShapeClass c, int M) {
+  return canonicalise_closed(ideal_shape(c, 1.0, 4 * M), M, /*y_down=*/false).points;
+}
+
+void prepare(Model& model) {
+  const int M = model.config.timesteps;
+  for (ShapeClass c : kAllShapes) {
+    const Polyline target = canonical_target(c, M);
+    std::vector<float> t(M);
+    for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
+    Polyline sigma;
+    decode(model, t, target, model.templates[static_cast<int>(c)], sigma);
+  }
+}
+
+}  // namespace gancnmp

@@ -1,0 +1,56 @@
+// A trained GAN-CNMP (or plain CNMP) model: the networks plus everything needed to use them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "cnmp.hpp"
+#include "discriminator.hpp"
+#include "geometry.hpp"
+#include "shapes.hpp"
+
+namespace gancnmp {
+
+constexpr int kModelFormatVersion = 1;
+
+struct ModelConfig {
+  int timesteps = 100;  // M: every drawing is resampled to M points, t = j / (M - 1)
+  int max_obs = 25;     // training: 1..max_obs observations per drawing
+  int half_window = 5;  // training: target windows of 2 * half_window + 1 steps
+  CnmpShape cnmp;
+};
+
+// How the model was trained (stored in the file so that a run can be reproduced).
+struct TrainingInfo {
+  std::string mode = "gan";  // "gan" (L_rec + L_D + L_G) or "cnmp" (L_rec only)
+  long long steps = 0;
+  int batch = 32;
+  std::uint64_t seed = 1;
+  double lr = 1e-3;
+  double lr_final = 1e-5;
+  double gan_weight = 1.0;
+  double partial_prob = 0.3;
+  int pool_per_class = 1024;
+  double wall_seconds = 0;
+};
+
+struct Model {
+  ModelConfig config;
+  TrainingInfo training;
+  Cnmp<float> cnmp;
+  std::optional<Discriminator<float>> discriminator;  // kept in files so training can resume
+
+  // Derived from the weights by prepare() (not stored): the model's own output for each
+  // clean canonical shape, used to name the class of a result and to frame auto-complete.
+  std::array<Polyline, kShapeClasses> templates;
+};
+
+// Computes the derived fields; call after the weights change (loading does it).
+void prepare(Model& model);
+
+// The canonical ideal shape of a class in the model frame (what the model is trained towards).
+Polyline canonical_target(ShapeClass c, int M);
+
+}  // namespace gancnmp

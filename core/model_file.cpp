@@ -1,0 +1,238 @@
+#include "model_file.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include <nlohmann/json.hpp>
+
+#include "errors.hpp"
+
+namespace gancnmp {
+
+using nlohmann::json;
+
+namespace {
+
+const char* kFormat = "gan-cnmp-model";
+
+// Shortest decimal that reads back as the same float, so files stay small and exact.
+double shortest(float v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  *res.ptr = '\0';
+  return std::strtod(buf, nullptr);
+}
+
+json floats(const float* p, std::size_t n) {
+  json a = json::array();
+  for (std::size_t i = 0; i < n; ++i) a.push_back(shortest(p[i]));
+  return a;
+}
+
+json layers_json(const std::vector<float>& params, const std::vector<DenseLayout>& layers) {
+  json out = json::array();
+  for (const DenseLayout& l : layers) {
+    const float* base = params.data() + l.offset;
+    out.push_back({{"in", l.in}, {"out", l.out}, {"W", floats(base, std::size_t(l.in) * l.out)},
+                   {"b", floats(base + std::size_t(l.in) * l.out, l.out)}});
+  }
+  return out;
+}
+
+std::vector<int> widths(const std::vector<DenseLayout>& layers) {
+  std::vector<int> w{layers.front().in};
+  for (const DenseLayout& l : layers) w.push_back(l.out);
+  return w;
+}
+
+json adam_json(const Adam<float>& a) {
+  return {{"t", a.t}, {"m", floats(a.m.data(), a.m.size())}, {"v", floats(a.v.data(), a.v.size())}};
+}
+
+// ---- reading, with a path in every message ----
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw ModelFileError("model file: " + where + ": " + what);
+}
+
+const json& field(const json& obj, const std::string& where, const char* key) {
+  if (!obj.is_object()) fail(where, "must be an object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) fail(where, std::string("missing \"") + key + "\"");
+  return *it;
+}
+
+long long integer(const json& obj, const std::string& where, const char* key, long long lo, long long hi) {
+  const json& v = field(obj, where, key);
+  if (!v.is_number_integer()) fail(where + "." + key, "must be an integer");
+  const long long x = v.get<long long>();
+  if (x < lo || x > hi) fail(where + "." + key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+double number(const json& obj, const std::string& where, const char* key, double lo, double hi) {
+  const json& v = field(obj, where, key);
+  if (!v.is_number()) fail(where + "." + key, "must be a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x) || x < lo || x > hi)
+    fail(where + "." + key, "must be a finite number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+void read_floats(const json& v, const std::string& where, float* out, std::size_t n) {
+  if (!v.is_array()) fail(where, "must be an array of numbers");
+  if (v.size() != n) fail(where, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!v[i].is_number()) fail(where + "[" + std::to_string(i) + "]", "is not a number");
+    const double x = v[i].get<double>();
+    if (!std::isfinite(x) || std::fabs(x) > 1e30) fail(where + "[" + std::to_string(i) + "]", "is not a finite weight");
+    out[i] = static_cast<float>(x);
+  }
+}
+
+void read_layers(const json& arr, const std::string& where, std::vector<float>& params,
+                 const std::vector<DenseLayout>& layers) {
+  if (!arr.is_array()) fail(where, "must be an array of layers");
+  if (arr.size() != layers.size())
+    fail(where, "has " + std::to_string(arr.size()) + " layers, expected " + std::to_string(layers.size()));
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const std::string w = where + "[" + std::to_string(k) + "]";
+    const DenseLayout& l = layers[k];
+    if (integer(arr[k], w, "in", 1, 1 << 16) != l.in || integer(arr[k], w, "out", 1, 1 << 16) != l.out)
+      fail(w, "shape must be " + std::to_string(l.in) + " x " + std::to_string(l.out));
+    read_floats(field(arr[k], w, "W"), w + ".W", params.data() + l.offset, std::size_t(l.in) * l.out);
+    read_floats(field(arr[k], w, "b"), w + ".b", params.data() + l.offset + std::size_t(l.in) * l.out, l.out);
+  }
+}
+
+void read_adam(const json& v, const std::string& where, Adam<float>& a, std::size_t n) {
+  a.t = integer(v, where, "t", 0, 1LL << 50);
+  a.m.assign(n, 0.f);
+  a.v.assign(n, 0.f);
+  read_floats(field(v, where, "m"), where + ".m", a.m.data(), n);
+  read_floats(field(v, where, "v"), where + ".v", a.v.data(), n);
+  for (float x : a.v)
+    if (x < 0) fail(where + ".v", "second moments must not be negative");
+}
+
+void expect_widths(const json& v, const std::string& where, const std::vector<int>& expected) {
+  if (!v.is_array() || v.size() != expected.size()) fail(where, "must list " + std::to_string(expected.size()) + " widths");
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    if (!v[i].is_number_integer() || v[i].get<int>() != expected[i])
+      fail(where, "does not match the layer sizes of this architecture");
+}
+
+}  // namespace
+
+std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
+  json j;
+  j["format"] = kFormat;
+  j["version"] = kModelFormatVersion;
+  j["architecture"] = {{"timesteps", m.config.timesteps},
+                       {"hidden", m.config.cnmp.hidden},
+                       {"sigma_floor", m.config.cnmp.sigma_floor},
+                       {"max_obs", m.config.max_obs},
+                       {"half_window", m.config.half_window},
+                       {"encoder", widths(m.cnmp.encoder)},
+                       {"decoder", widths(m.cnmp.decoder)},
+                       {"discriminator", m.discriminator ? json(widths(m.discriminator->layers)) : json()}};
+  j["normalisation"] = {{"resampling", "closed loop, uniform in arc length, overshoot trimmed"},
+                        {"frame", "bounding box mapped to [-0.5, 0.5]^2 per axis, y up"},
+                        {"direction", "clockwise"},
+                        {"start", "where the vertical line through the centre meets the top"}};
+  const TrainingInfo& t = m.training;
+  j["training"] = {{"mode", t.mode},           {"steps", t.steps},
+                   {"batch", t.batch},         {"seed", t.seed},
+                   {"lr", t.lr},               {"lr_final", t.lr_final},
+                   {"gan_weight", t.gan_weight}, {"partial_prob", t.partial_prob},
+                   {"pool_per_class", t.pool_per_class}, {"wall_seconds", t.wall_seconds}};
+  j["weights"] = {{"cnmp", {{"encoder", layers_json(m.cnmp.params, m.cnmp.encoder)},
+                            {"decoder", layers_json(m.cnmp.params, m.cnmp.decoder)}}}};
+  if (m.discriminator) j["weights"]["discriminator"] = layers_json(m.discriminator->params, m.discriminator->layers);
+  if (checkpoint) {
+    j["checkpoint"] = {{"step", checkpoint->step},
+                       {"rng", {checkpoint->rng[0], checkpoint->rng[1], checkpoint->rng[2], checkpoint->rng[3]}},
+                       {"generator_adam", adam_json(checkpoint->generator)}};
+    if (m.discriminator) j["checkpoint"]["discriminator_adam"] = adam_json(checkpoint->discriminator);
+  }
+  return j.dump();
+}
+
+LoadedModel model_from_json(const std::string& text) {
+  if (text.size() > kMaxModelFileBytes)
+    throw ModelFileError("model file: too large (" + std::to_string(text.size()) + " bytes; the limit is " +
+                         std::to_string(kMaxModelFileBytes) + ")");
+  json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw ModelFileError("model file: not valid JSON");
+  if (!j.is_object()) throw ModelFileError("model file: must be a JSON object");
+  const json& format = field(j, "top level", "format");
+  if (!format.is_string() || format.get<std::string>() != kFormat)
+    fail("format", std::string("must be \"") + kFormat + "\" (is this a GAN-CNMP model file?)");
+  const long long version = integer(j, "top level", "version", 0, 1 << 20);
+  if (version != kModelFormatVersion)
+    fail("version", std::to_string(version) + " is not supported (this build reads version " +
+                        std::to_string(kModelFormatVersion) + ")");
+
+  LoadedModel out;
+  Model& m = out.model;
+  const json& a = field(j, "top level", "architecture");
+  m.config.timesteps = static_cast<int>(integer(a, "architecture", "timesteps", 8, 1000));
+  m.config.cnmp.hidden = static_cast<int>(integer(a, "architecture", "hidden", 1, 2048));
+  m.config.cnmp.sigma_floor = number(a, "architecture", "sigma_floor", 1e-9, 1.0);
+  m.config.max_obs = static_cast<int>(integer(a, "architecture", "max_obs", 1, 1000));
+  m.config.half_window = static_cast<int>(integer(a, "architecture", "half_window", 0, 100));
+  m.cnmp = Cnmp<float>(m.config.cnmp);
+  expect_widths(field(a, "architecture", "encoder"), "architecture.encoder", widths(m.cnmp.encoder));
+  expect_widths(field(a, "architecture", "decoder"), "architecture.decoder", widths(m.cnmp.decoder));
+
+  const json& t = field(j, "top level", "training");
+  const json& mode = field(t, "training", "mode");
+  if (!mode.is_string() || (mode != "gan" && mode != "cnmp")) fail("training.mode", "must be \"gan\" or \"cnmp\"");
+  m.training.mode = mode.get<std::string>();
+  m.training.steps = integer(t, "training", "steps", 0, 1LL << 40);
+  m.training.batch = static_cast<int>(integer(t, "training", "batch", 1, 1 << 16));
+  const json& seed = field(t, "training", "seed");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
+    fail("training.seed", "must be a non-negative integer");
+  m.training.seed = seed.get<std::uint64_t>();
+  m.training.lr = number(t, "training", "lr", 0, 10);
+  m.training.lr_final = number(t, "training", "lr_final", 0, 10);
+  m.training.gan_weight = number(t, "training", "gan_weight", 0, 1e3);
+  m.training.partial_prob = number(t, "training", "partial_prob", 0, 1);
+  m.training.pool_per_class = static_cast<int>(integer(t, "training", "pool_per_class", 1, 1 << 20));
+  m.training.wall_seconds = number(t, "training", "wall_seconds", 0, 1e12);
+
+  const json& w = field(j, "top level", "weights");
+  const json& c = field(w, "weights", "cnmp");
+  read_layers(field(c, "weights.cnmp", "encoder"), "weights.cnmp.encoder", m.cnmp.params, m.cnmp.encoder);
+  read_layers(field(c, "weights.cnmp", "decoder"), "weights.cnmp.decoder", m.cnmp.params, m.cnmp.decoder);
+  const json& dwidths = field(a, "architecture", "discriminator");
+  if (!dwidths.is_null()) {
+    Discriminator<float> d(2 * m.config.half_window + 1);
+    expect_widths(dwidths, "architecture.discriminator", widths(d.layers));
+    read_layers(field(w, "weights", "discriminator"), "weights.discriminator", d.params, d.layers);
+    m.discriminator = std::move(d);
+  }
+
+  if (j.contains("checkpoint")) {
+    const json& cp = j["checkpoint"];
+    OptimizerState s;
+    s.step = integer(cp, "checkpoint", "step", 0, 1LL << 40);
+    const json& rng = field(cp, "checkpoint", "rng");
+    if (!rng.is_array() || rng.size() != 4) fail("checkpoint.rng", "must hold 4 unsigned integers");
+    for (int i = 0; i < 4; ++i) {
+      if (!rng[i].is_number_unsigned() && !rng[i].is_number_integer()) fail("checkpoint.rng", "must hold 4 unsigned integers");
+      s.rng[i] = rng[i].get<std::uint64_t>();
+    }
+    read_adam(field(cp, "checkpoint", "generator_adam"), "checkpoint.generator_adam", s.generator, m.cnmp.params.size());
+    if (m.discriminator)
+      read_adam(field(cp, "checkpoint", "discriminator_adam"), "checkpoint.discriminator_adam", s.discriminator,
+                m.discriminator->params.size());
+    out.checkpoint = std::move(s);
+  }
+  prepare(m);
+  return out;
+}
+
+}  // namespace gancnmp

@@ -1,0 +1,27 @@
+// Model files: JSON (nlohmann-json) holding format and version, architecture, how strokes are
+// normalised, training settings and the weights; optionally the optimiser state of a
+// training checkpoint. Parsing checks every shape and value and names what is wrong.
+// No file I/O here: the tools write files atomically (tools/atomic_file.hpp).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "model.hpp"
+#include "training.hpp"
+
+namespace gancnmp {
+
+// Files larger than this are refused before parsing (a model is ~1 MB, a checkpoint ~3 MB).
+constexpr std::size_t kMaxModelFileBytes = 64u << 20;
+
+std::string model_to_json(const Model& model, const OptimizerState* checkpoint = nullptr);
+
+struct LoadedModel {
+  Model model;                              // prepared, ready to use
+  std::optional<OptimizerState> checkpoint;  // present in training checkpoints
+};
+// Throws ModelFileError with a message naming the problem.
+LoadedModel model_from_json(const std::string& text);
+
+}  // namespace gancnmp

@@ -1,0 +1,221 @@
+#include "shape_ops.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "canonical.hpp"
+#include "errors.hpp"
+
+namespace gancnmp {
+
+namespace {
+
+// How far (in timesteps) a stroke may run ahead of or behind its result when measuring the fit.
+constexpr int kFitWindow = 12;
+
+CnmpBatch<float> observation_batch(const std::vector<float>& t, const Polyline& uv, int queries) {
+  CnmpBatch<float> batch;
+  const int n = static_cast<int>(uv.size());
+  batch.obs.resize(n, 3);
+  for (int i = 0; i < n; ++i) {
+    batch.obs(i, 0) = t[i];
+    batch.obs(i, 1) = static_cast<float>(uv[i].x);
+    batch.obs(i, 2) = static_cast<float>(uv[i].y);
+  }
+  batch.obs_count = {n};
+  batch.queries_per_drawing = queries;
+  batch.query_t.resize(queries, 1);
+  for (int j = 0; j < queries; ++j) batch.query_t(j, 0) = static_cast<float>(j) / (queries - 1);
+  return batch;
+}
+
+// The point of an M-point loop at time tau (in [0, 1), wrapping), by index interpolation:
+// the model's output at time t belongs to the input at time t, whatever its arc length.
+Point2 point_at_time(const Polyline& loop, double tau) {
+  const int M = static_cast<int>(loop.size());
+  tau -= std::floor(tau);
+  const double x = tau * (M - 1);
+  const int i = std::min(static_cast<int>(x), M - 2);
+  const double a = x - i;
+  return {loop[i].x + a * (loop[i + 1].x - loop[i].x), loop[i].y + a * (loop[i + 1].y - loop[i].y)};
+}
+
+// mu/sigma loops in the model frame -> result in user coordinates, from the user's start.
+void to_user(const Polyline& mu, const Polyline& sigma, const Frame& f, double start, bool reversed,
+             ShapeResult& r) {
+  const int M = static_cast<int>(mu.size());
+  r.points.resize(M);
+  r.sigma.resize(M);
+  for (int j = 0; j < M; ++j) {
+    const double step = static_cast<double>(j) / (M - 1);
+    const double tau = reversed ? start - step : start + step;
+    r.points[j] = from_model(f, point_at_time(mu, tau));
+    const Point2 s = point_at_time(sigma, tau);
+    r.sigma[j] = {2 * f.hx * s.x, 2 * f.hy * s.y};
+  }
+  r.points.back() = r.points.front();
+}
+
+Stroke checked(const Stroke& stroke) {
+  validate_stroke(stroke);
+  return stroke;
+}
+
+}  // namespace
+
+void decode(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu, Polyline& sigma) {
+  const int M = model.config.timesteps;
+  const CnmpBatch<float> batch = observation_batch(t, uv, M);
+  CnmpCache<float> cache;
+  cnmp_forward(model.cnmp, batch, cache);
+  mu.resize(M);
+  sigma.resize(M);
+  for (int j = 0; j < M; ++j) {
+    mu[j] = {cache.mu(j, 0), cache.mu(j, 1)};
+    sigma[j] = {cache.sigma(j, 0), cache.sigma(j, 1)};
+  }
+}
+
+ShapeClass nearest_template(const Model& model, const Polyline& loop) {
+  ShapeClass best = ShapeClass::circle;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (ShapeClass c : kAllShapes) {
+    const Polyline& tpl = model.templates[static_cast<int>(c)];
+    double d = 0;  // both follow the model's time steps, so compare them point by point
+    for (std::size_t j = 0; j < loop.size(); ++j) d += distance(loop[j], tpl[j]);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
+double confidence_from_fit(double fit_error, double closure_gap) {
+  // A good human stroke is ~3-6% of its size off the clean shape; 12% is a poor fit.
+  const double fit = std::exp(-std::pow(fit_error / 0.09, 2));
+  // An open stroke (its ends far apart) is no closed shape: a line, a zigzag, a letter.
+  const double open = closure_gap > 0.35 ? std::exp(-std::pow((closure_gap - 0.35) / 0.15, 2)) : 1.0;
+  return fit * open;
+}
+
+ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o) {
+  const Stroke stroke = checked(raw);
+  const int M = model.config.timesteps;
+  const CanonicalLoop c = canonicalise_closed(positions(stroke), M, o.y_down);
+  std::vector<float> t(M);
+  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
+  Polyline mu, sigma;
+  decode(model, t, c.points, mu, sigma);
+
+  ShapeResult r;
+  to_user(mu, sigma, c.frame, c.user_start, c.reversed, r);
+  r.shape = shape_name(nearest_template(model, mu));
+  r.fit_error = std::max(windowed_curve_distance(c.points, mu, kFitWindow), windowed_curve_distance(mu, c.points, kFitWindow));
+  r.confidence = c.aspect < kMinAspect ? 0.0 : confidence_from_fit(r.fit_error, c.closure_gap);
+  return r;
+}
+
+std::vector<float> latent(const Model& model, const Stroke& raw, const ShapeOptions& o) {
+  const Stroke stroke = checked(raw);
+  const int M = model.config.timesteps;
+  const CanonicalLoop c = canonicalise_closed(positions(stroke), M, o.y_down);
+  std::vector<float> t(M);
+  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
+  CnmpBatch<float> batch = observation_batch(t, c.points, 1);
+  CnmpCache<float> cache;
+  cnmp_encode(model.cnmp, batch, cache);
+  return std::vector<float>(cache.r.data(), cache.r.data() + cache.r.size());
+}
+
+namespace {
+
+// One hypothesis for a partial stroke: which template, where on it the stroke began (phase,
+// in time), which way it goes and how much of it is drawn; and the per-axis frame that best
+// maps the template onto the stroke.
+struct CompletionFit {
+  int shape = 0;
+  double phase = 0, fraction = 1;
+  bool reversed = false;
+  Frame frame;
+  double error = std::numeric_limits<double>::infinity();  // rms distance / stroke size
+};
+
+// Least squares  p_i ~= a q_i + b  for one axis; returns (a, b).
+std::pair<double, double> fit_axis(const std::vector<double>& q, const std::vector<double>& p) {
+  const double n = static_cast<double>(q.size());
+  double sq = 0, sp = 0, sqq = 0, sqp = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) sq += q[i], sp += p[i], sqq += q[i] * q[i], sqp += q[i] * p[i];
+  const double var = sqq - sq * sq / n;
+  const double a = var > 1e-12 ? (sqp - sq * sp / n) / var : 0.0;
+  return {a, (sp - a * sq) / n};
+}
+
+CompletionFit best_completion_fit(const Model& model, const Polyline& partial, double y_sign) {
+  constexpr int K = 32;
+  const Polyline pts = resample_open(partial, K);
+  const double size = std::max(extent(pts), 1e-12);
+  std::vector<double> px(K), py(K), qx(K), qy(K);
+  for (int i = 0; i < K; ++i) px[i] = pts[i].x, py[i] = y_sign * pts[i].y;  // y up, like the model frame
+
+  CompletionFit best;
+  constexpr int kPhases = 48;
+  for (int shape = 0; shape < kShapeClasses; ++shape)
+    for (int ph = 0; ph < kPhases; ++ph)
+      for (int fr = 0; fr <= 15; ++fr)
+        for (int dir = 0; dir < 2; ++dir) {
+          const double phase = static_cast<double>(ph) / kPhases, fraction = 0.25 + 0.05 * fr;
+          for (int i = 0; i < K; ++i) {
+            const double step = fraction * i / (K - 1);
+            const Point2 q = point_at_time(model.templates[shape], dir ? phase - step : phase + step);
+            qx[i] = q.x, qy[i] = q.y;
+          }
+          const auto [ax, bx] = fit_axis(qx, px);
+          const auto [ay, by] = fit_axis(qy, py);
+          // Mirror images and extreme squashing are not the same shape.
+          if (ax <= 0 || ay <= 0 || ax > 6 * ay || ay > 6 * ax) continue;
+          double sse = 0;
+          for (int i = 0; i < K; ++i) sse += std::pow(ax * qx[i] + bx - px[i], 2) + std::pow(ay * qy[i] + by - py[i], 2);
+          const double err = std::sqrt(sse / K) / size;
+          if (err < best.error) {
+            best = {shape, phase, fraction, dir == 1, {}, err};
+            best.frame.cx = bx, best.frame.hx = ax / 2;
+            best.frame.cy = y_sign * by, best.frame.hy = ay / 2, best.frame.y_sign = y_sign;
+          }
+        }
+  return best;
+}
+
+}  // namespace
+
+ShapeResult complete(const Model& model, const Stroke& raw, const ShapeOptions& o) {
+  const Stroke stroke = checked(raw);
+  const int M = model.config.timesteps;
+  const Polyline partial = positions(stroke);
+  const double y_sign = o.y_down ? -1 : 1;
+  const CompletionFit fit = best_completion_fit(model, partial, y_sign);
+  if (!std::isfinite(fit.error)) throw InputError("stroke is too straight to say which shape it starts");
+
+  // Observe the partial stroke in the fitted frame, at the times the fit gave it.
+  const int n = std::clamp(static_cast<int>(std::lround(fit.fraction * (M - 1))) + 1, 2, M);
+  const Polyline pts = resample_open(partial, n);
+  std::vector<float> t(n);
+  Polyline uv(n);
+  for (int i = 0; i < n; ++i) {
+    const double step = fit.fraction * i / (n - 1);
+    double tau = fit.reversed ? fit.phase - step : fit.phase + step;
+    tau -= std::floor(tau);
+    t[i] = static_cast<float>(tau);
+    uv[i] = to_model(fit.frame, pts[i]);
+  }
+  Polyline mu, sigma;
+  decode(model, t, uv, mu, sigma);
+
+  ShapeResult r;
+  to_user(mu, sigma, fit.frame, fit.phase, fit.reversed, r);
+  r.fraction = fit.fraction;
+  r.shape = shape_name(nearest_template(model, mu));
+  r.fit_error = mean_distance_to_curve(uv, mu);
+  r.confidence = confidence_from_fit(r.fit_error, 0.0);
+  return r;
+}
+
+}  // namespace gancnmp

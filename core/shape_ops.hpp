@@ -1,0 +1,45 @@
+// What the product does with a trained model: auto-correct, auto-complete, latent, and
+// multi-stroke shapes. Everything takes strokes in the user's own coordinates and returns
+// results in the same coordinates.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometry.hpp"
+#include "model.hpp"
+
+namespace gancnmp {
+
+struct ShapeOptions {
+  bool y_down = true;  // input y axis points down (screen, Quick, Draw!); false for maths y-up
+};
+
+struct ShapeResult {
+  Polyline points;        // M points from the user's first point, the user's way round; closed
+  Polyline sigma;         // the model's sigma (x, y) at each point, in input units
+  double confidence = 0;  // 0..1: how sure the model is that this is one of its shapes
+  std::string shape;      // nearest known class: circle, square, triangle, diamond
+  double fraction = 1;    // auto-complete: the part of the shape already drawn
+  bool closed = true;
+  double fit_error = 0;   // mean distance of the stroke to the result, in units of the shape size
+};
+
+// All points observed, all timesteps generated. Throws InputError for a bad stroke.
+ShapeResult correct(const Model& model, const Stroke& stroke, const ShapeOptions& o = {});
+// A partial stroke observed, the rest generated; the drawn fraction is inferred.
+ShapeResult complete(const Model& model, const Stroke& stroke, const ShapeOptions& o = {});
+// The CNMP latent (mean encoder output) of a stroke in the canonical frame.
+std::vector<float> latent(const Model& model, const Stroke& stroke, const ShapeOptions& o = {});
+
+// The confidence of a fit: 1 for a stroke on the shape, falling towards 0 as the stroke's
+// mean distance to the result (fit_error, in units of its size) grows, or when it is open.
+double confidence_from_fit(double fit_error, double closure_gap);
+
+// Decodes the model at all M timesteps from canonical-frame observations (t, u, v).
+// Returns the mean loop (M points) and sigma; used by correct, complete and the tools.
+void decode(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu, Polyline& sigma);
+// Name of the template nearest to a model-frame loop.
+ShapeClass nearest_template(const Model& model, const Polyline& loop);
+
+}  // namespace gancnmp

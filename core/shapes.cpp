@@ -1,0 +1,128 @@
+#include "shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "errors.hpp"
+
+namespace gancnmp {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Polyline polygon(const std::vector<Point2>& vertices, int n) {
+  Polyline loop = vertices;
+  loop.push_back(vertices.front());
+  return resample_open(loop, n);
+}
+}  // namespace
+
+const char* shape_name(ShapeClass c) {
+  switch (c) {
+    case ShapeClass::circle: return "circle";
+    case ShapeClass::square: return "square";
+    case ShapeClass::triangle: return "triangle";
+    case ShapeClass::diamond: return "diamond";
+  }
+  return "?";
+}
+
+ShapeClass shape_from_name(const std::string& name) {
+  for (ShapeClass c : kAllShapes)
+    if (name == shape_name(c)) return c;
+  throw InputError("unknown shape '" + name + "' (known: circle, square, triangle, diamond)");
+}
+
+Polyline ideal_shape(ShapeClass c, double s, int n) {
+  switch (c) {
+    case ShapeClass::circle: {
+      Polyline out(n);
+      for (int j = 0; j < n; ++j) {
+        const double th = kPi / 2 - 2 * kPi * j / (n - 1);
+        out[j] = {s * std::cos(th), s * std::sin(th)};
+      }
+      out.back() = out.front();
+      return out;
+    }
+    case ShapeClass::square: return polygon({{0, s}, {s, s}, {s, -s}, {-s, -s}, {-s, s}}, n);
+    case ShapeClass::triangle: {
+      std::vector<Point2> v;
+      for (double deg : {90.0, -30.0, 210.0}) v.push_back({s * std::cos(deg * kPi / 180), s * std::sin(deg * kPi / 180)});
+      return polygon(v, n);
+    }
+    case ShapeClass::diamond: return polygon({{0, s}, {s, 0}, {0, -s}, {-s, 0}}, n);
+  }
+  return {};
+}
+
+std::vector<PaperShape> paper_shapes(int M) {
+  std::vector<PaperShape> out;
+  for (ShapeClass c : {ShapeClass::square, ShapeClass::triangle, ShapeClass::circle, ShapeClass::diamond})
+    for (int k = 0; k < 10; ++k) {
+      const double s = 0.1 + 0.4 * k / 9.0;
+      out.push_back({c, s, ideal_shape(c, s, M)});
+    }
+  return out;
+}
+
+HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& o) {
+  const double r = o.roughness;
+  constexpr int kDense = 600;
+  const Polyline unit = ideal_shape(c, 1.0, kDense);
+
+  // Place, size, aspect and a slight tilt: this is the "true" shape the person had in mind.
+  const double size = rng.uniform(30, 300);  // half-size in pixels
+  const double aspect = std::exp(rng.uniform(-0.4, 0.4));
+  const double tilt = rng.uniform(-5, 5) * r * kPi / 180;
+  const Point2 centre{rng.uniform(-400, 800), rng.uniform(-400, 800)};
+  const double ys = o.y_down ? -1 : 1;
+  auto place = [&](Point2 p) {
+    const double x = p.x * size * std::sqrt(aspect), y = p.y * size / std::sqrt(aspect);
+    return Point2{centre.x + std::cos(tilt) * x - std::sin(tilt) * y, centre.y + ys * (std::sin(tilt) * x + std::cos(tilt) * y)};
+  };
+  HumanStroke h;
+  h.shape = c;
+  h.truth.reserve(unit.size());
+  for (const Point2& p : unit) h.truth.push_back(place(p));
+
+  // Where the pen starts, which way it goes, and how far past (or short of) the start it stops.
+  const double start = rng.uniform();
+  const double dir = rng.uniform() < 0.5 ? 1.0 : -1.0;
+  const double coverage = 1.0 + rng.uniform(-0.07, 0.08) * r;
+  // Rounded corners: the hand cuts corners, a moving average over a few % of the perimeter.
+  const int smooth = static_cast<int>(rng.uniform(0, 0.025) * r * kDense);
+  // Slow wobble (three harmonics per axis, in units of the size) plus a little jitter.
+  double amp[2][3], phase[2][3];
+  for (int d = 0; d < 2; ++d)
+    for (int k = 0; k < 3; ++k) amp[d][k] = rng.uniform(0, 0.035 / (k + 1)) * r, phase[d][k] = rng.uniform(0, 2 * kPi);
+  const double jitter = 0.004 * r;
+  // Uneven speed: the pen's arc position is a warped function of time.
+  const double warp = rng.uniform(0, 0.6), warp_phase = rng.uniform(0, 2 * kPi);
+  const int points = rng.integer(30, 160);
+  const double dt = rng.uniform(6, 18);
+  const double t0 = rng.uniform(0, 5000);
+
+  for (int i = 0; i < points; ++i) {
+    const double tau = static_cast<double>(i) / (points - 1);
+    const double s = tau + warp * std::sin(2 * kPi * tau + warp_phase) / (2 * kPi) - warp * std::sin(warp_phase) / (2 * kPi);
+    const double arc = start + dir * coverage * s;
+    // Average over the smoothing window around `arc` on the dense unit shape.
+    Point2 p{0, 0};
+    const int centre_i = static_cast<int>(std::floor((arc - std::floor(arc)) * (kDense - 1)));
+    for (int k = -smooth; k <= smooth; ++k) {
+      const Point2 q = unit[((centre_i + k) % (kDense - 1) + (kDense - 1)) % (kDense - 1)];
+      p.x += q.x, p.y += q.y;
+    }
+    p.x /= (2 * smooth + 1), p.y /= (2 * smooth + 1);
+    for (int k = 0; k < 3; ++k) {
+      p.x += amp[0][k] * std::sin(2 * kPi * (k + 1) * s + phase[0][k]);
+      p.y += amp[1][k] * std::sin(2 * kPi * (k + 1) * s + phase[1][k]);
+    }
+    p.x += rng.normal(0, jitter), p.y += rng.normal(0, jitter);
+    const Point2 q = place(p);
+    h.stroke.push_back({q.x, q.y, t0 + i * dt});
+  }
+  return h;
+}
+
+}  // namespace gancnmp

@@ -1,0 +1,177 @@
+#include "training.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "canonical.hpp"
+#include "losses.hpp"
+
+namespace gancnmp {
+
+Mat<float> to_windows(const Mat<float>& points, int T) {
+  const int B = static_cast<int>(points.rows()) / T;
+  Mat<float> w(B, 2 * T);
+  for (int b = 0; b < B; ++b)
+    for (int j = 0; j < T; ++j) {
+      w(b, 2 * j) = points(b * T + j, 0);
+      w(b, 2 * j + 1) = points(b * T + j, 1);
+    }
+  return w;
+}
+
+namespace {
+// dL/dpoints [B*T, 2] from dL/dwindows [B, 2T] (the inverse of to_windows).
+Mat<float> from_windows(const Mat<float>& d_windows, int T) {
+  const int B = static_cast<int>(d_windows.rows());
+  Mat<float> p(B * T, 2);
+  for (int b = 0; b < B; ++b)
+    for (int j = 0; j < T; ++j) {
+      p(b * T + j, 0) = d_windows(b, 2 * j);
+      p(b * T + j, 1) = d_windows(b, 2 * j + 1);
+    }
+  return p;
+}
+}  // namespace
+
+Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training)
+    : config_(config), training_(training), G_(config.cnmp), D_(2 * config.half_window + 1), rng_(training.seed) {
+  Rng init_rng(training.seed * 7919 + 1);
+  G_.init(init_rng);
+  D_.init(init_rng);
+  state_.generator.lr = state_.discriminator.lr = training.lr;
+
+  // The data pool, deterministic from the seed.
+  const int M = config.timesteps;
+  Rng data_rng(training.seed * 104729 + 3);
+  for (ShapeClass c : kAllShapes) targets_[static_cast<int>(c)] = canonical_target(c, M);
+  for (int i = 0; i < training.pool_per_class; ++i)
+    for (ShapeClass c : kAllShapes) {
+      HumanStrokeOptions o;
+      o.roughness = data_rng.uniform(0.0, 1.6);
+      o.y_down = data_rng.uniform() < 0.5;
+      const HumanStroke h = human_like_stroke(c, data_rng, o);
+      pool_obs_.push_back(canonicalise_closed(positions(h.stroke), M, o.y_down).points);
+      pool_class_.push_back(static_cast<int>(c));
+    }
+}
+
+double Trainer::current_lr() const {
+  // Cosine decay from lr to lr_final over the planned steps.
+  const double total = std::max<long long>(training_.steps, 1);
+  const double p = std::min(1.0, static_cast<double>(state_.step) / total);
+  return training_.lr_final + 0.5 * (training_.lr - training_.lr_final) * (1 + std::cos(3.14159265358979 * p));
+}
+
+void Trainer::sample_batch() {
+  const int B = training_.batch, M = config_.timesteps, w = config_.half_window, T = 2 * w + 1;
+  batch_.obs_count.assign(B, 0);
+  batch_.queries_per_drawing = T;
+  batch_.query_t.resize(B * T, 1);
+  target_.resize(B * T, 2);
+  std::vector<int> counts(B), drawings(B);
+  int total = 0;
+  for (int b = 0; b < B; ++b) {
+    drawings[b] = rng_.integer(0, static_cast<int>(pool_obs_.size()) - 1);
+    counts[b] = rng_.integer(1, config_.max_obs);
+    total += counts[b];
+  }
+  batch_.obs.resize(total, 3);
+  std::vector<int> idx(M - 1);  // the last timestep repeats the first: draw from 0..M-2
+  int row = 0;
+  for (int b = 0; b < B; ++b) {
+    const Polyline& obs = pool_obs_[drawings[b]];
+    const int n = counts[b];
+    if (rng_.uniform() < training_.partial_prob) {
+      // A contiguous stretch of the loop: what auto-complete sees.
+      const int len = std::max(n, static_cast<int>(rng_.uniform(0.25, 0.95) * (M - 1)));
+      const int start = rng_.integer(0, M - 2);
+      for (int k = 0; k < n; ++k) idx[k] = (start + rng_.integer(0, len - 1)) % (M - 1);
+    } else {
+      std::iota(idx.begin(), idx.end(), 0);
+      for (int k = 0; k < n; ++k) std::swap(idx[k], idx[rng_.integer(k, M - 2)]);  // partial Fisher-Yates
+    }
+    for (int k = 0; k < n; ++k) {
+      const int j = idx[k];
+      batch_.obs(row, 0) = static_cast<float>(j) / (M - 1);
+      batch_.obs(row, 1) = static_cast<float>(obs[j].x);
+      batch_.obs(row, 2) = static_cast<float>(obs[j].y);
+      ++row;
+    }
+    batch_.obs_count[b] = n;
+    const Polyline& target = targets_[pool_class_[drawings[b]]];
+    const int c = rng_.integer(0, M - 1);
+    for (int k = 0; k < T; ++k) {
+      const int j = std::clamp(c - w + k, 0, M - 1);
+      batch_.query_t(b * T + k, 0) = static_cast<float>(j) / (M - 1);
+      target_(b * T + k, 0) = static_cast<float>(target[j].x);
+      target_(b * T + k, 1) = static_cast<float>(target[j].y);
+    }
+  }
+}
+
+StepLosses Trainer::step() {
+  const int T = 2 * config_.half_window + 1;
+  const double lr = current_lr();
+  state_.generator.lr = lr;
+  state_.discriminator.lr = lr;
+  sample_batch();
+  cnmp_forward(G_, batch_, gcache_);
+
+  StepLosses losses;
+  Mat<float> d_mu, d_sigma;
+  losses.rec = gaussian_nll(target_, gcache_.mu, gcache_.sigma, &d_mu, &d_sigma);
+
+  if (training_.mode == "gan") {
+    const Mat<float> fake = to_windows(gcache_.mu, T);
+    const Mat<float> real = to_windows(target_, T);
+    // Discriminator step on L_D = BCE(D(fake), 0) + BCE(D(real), 1); fake is treated as constant.
+    D_.zero_grad();
+    Mat<float> d_logits;
+    discriminator_forward(D_, fake, dcache_);
+    losses.d = bce_with_logits(dcache_.logits(), 0.0f, &d_logits);
+    discriminator_backward(D_, fake, dcache_, d_logits, static_cast<Mat<float>*>(nullptr));
+    discriminator_forward(D_, real, dcache_);
+    losses.d += bce_with_logits(dcache_.logits(), 1.0f, &d_logits);
+    discriminator_backward(D_, real, dcache_, d_logits, static_cast<Mat<float>*>(nullptr));
+    state_.discriminator.step(D_.params, D_.grads);
+
+    // Generator: L_G = BCE(D(fake), 1) through the updated D, into dL/dmu.
+    discriminator_forward(D_, fake, dcache_);
+    losses.g = bce_with_logits(dcache_.logits(), 1.0f, &d_logits);
+    d_logits *= static_cast<float>(training_.gan_weight);
+    Mat<float> d_windows;
+    discriminator_backward(D_, fake, dcache_, d_logits, &d_windows);
+    D_.zero_grad();  // those were the generator's gradients, not D's
+    d_mu += from_windows(d_windows, T);
+  }
+  G_.zero_grad();
+  cnmp_backward(G_, batch_, gcache_, d_mu, d_sigma);
+  state_.generator.step(G_.params, G_.grads);
+  ++state_.step;
+  return losses;
+}
+
+Model Trainer::snapshot() const {
+  Model m;
+  m.config = config_;
+  m.training = training_;
+  m.cnmp = G_;
+  if (training_.mode == "gan") m.discriminator = D_;
+  prepare(m);
+  return m;
+}
+
+const OptimizerState& Trainer::optimizer_state() const {
+  std::copy(rng_.state(), rng_.state() + 4, state_.rng);
+  return state_;
+}
+
+void Trainer::restore(const Model& model, const OptimizerState& state) {
+  G_ = model.cnmp;
+  if (model.discriminator) D_ = *model.discriminator;
+  state_ = state;
+  rng_.set_state(state.rng);
+}
+
+}  // namespace gancnmp

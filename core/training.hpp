@@ -1,0 +1,76 @@
+// Training GAN-CNMP: data pool, batch sampling, one optimisation step, checkpoint state.
+//
+// Each drawing in the pool is a human-like stroke of one of the four classes put into the
+// canonical frame (canonical.hpp); its target is the clean canonical shape of its class, so the
+// CNMP learns to map sloppy observations to clean, decisive shapes (a denoising CNMP).
+// One step, as in the paper (and the PyTorch reference in shared/peers):
+//   1. B drawings, n_b ~ U{1..max_obs} observations each (with probability partial_prob taken
+//      from one contiguous stretch of the loop, so that auto-complete is in distribution),
+//      and an 11-step target window per drawing (indices clamped at the ends);
+//   2. L_rec = Gaussian NLL of the clean target under (mu, sigma);
+//   3. gan mode: D is stepped on L_D (generated means vs real windows), then the generator
+//      on L_rec + gan_weight * L_G through D (D's own gradients from that pass are dropped).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "adam.hpp"
+#include "model.hpp"
+#include "rng.hpp"
+
+namespace gancnmp {
+
+struct StepLosses {
+  double rec = 0, d = 0, g = 0;
+};
+
+// Everything that changes during training, beyond the weights (for exact resume).
+struct OptimizerState {
+  Adam<float> generator, discriminator;
+  std::uint64_t rng[4] = {0, 0, 0, 0};
+  long long step = 0;
+};
+
+class Trainer {
+ public:
+  // training.mode, steps, batch, seed, lr, lr_final, gan_weight, partial_prob, pool_per_class
+  Trainer(const ModelConfig& config, const TrainingInfo& training);
+
+  StepLosses step();
+  long long step_count() const { return state_.step; }
+  double current_lr() const;
+
+  // The model as it is now (prepared, with the discriminator for resuming).
+  Model snapshot() const;
+  const OptimizerState& optimizer_state() const;
+  // Continue from a checkpoint written by an earlier run with the same settings.
+  void restore(const Model& model, const OptimizerState& state);
+
+  const Cnmp<float>& generator() const { return G_; }
+
+ private:
+  void sample_batch();
+
+  ModelConfig config_;
+  TrainingInfo training_;
+  Cnmp<float> G_;
+  Discriminator<float> D_;
+  mutable OptimizerState state_;
+  Rng rng_;
+
+  std::vector<Polyline> pool_obs_;  // canonical human-like strokes, M points each
+  std::vector<int> pool_class_;     // their classes
+  std::array<Polyline, kShapeClasses> targets_;
+
+  // Reused buffers.
+  CnmpBatch<float> batch_;
+  Mat<float> target_;  // [B*T, 2]
+  CnmpCache<float> gcache_;
+  DiscriminatorCache<float> dcache_;
+};
+
+// Windows [B*T, 2] -> discriminator input [B, 2*T] as [x0, y0, x1, y1, ...].
+Mat<float> to_windows(const Mat<float>& points, int T);
+
+}  // namespace gancnmp

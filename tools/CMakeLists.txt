@@ -1,0 +1,10 @@
+add_executable(gancnmp
+  main.cpp
+  atomic_file.cpp
+  cmd_train.cpp
+  cmd_shapes.cpp
+  cmd_eval.cpp
+  cmd_bench.cpp
+)
+target_link_libraries(gancnmp PRIVATE gancnmp_core)
+target_compile_options(gancnmp PRIVATE -Wall -Wextra)

@@ -1,0 +1,111 @@
+// gancnmp correct | complete | group | latent: JSON Lines in, one JSON line out per input line,
+// in order. A bad line is answered with {"error": "..."} and the others still are; the exit
+// status is 1 when any line failed.
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "model_loader.hpp"
+
+namespace gancnmp::cli {
+
+namespace {
+
+const char* kStrokeHelp =
+    "reads JSON Lines on stdin, one request per line:\n"
+    "  {\"points\": [[x, y, t_ms], ...]}            one stroke (t optional)\n"
+    "  {\"strokes\": [[[x, y, t_ms], ...], ...]}    several strokes forming one shape\n"
+    "writes one line per input line, in order, in the input's coordinates:\n"
+    "  {\"points\": [[x, y], ...], \"sigma\": [[sx, sy], ...], \"confidence\": c, \"shape\": name, \"fraction\": f}\n"
+    "  or {\"error\": \"...\"} for a bad line (exit status 1 if any line failed)\n"
+    "options:\n"
+    "  --model FILE   model file (e.g. web/models/gan-cnmp.json)\n"
+    "  --y-up         input y axis points up (default: y down, as on screens)\n";
+
+enum class Op { correct, complete, group, latent };
+
+int run(const Argv& argv, Op op, const char* usage) {
+  const Args a(argv, {"--model"}, {"--y-up"});
+  if (a.help()) {
+    std::printf("%s%s", usage, kStrokeHelp);
+    return 0;
+  }
+  if (!a.has("--model")) throw UsageError("--model FILE is required");
+  const Model model = load_model_file(a.str("--model"));
+  ShapeOptions o;
+  o.y_down = !a.has("--y-up");
+
+  std::ios::sync_with_stdio(false);
+  std::string line;
+  bool too_long = false, any_failed = false;
+  while (read_line_limited(std::cin, line, kMaxLineBytes, too_long)) {
+    std::string answer;
+    try {
+      if (too_long)
+        throw InputError("input line is longer than the limit of " + std::to_string(kMaxLineBytes) + " bytes");
+      const StrokeRequest req = parse_stroke_request(line);
+      switch (op) {
+        case Op::correct:
+          answer = result_to_json(req.is_group ? correct_group(model, req.strokes, o) : correct(model, req.strokes[0], o));
+          break;
+        case Op::complete:
+          answer = result_to_json(req.is_group ? complete_group(model, req.strokes, o) : complete(model, req.strokes[0], o));
+          break;
+        case Op::latent: {
+          const Stroke s = req.is_group ? join_strokes(req.strokes) : req.strokes[0];
+          answer = nlohmann::json{{"latent", latent(model, s, o)}}.dump();
+          break;
+        }
+        case Op::group: {
+          nlohmann::json shapes = nlohmann::json::array();
+          for (const std::vector<int>& g : group_strokes(req.strokes)) {
+            std::vector<Stroke> members;
+            for (int i : g) members.push_back(req.strokes[i]);
+            nlohmann::json item;
+            try {
+              item = nlohmann::json::parse(result_to_json(correct_group(model, members, o)));
+            } catch (const InputError& e) {
+              item = {{"error", e.what()}};  // e.g. a one-point dot: it stays as drawn
+            }
+            item["strokes"] = g;
+            shapes.push_back(item);
+          }
+          answer = nlohmann::json{{"shapes", shapes}}.dump();
+          break;
+        }
+      }
+    } catch (const Error& e) {
+      answer = error_to_json(e.what());
+      any_failed = true;
+    }
+    std::cout << answer << '\n';
+  }
+  std::cout.flush();
+  return any_failed ? 1 : 0;
+}
+
+}  // namespace
+
+int cmd_correct(const Argv& a) {
+  return run(a, Op::correct, "usage: gancnmp correct --model FILE [--y-up] < strokes.jsonl\n"
+                             "auto-correct: every point is observed, the whole clean shape is generated\n");
+}
+int cmd_complete(const Argv& a) {
+  return run(a, Op::complete, "usage: gancnmp complete --model FILE [--y-up] < strokes.jsonl\n"
+                              "auto-complete: a partial stroke is observed, the rest of the shape generated;\n"
+                              "\"fraction\" is the inferred part already drawn\n");
+}
+int cmd_group(const Argv& a) {
+  return run(a, Op::group, "usage: gancnmp group --model FILE [--y-up] < drawings.jsonl\n"
+                           "each line is a whole drawing {\"strokes\": [...]}: it is split into shapes and each\n"
+                           "shape corrected; answers {\"shapes\": [{...result..., \"strokes\": [indices]}]}\n");
+}
+int cmd_latent(const Argv& a) {
+  return run(a, Op::latent, "usage: gancnmp latent --model FILE [--y-up] < strokes.jsonl\n"
+                            "prints {\"latent\": [128 numbers]} per stroke\n");
+}
+
+}  // namespace gancnmp::cli

@@ -1,0 +1,19 @@
+// The subcommands of the gancnmp tool; each returns the process exit status.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gancnmp::cli {
+
+using Argv = std::vector<std::string>;
+int cmd_train(const Argv& args);
+int cmd_correct(const Argv& args);   // also `complete` (second argument true)
+int cmd_complete(const Argv& args);
+int cmd_group(const Argv& args);
+int cmd_latent(const Argv& args);
+int cmd_eval(const Argv& args);
+int cmd_bench(const Argv& args);
+
+
+}  // namespace gancnmp::cli
