@@ -1,0 +1,78 @@
+# The WebAssembly module for the web page (Emscripten only; the top-level CMakeLists adds
+# this directory when EMSCRIPTEN is set). Output:
+#   build/wasm/gancnmp_wasm.js + gancnmp_wasm.wasm   ES module factory createGanCnmpModule
+#   web/wasm/{gancnmp_wasm.js, gancnmp_wasm.wasm, gancnmp.js}   copied after each build
+# Build: cmake --preset wasm && cmake --build build/wasm     (needs NODE_PATH, see below)
+
+option(GANCNMP_WASM_SIMD "Use WASM SIMD (Eigen's SSE2 path over Emscripten's SSE emulation)" ON)
+set(GANCNMP_WASM_EH "js" CACHE STRING
+    "C++ exceptions in the WASM build: js (-fexceptions, catchable), wasm (-fwasm-exceptions), off (throw aborts)")
+set_property(CACHE GANCNMP_WASM_EH PROPERTY STRINGS js wasm off)
+
+# emcc 3.1.6 (Debian) runs its JS optimiser with node and needs acorn from here.
+if(NOT DEFINED ENV{NODE_PATH} AND EXISTS /usr/share/nodejs)
+  message(STATUS "gancnmp wasm: NODE_PATH is not set; emcc may need NODE_PATH=/usr/share/nodejs")
+endif()
+
+# --- SIMD: applies to every target that uses Eigen (core and this module alike) -------------
+# so that all translation units see the same Eigen configuration (packet types, alignment).
+# Why -msse2 rather than Eigen's scalar code + -msimd128 auto-vectorisation, and why the
+# compat header: see wasm/compat/eigen_wasm_simd.hpp and wasm/bench/run_simd_bench.sh.
+if(GANCNMP_WASM_SIMD)
+  target_compile_options(eigen_headers INTERFACE
+    -msimd128 -msse2
+    "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/compat/eigen_wasm_simd.hpp")
+  # <mmintrin.h> stand-in (Emscripten has none; Eigen includes it). BEFORE: ahead of clang's.
+  target_include_directories(eigen_headers BEFORE INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/compat/mmx_shim)
+endif()
+
+# --- Exceptions: the core reports bad input by throwing gancnmp::Error; the adapters catch
+# it and hand the message to JS. Compile AND link flags must agree, for every object.
+if(GANCNMP_WASM_EH STREQUAL "js")
+  set(_gancnmp_eh -fexceptions)
+elseif(GANCNMP_WASM_EH STREQUAL "wasm")
+  set(_gancnmp_eh -fwasm-exceptions)
+elseif(GANCNMP_WASM_EH STREQUAL "off")
+  set(_gancnmp_eh "")  # Emscripten's default: throw compiles but aborts; nothing is caught
+else()
+  message(FATAL_ERROR "GANCNMP_WASM_EH must be js, wasm or off")
+endif()
+target_compile_options(gancnmp_core PUBLIC ${_gancnmp_eh})
+
+# libc++ 13 (Emscripten 3.1.6) has no std::to_chars(float), used by core/model_file.cpp
+# when writing models. See wasm/compat/libcxx_float_to_chars.hpp (a no-op on newer libc++).
+target_compile_options(gancnmp_core PRIVATE
+  "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/compat/libcxx_float_to_chars.hpp")
+
+add_executable(gancnmp_wasm adapters.cpp bindings.cpp)
+target_link_libraries(gancnmp_wasm PRIVATE gancnmp_core)
+target_compile_options(gancnmp_wasm PRIVATE -Wall -Wextra)
+set_target_properties(gancnmp_wasm PROPERTIES
+  SUFFIX ".js"
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_options(gancnmp_wasm PRIVATE
+  ${_gancnmp_eh}
+  --bind
+  -O3
+  "SHELL:-s MODULARIZE=1"
+  "SHELL:-s EXPORT_ES6=1"
+  "SHELL:-s EXPORT_NAME=createGanCnmpModule"
+  "SHELL:-s ALLOW_MEMORY_GROWTH=1"
+  "SHELL:-s ENVIRONMENT=web,worker"   # node works too when given opts.wasmBinary (tests do)
+  "SHELL:-s FILESYSTEM=0"             # the core does no file I/O; models come in as text
+  "SHELL:-s INCOMING_MODULE_JS_API=[wasmBinary,locateFile,instantiateWasm,print,printErr,onAbort]"
+)
+if(GANCNMP_WASM_SIMD)
+  target_link_options(gancnmp_wasm PRIVATE -msimd128)
+endif()
+
+# Copy the module and the JS wrapper next to the page. web/wasm/ is a build output.
+set(GANCNMP_WEB_WASM_DIR ${PROJECT_SOURCE_DIR}/web/wasm)
+add_custom_command(TARGET gancnmp_wasm POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GANCNMP_WEB_WASM_DIR}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different
+          ${CMAKE_BINARY_DIR}/gancnmp_wasm.js ${CMAKE_BINARY_DIR}/gancnmp_wasm.wasm
+          ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${GANCNMP_WEB_WASM_DIR}
+  COMMENT "Copying the WASM module and gancnmp.js to web/wasm/")
+# Re-run the copy when only the wrapper changed.
+set_property(TARGET gancnmp_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js)

@@ -1,0 +1,190 @@
+#include "adapters.hpp"
+
+#include <exception>
+#include <string>
+#include <utility>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace gancnmp::wasm {
+
+using emscripten::val;
+
+namespace {
+
+val error_object(const std::string& message) {
+  val r = val::object();
+  r.set("error", message);
+  return r;
+}
+
+// Runs f() and turns any C++ exception into {error: message}. Messages are passed on
+// unchanged: gancnmp::Error texts are written for users (the CLI prints the same ones).
+template <class F> val guarded(F&& f) {
+  try {
+    return std::forward<F>(f)();
+  } catch (const std::bad_alloc&) {
+    return error_object("out of memory");
+  } catch (const std::exception& e) {
+    return error_object(e.what());
+  } catch (...) {
+    return error_object("unknown error");
+  }
+}
+
+std::vector<double> doubles_from_js(const val& v) { return emscripten::convertJSArrayToNumberVector<double>(v); }
+
+Stroke stroke_from_js(const val& v) {
+  const std::vector<double> flat = doubles_from_js(v);
+  return stroke_from_flat(flat.data(), flat.size());
+}
+
+std::vector<Stroke> strokes_from_js(const val& flat, const val& counts) {
+  return strokes_from_flat(doubles_from_js(flat), emscripten::convertJSArrayToNumberVector<int>(counts));
+}
+
+}  // namespace
+
+Stroke stroke_from_flat(const double* data, std::size_t n_values) {
+  if (n_values % 3 != 0) throw InputError("stroke data must be (x, y, t) triples");
+  const std::size_t n = n_values / 3;
+  // Refuse absurd sizes before allocating (validate_stroke names the limit precisely).
+  if (n > kMaxStrokePoints)
+    throw InputError("stroke has " + std::to_string(n) + " points; the limit is " + std::to_string(kMaxStrokePoints));
+  Stroke s(n);
+  for (std::size_t i = 0; i < n; ++i) s[i] = {data[3 * i], data[3 * i + 1], data[3 * i + 2]};
+  return s;
+}
+
+std::vector<Stroke> strokes_from_flat(const std::vector<double>& flat, const std::vector<int>& counts) {
+  if (counts.size() > kMaxGroupStrokes)
+    throw InputError("group has " + std::to_string(counts.size()) + " strokes; the limit is " +
+                     std::to_string(kMaxGroupStrokes));
+  std::size_t total = 0;
+  for (int c : counts) {
+    if (c < 0) throw InputError("group stroke sizes must not be negative");
+    total += static_cast<std::size_t>(c);
+  }
+  if (total * 3 != flat.size()) throw InputError("group stroke data does not match the stroke sizes");
+  std::vector<Stroke> strokes;
+  strokes.reserve(counts.size());
+  std::size_t offset = 0;
+  for (int c : counts) {
+    strokes.push_back(stroke_from_flat(flat.data() + offset, std::size_t(c) * 3));
+    offset += std::size_t(c) * 3;
+  }
+  return strokes;
+}
+
+val WasmModel::load(const std::string& json_text) {
+  try {
+    LoadedModel lm = model_from_json(json_text);
+    model_ = std::move(lm.model);  // a training checkpoint's optimiser state is not needed here
+    loaded_ = true;
+    return val::null();
+  } catch (const std::bad_alloc&) {
+    return val("out of memory");
+  } catch (const std::exception& e) {
+    return val(std::string(e.what()));
+  } catch (...) {
+    return val("unknown error");
+  }
+}
+
+const Model& WasmModel::model() const {
+  if (!loaded_) throw Error("no model is loaded");
+  return model_;
+}
+
+val WasmModel::to_js(const ShapeResult& r) {
+  points_.resize(2 * r.points.size());
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    points_[2 * i] = r.points[i].x;
+    points_[2 * i + 1] = r.points[i].y;
+  }
+  sigma_.resize(2 * r.sigma.size());
+  for (std::size_t i = 0; i < r.sigma.size(); ++i) {
+    sigma_[2 * i] = r.sigma[i].x;
+    sigma_[2 * i + 1] = r.sigma[i].y;
+  }
+  val o = val::object();
+  o.set("confidence", r.confidence);
+  o.set("shape", r.shape);
+  o.set("fraction", r.fraction);
+  o.set("closed", r.closed);
+  o.set("fitError", r.fit_error);
+  // Views last: nothing may allocate on the wasm heap (and grow memory, detaching the
+  // views) between their creation and the wrapper's .slice().
+  o.set("points", val(emscripten::typed_memory_view(points_.size(), points_.data())));
+  o.set("sigma", val(emscripten::typed_memory_view(sigma_.size(), sigma_.data())));
+  return o;
+}
+
+val WasmModel::correct(const val& flat, bool y_down) {
+  return guarded([&] { return to_js(gancnmp::correct(model(), stroke_from_js(flat), ShapeOptions{y_down})); });
+}
+
+val WasmModel::complete(const val& flat, bool y_down) {
+  return guarded([&] { return to_js(gancnmp::complete(model(), stroke_from_js(flat), ShapeOptions{y_down})); });
+}
+
+val WasmModel::correct_group(const val& flat, const val& counts, bool y_down) {
+  return guarded(
+      [&] { return to_js(gancnmp::correct_group(model(), strokes_from_js(flat, counts), ShapeOptions{y_down})); });
+}
+
+val WasmModel::complete_group(const val& flat, const val& counts, bool y_down) {
+  return guarded(
+      [&] { return to_js(gancnmp::complete_group(model(), strokes_from_js(flat, counts), ShapeOptions{y_down})); });
+}
+
+val WasmModel::latent(const val& flat, bool y_down) {
+  return guarded([&] {
+    latent_ = gancnmp::latent(model(), stroke_from_js(flat), ShapeOptions{y_down});
+    val o = val::object();
+    o.set("latent", val(emscripten::typed_memory_view(latent_.size(), latent_.data())));
+    return o;
+  });
+}
+
+val continues_group(const val& group_flat, const val& group_counts, const val& next_flat) {
+  return guarded([&] {
+    const bool v = gancnmp::continues_group(strokes_from_js(group_flat, group_counts), stroke_from_js(next_flat));
+    val o = val::object();
+    o.set("value", v);
+    return o;
+  });
+}
+
+val group_is_closed(const val& group_flat, const val& group_counts) {
+  return guarded([&] {
+    const bool v = gancnmp::group_is_closed(strokes_from_js(group_flat, group_counts));
+    val o = val::object();
+    o.set("value", v);
+    return o;
+  });
+}
+
+val build_info() {
+  val o = val::object();
+  o.set("eigenSimd", std::string(Eigen::SimdInstructionSetsInUse()));
+  o.set("eigenVersion", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                            std::to_string(EIGEN_MINOR_VERSION));
+#if defined(__wasm_simd128__)
+  o.set("wasmSimd", true);
+#else
+  o.set("wasmSimd", false);
+#endif
+#if defined(__cpp_exceptions)
+  o.set("exceptions", true);
+#else
+  o.set("exceptions", false);
+#endif
+  o.set("emscripten", std::to_string(__EMSCRIPTEN_major__) + "." + std::to_string(__EMSCRIPTEN_minor__) + "." +
+                          std::to_string(__EMSCRIPTEN_tiny__));
+  o.set("modelFormatVersion", kModelFormatVersion);
+  return o;
+}
+
+}  // namespace gancnmp::wasm

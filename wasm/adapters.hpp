@@ -1,0 +1,67 @@
+// Thin adapters between the GAN-CNMP core and JavaScript (embind). bindings.cpp only
+// registers these; wasm/gancnmp.js is the public JS API built on top of them.
+//
+// Conventions at the boundary:
+//  * A stroke crosses as ONE Float64Array [x0, y0, t0, x1, y1, t1, ...] (t is NaN when
+//    unknown), copied into C++ in bulk (emscripten::convertJSArrayToNumberVector, i.e. one
+//    TypedArray.set). A group is one such array for all its strokes plus an Int32Array of
+//    point counts per stroke.
+//  * Outputs go back as typed-array views on buffers owned by the WasmModel
+//    (typed_memory_view); they stay valid only until the next call on that model, so the JS
+//    wrapper copies them at once with .slice().
+//  * No C++ exception ever crosses into JS: every entry point catches, and returns
+//    {error: message} instead (message = e.what(), the same text as the native CLI), which
+//    gancnmp.js throws as Error(message).
+#pragma once
+
+#include <emscripten/val.h>
+
+#include <string>
+#include <vector>
+
+#include "gancnmp.hpp"
+
+namespace gancnmp::wasm {
+
+// Stroke from a flat [x, y, t, ...] array. Throws InputError if the length is not a
+// multiple of 3 (the JS wrapper always sends triples).
+Stroke stroke_from_flat(const double* data, std::size_t n_values);
+// Strokes from a flat array of all points and the number of points of each stroke.
+std::vector<Stroke> strokes_from_flat(const std::vector<double>& flat, const std::vector<int>& counts);
+
+class WasmModel {
+ public:
+  // Parses a model file (JSON text). Returns null on success, or the error message.
+  emscripten::val load(const std::string& json_text);
+  bool loaded() const { return loaded_; }
+
+  // Each returns a result object, or {error: message}.
+  //   {points: Float64Array view [x0,y0,...], sigma: Float64Array view, confidence, shape,
+  //    fraction, closed, fitError}
+  emscripten::val correct(const emscripten::val& flat, bool y_down);
+  emscripten::val complete(const emscripten::val& flat, bool y_down);
+  emscripten::val correct_group(const emscripten::val& flat, const emscripten::val& counts, bool y_down);
+  emscripten::val complete_group(const emscripten::val& flat, const emscripten::val& counts, bool y_down);
+  // {latent: Float32Array view} or {error}.
+  emscripten::val latent(const emscripten::val& flat, bool y_down);
+
+ private:
+  const Model& model() const;  // throws Error if no model is loaded
+  emscripten::val to_js(const ShapeResult& r);
+
+  Model model_;
+  bool loaded_ = false;
+  // Output buffers behind the typed_memory_views handed to JS (valid until the next call).
+  std::vector<double> points_, sigma_;
+  std::vector<float> latent_;
+};
+
+// Model-free grouping rules: {value: bool} or {error: message}.
+emscripten::val continues_group(const emscripten::val& group_flat, const emscripten::val& group_counts,
+                                const emscripten::val& next_flat);
+emscripten::val group_is_closed(const emscripten::val& group_flat, const emscripten::val& group_counts);
+
+// Build information for the page and the tests: SIMD, exceptions, versions.
+emscripten::val build_info();
+
+}  // namespace gancnmp::wasm

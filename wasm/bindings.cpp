@@ -1,0 +1,24 @@
+// Embind registrations only; the code lives in adapters.cpp. The names here are internal:
+// the page uses wasm/gancnmp.js, which wraps them (and throws Error for {error: ...}).
+#include <emscripten/bind.h>
+
+#include "adapters.hpp"
+
+EMSCRIPTEN_BINDINGS(gancnmp) {
+  using namespace emscripten;
+  using gancnmp::wasm::WasmModel;
+
+  class_<WasmModel>("WasmModel")
+      .constructor<>()
+      .function("load", &WasmModel::load)
+      .function("loaded", &WasmModel::loaded)
+      .function("correct", &WasmModel::correct)
+      .function("complete", &WasmModel::complete)
+      .function("correctGroup", &WasmModel::correct_group)
+      .function("completeGroup", &WasmModel::complete_group)
+      .function("latent", &WasmModel::latent);
+
+  function("continuesGroup", &gancnmp::wasm::continues_group);
+  function("groupIsClosed", &gancnmp::wasm::group_is_closed);
+  function("buildInfo", &gancnmp::wasm::build_info);
+}

@@ -1,0 +1,252 @@
+// GAN-CNMP in the browser: the public ES module of the WebAssembly build.
+// Served as web/wasm/gancnmp.js next to gancnmp_wasm.js / gancnmp_wasm.wasm (copied there by
+// the wasm build). The page uses only this file; the embind names behind it are internal.
+//
+//   const engine = await createEngine();            // opts.wasmBinary: the .wasm bytes (node)
+//   const model = engine.loadModel(jsonText);       // throws Error(message) on a bad file
+//   const r = model.correct([[x, y, t], ...]);      // or a Float64Array [x, y, t, x, y, t, ...]
+//   // r = { points: [[x, y], ...], sigma: [[sx, sy], ...], confidence, shape, fraction,
+//   //       closed, fitError }
+//   model.complete(stroke); model.correctGroup([stroke, ...]); model.completeGroup([...]);
+//   model.latent(stroke) -> Float32Array;  model.info -> the file's architecture/training
+//   engine.continuesGroup(groupStrokes, stroke) -> bool;  engine.groupIsClosed(strokes) -> bool
+//   model.dispose()
+//
+// A point is [x, y], [x, y, t] or {x, y, t?}; a missing (or null) t is NaN ("unknown").
+// Options (last argument of the model calls): { yDown: true } - input y axis points down
+// (screen coordinates, the default); false for a y-up maths frame.
+// Every error is an Error whose message is the core's message (the native CLI prints the
+// same text), e.g. "stroke has only one point: it needs at least 2".
+
+import createGanCnmpModule from './gancnmp_wasm.js';
+
+function describe(e) {
+  if (e instanceof Error) return e.message;
+  return String(e);
+}
+
+// {error: message} from the adapters -> Error(message); anything else is returned as is.
+function unwrap(r) {
+  if (r !== null && typeof r === 'object' && typeof r.error === 'string') throw new Error(r.error);
+  return r;
+}
+
+function pointValue(p, k, i, what) {
+  const v = p[k];
+  if (typeof v !== 'number') throw new Error(`${what} point ${i} has a value that is not a number`);
+  return v;
+}
+
+// A stroke as one Float64Array [x0, y0, t0, x1, ...]: what crosses into WASM in one copy.
+function packStroke(stroke, what = 'stroke') {
+  if (stroke instanceof Float64Array) {
+    if (stroke.length % 3 !== 0) throw new Error(`${what} data must be (x, y, t) triples`);
+    return stroke;
+  }
+  if (ArrayBuffer.isView(stroke) && !(stroke instanceof DataView)) {
+    if (stroke.length % 3 !== 0) throw new Error(`${what} data must be (x, y, t) triples`);
+    return Float64Array.from(stroke);
+  }
+  if (!Array.isArray(stroke)) throw new Error(`${what} must be an array of [x, y] or [x, y, t] points`);
+  const n = stroke.length;
+  const out = new Float64Array(3 * n);
+  for (let i = 0; i < n; ++i) {
+    const p = stroke[i];
+    let x, y, t;
+    if (Array.isArray(p) || (ArrayBuffer.isView(p) && !(p instanceof DataView))) {
+      if (p.length < 2 || p.length > 3) throw new Error(`${what} point ${i} must be [x, y] or [x, y, t]`);
+      x = pointValue(p, 0, i, what);
+      y = pointValue(p, 1, i, what);
+      t = p.length > 2 && p[2] !== null && p[2] !== undefined ? pointValue(p, 2, i, what) : NaN;
+    } else if (p !== null && typeof p === 'object') {
+      x = pointValue(p, 'x', i, what);
+      y = pointValue(p, 'y', i, what);
+      t = p.t !== null && p.t !== undefined ? pointValue(p, 't', i, what) : NaN;
+    } else {
+      throw new Error(`${what} point ${i} must be [x, y] or [x, y, t]`);
+    }
+    out[3 * i] = x;
+    out[3 * i + 1] = y;
+    out[3 * i + 2] = t;
+  }
+  return out;
+}
+
+// A group as one Float64Array of all its points and an Int32Array of points per stroke.
+function packGroup(strokes, what = 'group') {
+  if (!Array.isArray(strokes)) throw new Error(`${what} must be an array of strokes`);
+  const packed = strokes.map((s, i) => packStroke(s, `stroke ${i} of the group`));
+  const counts = new Int32Array(packed.length);
+  let total = 0;
+  packed.forEach((p, i) => {
+    counts[i] = p.length / 3;
+    total += p.length;
+  });
+  const flat = new Float64Array(total);
+  let offset = 0;
+  for (const p of packed) {
+    flat.set(p, offset);
+    offset += p.length;
+  }
+  return { flat, counts };
+}
+
+const pairs = (flat) => {
+  const out = new Array(flat.length / 2);
+  for (let i = 0; i < out.length; ++i) out[i] = [flat[2 * i], flat[2 * i + 1]];
+  return out;
+};
+
+// The adapters hand back views on WASM memory, valid until the next call: copy at once.
+function shapeResult(r) {
+  unwrap(r);
+  const points = r.points.slice();
+  const sigma = r.sigma.slice();
+  return {
+    points: pairs(points),
+    sigma: pairs(sigma),
+    confidence: r.confidence,
+    shape: r.shape,
+    fraction: r.fraction,
+    closed: r.closed,
+    fitError: r.fitError,
+  };
+}
+
+const yDown = (opts) => (opts && opts.yDown === false ? false : true);
+
+// The plain-data sections of a model file (everything but the weights and checkpoint).
+function modelInfo(text) {
+  const j = JSON.parse(text);
+  const info = {};
+  for (const k of ['format', 'version', 'architecture', 'normalisation', 'training']) {
+    if (j[k] !== undefined) info[k] = j[k];
+  }
+  info.checkpoint = j.checkpoint !== undefined;
+  return Object.freeze(info);
+}
+
+class Model {
+  #native;
+  #info;
+
+  constructor(native, info) {
+    this.#native = native;
+    this.#info = info;
+  }
+
+  get info() {
+    return this.#info;
+  }
+
+  #handle() {
+    if (!this.#native) throw new Error('the model has been disposed');
+    return this.#native;
+  }
+
+  correct(stroke, opts) {
+    const s = packStroke(stroke);
+    return shapeResult(this.#handle().correct(s, yDown(opts)));
+  }
+
+  complete(stroke, opts) {
+    const s = packStroke(stroke);
+    return shapeResult(this.#handle().complete(s, yDown(opts)));
+  }
+
+  correctGroup(strokes, opts) {
+    const g = packGroup(strokes);
+    return shapeResult(this.#handle().correctGroup(g.flat, g.counts, yDown(opts)));
+  }
+
+  completeGroup(strokes, opts) {
+    const g = packGroup(strokes);
+    return shapeResult(this.#handle().completeGroup(g.flat, g.counts, yDown(opts)));
+  }
+
+  latent(stroke, opts) {
+    const s = packStroke(stroke);
+    return unwrap(this.#handle().latent(s, yDown(opts))).latent.slice();
+  }
+
+  get disposed() {
+    return !this.#native;
+  }
+
+  // Frees the WASM memory of the model. Calls after this throw; a second dispose is a no-op.
+  dispose() {
+    if (this.#native) {
+      this.#native.delete();
+      this.#native = null;
+    }
+  }
+}
+
+class Engine {
+  #mod;
+
+  constructor(mod) {
+    this.#mod = mod;
+  }
+
+  // { eigenSimd, wasmSimd, exceptions, emscripten, eigenVersion, modelFormatVersion }
+  get buildInfo() {
+    return this.#mod.buildInfo();
+  }
+
+  loadModel(jsonText) {
+    if (typeof jsonText !== 'string') throw new Error('model file: must be JSON text (a string)');
+    const native = new this.#mod.WasmModel();
+    let err;
+    try {
+      err = native.load(jsonText);
+    } catch (e) {
+      native.delete();
+      throw new Error(`model file: could not be loaded (${describe(e)})`);
+    }
+    if (err !== null) {
+      native.delete();
+      throw new Error(err);
+    }
+    let info;
+    try {
+      info = modelInfo(jsonText);
+    } catch (e) {
+      info = Object.freeze({});
+    }
+    return new Model(native, info);
+  }
+
+  continuesGroup(groupStrokes, newStroke) {
+    const g = packGroup(groupStrokes);
+    const s = packStroke(newStroke, 'new stroke');
+    return unwrap(this.#mod.continuesGroup(g.flat, g.counts, s)).value;
+  }
+
+  groupIsClosed(groupStrokes) {
+    const g = packGroup(groupStrokes);
+    return unwrap(this.#mod.groupIsClosed(g.flat, g.counts)).value;
+  }
+}
+
+// Loads and instantiates the WASM module. Rejects with Error(message) if it cannot (missing
+// or corrupt .wasm, no WebAssembly SIMD in this browser, ...).
+//   opts.wasmBinary: the .wasm bytes (ArrayBuffer / Uint8Array), e.g. read with fs in node
+//   opts.locateFile: (name, prefix) => URL of a module file, if not next to this one
+export async function createEngine(opts = {}) {
+  if (typeof WebAssembly !== 'object') throw new Error('WebAssembly is not supported here');
+  const args = {
+    // The module's own messages would go to the console; errors reach the caller instead.
+    print: () => {},
+    printErr: () => {},
+  };
+  if (opts.wasmBinary) args.wasmBinary = opts.wasmBinary;
+  if (opts.locateFile) args.locateFile = opts.locateFile;
+  let mod;
+  try {
+    mod = await createGanCnmpModule(args);
+  } catch (e) {
+    throw new Error(`the GAN-CNMP WebAssembly module could not be loaded: ${describe(e)}`);
+  }
+  return new Engine(mod);
+}
