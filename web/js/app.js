@@ -1,0 +1,611 @@
+// Wires the page together: input -> drawing model -> engine -> renderer, plus the toolbar,
+// autosave and the `window.app` handle that the browser tests read.
+//
+// What happens to a stroke (see also README in this folder):
+//   pen-up -> the stroke is committed as 'raw' (one undo step)
+//          -> if it continues the open shape in progress (engine.continuesGroup) it joins it
+//          -> a closed stroke/group is corrected at once; an open one waits GROUP_PAUSE_MS for
+//             a continuation, then is corrected alone (auto mode)
+//          -> the correction replaces the raw strokes by one 'shape' (another undo step),
+//             unless its confidence is below the threshold
+import { Engine, MODELS } from './engine.js';
+import { Drawing } from './drawing.js';
+import { Renderer } from './render.js';
+import { attachPointer, attachToolbar, attachKeys, SHORTCUTS } from './input.js';
+import * as store from './storage.js';
+import { blend, concatStrokes, pathLength, bbox } from './geometry.js';
+
+const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
+const GHOST_INTERVAL_MS = 60; // completion is cheap, but 60 ms is as fast as the eye needs
+const GHOST_MIN_LENGTH = 60;  // CSS px: shorter strokes say too little about the shape
+const GHOST_MIN_POINTS = 8;
+const GHOST_MAX_FRACTION = 0.97; // a stroke this complete needs no ghost
+
+const $ = (id) => document.getElementById(id);
+
+const settings = { snap: 'auto', threshold: 0.5, strength: 1, sigma: false, model: 'gan-cnmp' };
+{
+  const saved = store.readJSON(store.SETTINGS_KEY).value;
+  if (saved && typeof saved === 'object') {
+    if (['auto', 'hold', 'off'].includes(saved.snap)) settings.snap = saved.snap;
+    if (Number.isFinite(saved.threshold)) settings.threshold = Math.min(1, Math.max(0, saved.threshold));
+    if (Number.isFinite(saved.strength)) settings.strength = Math.min(1, Math.max(0, saved.strength));
+    if (typeof saved.sigma === 'boolean') settings.sigma = saved.sigma;
+    if (saved.model in MODELS) settings.model = saved.model;
+  }
+}
+
+const drawing = new Drawing();
+const canvas = $('canvas');
+const renderer = new Renderer(canvas);
+let engine = null;
+
+const ui = {
+  current: null,    // points of the stroke being drawn
+  group: null,      // { ids: [item ids], timer } open strokes that may still become one shape
+  faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
+  ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
+  holdArmed: false,
+  latencyStart: null,
+  ghostScheduled: false,
+  lastGhostAt: 0,
+};
+
+const app = {
+  lastLatencyMs: null,
+  modelName: null,
+  modelInfo: null,
+  engineError: null,
+  ready: null,
+  messages: [],
+  get state() {
+    return {
+      items: drawing.items,
+      group: ui.group ? [...ui.group.ids] : [],
+      ghost: ui.ghost ? { shape: ui.ghost.shape, fraction: ui.ghost.fraction, points: ui.ghost.points, forId: ui.ghost.forId } : null,
+      faint: ui.faint ? ui.faint.id : null,
+      drawing: !!ui.current,
+      canUndo: drawing.canUndo(),
+      canRedo: drawing.canRedo(),
+      settings: { ...settings },
+    };
+  },
+};
+window.app = app;
+
+// ---------------------------------------------------------------- messages and status
+
+let messageKind = null;
+function showMessage(text, kind = 'error') {
+  const box = $('message');
+  $('message-text').textContent = text;
+  box.dataset.kind = kind;
+  box.hidden = false;
+  messageKind = kind;
+  app.messages.push(text);
+}
+function hideMessage(kind) {
+  if (kind && messageKind !== kind) return;
+  $('message').hidden = true;
+  messageKind = null;
+}
+
+let statusTimer = null;
+function flash(text) {
+  const s = $('status');
+  s.textContent = text;
+  clearTimeout(statusTimer);
+  statusTimer = setTimeout(() => { statusTimer = null; s.textContent = idleStatus(); }, 4000);
+}
+function idleStatus() {
+  if (!engine || !engine.ready) return 'Drawing without correction';
+  const n = drawing.items.length;
+  return n ? `${n} item${n === 1 ? '' : 's'}` : 'Draw a circle, square, triangle or diamond';
+}
+
+// ---------------------------------------------------------------- helpers
+
+const engineReady = () => !!(engine && engine.ready);
+
+// Engine calls are fast but may throw on odd strokes; an exception must never cost a stroke.
+function guarded(fn, fallback, what) {
+  try {
+    return fn();
+  } catch (e) {
+    if (what) flash(`${what}: ${e.message}`);
+    return fallback;
+  }
+}
+
+function groupStrokes() {
+  if (!ui.group) return [];
+  return ui.group.ids.map((id) => drawing.get(id)).filter((it) => it && it.kind === 'raw').map((it) => it.points);
+}
+
+function cancelGroup() {
+  if (ui.group) clearTimeout(ui.group.timer);
+  ui.group = null;
+}
+
+// "Until the next action": the faint original and a leftover ghost go away.
+function clearTransient() {
+  ui.faint = null;
+  ui.ghost = null;
+}
+
+const isDot = (pts) => pts.length < 3 || pathLength(pts) < 4;
+
+// ---------------------------------------------------------------- correction
+
+function correctIds(ids, t0) {
+  const items = ids.map((id) => drawing.get(id)).filter((it) => it && it.kind === 'raw');
+  if (!items.length || !engineReady()) return false;
+  const strokes = items.map((it) => it.points);
+  let r;
+  try {
+    r = engine.correct(strokes);
+  } catch (e) {
+    flash(`Not corrected (${e.message}); kept as drawn`);
+    return false;
+  }
+  const pct = Math.round(r.confidence * 100);
+  if (!(r.confidence >= settings.threshold)) {
+    flash(`Kept as drawn: ${r.shape} only ${pct}% sure (threshold ${Math.round(settings.threshold * 100)}%)`);
+    return false;
+  }
+  const raw = strokes.length === 1 ? strokes[0] : concatStrokes(strokes);
+  const b = blend(raw, r.points, r.sigma, settings.strength);
+  const shape = {
+    id: drawing.newId(),
+    kind: 'shape',
+    points: b.points,
+    sigma: b.sigma,
+    shape: r.shape,
+    confidence: r.confidence,
+    closed: r.closed,
+    via: strokes.length > 1 ? 'group' : 'correct',
+    source: strokes,
+  };
+  drawing.replace(items.map((it) => it.id), [shape], 'correction');
+  ui.faint = { id: shape.id, strokes };
+  if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
+  ui.latencyStart = t0;
+  flash(`${r.shape} · ${pct}%${strokes.length > 1 ? ` · ${strokes.length} strokes` : ''} — R reverts`);
+  return true;
+}
+
+// The shape in progress is over: correct it (auto mode) or leave it as drawn.
+function settleGroup(t0) {
+  const g = ui.group;
+  if (!g) return;
+  clearTimeout(g.timer);
+  ui.group = null;
+  if (settings.snap === 'auto') correctIds(g.ids, t0);
+  renderer.request();
+}
+
+function armGroupTimer() {
+  clearTimeout(ui.group.timer);
+  ui.group.timer = setTimeout(() => settleGroup(performance.now()), GROUP_PAUSE_MS);
+}
+
+function completion(points) {
+  if (!engineReady() || points.length < GHOST_MIN_POINTS || pathLength(points) < GHOST_MIN_LENGTH) return null;
+  const r = guarded(() => engine.complete(points), null);
+  if (!r || !(r.fraction < GHOST_MAX_FRACTION)) return null;
+  return r;
+}
+
+function scheduleGhost() {
+  if (ui.ghostScheduled || !engineReady()) return;
+  if (performance.now() - ui.lastGhostAt < GHOST_INTERVAL_MS) return;
+  ui.ghostScheduled = true;
+  requestAnimationFrame(() => {
+    ui.ghostScheduled = false;
+    if (!ui.current) return;
+    ui.lastGhostAt = performance.now();
+    const r = completion(ui.current);
+    ui.ghost = r ? { ...r, forId: null } : null;
+    renderer.request();
+  });
+}
+
+function acceptGhost() {
+  const g = ui.ghost;
+  if (!g) return false;
+  let stroke, rawId;
+  if (pointer.drawing) {
+    stroke = pointer.abort();
+    ui.current = null;
+    ui.holdArmed = false;
+    if (ui.group) settleGroup(performance.now());
+    rawId = drawing.newId();
+    drawing.add({ id: rawId, kind: 'raw', points: stroke });
+  } else {
+    const it = g.forId != null ? drawing.get(g.forId) : null;
+    if (!it || it.kind !== 'raw') {
+      ui.ghost = null;
+      return false;
+    }
+    stroke = it.points;
+    rawId = it.id;
+    if (ui.group && ui.group.ids.includes(rawId)) cancelGroup();
+  }
+  const shape = {
+    id: drawing.newId(),
+    kind: 'shape',
+    points: g.points,
+    sigma: g.sigma,
+    shape: g.shape,
+    confidence: g.confidence,
+    closed: g.closed,
+    via: 'complete',
+    source: [stroke],
+  };
+  drawing.replace([rawId], [shape], 'completion');
+  ui.ghost = null;
+  ui.faint = { id: shape.id, strokes: [stroke] };
+  ui.latencyStart = performance.now();
+  flash(`Completed as ${g.shape} — R reverts`);
+  return true;
+}
+
+// ---------------------------------------------------------------- input
+
+function strokeEnded(points, { heldStill, upTime }) {
+  ui.current = null;
+  ui.holdArmed = false;
+  const item = { id: drawing.newId(), kind: 'raw', points };
+  if (isDot(points)) {
+    settleGroup(upTime);
+    drawing.add(item);
+    return;
+  }
+  let joined = false;
+  if (ui.group && engineReady()) {
+    const strokes = groupStrokes();
+    joined = strokes.length > 0 && guarded(() => engine.continuesGroup(strokes, points), false);
+  }
+  if (ui.group && !joined) settleGroup(upTime);
+  drawing.add(item);
+  if (!engineReady()) return;
+  if (joined) ui.group.ids.push(item.id);
+  else ui.group = { ids: [item.id], timer: null };
+
+  const closed = guarded(() => engine.groupIsClosed(groupStrokes()), false);
+  const snap = settings.snap === 'auto' || (settings.snap === 'hold' && heldStill);
+  if (snap && (closed || settings.snap === 'hold')) {
+    const ids = ui.group.ids;
+    cancelGroup();
+    correctIds(ids, upTime);
+    return;
+  }
+  if (closed) {
+    cancelGroup();
+    const r = completion(points);
+    ui.ghost = r ? { ...r, forId: item.id } : null;
+    return;
+  }
+  // Open: maybe the next stroke finishes it. Keep the ghost so that Tab can still accept it.
+  const r = completion(points);
+  ui.ghost = r ? { ...r, forId: item.id } : null;
+  armGroupTimer();
+}
+
+const pointer = attachPointer(canvas, {
+  begin(p) {
+    if (ui.group) clearTimeout(ui.group.timer); // the pause is over; decide at pen-up
+    clearTransient();
+    closePopovers();
+    ui.current = [p];
+    ui.lastGhostAt = performance.now();
+    renderer.request();
+    return true;
+  },
+  move(points) {
+    ui.current = points;
+    scheduleGhost();
+    renderer.request();
+  },
+  end(points, info) {
+    try {
+      strokeEnded(points, info);
+    } catch (e) {
+      // Whatever went wrong, the stroke must survive.
+      if (!drawing.items.some((it) => it.points === points)) drawing.add({ id: drawing.newId(), kind: 'raw', points });
+      cancelGroup();
+      showMessage(`Something went wrong while correcting (${e.message}). The stroke is kept as drawn.`, 'warn');
+    }
+    renderer.request();
+  },
+  cancel() {
+    ui.current = null;
+    ui.ghost = null;
+    ui.holdArmed = false;
+    if (ui.group) armGroupTimer();
+    renderer.request();
+  },
+  holdChanged(armed) {
+    if (settings.snap !== 'hold') return;
+    ui.holdArmed = armed;
+    renderer.request();
+  },
+});
+
+// ---------------------------------------------------------------- actions
+
+function undo() {
+  cancelGroup();
+  clearTransient();
+  const label = drawing.undo();
+  flash(label ? `Undid ${label}` : 'Nothing to undo');
+}
+function redo() {
+  cancelGroup();
+  clearTransient();
+  const label = drawing.redo();
+  flash(label ? `Redid ${label}` : 'Nothing to redo');
+}
+function revert() {
+  const f = ui.faint;
+  const shape = f && drawing.get(f.id);
+  if (!shape) return flash('Nothing to revert');
+  cancelGroup();
+  const raws = (shape.source || f.strokes).map((points) => ({ id: drawing.newId(), kind: 'raw', points }));
+  drawing.replace([shape.id], raws, 'revert');
+  ui.faint = null;
+  flash('Reverted to the stroke as drawn');
+}
+function clearAll() {
+  if (!drawing.items.length) return;
+  cancelGroup();
+  clearTransient();
+  drawing.clear();
+  flash('Cleared — Ctrl+Z brings it back');
+}
+
+function saveSettings() {
+  guarded(() => store.writeJSON(store.SETTINGS_KEY, settings), null);
+}
+
+function setSetting(name, value) {
+  if (name === 'snap' && ['auto', 'hold', 'off'].includes(value)) {
+    settings.snap = value;
+    if (value !== 'auto' && ui.group) cancelGroup();
+    flash({ auto: 'Snap: on pen-up', hold: 'Snap: rest the pen ½ s before lifting', off: 'Snap: off (Tab still accepts completions)' }[value]);
+  } else if (name === 'threshold' || name === 'strength') {
+    settings[name] = Math.min(1, Math.max(0, Number(value)));
+  } else if (name === 'sigma') {
+    settings.sigma = !!value;
+  } else if (name === 'model') {
+    setModel(value);
+    return;
+  } else return;
+  saveSettings();
+  syncControls();
+  renderer.request();
+}
+
+async function setModel(name) {
+  if (!(name in MODELS)) return false;
+  if (!engine) {
+    showMessage(`Cannot switch model: ${app.engineError || 'the engine is not loaded'}`);
+    syncControls();
+    return false;
+  }
+  $('model').disabled = true;
+  flash(`Loading ${MODELS[name].label}…`);
+  try {
+    const info = await engine.loadModel(name);
+    app.modelName = name;
+    app.modelInfo = info;
+    settings.model = name;
+    saveSettings();
+    hideMessage('model');
+    flash(`Model: ${MODELS[name].label}`);
+    return true;
+  } catch (e) {
+    showMessage(`${e.message}. ${engine.ready ? `Still using ${MODELS[engine.modelName].label}.` : 'Drawing works, but strokes are not corrected.'}`, 'model');
+    return false;
+  } finally {
+    $('model').disabled = false;
+    syncControls();
+  }
+}
+
+function exportJSON() {
+  const data = store.serialise(drawing.items, {
+    canvas: { width: renderer.width, height: renderer.height },
+    model: app.modelName,
+  });
+  store.download(`drawing-${store.stamp()}.json`, JSON.stringify(data, null, 1), 'application/json');
+  flash('Exported JSON');
+}
+async function exportPNG() {
+  try {
+    const blob = await store.toPNGBlob(drawing.items, renderer.colors, { width: renderer.width, height: renderer.height, showSigma: settings.sigma });
+    store.download(`drawing-${store.stamp()}.png`, blob);
+    flash('Exported PNG');
+  } catch (e) {
+    showMessage(`PNG export failed: ${e.message}`, 'warn');
+  }
+}
+function exportSVG() {
+  const svg = store.toSVG(drawing.items, renderer.colors, { width: renderer.width, height: renderer.height, showSigma: settings.sigma });
+  store.download(`drawing-${store.stamp()}.svg`, svg, 'image/svg+xml');
+  flash('Exported SVG');
+}
+function importJSON() {
+  $('import-file').click();
+}
+$('import-file').addEventListener('change', async (e) => {
+  const file = e.target.files && e.target.files[0];
+  e.target.value = '';
+  if (!file) return;
+  try {
+    if (file.size > 50 * 1024 * 1024) throw new Error('file is larger than 50 MB');
+    const items = store.parseDrawingText(await file.text());
+    cancelGroup();
+    clearTransient();
+    drawing.load(items, { undoable: true });
+    hideMessage('import');
+    flash(`Imported ${items.length} item${items.length === 1 ? '' : 's'} from ${file.name} — Ctrl+Z undoes`);
+  } catch (err) {
+    showMessage(`Could not import ${file.name}: ${err.message}. Your drawing is unchanged.`, 'import');
+  }
+});
+
+// ---------------------------------------------------------------- toolbar and popovers
+
+function closePopovers(except) {
+  document.querySelectorAll('.popover').forEach((p) => {
+    if (p !== except) p.hidden = true;
+  });
+  document.querySelectorAll('[data-action="toggle"]').forEach((b) => {
+    const pop = $(b.dataset.value);
+    b.setAttribute('aria-expanded', String(!!pop && !pop.hidden));
+  });
+}
+function togglePopover(id) {
+  const pop = $(id);
+  pop.hidden = !pop.hidden;
+  closePopovers(pop);
+}
+document.addEventListener('pointerdown', (e) => {
+  if (!e.target.closest('.popover, [data-action="toggle"]')) closePopovers();
+});
+
+$('shortcuts').append(
+  ...SHORTCUTS.map(([keys, what]) => {
+    const row = document.createElement('div');
+    const dt = document.createElement('dt');
+    dt.append(...keys.split(', ').flatMap((k, i) => {
+      const kbd = document.createElement('kbd');
+      kbd.textContent = k;
+      return i ? [', ', kbd] : [kbd];
+    }));
+    const dd = document.createElement('dd');
+    dd.textContent = what;
+    row.append(dt, dd);
+    return row;
+  }),
+);
+
+const actions = {
+  undo, redo, revert, clear: clearAll,
+  accept: () => acceptGhost(),
+  exportJSON, exportPNG, exportSVG, importJSON,
+  setting: setSetting,
+  snap: (v) => setSetting('snap', v),
+  toggleSigma: () => setSetting('sigma', !settings.sigma),
+  toggleModel: () => setModel(settings.model === 'gan-cnmp' ? 'cnmp' : 'gan-cnmp'),
+  toggle: (id) => togglePopover(id),
+  help: () => togglePopover('help-pop'),
+  dismiss: () => hideMessage(),
+  escape: () => closePopovers(),
+};
+attachToolbar(document.body, actions);
+attachKeys(actions);
+
+function syncControls() {
+  document.querySelectorAll('[data-action="snap"]').forEach((b) => b.setAttribute('aria-pressed', String(b.dataset.value === settings.snap)));
+  $('sigma').setAttribute('aria-pressed', String(settings.sigma));
+  $('model').value = settings.model;
+  $('strength').value = settings.strength;
+  $('strength-out').textContent = settings.strength.toFixed(2);
+  $('threshold').value = settings.threshold;
+  $('threshold-out').textContent = settings.threshold.toFixed(2);
+  $('model-status').textContent = app.modelName
+    ? `${MODELS[app.modelName].label}${app.modelInfo && app.modelInfo.mode ? ` (${app.modelInfo.mode})` : ''}`
+    : app.engineError ? 'no engine' : 'no model';
+}
+
+// Chips float next to what they act on; positions follow the scene after each frame.
+function place(chip, pts) {
+  if (!pts || !pts.length) {
+    chip.hidden = true;
+    return;
+  }
+  const b = bbox(pts);
+  chip.hidden = false;
+  const w = chip.offsetWidth, h = chip.offsetHeight;
+  const x = Math.min(Math.max(4, b.maxX + 8), renderer.width - w - 4);
+  const y = Math.min(Math.max(4, b.minY - h - 6), renderer.height - h - 4);
+  chip.style.transform = `translate(${Math.round(x)}px, ${Math.round(y)}px)`;
+}
+
+function afterFrame() {
+  if (ui.latencyStart !== null) {
+    app.lastLatencyMs = performance.now() - ui.latencyStart;
+    ui.latencyStart = null;
+    $('latency').textContent = `pen-up → shape ${app.lastLatencyMs.toFixed(1)} ms`;
+  }
+  $('undo').disabled = !drawing.canUndo();
+  $('redo').disabled = !drawing.canRedo();
+  const faintShape = ui.faint && drawing.get(ui.faint.id);
+  place($('revert'), !ui.current && faintShape ? faintShape.points : null);
+  place($('accept'), ui.ghost && !ui.current ? ui.ghost.points : null);
+  $('accept-tool').disabled = !ui.ghost;
+}
+
+renderer.scene = () => ({
+  items: drawing.items,
+  showSigma: settings.sigma,
+  faint: ui.faint && drawing.get(ui.faint.id) ? ui.faint.strokes : null,
+  group: ui.group && ui.group.ids.length > 1 ? groupStrokes() : null,
+  groupLive: false,
+  ghost: ui.ghost,
+  current: ui.current,
+  holdArmed: ui.holdArmed,
+});
+renderer.afterFrame = afterFrame;
+
+// ---------------------------------------------------------------- persistence
+
+const autosave = store.createAutosave(() => drawing.items, {
+  onError: (e) => showMessage(`Autosave failed: ${e.message}. Keep drawing; use Export → JSON to keep your work.`, 'storage'),
+  onSaved: () => hideMessage('storage'),
+});
+drawing.onChange(() => {
+  autosave.schedule();
+  renderer.request();
+  if (!statusTimer) $('status').textContent = idleStatus();
+});
+window.addEventListener('pagehide', () => autosave.flush());
+document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && autosave.flush());
+
+{
+  const { items, error } = store.loadScene();
+  if (items) drawing.load(items);
+  if (error && error !== 'storage unavailable') showMessage(`${error}. Starting with an empty page.`, 'storage');
+  if (error === 'storage unavailable') showMessage('Browser storage is unavailable: the drawing will not survive a reload. Use Export → JSON to keep it.', 'storage');
+}
+
+// ---------------------------------------------------------------- start
+
+new ResizeObserver(() => renderer.resize()).observe(canvas);
+window.addEventListener('resize', () => renderer.resize()); // devicePixelRatio changes (zoom)
+matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => renderer.themeChanged());
+renderer.resize();
+syncControls();
+$('status').textContent = 'Loading the engine…';
+
+app.ready = (async () => {
+  try {
+    engine = await Engine.create();
+  } catch (e) {
+    app.engineError = e.message;
+    showMessage(`${e.message}. Drawing works, but strokes are not corrected.`, 'engine');
+    syncControls();
+    $('status').textContent = idleStatus();
+    return false;
+  }
+  const ok = await setModel(settings.model);
+  if (!ok && settings.model !== 'gan-cnmp' && !engine.ready) await setModel('gan-cnmp');
+  $('status').textContent = idleStatus();
+  renderer.request();
+  return engine.ready;
+})();
+
+// Exposed for tests and the console; the UI does not use these.
+Object.assign(app, { drawing, settings, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting });

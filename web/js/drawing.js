@@ -1,0 +1,158 @@
+// The drawing as plain data: a list of items plus an undo/redo history of whole item lists.
+// Items are never mutated once committed, so a history entry is just the previous array
+// (shared item objects, no deep copies) and the whole thing serialises with JSON.stringify.
+//
+// item = {
+//   id: number,
+//   kind: 'raw' | 'shape',
+//   points: [[x, y, t?], ...]      CSS pixels of the canvas, y down; t in ms from stroke start
+//   shape?: 'circle' | 'square' | 'triangle' | 'diamond'     (kind 'shape' only)
+//   confidence?: number, closed?: boolean,
+//   sigma?: [[sx, sy], ...] | null  one per point: the model's uncertainty
+//   source?: [stroke, ...]          the strokes as drawn, kept so that a shape can be reverted
+//   via?: 'correct' | 'group' | 'complete'
+// }
+import { isFinitePoint } from './geometry.js';
+
+export const SHAPES = ['circle', 'square', 'triangle', 'diamond'];
+const HISTORY_LIMIT = 300;
+export const FORMAT = 'gancnmp-drawing';
+export const FORMAT_VERSION = 1;
+
+export class Drawing {
+  constructor() {
+    this.items = [];
+    this.undoStack = []; // [{ label, items }]
+    this.redoStack = [];
+    this.nextId = 1;
+    this.listeners = new Set();
+  }
+
+  onChange(fn) {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  emit(reason) {
+    for (const fn of this.listeners) fn(reason);
+  }
+
+  newId() {
+    return this.nextId++;
+  }
+
+  get(id) {
+    return this.items.find((it) => it.id === id) || null;
+  }
+
+  // Every change goes through here, so every change is undoable.
+  commit(label, items) {
+    this.undoStack.push({ label, items: this.items });
+    if (this.undoStack.length > HISTORY_LIMIT) this.undoStack.shift();
+    this.redoStack = [];
+    this.items = items;
+    this.emit(label);
+  }
+
+  add(item, label = 'stroke') {
+    this.commit(label, [...this.items, item]);
+  }
+
+  // Replaces the items with the given ids by `replacement` (inserted where the first was).
+  replace(ids, replacement, label) {
+    const drop = new Set(ids);
+    const at = this.items.findIndex((it) => drop.has(it.id));
+    const kept = this.items.filter((it) => !drop.has(it.id));
+    const insertAt = at < 0 ? kept.length : this.items.slice(0, at).filter((it) => !drop.has(it.id)).length;
+    kept.splice(insertAt, 0, ...replacement);
+    this.commit(label, kept);
+  }
+
+  clear() {
+    if (this.items.length) this.commit('clear', []);
+  }
+
+  canUndo() { return this.undoStack.length > 0; }
+  canRedo() { return this.redoStack.length > 0; }
+
+  undo() {
+    const entry = this.undoStack.pop();
+    if (!entry) return null;
+    this.redoStack.push({ label: entry.label, items: this.items });
+    this.items = entry.items;
+    this.emit('undo');
+    return entry.label;
+  }
+
+  redo() {
+    const entry = this.redoStack.pop();
+    if (!entry) return null;
+    this.undoStack.push({ label: entry.label, items: this.items });
+    this.items = entry.items;
+    this.emit('redo');
+    return entry.label;
+  }
+
+  // Loading a saved scene replaces it without history (startup), importing is undoable.
+  load(items, { undoable = false } = {}) {
+    this.nextId = Math.max(this.nextId, 1 + items.reduce((m, it) => Math.max(m, it.id), 0));
+    if (undoable) this.commit('import', items);
+    else {
+      this.items = items;
+      this.undoStack = [];
+      this.redoStack = [];
+      this.emit('load');
+    }
+  }
+
+  toJSON() {
+    return serialise(this.items);
+  }
+}
+
+export function serialise(items, extra = {}) {
+  return { format: FORMAT, version: FORMAT_VERSION, ...extra, items };
+}
+
+const MAX_POINTS = 100000;
+
+function checkPoints(pts, what) {
+  if (!Array.isArray(pts) || pts.length === 0) throw new Error(`${what}: "points" must be a non-empty list`);
+  if (pts.length > MAX_POINTS) throw new Error(`${what}: too many points (${pts.length})`);
+  pts.forEach((p, j) => {
+    if (!isFinitePoint(p)) throw new Error(`${what}: point ${j} is not [x, y] with finite numbers`);
+  });
+}
+
+// Validates a parsed drawing file and returns clean items (fresh ids, only known fields),
+// or throws an Error whose message says what is wrong and where.
+export function validateDrawing(obj) {
+  if (!obj || typeof obj !== 'object' || Array.isArray(obj)) throw new Error('not a drawing: expected a JSON object');
+  if (obj.format !== FORMAT) throw new Error(`not a drawing: "format" should be "${FORMAT}"`);
+  if (typeof obj.version !== 'number' || obj.version > FORMAT_VERSION) {
+    throw new Error(`unsupported drawing version ${JSON.stringify(obj.version)} (this page reads ${FORMAT_VERSION})`);
+  }
+  if (!Array.isArray(obj.items)) throw new Error('not a drawing: "items" must be a list');
+  return obj.items.map((it, i) => {
+    const what = `item ${i}`;
+    if (!it || typeof it !== 'object') throw new Error(`${what} is not an object`);
+    if (it.kind !== 'raw' && it.kind !== 'shape') throw new Error(`${what}: "kind" must be "raw" or "shape"`);
+    checkPoints(it.points, what);
+    const out = { id: i + 1, kind: it.kind, points: it.points.map((p) => p.slice(0, 3).map(Number)) };
+    if (it.kind === 'shape') {
+      if (!SHAPES.includes(it.shape)) throw new Error(`${what}: unknown shape ${JSON.stringify(it.shape)}`);
+      out.shape = it.shape;
+      out.confidence = Number.isFinite(it.confidence) ? it.confidence : null;
+      out.closed = it.closed !== false;
+      out.via = typeof it.via === 'string' ? it.via : 'correct';
+      if (Array.isArray(it.sigma) && it.sigma.length === it.points.length && it.sigma.every(isFinitePoint)) {
+        out.sigma = it.sigma.map((s) => [s[0], s[1]]);
+      }
+      if (Array.isArray(it.source)) {
+        it.source.forEach((s, k) => checkPoints(s, `${what} source ${k}`));
+        out.source = it.source;
+      }
+    }
+    return out;
+  });
+}

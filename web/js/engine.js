@@ -1,0 +1,119 @@
+// The only module that talks to the WASM engine. Everything the rest of the page needs goes
+// through the small Engine class below, so an API change in wasm/ is fixed here only.
+// Strokes come in as [[x, y, t?], ...] (CSS pixels); results go out as plain arrays.
+
+export const MODELS = {
+  'gan-cnmp': { file: 'models/gan-cnmp.json', label: 'GAN-CNMP' },
+  cnmp: { file: 'models/cnmp.json', label: 'CNMP' },
+};
+
+// Packs a stroke as one Float64Array [x0, y0, t0, x1, ...]: a single copy across the boundary.
+function pack(stroke) {
+  const out = new Float64Array(stroke.length * 3);
+  stroke.forEach((p, i) => {
+    out[3 * i] = p[0];
+    out[3 * i + 1] = p[1];
+    out[3 * i + 2] = p.length > 2 && Number.isFinite(p[2]) ? p[2] : 0;
+  });
+  return out;
+}
+
+const toPairs = (list) => Array.from(list || [], (p) => [Number(p[0]), Number(p[1])]);
+
+// Copies the engine's result into plain data and checks it, so that a bad result is reported
+// here instead of becoming NaN on the canvas.
+function normalise(r, what) {
+  if (!r || typeof r !== 'object') throw new Error(`${what}: the engine returned no result`);
+  const points = toPairs(r.points);
+  if (points.length < 2 || !points.every((p) => Number.isFinite(p[0]) && Number.isFinite(p[1]))) {
+    throw new Error(`${what}: the engine returned invalid points`);
+  }
+  let sigma = r.sigma ? toPairs(r.sigma) : null;
+  if (sigma && (sigma.length !== points.length || !sigma.every((s) => Number.isFinite(s[0]) && Number.isFinite(s[1])))) {
+    sigma = null;
+  }
+  return {
+    points,
+    sigma,
+    confidence: Number.isFinite(r.confidence) ? r.confidence : 0,
+    shape: String(r.shape),
+    fraction: Number.isFinite(r.fraction) ? r.fraction : 1,
+    closed: r.closed !== false,
+  };
+}
+
+export class Engine {
+  constructor(wasm) {
+    this.wasm = wasm;
+    this.model = null;
+    this.modelName = null;
+  }
+
+  // Loads the module; rejects with an Error saying why (missing build, bad WASM, ...).
+  static async create() {
+    let mod;
+    try {
+      mod = await import('../wasm/gancnmp.js');
+    } catch (e) {
+      throw new Error(`the engine (wasm/gancnmp.js) could not be loaded: ${e.message}`);
+    }
+    if (typeof mod.createEngine !== 'function') throw new Error('wasm/gancnmp.js has no createEngine()');
+    return new Engine(await mod.createEngine());
+  }
+
+  // Fetches and loads a model; the previous model stays active if this fails.
+  async loadModel(name, fetchFn = fetch) {
+    const spec = MODELS[name];
+    if (!spec) throw new Error(`unknown model "${name}"`);
+    let text;
+    try {
+      const res = await fetchFn(spec.file, { cache: 'no-cache' });
+      if (!res.ok) throw new Error(`HTTP ${res.status}`);
+      text = await res.text();
+    } catch (e) {
+      throw new Error(`model ${spec.label} (${spec.file}) could not be fetched: ${e.message}`);
+    }
+    let model;
+    try {
+      model = this.wasm.loadModel(text);
+    } catch (e) {
+      throw new Error(`model ${spec.label} (${spec.file}) is not valid: ${e.message}`);
+    }
+    if (this.model) {
+      try { this.model.dispose(); } catch { /* an old model failing to free is not the user's problem */ }
+    }
+    this.model = model;
+    this.modelName = name;
+    return this.info();
+  }
+
+  info() {
+    try {
+      return this.model ? { ...this.model.info } : null;
+    } catch {
+      return null;
+    }
+  }
+
+  get ready() {
+    return !!this.model;
+  }
+
+  // One stroke or several strokes of one shape -> the clean shape.
+  correct(strokes) {
+    const r = strokes.length === 1 ? this.model.correct(pack(strokes[0])) : this.model.correctGroup(strokes.map(pack));
+    return normalise(r, strokes.length === 1 ? 'correct' : 'correctGroup');
+  }
+
+  complete(stroke) {
+    return normalise(this.model.complete(pack(stroke)), 'complete');
+  }
+
+  continuesGroup(groupStrokes, stroke) {
+    return !!this.wasm.continuesGroup(groupStrokes.map(pack), pack(stroke));
+  }
+
+  groupIsClosed(groupStrokes) {
+    return !!this.wasm.groupIsClosed(groupStrokes.map(pack));
+  }
+}
