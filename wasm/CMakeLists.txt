@@ -68,7 +68,10 @@ endif()
 
 # Copy the module and the JS wrapper next to the page. web/wasm/ is a build output.
 set(GANCNMP_WEB_WASM_DIR ${PROJECT_SOURCE_DIR}/web/wasm)
+# gancnmp.js is also put beside the build output, so that build/wasm/ is a complete
+# module directory on its own (the node tests and benchmark import it from there).
 add_custom_command(TARGET gancnmp_wasm POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${GANCNMP_WEB_WASM_DIR}
   COMMAND ${CMAKE_COMMAND} -E copy_if_different
           ${CMAKE_BINARY_DIR}/gancnmp_wasm.js ${CMAKE_BINARY_DIR}/gancnmp_wasm.wasm

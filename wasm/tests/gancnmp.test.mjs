@@ -1,0 +1,349 @@
+// Node tests of the WASM build through its public wrapper (build/wasm/gancnmp.js).
+//   cmake --build build/wasm && node --test wasm/tests/
+// Env: GANCNMP_WASM_DIR (default build/wasm), GANCNMP_TEST_MODEL (default
+// web/models/gan-cnmp.json), GANCNMP_NATIVE_CLI (default build/native/tools/gancnmp).
+import { test, describe, before } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+
+import {
+  MODEL_FILE, NATIVE_CLI, SHAPES, WASM_DIR, extent, loadEngine, makeStroke, nativeAvailable, readModel,
+  runNative, runNativeWithModel, wasmBuilt,
+} from './helpers.mjs';
+
+if (!wasmBuilt()) {
+  throw new Error(`the WASM build is missing in ${WASM_DIR}: run cmake --preset wasm && cmake --build build/wasm`);
+}
+
+const haveModel = fs.existsSync(MODEL_FILE);
+const noModel = haveModel ? false : `model file ${MODEL_FILE} does not exist yet (set GANCNMP_TEST_MODEL)`;
+const noNative = !haveModel ? noModel : nativeAvailable() ? false : `native CLI ${NATIVE_CLI} is not built`;
+if (noModel) console.log(`# SKIPPING model tests: ${noModel}`);
+else if (noNative) console.log(`# SKIPPING native comparison: ${noNative}`);
+
+let createEngine;
+let engine;
+before(async () => {
+  ({ createEngine, engine } = await loadEngine());
+});
+
+// assert.throws with an Error (never a WebAssembly.RuntimeError / abort) and this message.
+function throwsError(fn, message) {
+  assert.throws(fn, (e) => {
+    assert.ok(e instanceof Error, `expected an Error, got ${e}`);
+    assert.ok(!(e instanceof WebAssembly.RuntimeError), `the module aborted: ${e.message}`);
+    if (message instanceof RegExp) assert.match(e.message, message);
+    else assert.equal(e.message, message);
+    return true;
+  });
+}
+
+describe('module', () => {
+  test('loads with SIMD and catchable exceptions', () => {
+    const info = engine.buildInfo;
+    assert.equal(info.wasmSimd, true);
+    assert.equal(info.exceptions, true);
+    assert.match(info.eigenSimd, /SSE2/);
+  });
+
+  test('createEngine rejects with an Error for a corrupt .wasm', async () => {
+    await assert.rejects(createEngine({ wasmBinary: new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 7, 7]) }), (e) => {
+      assert.ok(e instanceof Error);
+      assert.match(e.message, /could not be loaded/);
+      return true;
+    });
+  });
+
+  test('grouping rules work without a model', () => {
+    const l1 = [[0, 0, 0], [100, 0, 10], [100, 100, 20]];
+    const l2 = [[100, 100, 500], [0, 100, 510], [0, 0, 520]];
+    assert.equal(engine.groupIsClosed([l1]), false);
+    assert.equal(engine.continuesGroup([l1], l2), true);
+    assert.equal(engine.groupIsClosed([l1, l2]), true);
+    assert.equal(engine.continuesGroup([l1], [[500, 500], [600, 600]]), false);
+    throwsError(() => engine.groupIsClosed([]), 'group has no strokes');
+    throwsError(() => engine.continuesGroup([l1], 'nope'), 'new stroke must be an array of [x, y] or [x, y, t] points');
+  });
+});
+
+describe('broken model files', () => {
+  const cases = [
+    ['not JSON', '{'],
+    ['empty text', ''],
+    ['not an object', '[1, 2]'],
+    ['wrong format', '{"format": "something-else", "version": 1}'],
+    ['no architecture', '{"format": "gan-cnmp-model", "version": 1}'],
+    ['future version', '{"format": "gan-cnmp-model", "version": 99}'],
+  ];
+  for (const [name, text] of cases) {
+    test(`${name}: Error with a message, same as the native CLI`, { skip: false }, (t) => {
+      let message;
+      assert.throws(() => engine.loadModel(text), (e) => {
+        assert.ok(e instanceof Error);
+        assert.match(e.message, /^model file: /);
+        message = e.message;
+        return true;
+      });
+      if (nativeAvailable()) {
+        const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'gancnmp-')), 'bad.json');
+        fs.writeFileSync(file, text);
+        const r = runNativeWithModel('correct', file);
+        assert.equal(r.status, 1);
+        assert.equal(r.stderr.trim(), `gancnmp correct: ${message}`);
+      } else {
+        t.diagnostic('native CLI not built: message not compared');
+      }
+    });
+  }
+  test('a truncated real model file', { skip: noModel }, () => {
+    const text = readModel();
+    throwsError(() => engine.loadModel(text.slice(0, text.length >> 1)), 'model file: not valid JSON');
+  });
+  test('a model with a wrong weight shape', { skip: noModel }, () => {
+    const j = JSON.parse(readModel());
+    j.weights.cnmp.encoder[0].W.pop();
+    throwsError(() => engine.loadModel(JSON.stringify(j)), /^model file: weights/);
+  });
+  test('not a string', () => {
+    throwsError(() => engine.loadModel(42), 'model file: must be JSON text (a string)');
+  });
+});
+
+describe('shipped model', { skip: noModel }, () => {
+  let model;
+  let M;
+  before(() => {
+    model = engine.loadModel(readModel());
+    M = model.info.architecture.timesteps;
+  });
+
+  test('info comes from the file', () => {
+    const j = JSON.parse(readModel());
+    assert.deepEqual(model.info.architecture, j.architecture);
+    assert.deepEqual(model.info.training, j.training);
+    assert.equal(model.info.format, 'gan-cnmp-model');
+    assert.equal(model.info.weights, undefined);
+  });
+
+  function checkResult(r, stroke) {
+    assert.equal(r.points.length, M);
+    assert.equal(r.sigma.length, M);
+    for (const p of r.points) assert.ok(Number.isFinite(p[0]) && Number.isFinite(p[1]));
+    for (const s of r.sigma) assert.ok(s[0] > 0 && s[1] > 0);
+    assert.deepEqual(r.points[0], r.points[M - 1]);
+    assert.ok(r.confidence >= 0 && r.confidence <= 1, `confidence ${r.confidence}`);
+    assert.ok(SHAPES.includes(r.shape), r.shape);
+    assert.equal(typeof r.closed, 'boolean');
+    // The result is where the stroke is, about its size.
+    const e = extent(stroke);
+    const d = Math.hypot(r.points[0][0] - stroke[0][0], r.points[0][1] - stroke[0][1]);
+    assert.ok(d < 0.5 * e, `result starts ${d} away from the stroke (size ${e})`);
+    const re = extent(r.points);
+    assert.ok(re > 0.5 * e && re < 2 * e, `result size ${re} for a stroke of size ${e}`);
+  }
+
+  for (const shape of SHAPES) {
+    test(`correct: ${shape} strokes come back as ${shape}s`, () => {
+      let right = 0;
+      const seeds = [1, 2, 3, 4, 5, 6];
+      for (const seed of seeds) {
+        const stroke = makeStroke(shape, 100 * SHAPES.indexOf(shape) + seed);
+        const r = model.correct(stroke);
+        checkResult(r, stroke);
+        if (r.shape === shape) ++right;
+      }
+      assert.ok(right >= seeds.length - 1, `${right} of ${seeds.length} ${shape}s recognised`);
+    });
+
+    test(`complete: the first 60% of a ${shape}`, () => {
+      const stroke = makeStroke(shape, 1000 + SHAPES.indexOf(shape), { fraction: 0.6, n: 60 });
+      const r = model.complete(stroke);
+      assert.equal(r.points.length, M);
+      for (const p of r.points) assert.ok(Number.isFinite(p[0]) && Number.isFinite(p[1]));
+      assert.ok(r.fraction > 0.2 && r.fraction < 0.95, `fraction ${r.fraction}`);
+      assert.ok(SHAPES.includes(r.shape));
+    });
+  }
+
+  test('correctGroup: a square drawn as two L strokes', () => {
+    const l1 = [];
+    const l2 = [];
+    for (let i = 0; i <= 20; ++i) l1.push([100 + 5 * i, 100, i * 10]);
+    for (let i = 1; i <= 20; ++i) l1.push([200, 100 + 5 * i, 200 + i * 10]);
+    for (let i = 0; i <= 20; ++i) l2.push([200 - 5 * i, 200, 1000 + i * 10]);
+    for (let i = 1; i <= 20; ++i) l2.push([100, 200 - 5 * i, 1200 + i * 10]);
+    assert.equal(engine.continuesGroup([l1], l2), true);
+    assert.equal(engine.groupIsClosed([l1, l2]), true);
+    const r = model.correctGroup([l1, l2]);
+    assert.equal(r.points.length, M);
+    assert.equal(r.shape, 'square');
+    const c = model.completeGroup([l1]);
+    assert.equal(c.points.length, M);
+  });
+
+  test('latent: a Float32Array of the hidden width', () => {
+    const z = model.latent(makeStroke('circle', 7));
+    assert.ok(z instanceof Float32Array);
+    assert.equal(z.length, model.info.architecture.hidden);
+    assert.ok(z.every(Number.isFinite));
+    // Its own copy: a later call does not change it.
+    const copy = Float32Array.from(z);
+    model.latent(makeStroke('square', 8));
+    assert.deepEqual(z, copy);
+  });
+
+  test('every stroke form gives the same result', () => {
+    const stroke = makeStroke('triangle', 42);
+    const a = model.correct(stroke);
+    const b = model.correct(Float64Array.from(stroke.flat()));
+    const c = model.correct(stroke.map(([x, y, t]) => ({ x, y, t })));
+    assert.deepEqual(b, a);
+    assert.deepEqual(c, a);
+    // Missing t: the same as NaN (unknown), accepted.
+    const d = model.correct(stroke.map(([x, y]) => [x, y]));
+    const e = model.correct(Float64Array.from(stroke.flatMap(([x, y]) => [x, y, NaN])));
+    assert.deepEqual(d, e);
+    assert.equal(d.points.length, M);
+  });
+
+  test('results are independent copies', () => {
+    const a = model.correct(makeStroke('circle', 9));
+    const saved = JSON.stringify(a);
+    model.correct(makeStroke('diamond', 10));
+    assert.equal(JSON.stringify(a), saved);
+  });
+
+  test('yDown: false mirrors the frame', () => {
+    const s = makeStroke('triangle', 11);
+    const r = model.correct(s, { yDown: false });
+    assert.equal(r.points.length, M);
+  });
+
+  describe('bad strokes give an Error with the core message', () => {
+    const good = makeStroke('circle', 3);
+    const cases = [
+      ['empty', [], 'stroke is empty: it needs at least 2 points'],
+      ['one point', [[1, 2, 3]], 'stroke has only one point: it needs at least 2'],
+      ['NaN coordinate', [[0, 0], [NaN, 1], [2, 2]], 'stroke point 1 has a coordinate that is not a finite number'],
+      ['infinite coordinate', [[0, 0], [1, Infinity]], 'stroke point 1 has a coordinate that is not a finite number'],
+      ['zero size', [[5, 5, 0], [5, 5, 1], [5, 5, 2]], 'stroke has zero size: all its points are at the same place'],
+      ['out of range', [[0, 0], [2e7, 1]], 'stroke point 1 is out of range: coordinates must be within +-1e7'],
+      ['time going back', [[0, 0, 10], [5, 5, 5]], 'stroke point 1 has a time earlier than the point before it'],
+      ['not an array', 'circle', 'stroke must be an array of [x, y] or [x, y, t] points'],
+      ['bad point', [[0, 0], [1]], 'stroke point 1 must be [x, y] or [x, y, t]'],
+      ['string value', [[0, 0], ['1', 2]], 'stroke point 1 has a value that is not a number'],
+      ['flat array not triples', new Float64Array([1, 2, 3, 4]), 'stroke data must be (x, y, t) triples'],
+    ];
+    for (const [name, stroke, message] of cases) {
+      test(name, () => {
+        throwsError(() => model.correct(stroke), message);
+        throwsError(() => model.complete(stroke), message);
+        throwsError(() => model.latent(stroke), message);
+      });
+    }
+    test('bad groups', () => {
+      throwsError(() => model.correctGroup([]), 'group has no strokes');
+      throwsError(() => model.correctGroup([good, []]), 'stroke 1 of the group is empty');
+      throwsError(() => model.correctGroup('x'), 'group must be an array of strokes');
+    });
+    test('the module still works after errors', () => {
+      for (let i = 0; i < 50; ++i) assert.throws(() => model.correct([]));
+      assert.equal(model.correct(good).points.length, M);
+    });
+  });
+
+  test('dispose: later calls throw, dispose twice is fine', () => {
+    const m2 = engine.loadModel(readModel());
+    assert.equal(m2.correct(makeStroke('square', 5)).points.length, M);
+    m2.dispose();
+    m2.dispose();
+    assert.equal(m2.disposed, true);
+    throwsError(() => m2.correct(makeStroke('square', 5)), 'the model has been disposed');
+  });
+
+  test('loading and disposing many times does not leak WASM memory', () => {
+    const text = readModel();
+    const probe = () => {
+      const m = engine.loadModel(text);
+      m.correct(makeStroke('circle', 1));
+      m.dispose();
+    };
+    for (let i = 0; i < 3; ++i) probe();
+    const before = process.memoryUsage().arrayBuffers;
+    for (let i = 0; i < 10; ++i) probe();
+    const grown = process.memoryUsage().arrayBuffers - before;
+    assert.ok(grown < 32 << 20, `WASM memory grew by ${grown} bytes over 10 load/dispose cycles`);
+  });
+});
+
+describe('native vs WASM', { skip: noNative }, () => {
+  let model;
+  before(() => {
+    model = engine.loadModel(readModel());
+  });
+
+  // Points and sigma within 1e-3 of the stroke's size, confidence within 1e-3, same class.
+  function compare(wasm, native, stroke, label) {
+    assert.equal(native.error, undefined, `${label}: native error ${native.error}`);
+    const tol = 1e-3 * extent(stroke);
+    assert.equal(wasm.points.length, native.points.length, label);
+    let worst = 0;
+    for (const key of ['points', 'sigma']) {
+      for (let i = 0; i < wasm[key].length; ++i) {
+        for (let k = 0; k < 2; ++k) worst = Math.max(worst, Math.abs(wasm[key][i][k] - native[key][i][k]));
+      }
+    }
+    assert.ok(worst <= tol, `${label}: largest difference ${worst} > ${tol}`);
+    assert.ok(Math.abs(wasm.confidence - native.confidence) <= 1e-3, `${label}: confidence ${wasm.confidence} vs ${native.confidence}`);
+    assert.equal(wasm.shape, native.shape, label);
+    assert.ok(Math.abs(wasm.fraction - native.fraction) <= 1e-3, `${label}: fraction ${wasm.fraction} vs ${native.fraction}`);
+    return worst / extent(stroke);
+  }
+
+  const strokes = [];
+  for (const shape of SHAPES) {
+    for (let seed = 0; seed < 5; ++seed) strokes.push([`${shape} ${seed}`, makeStroke(shape, 500 + 10 * SHAPES.indexOf(shape) + seed)]);
+  }
+  // Also no times, and a short stroke.
+  strokes.push(['circle without t', makeStroke('circle', 77).map(([x, y]) => [x, y])]);
+  strokes.push(['square of 12 points', makeStroke('square', 78, { n: 12 })]);
+
+  test('correct', (t) => {
+    const { answers } = runNative('correct', strokes.map(([, s]) => ({ points: s })));
+    let worst = 0;
+    strokes.forEach(([label, s], i) => {
+      worst = Math.max(worst, compare(model.correct(s), answers[i], s, label));
+    });
+    t.diagnostic(`largest difference: ${worst.toExponential(2)} of the stroke size`);
+  });
+
+  test('complete', (t) => {
+    const partial = SHAPES.flatMap((shape, k) =>
+      [0.5, 0.7].map((f) => [`${shape} ${f}`, makeStroke(shape, 900 + k * 7 + f * 10, { fraction: f, n: 70 })]));
+    const { answers } = runNative('complete', partial.map(([, s]) => ({ points: s })));
+    let worst = 0;
+    partial.forEach(([label, s], i) => {
+      worst = Math.max(worst, compare(model.complete(s), answers[i], s, label));
+    });
+    t.diagnostic(`largest difference: ${worst.toExponential(2)} of the stroke size`);
+  });
+
+  test('correct group', () => {
+    const l1 = [[100, 100, 0], [150, 100, 50], [200, 100, 100], [200, 150, 150], [200, 200, 200]];
+    const l2 = [[200, 200, 900], [150, 200, 950], [100, 200, 1000], [100, 150, 1050], [100, 100, 1100]];
+    const { answers } = runNative('correct', [{ strokes: [l1, l2] }]);
+    compare(model.correctGroup([l1, l2]), answers[0], [...l1, ...l2], 'two Ls');
+  });
+
+  test('the same error messages', () => {
+    const bad = [[], [[1, 2, 3]], [[5, 5, 0], [5, 5, 1]], [[0, 0], [2e7, 1]], [[0, 0, 10], [5, 5, 5]]];
+    const { answers, status } = runNative('correct', bad.map((s) => ({ points: s })));
+    assert.equal(status, 1);
+    bad.forEach((s, i) => {
+      assert.equal(typeof answers[i].error, 'string');
+      throwsError(() => model.correct(s), answers[i].error);
+    });
+  });
+});

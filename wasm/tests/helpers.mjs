@@ -1,0 +1,130 @@
+// Shared by the WASM node tests and the benchmark: paths, module loading, test strokes,
+// and the native CLI.
+import fs from 'node:fs';
+import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+// The wasm build directory (gancnmp.js + gancnmp_wasm.js + gancnmp_wasm.wasm).
+export const WASM_DIR = path.resolve(process.env.GANCNMP_WASM_DIR || path.join(ROOT, 'build/wasm'));
+// The shipped model; GANCNMP_TEST_MODEL overrides it (e.g. a quick model while developing).
+export const MODEL_FILE = path.resolve(process.env.GANCNMP_TEST_MODEL || path.join(ROOT, 'web/models/gan-cnmp.json'));
+export const NATIVE_CLI = path.resolve(process.env.GANCNMP_NATIVE_CLI || path.join(ROOT, 'build/native/tools/gancnmp'));
+
+export const SHAPES = ['circle', 'square', 'triangle', 'diamond'];
+
+export function wasmBuilt() {
+  return ['gancnmp.js', 'gancnmp_wasm.js', 'gancnmp_wasm.wasm'].every((f) => fs.existsSync(path.join(WASM_DIR, f)));
+}
+
+export async function loadEngine() {
+  const { createEngine } = await import(pathToFileURL(path.join(WASM_DIR, 'gancnmp.js')).href);
+  const wasmBinary = fs.readFileSync(path.join(WASM_DIR, 'gancnmp_wasm.wasm'));
+  return { createEngine, engine: await createEngine({ wasmBinary }) };
+}
+
+export const readModel = () => fs.readFileSync(MODEL_FILE, 'utf8');
+
+// Small deterministic PRNG (mulberry32), so every run draws the same strokes.
+export function rng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+// The outline of a unit shape (y up, apex/top first, clockwise) as corner points, or null
+// for the circle.
+const CORNERS = {
+  square: [[-1, 1], [1, 1], [1, -1], [-1, -1]],
+  triangle: [[0, 1], [Math.sqrt(3) / 2, -0.5], [-Math.sqrt(3) / 2, -0.5]],
+  diamond: [[0, 1], [1, 0], [0, -1], [-1, 0]],
+};
+
+// Point at arc fraction s in [0, 1] of the closed unit outline of `shape`.
+function outlinePoint(shape, s) {
+  if (shape === 'circle') {
+    const a = Math.PI / 2 - 2 * Math.PI * s;
+    return [Math.cos(a), Math.sin(a)];
+  }
+  const c = CORNERS[shape];
+  const seg = c.map((p, i) => Math.hypot(c[(i + 1) % c.length][0] - p[0], c[(i + 1) % c.length][1] - p[1]));
+  const total = seg.reduce((a, b) => a + b, 0);
+  let d = (((s % 1) + 1) % 1) * total;
+  for (let i = 0; i < c.length; ++i) {
+    if (d <= seg[i] || i === c.length - 1) {
+      const a = Math.min(d / seg[i], 1);
+      const p = c[i];
+      const q = c[(i + 1) % c.length];
+      return [p[0] + a * (q[0] - p[0]), p[1] + a * (q[1] - p[1])];
+    }
+    d -= seg[i];
+  }
+  return c[0];
+}
+
+// A hand-drawn-like stroke of `shape` in screen coordinates (y down, pixels, t in ms):
+// random place, size, start point and direction, a little wobble. `fraction` < 1 draws only
+// the first part of the outline (for auto-complete). Returns [[x, y, t], ...].
+export function makeStroke(shape, seed, { n = 100, fraction = 1, noise = 0.015 } = {}) {
+  const r = rng(seed);
+  const cx = 200 + 300 * r();
+  const cy = 200 + 200 * r();
+  const size = 40 + 100 * r();
+  const aspect = 0.85 + 0.3 * r();
+  const start = r();
+  const dir = r() < 0.5 ? 1 : -1;
+  const out = [];
+  let t = 1000 * r();
+  for (let i = 0; i < n; ++i) {
+    const s = start + dir * fraction * (i / (n - 1));
+    const [u, v] = outlinePoint(shape, s);
+    const wx = noise * (r() - 0.5) * 2;
+    const wy = noise * (r() - 0.5) * 2;
+    out.push([cx + size * aspect * (u + wx), cy - size * (v + wy), t]);
+    t += 4 + 8 * r();
+  }
+  return out;
+}
+
+// The largest side of a stroke's bounding box.
+export function extent(points) {
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (const p of points) {
+    x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]);
+    y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]);
+  }
+  return Math.max(x1 - x0, y1 - y0);
+}
+
+export function nativeAvailable() {
+  return fs.existsSync(NATIVE_CLI);
+}
+
+// Runs `gancnmp <command> --model FILE` on JSON Lines; returns one parsed object per line.
+export function runNative(command, requests, extraArgs = []) {
+  const input = requests.map((r) => JSON.stringify(r)).join('\n') + '\n';
+  const p = spawnSync(NATIVE_CLI, [command, '--model', MODEL_FILE, ...extraArgs], {
+    input,
+    encoding: 'utf8',
+    maxBuffer: 256 << 20,
+  });
+  if (p.error) throw p.error;
+  const lines = p.stdout.split('\n').filter((l) => l.trim() !== '');
+  if (lines.length !== requests.length) {
+    throw new Error(`native ${command}: ${lines.length} answers for ${requests.length} requests; stderr: ${p.stderr}`);
+  }
+  return { answers: lines.map((l) => JSON.parse(l)), status: p.status, stderr: p.stderr };
+}
+
+// Runs the native CLI with a model file that may be broken; returns {status, stderr}.
+export function runNativeWithModel(command, modelFile) {
+  const p = spawnSync(NATIVE_CLI, [command, '--model', modelFile], { input: '', encoding: 'utf8' });
+  if (p.error) throw p.error;
+  return { status: p.status, stderr: p.stderr };
+}
