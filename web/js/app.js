@@ -9,7 +9,7 @@
 //          -> the correction replaces the raw strokes by one 'shape' (another undo step),
 //             unless its confidence is below the threshold
 import { Engine, MODELS } from './engine.js';
-import { Drawing } from './drawing.js';
+import { Drawing, serialise } from './drawing.js';
 import { Renderer } from './render.js';
 import { attachPointer, attachToolbar, attachKeys, SHORTCUTS } from './input.js';
 import * as store from './storage.js';
@@ -255,6 +255,7 @@ function acceptGhost() {
 function strokeEnded(points, { heldStill, upTime }) {
   ui.current = null;
   ui.holdArmed = false;
+  ui.ghost = null; // the live ghost is recomputed below for strokes that stay open
   const item = { id: drawing.newId(), kind: 'raw', points };
   if (isDot(points)) {
     settleGroup(upTime);
@@ -414,7 +415,8 @@ async function setModel(name) {
 }
 
 function exportJSON() {
-  const data = store.serialise(drawing.items, {
+  closePopovers();
+  const data = serialise(drawing.items, {
     canvas: { width: renderer.width, height: renderer.height },
     model: app.modelName,
   });
@@ -422,6 +424,7 @@ function exportJSON() {
   flash('Exported JSON');
 }
 async function exportPNG() {
+  closePopovers();
   try {
     const blob = await store.toPNGBlob(drawing.items, renderer.colors, { width: renderer.width, height: renderer.height, showSigma: settings.sigma });
     store.download(`drawing-${store.stamp()}.png`, blob);
@@ -431,6 +434,7 @@ async function exportPNG() {
   }
 }
 function exportSVG() {
+  closePopovers();
   const svg = store.toSVG(drawing.items, renderer.colors, { width: renderer.width, height: renderer.height, showSigma: settings.sigma });
   store.download(`drawing-${store.stamp()}.svg`, svg, 'image/svg+xml');
   flash('Exported SVG');

@@ -13,7 +13,7 @@ function pack(stroke) {
   stroke.forEach((p, i) => {
     out[3 * i] = p[0];
     out[3 * i + 1] = p[1];
-    out[3 * i + 2] = p.length > 2 && Number.isFinite(p[2]) ? p[2] : 0;
+    out[3 * i + 2] = p.length > 2 && Number.isFinite(p[2]) ? p[2] : NaN; // NaN = time unknown
   });
   return out;
 }
@@ -89,7 +89,11 @@ export class Engine {
 
   info() {
     try {
-      return this.model ? { ...this.model.info } : null;
+      if (!this.model) return null;
+      const info = { ...this.model.info };
+      // The file keeps the training mode under training.mode; the page shows it as info.mode.
+      if (info.mode === undefined && info.training && typeof info.training.mode === 'string') info.mode = info.training.mode;
+      return info;
     } catch {
       return null;
     }

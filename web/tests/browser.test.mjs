@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import {
-  OUT, openPages, startServer, launch, openApp, rng, ideal, sloppy, drawStroke, settled, bboxOf, inkNear, canvasOrigin, distToPolyline,
+  OUT, openPages, dims, startServer, launch, openApp, rng, ideal, sloppy, drawStroke, settled, bboxOf, inkNear, canvasOrigin, distToPolyline,
 } from './helpers.mjs';
 
 let server, browser;
@@ -47,21 +47,24 @@ async function placement(page, min = 150, max = 260) {
   return { cx: m + rand() * (w - 2 * m), cy: m + rand() * (h - 2 * m), size };
 }
 
-async function checkShape(page, item, kind, { cx, cy, size }, ctx) {
+async function checkShape(page, item, kind, { cx, cy, size }, ctx, { hollow = true } = {}) {
   assert.equal(item.shape, kind, `${ctx}: drew a ${kind}, got a ${item.shape}`);
   assert.ok(item.confidence >= 0.5, `${ctx}: confidence ${item.confidence}`);
   const b = bboxOf(item.points);
   assert.ok(Math.hypot(b.cx - cx, b.cy - cy) < 0.12 * size, `${ctx}: centre (${b.cx.toFixed(0)}, ${b.cy.toFixed(0)}) vs drawn (${cx.toFixed(0)}, ${cy.toFixed(0)})`);
-  for (const [got, dim] of [[b.w, 'width'], [b.h, 'height']]) {
-    assert.ok(got > 0.75 * size && got < 1.25 * size, `${ctx}: ${dim} ${got.toFixed(0)} vs drawn ${size.toFixed(0)}`);
+  const want = dims(kind, size);
+  for (const [got, exp, dim] of [[b.w, want.w, 'width'], [b.h, want.h, 'height']]) {
+    assert.ok(got > 0.8 * exp && got < 1.2 * exp, `${ctx}: ${dim} ${got.toFixed(0)} vs drawn ${exp.toFixed(0)}`);
   }
   // Pixels: the clean shape is on the canvas where the state says, near the outline drawn, hollow inside.
   const onShape = await inkNear(page, item.points.filter((_, i) => i % 2 === 0), 2);
   assert.ok(onShape > 0.95, `${ctx}: only ${(onShape * 100).toFixed(0)}% of the shape's points have ink`);
   const onIdeal = await inkNear(page, ideal(kind, cx, cy, size, 72), Math.max(6, 0.08 * size));
   assert.ok(onIdeal > 0.9, `${ctx}: only ${(onIdeal * 100).toFixed(0)}% of the intended outline has ink nearby`);
-  const inside = await inkNear(page, [[cx, cy + (kind === 'triangle' ? size * 0.15 : 0)]], size * 0.15);
-  assert.equal(inside, 0, `${ctx}: ink in the middle of the shape`);
+  if (hollow) {
+    const inside = await inkNear(page, [[cx, cy + (kind === 'triangle' ? size * 0.1 : 0)]], size * 0.12);
+    assert.equal(inside, 0, `${ctx}: ink in the middle of the shape`);
+  }
 }
 
 for (const kind of ['square', 'circle', 'triangle', 'diamond']) {
@@ -289,15 +292,15 @@ test('a diamond drawn as two V strokes becomes one diamond; undo splits it again
 
 test('a house (roof, body, door) gives three separate shapes', async () => {
   const page = await openApp(browser, server.url);
-  const body = { cx: 450, cy: 400, size: 240 };
-  const roof = { cx: 450, cy: 200, size: 160 }; // triangle 160 high, base on the body's top edge... scaled below
-  const door = { cx: 450, cy: 470, size: 90 };
+  const body = { cx: 450, cy: 420, size: 240 };
+  const roof = { cx: 450, cy: 300 - (Math.sqrt(3) / 4) * 260, size: 260 }; // base on the body's top edge
+  const door = { cx: 450, cy: 500, size: 80 }; // standing on the body's bottom edge
   await drawStroke(page, sloppy('square', body.cx, body.cy, body.size, { rand, start: 0.8 }));
   await drawStroke(page, sloppy('triangle', roof.cx, roof.cy, roof.size, { rand, start: 0 }));
   await drawStroke(page, sloppy('square', door.cx, door.cy, door.size, { rand, start: 0 }));
   const items = await settled(page);
   assert.deepEqual(items.map((i) => i.kind), ['shape', 'shape', 'shape'], JSON.stringify(items.map((i) => [i.kind, i.shape])));
-  await checkShape(page, items[0], 'square', body, 'house body');
+  await checkShape(page, items[0], 'square', body, 'house body', { hollow: false }); // the door is inside
   await checkShape(page, items[1], 'triangle', roof, 'house roof');
   assert.equal(items[2].shape, 'square', 'door');
   const d = bboxOf(items[2].points);
@@ -382,7 +385,7 @@ test('Tab accepts the dashed completion of a partial stroke', async () => {
   await page.waitForTimeout(50);
   // The dashed ghost is on screen beyond the drawn part (the missing 30% of the circle).
   const missing = ideal('circle', 420, 320, 220, 100).filter((_, k) => ((k / 100 - 0.1 + 1) % 1) > 0.8 && ((k / 100 - 0.1 + 1) % 1) < 0.95);
-  const ghostInk = await inkNear(page, missing, 12);
+  const ghostInk = await inkNear(page, missing, 12, 200);
   assert.ok(ghostInk > 0.5, `ghost drawn over only ${(ghostInk * 100).toFixed(0)}% of the missing arc`);
   await page.keyboard.press('Tab');
   await page.mouse.up();

@@ -111,7 +111,8 @@ export function rng(seed) {
 const VERTS = {
   square: [[-1, -1], [1, -1], [1, 1], [-1, 1]],
   diamond: [[0, -1], [1, 0], [0, 1], [-1, 0]],
-  triangle: [[0, -1], [1, 1], [-1, 1]],
+  // Equilateral, apex up, like the engine's prototype: bbox 2 wide, sqrt(3) high.
+  triangle: [[0, -Math.sqrt(3) / 2], [1, Math.sqrt(3) / 2], [-1, Math.sqrt(3) / 2]],
 };
 
 // Point at perimeter parameter u (any real, period 1) of the ideal shape, unit half-size.
@@ -126,6 +127,9 @@ function unitAt(kind, u) {
   const a = v[i], b = v[(i + 1) % v.length], f = Math.min(1, t / seg[i]);
   return [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f];
 }
+
+// Bounding box of the ideal shape of the given size (the width is `size`).
+export const dims = (kind, size) => ({ w: size, h: kind === 'triangle' ? (size * Math.sqrt(3)) / 2 : size });
 
 export function ideal(kind, cx, cy, size, n = 80) {
   const h = size / 2;
@@ -180,8 +184,9 @@ export function bboxOf(pts) {
 
 // Fraction of the given canvas points (CSS px) that have strong ink within `radius` CSS px.
 // "Strong" excludes the faint original and the background, so it checks what is really drawn.
-export async function inkNear(page, pts, radius) {
-  return page.evaluate(({ pts, radius }) => {
+// minDiff: summed RGB difference from the background that counts (300: ink, ~200: the ghost).
+export async function inkNear(page, pts, radius, minDiff = 300) {
+  return page.evaluate(({ pts, radius, minDiff }) => {
     const c = document.getElementById('canvas');
     const dpr = c.width / c.getBoundingClientRect().width;
     const img = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -189,7 +194,7 @@ export async function inkNear(page, pts, radius) {
     const ink = (x, y) => {
       if (x < 0 || y < 0 || x >= c.width || y >= c.height) return false;
       const i = 4 * (y * c.width + x);
-      return Math.abs(img[i] - bg[0]) + Math.abs(img[i + 1] - bg[1]) + Math.abs(img[i + 2] - bg[2]) > 300;
+      return Math.abs(img[i] - bg[0]) + Math.abs(img[i + 1] - bg[1]) + Math.abs(img[i + 2] - bg[2]) > minDiff;
     };
     const R = Math.ceil(radius * dpr);
     let hits = 0;
@@ -200,7 +205,7 @@ export async function inkNear(page, pts, radius) {
       if (hit) hits++;
     }
     return hits / pts.length;
-  }, { pts, radius });
+  }, { pts, radius, minDiff });
 }
 
 export function distToPolyline(p, pts) {
