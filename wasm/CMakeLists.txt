@@ -67,15 +67,21 @@ if(GANCNMP_WASM_SIMD)
 endif()
 
 # Copy the module and the JS wrapper next to the page. web/wasm/ is a build output.
+# (OFF for side builds, e.g. measuring other flags, that must not replace the page's copy.)
+option(GANCNMP_WASM_COPY_TO_WEB "Copy the built module and gancnmp.js into web/wasm/" ON)
 set(GANCNMP_WEB_WASM_DIR ${PROJECT_SOURCE_DIR}/web/wasm)
 # gancnmp.js is also put beside the build output, so that build/wasm/ is a complete
 # module directory on its own (the node tests and benchmark import it from there).
 add_custom_command(TARGET gancnmp_wasm POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${CMAKE_BINARY_DIR}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${GANCNMP_WEB_WASM_DIR}
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different
-          ${CMAKE_BINARY_DIR}/gancnmp_wasm.js ${CMAKE_BINARY_DIR}/gancnmp_wasm.wasm
-          ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${GANCNMP_WEB_WASM_DIR}
-  COMMENT "Copying the WASM module and gancnmp.js to web/wasm/")
+  COMMENT "Copying gancnmp.js beside the module")
+if(GANCNMP_WASM_COPY_TO_WEB)
+  add_custom_command(TARGET gancnmp_wasm POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${GANCNMP_WEB_WASM_DIR}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different
+            ${CMAKE_BINARY_DIR}/gancnmp_wasm.js ${CMAKE_BINARY_DIR}/gancnmp_wasm.wasm
+            ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${GANCNMP_WEB_WASM_DIR}
+    COMMENT "Copying the WASM module and gancnmp.js to web/wasm/")
+endif()
 # Re-run the copy when only the wrapper changed.
 set_property(TARGET gancnmp_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js)
