@@ -1,0 +1,146 @@
+// Node-only tests of the pure modules (no browser, no engine): geometry, drawing model, server.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { resample, blend, pathLength, concatStrokes, bbox } from '../js/geometry.js';
+import { Drawing, validateDrawing, serialise } from '../js/drawing.js';
+import { resolveInRoot, createServer } from '../serve.mjs';
+
+const square = (n = 41) => {
+  const v = [[0, 0], [100, 0], [100, 100], [0, 100], [0, 0]];
+  return resample(v, n);
+};
+
+test('resample spaces points evenly by arc length and keeps both ends', () => {
+  const r = resample([[0, 0], [10, 0], [10, 30]], 5);
+  assert.equal(r.length, 5);
+  assert.deepEqual(r[0], [0, 0]);
+  assert.deepEqual(r[4], [10, 30]);
+  for (let i = 1; i < r.length; i++) assert.ok(Math.abs(Math.hypot(r[i][0] - r[i - 1][0], r[i][1] - r[i - 1][1]) - 10) < 1e-9);
+});
+
+test('blend at strength 1 gives the shape, started where the stroke starts and in its direction', () => {
+  const shape = square();
+  // The stroke starts at the bottom-right corner and runs the other way round.
+  const stroke = resample([[100, 100], [100, 0], [0, 0], [0, 100], [100, 100]], 60).map(([x, y]) => [x + 2, y - 1]);
+  const b = blend(stroke, shape, null, 1);
+  assert.equal(b.points.length, shape.length);
+  assert.deepEqual(b.points[0], [100, 100]);
+  assert.deepEqual(b.points[1].map(Math.round), [100, 90], 'follows the stroke (up the right side)');
+  assert.deepEqual(b.points[b.points.length - 1], b.points[0], 'still closed');
+});
+
+test('blend at strength 0 gives the stroke resampled, 0.5 lies half way', () => {
+  const shape = square();
+  const stroke = resample([[5, 5], [95, 8], [97, 96], [3, 92], [5, 5]], 80);
+  const raw = blend(stroke, shape, null, 0).points;
+  const rs = resample(stroke, shape.length);
+  raw.slice(0, -1).forEach((p, i) => assert.ok(Math.hypot(p[0] - rs[i][0], p[1] - rs[i][1]) < 1e-9));
+  const full = blend(stroke, shape, null, 1).points;
+  const half = blend(stroke, shape, null, 0.5).points;
+  half.slice(0, -1).forEach((p, i) => {
+    assert.ok(Math.abs(p[0] - (raw[i][0] + full[i][0]) / 2) < 1e-9 && Math.abs(p[1] - (raw[i][1] + full[i][1]) / 2) < 1e-9);
+  });
+});
+
+test('blend reorders sigma with the points', () => {
+  const shape = square(5); // corners
+  const sigma = shape.map((_, i) => [i, i]);
+  const stroke = [[100, 0], [100, 100], [0, 100], [0, 0], [100, 0]];
+  const b = blend(stroke, shape, sigma, 1);
+  assert.deepEqual(b.points[0], [100, 0]);
+  assert.deepEqual(b.sigma[0], [1, 1]);
+  assert.deepEqual(b.sigma[1], [2, 2]);
+});
+
+test('concatStrokes turns a second stroke drawn backwards around', () => {
+  const p = concatStrokes([[[0, 0], [10, 0]], [[10, 10], [10, 1]]]);
+  assert.deepEqual(p, [[0, 0], [10, 0], [10, 1], [10, 10]]);
+  assert.equal(pathLength(p), 20);
+  assert.deepEqual(bbox(p).w, 10);
+});
+
+test('undo and redo walk the history; a new action drops the redo branch', () => {
+  const d = new Drawing();
+  const a = { id: d.newId(), kind: 'raw', points: [[0, 0]] };
+  d.add(a);
+  const s = { id: d.newId(), kind: 'shape', shape: 'circle', points: [[1, 1]] };
+  d.replace([a.id], [s], 'correction');
+  assert.deepEqual(d.items.map((i) => i.kind), ['shape']);
+  assert.equal(d.undo(), 'correction');
+  assert.deepEqual(d.items, [a]);
+  assert.equal(d.redo(), 'correction');
+  d.undo();
+  d.add({ id: d.newId(), kind: 'raw', points: [[2, 2]] });
+  assert.equal(d.canRedo(), false);
+  d.undo();
+  d.undo();
+  assert.deepEqual(d.items, []);
+  assert.equal(d.undo(), null);
+});
+
+test('a saved drawing round-trips; bad files are refused with a message that says where', () => {
+  const items = [
+    { id: 7, kind: 'raw', points: [[1, 2, 0], [3, 4, 16]] },
+    { id: 9, kind: 'shape', shape: 'square', confidence: 0.9, points: [[0, 0], [1, 0]], sigma: [[1, 1], [2, 2]] },
+  ];
+  const back = validateDrawing(JSON.parse(JSON.stringify(serialise(items))));
+  assert.deepEqual(back.map((i) => [i.kind, i.shape, i.points]), items.map((i) => [i.kind, i.shape, i.points]));
+  const bad = (obj, re) => assert.throws(() => validateDrawing(obj), re);
+  bad(null, /JSON object/);
+  bad({ format: 'x', version: 1, items: [] }, /format/);
+  bad({ format: 'gancnmp-drawing', version: 99, items: [] }, /version/);
+  bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'raw', points: [[0, 'a']] }] }, /item 0: point 0/);
+  bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'shape', shape: 'blob', points: [[0, 0]] }] }, /unknown shape/);
+  bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'raw', points: [] }] }, /non-empty/);
+});
+
+test('the server never leaves its folder', () => {
+  const root = path.resolve('/srv/web');
+  assert.equal(resolveInRoot(root, '/js/app.js'), path.join(root, 'js/app.js'));
+  for (const p of ['/../etc/passwd', '/%2e%2e/etc/passwd', '/..%2fetc', '/..\\..\\etc', '/a/../../etc', '/%00', '/%E0%A4%A']) {
+    assert.equal(resolveInRoot(root, p), null, p);
+  }
+});
+
+test('the server sends the right MIME types and 404s', async () => {
+  const server = createServer(path.resolve(import.meta.dirname, '..'));
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const base = `http://127.0.0.1:${server.address().port}`;
+  try {
+    const types = {};
+    for (const p of ['/', '/js/app.js', '/style.css', '/serve.mjs', '/package.json']) {
+      const r = await fetch(base + p);
+      assert.equal(r.status, 200, p);
+      types[p] = r.headers.get('content-type');
+    }
+    assert.match(types['/'], /^text\/html/);
+    assert.match(types['/js/app.js'], /^text\/javascript/);
+    assert.match(types['/serve.mjs'], /^text\/javascript/);
+    assert.match(types['/style.css'], /^text\/css/);
+    assert.equal((await fetch(base + '/nope.wasm')).status, 404);
+    const dir = await fetch(base + '/js', { redirect: 'manual' });
+    assert.equal(dir.status, 301);
+    assert.equal(dir.headers.get('location'), '/js/');
+    assert.equal((await fetch(base + '/js/')).status, 404, 'no directory listings');
+  } finally {
+    server.close();
+  }
+});
+
+test('the server sends .wasm as application/wasm (needed for streaming compilation)', async () => {
+  const root = fs.mkdtempSync(path.join(os.tmpdir(), 'serve-test-'));
+  fs.writeFileSync(path.join(root, 'm.wasm'), Buffer.from([0, 0x61, 0x73, 0x6d]));
+  const server = createServer(root);
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  try {
+    const r = await fetch(`http://127.0.0.1:${server.address().port}/m.wasm`);
+    assert.equal(r.headers.get('content-type'), 'application/wasm');
+    assert.equal((await r.arrayBuffer()).byteLength, 4);
+  } finally {
+    server.close();
+    fs.rmSync(root, { recursive: true, force: true });
+  }
+});
