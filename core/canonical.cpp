@@ -47,31 +47,66 @@ Polyline trim_overshoot(const Polyline& line) {
 }
 
 namespace {
+constexpr double kTwoPi = 6.283185307179586;
 
-// Arc fraction along a closed loop where the vertical line u = 0 meets it highest (v > 0).
-double top_crossing(const Polyline& loop) {
-  std::vector<double> cum(loop.size(), 0.0);
-  for (std::size_t i = 1; i < loop.size(); ++i) cum[i] = cum[i - 1] + distance(loop[i - 1], loop[i]);
-  const double total = cum.back();
-  double best_v = -INFINITY, best_s = 0;
-  for (std::size_t i = 1; i < loop.size(); ++i) {
-    const Point2 a = loop[i - 1], b = loop[i];
-    if ((a.x <= 0 && b.x > 0) || (a.x >= 0 && b.x < 0) || (a.x == 0 && b.x == 0)) {
-      const double u = a.x == b.x ? 0.0 : -a.x / (b.x - a.x);
-      const double v = a.y + u * (b.y - a.y);
-      if (v > best_v) best_v = v, best_s = (cum[i - 1] + u * (cum[i] - cum[i - 1])) / total;
-    }
-  }
-  if (best_v == -INFINITY) {  // no crossing (cannot happen for a loop round its centre): highest point
-    std::size_t top = 0;
-    for (std::size_t i = 0; i < loop.size(); ++i)
-      if (loop[i].y > loop[top].y) top = i;
-    best_s = cum[top] / total;
-  }
-  return best_s;
+// Clockwise angle from straight up around the origin, in [0, 2 pi).
+double clock_angle(Point2 p) {
+  const double a = std::atan2(p.x, p.y);  // 0 at the top, growing clockwise
+  return a < 0 ? a + kTwoPi : a;
 }
 
+// Where the ray from the origin at clockwise angle `theta` meets segment a-b.
+Point2 ray_hit(Point2 a, Point2 b, double theta) {
+  const Point2 d{std::sin(theta), std::cos(theta)};
+  const double denom = d.x * (b.y - a.y) - d.y * (b.x - a.x);
+  double s = std::fabs(denom) > 1e-15 ? -(d.x * a.y - d.y * a.x) / denom : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
+}
 }  // namespace
+
+double clock_time(Point2 p) { return clock_angle(p) / kTwoPi; }
+
+Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
+  const std::size_t K = loop.size();
+  if (start_time) *start_time = clock_angle(loop[0]) / kTwoPi;
+  // For every ray, the FARTHEST point where the loop crosses it: the outline. Strokes inside
+  // the shape (facets of a gem, a hook, a letter in a box) and loops that double back are
+  // ignored. Each segment is visited once and only tried against the rays it spans.
+  const int rays = M - 1;
+  const double step = kTwoPi / rays;
+  std::vector<double> best_r(rays, -1.0);
+  Polyline out(M);
+  for (std::size_t i = 0; i + 1 < K; ++i) {
+    const Point2 a = loop[i], b = loop[i + 1];
+    double a0 = clock_angle(a), span = clock_angle(b) - a0;
+    span -= kTwoPi * std::round(span / kTwoPi);  // the short way round, in [-pi, pi]
+    if (span < 0) a0 += span, span = -span;      // now [a0, a0 + span] clockwise
+    const long first = static_cast<long>(std::ceil(a0 / step - 1e-12));
+    const long last = static_cast<long>(std::floor((a0 + span) / step + 1e-12));
+    for (long k = first; k <= last; ++k) {
+      const int ray = static_cast<int>(((k % rays) + rays) % rays);
+      const Point2 hit = ray_hit(a, b, ray * step);
+      const double r = std::hypot(hit.x, hit.y);
+      if (r > best_r[ray]) best_r[ray] = r, out[ray] = hit;
+    }
+  }
+  // A ray that nothing crossed (a loop that does not go round the centre): take the
+  // neighbours' radius, so that the result is still a finite closed outline.
+  for (int j = 0; j < rays; ++j)
+    if (best_r[j] < 0) {
+      double r = 0;
+      int found = 0;
+      for (int d = 1; d < rays && !found; ++d)
+        for (int k : {j - d, j + d}) {
+          const double rk = best_r[((k % rays) + rays) % rays];
+          if (rk >= 0) r += rk, ++found;
+        }
+      out[j] = {r / std::max(found, 1) * std::sin(j * step), r / std::max(found, 1) * std::cos(j * step)};
+    }
+  out[M - 1] = out[0];
+  return out;
+}
 
 CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down) {
   CanonicalLoop c;
@@ -97,11 +132,7 @@ CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down) {
   // Clockwise in the y-up model frame means negative signed area.
   c.reversed = signed_area(loop) > 0;
   if (c.reversed) std::reverse(loop.begin(), loop.end());  // still starts and ends at the user's start
-
-  const double start = top_crossing(loop);
-  // The user's first point is at arc 0 of `loop`, which is arc (1 - start) once rotated.
-  c.user_start = std::fmod(1.0 - start, 1.0);
-  c.points = resample_closed(rotate_loop(loop, start), M);
+  c.points = resample_by_angle(loop, M, &c.user_start);
   return c;
 }
 

@@ -4,7 +4,12 @@
 //   1. overshoot past the closing point is trimmed, and the loop is closed;
 //   2. resampled uniformly in arc length (speed no longer matters);
 //   3. mapped per axis so that its bounding box is [-0.5, 0.5]^2, y up (place, size, aspect);
-//   4. turned clockwise and started where the vertical line through the centre meets its top.
+//   4. turned clockwise and sampled by angle: timestep j is where the ray from the centre at
+//      clockwise angle 360 * j / (M - 1) degrees from straight up last meets the loop (the
+//      outline: strokes inside the shape are ignored).
+// Sampling by angle (not arc length) makes time robust to wobble, speed, overshoot and to
+// where the user started: a corner of a square is always at the same timestep, so the
+// model can keep corners sharp.
 // The model is trained on shapes put through the very same steps, and its output is mapped
 // back with the stored frame, so the result sits where the user drew it, at the same size.
 #pragma once
@@ -27,10 +32,18 @@ struct CanonicalLoop {
   Polyline points;           // M points in the model frame; points.back() == points.front()
   Frame frame;               // how to map them back
   bool reversed = false;     // the user went counter-clockwise (as seen on screen)
-  double user_start = 0;     // arc fraction of the canonical loop where the user's stroke began
+  double user_start = 0;     // timestep (as a fraction of the loop) where the user's stroke began
   double closure_gap = 0;    // distance between the stroke's (trimmed) ends / its extent
   double aspect = 1;         // smaller / larger side of the bounding box
 };
+
+// The model time of a model-frame point: its clockwise angle from straight up / 2 pi, in [0, 1).
+double clock_time(Point2 p);
+
+// A clockwise closed loop around the origin (model frame) -> M points at the clockwise angles
+// 2 pi j / (M - 1) from straight up (the last point repeats the first). start_time receives
+// the time (angle / 2 pi) of loop[0].
+Polyline resample_by_angle(const Polyline& loop, int M, double* start_time = nullptr);
 
 // Cuts a stroke that runs on past its starting point at the closest return to the start.
 Polyline trim_overshoot(const Polyline& line);

@@ -12,7 +12,8 @@ struct OutlineFit {
   double distance = 0;  // symmetric mean distance to that ideal shape, in units of the size
   double second = 0;    // the same for the runner-up class (a margin for confidence)
 };
-// Puts the closed outline into the canonical frame and compares it with each ideal shape.
+// Puts the closed outline into the canonical frame (tilted by up to +-12 degrees) and compares
+// it with each ideal shape.
 OutlineFit classify_outline(const Polyline& outline, bool y_down);
 
 // Symmetric mean curve distance between output and truth, divided by the truth's extent.

@@ -111,27 +111,6 @@ Point2 point_on_loop(const Polyline& loop, double s) {
   return loop.empty() ? Point2{} : loop.back();
 }
 
-Polyline rotate_loop(const Polyline& loop, double s) {
-  s -= std::floor(s);
-  const double total = path_length(loop);
-  const double target = s * total;
-  double acc = 0;
-  for (std::size_t i = 1; i < loop.size(); ++i) {
-    const double len = distance(loop[i - 1], loop[i]);
-    if (acc + len >= target && len > 0) {
-      const double a = (target - acc) / len;
-      const Point2 start{loop[i - 1].x + a * (loop[i].x - loop[i - 1].x), loop[i - 1].y + a * (loop[i].y - loop[i - 1].y)};
-      Polyline out{start};
-      out.insert(out.end(), loop.begin() + static_cast<long>(i), loop.end());
-      out.insert(out.end(), loop.begin() + 1, loop.begin() + static_cast<long>(i));
-      out.push_back(start);
-      return out;
-    }
-    acc += len;
-  }
-  return loop;
-}
-
 namespace {
 double segment_distance(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;

@@ -43,8 +43,6 @@ Polyline resample_closed(const Polyline& line, int n);
 // The point at arc fraction s (taken modulo 1) around a closed loop (last point == first).
 Point2 point_on_loop(const Polyline& loop, double s);
 
-// The same loop (last point == first) started at arc fraction s instead; last == first again.
-Polyline rotate_loop(const Polyline& loop, double s);
 // Mean over a's points of the distance to the nearest segment of b within `window` indices
 // of the same position (both loops of the same length, aligned in time): a cheap curve
 // distance for outputs that follow their input.

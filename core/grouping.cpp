@@ -61,7 +61,9 @@ bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule)
   const Polyline line = positions(joined);
   const double size = extent(line);
   if (size <= 0 || line.size() < 3) return false;
-  return distance(line.front(), line.back()) < rule.closed_gap * size && path_length(line) > 2.5 * size;
+  // Ends close together around some area (a line drawn back and forth encloses none).
+  return distance(line.front(), line.back()) < rule.closed_gap * size &&
+         std::fabs(signed_area(line)) > 0.05 * size * size;
 }
 
 bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule) {

@@ -17,6 +17,7 @@ void prepare(Model& model) {
     for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
     Polyline sigma;
     decode(model, t, target, model.templates[static_cast<int>(c)], sigma);
+    model.templates_by_arc[static_cast<int>(c)] = resample_closed(model.templates[static_cast<int>(c)], M);
   }
 }
 

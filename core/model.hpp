@@ -33,6 +33,7 @@ struct TrainingInfo {
   double gan_weight = 1.0;
   double partial_prob = 0.3;
   int pool_per_class = 1024;
+  double max_roughness = 2.0;  // the pool's strokes have roughness U(0, max_roughness)
   double wall_seconds = 0;
 };
 
@@ -45,6 +46,8 @@ struct Model {
   // Derived from the weights by prepare() (not stored): the model's own output for each
   // clean canonical shape, used to name the class of a result and to frame auto-complete.
   std::array<Polyline, kShapeClasses> templates;
+  // The same resampled uniformly in arc length (for fitting partial strokes, which are).
+  std::array<Polyline, kShapeClasses> templates_by_arc;
 };
 
 // Computes the derived fields; call after the weights change (loading does it).

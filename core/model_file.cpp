@@ -146,7 +146,8 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
                    {"batch", t.batch},         {"seed", t.seed},
                    {"lr", t.lr},               {"lr_final", t.lr_final},
                    {"gan_weight", t.gan_weight}, {"partial_prob", t.partial_prob},
-                   {"pool_per_class", t.pool_per_class}, {"wall_seconds", t.wall_seconds}};
+                   {"pool_per_class", t.pool_per_class}, {"max_roughness", t.max_roughness},
+                   {"wall_seconds", t.wall_seconds}};
   j["weights"] = {{"cnmp", {{"encoder", layers_json(m.cnmp.params, m.cnmp.encoder)},
                             {"decoder", layers_json(m.cnmp.params, m.cnmp.decoder)}}}};
   if (m.discriminator) j["weights"]["discriminator"] = layers_json(m.discriminator->params, m.discriminator->layers);
@@ -201,6 +202,7 @@ LoadedModel model_from_json(const std::string& text) {
   m.training.gan_weight = number(t, "training", "gan_weight", 0, 1e3);
   m.training.partial_prob = number(t, "training", "partial_prob", 0, 1);
   m.training.pool_per_class = static_cast<int>(integer(t, "training", "pool_per_class", 1, 1 << 20));
+  m.training.max_roughness = number(t, "training", "max_roughness", 0, 10);
   m.training.wall_seconds = number(t, "training", "wall_seconds", 0, 1e12);
 
   const json& w = field(j, "top level", "weights");

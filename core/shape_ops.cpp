@@ -165,7 +165,7 @@ CompletionFit best_completion_fit(const Model& model, const Polyline& partial, d
           const double phase = static_cast<double>(ph) / kPhases, fraction = 0.25 + 0.05 * fr;
           for (int i = 0; i < K; ++i) {
             const double step = fraction * i / (K - 1);
-            const Point2 q = point_at_time(model.templates[shape], dir ? phase - step : phase + step);
+            const Point2 q = point_at_time(model.templates_by_arc[shape], dir ? phase - step : phase + step);
             qx[i] = q.x, qy[i] = q.y;
           }
           const auto [ax, bx] = fit_axis(qx, px);
@@ -194,23 +194,21 @@ ShapeResult complete(const Model& model, const Stroke& raw, const ShapeOptions& 
   const CompletionFit fit = best_completion_fit(model, partial, y_sign);
   if (!std::isfinite(fit.error)) throw InputError("stroke is too straight to say which shape it starts");
 
-  // Observe the partial stroke in the fitted frame, at the times the fit gave it.
+  // Observe the partial stroke in the fitted frame; a point's time is its clockwise angle
+  // around the centre, as for every stroke the model sees.
   const int n = std::clamp(static_cast<int>(std::lround(fit.fraction * (M - 1))) + 1, 2, M);
   const Polyline pts = resample_open(partial, n);
   std::vector<float> t(n);
   Polyline uv(n);
   for (int i = 0; i < n; ++i) {
-    const double step = fit.fraction * i / (n - 1);
-    double tau = fit.reversed ? fit.phase - step : fit.phase + step;
-    tau -= std::floor(tau);
-    t[i] = static_cast<float>(tau);
     uv[i] = to_model(fit.frame, pts[i]);
+    t[i] = static_cast<float>(clock_time(uv[i]));
   }
   Polyline mu, sigma;
   decode(model, t, uv, mu, sigma);
 
   ShapeResult r;
-  to_user(mu, sigma, fit.frame, fit.phase, fit.reversed, r);
+  to_user(mu, sigma, fit.frame, t[0], fit.reversed, r);
   r.fraction = fit.fraction;
   r.shape = shape_name(nearest_template(model, mu));
   r.fit_error = mean_distance_to_curve(uv, mu);

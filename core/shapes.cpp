@@ -73,7 +73,7 @@ HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& 
   // Place, size, aspect and a slight tilt: this is the "true" shape the person had in mind.
   const double size = rng.uniform(30, 300);  // half-size in pixels
   const double aspect = std::exp(rng.uniform(-0.4, 0.4));
-  const double tilt = rng.uniform(-5, 5) * r * kPi / 180;
+  const double tilt = rng.uniform(-8, 8) * r * kPi / 180;
   const Point2 centre{rng.uniform(-400, 800), rng.uniform(-400, 800)};
   const double ys = o.y_down ? -1 : 1;
   auto place = [&](Point2 p) {
@@ -88,19 +88,23 @@ HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& 
   // Where the pen starts, which way it goes, and how far past (or short of) the start it stops.
   const double start = rng.uniform();
   const double dir = rng.uniform() < 0.5 ? 1.0 : -1.0;
-  const double coverage = 1.0 + rng.uniform(-0.07, 0.08) * r;
+  const double coverage = 1.0 + rng.uniform(-0.12, 0.15) * r;
   // Rounded corners: the hand cuts corners, a moving average over a few % of the perimeter.
   const int smooth = static_cast<int>(rng.uniform(0, 0.025) * r * kDense);
   // Slow wobble (three harmonics per axis, in units of the size) plus a little jitter.
   double amp[2][3], phase[2][3];
   for (int d = 0; d < 2; ++d)
-    for (int k = 0; k < 3; ++k) amp[d][k] = rng.uniform(0, 0.035 / (k + 1)) * r, phase[d][k] = rng.uniform(0, 2 * kPi);
-  const double jitter = 0.004 * r;
+    for (int k = 0; k < 3; ++k) amp[d][k] = rng.uniform(0, 0.05 / (k + 1)) * r, phase[d][k] = rng.uniform(0, 2 * kPi);
+  const double jitter = 0.006 * r;
   // Uneven speed: the pen's arc position is a warped function of time.
   const double warp = rng.uniform(0, 0.6), warp_phase = rng.uniform(0, 2 * kPi);
   const int points = rng.integer(30, 160);
   const double dt = rng.uniform(6, 18);
   const double t0 = rng.uniform(0, 5000);
+
+  // A hook at the start or end: the pen lands or lifts with a short flick.
+  const bool hook_start = rng.uniform() < 0.25 * r, hook_end = rng.uniform() < 0.25 * r;
+  const double hook_len = rng.uniform(0.03, 0.12), hook_angle[2] = {rng.uniform(0, 2 * kPi), rng.uniform(0, 2 * kPi)};
 
   for (int i = 0; i < points; ++i) {
     const double tau = static_cast<double>(i) / (points - 1);
@@ -119,6 +123,11 @@ HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& 
       p.y += amp[1][k] * std::sin(2 * kPi * (k + 1) * s + phase[1][k]);
     }
     p.x += rng.normal(0, jitter), p.y += rng.normal(0, jitter);
+    // The hook bends the first / last 8% of the stroke away.
+    const double lead = hook_start ? std::max(0.0, 1 - tau / 0.08) : 0.0;
+    const double tail = hook_end ? std::max(0.0, 1 - (1 - tau) / 0.08) : 0.0;
+    p.x += hook_len * (lead * lead * std::cos(hook_angle[0]) + tail * tail * std::cos(hook_angle[1]));
+    p.y += hook_len * (lead * lead * std::sin(hook_angle[0]) + tail * tail * std::sin(hook_angle[1]));
     const Point2 q = place(p);
     h.stroke.push_back({q.x, q.y, t0 + i * dt});
   }

@@ -48,7 +48,7 @@ Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training)
   for (int i = 0; i < training.pool_per_class; ++i)
     for (ShapeClass c : kAllShapes) {
       HumanStrokeOptions o;
-      o.roughness = data_rng.uniform(0.0, 1.6);
+      o.roughness = data_rng.uniform(0.0, training.max_roughness);
       o.y_down = data_rng.uniform() < 0.5;
       const HumanStroke h = human_like_stroke(c, data_rng, o);
       pool_obs_.push_back(canonicalise_closed(positions(h.stroke), M, o.y_down).points);

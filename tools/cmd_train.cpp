@@ -31,6 +31,8 @@ const char* kHelp =
     "  --gan-weight X         weight of L_G in the generator loss (default 1)\n"
     "  --partial-prob X       share of batches observing one stretch of the loop (default 0.3)\n"
     "  --pool N               human-like training strokes per class (default 1024)\n"
+    "  --roughness X          their roughness is U(0, X) (default 2; 1 = a typical quick stroke)\n"
+    "  --max-obs N            1..N observations per training drawing (default 25, as the paper)\n"
     "  --out FILE             the trained model (JSON), written atomically\n"
     "  --log FILE.csv         loss log: step,rec,d,g,lr,steps_per_s,elapsed_s\n"
     "  --checkpoint-every N   steps between checkpoints to OUT.ckpt.json (default 2000)\n"
@@ -50,7 +52,7 @@ std::string format_eta(double seconds) {
 
 int cmd_train(const Argv& argv) {
   const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--gan-weight", "--partial-prob",
-                      "--pool", "--out", "--log", "--checkpoint-every"},
+                      "--pool", "--max-obs", "--roughness", "--out", "--log", "--checkpoint-every"},
                {"--resume", "--quiet"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
@@ -72,6 +74,8 @@ int cmd_train(const Argv& argv) {
   info.gan_weight = a.number("--gan-weight", 1.0, 0.0, 1000.0);
   info.partial_prob = a.number("--partial-prob", 0.3, 0.0, 1.0);
   info.pool_per_class = static_cast<int>(a.integer("--pool", 1024, 1, 100000));
+  info.max_roughness = a.number("--roughness", 2.0, 0.0, 10.0);
+  config.max_obs = static_cast<int>(a.integer("--max-obs", 25, 1, config.timesteps - 1));
   const long long every = a.integer("--checkpoint-every", 2000, 1, 100000000);
   const bool quiet = a.has("--quiet");
 
@@ -83,7 +87,7 @@ int cmd_train(const Argv& argv) {
     if (!loaded.checkpoint) throw std::runtime_error(ckpt + " holds no optimiser state");
     const TrainingInfo& was = loaded.model.training;
     if (was.mode != info.mode || was.seed != info.seed || was.batch != info.batch || was.steps != info.steps ||
-        was.pool_per_class != info.pool_per_class)
+        was.pool_per_class != info.pool_per_class || loaded.model.config.max_obs != config.max_obs)
       throw std::runtime_error("--resume: " + ckpt + " was made with other settings (mode " + was.mode + ", steps " +
                                std::to_string(was.steps) + ", seed " + std::to_string(was.seed) +
                                "); pass the same flags");
