@@ -68,7 +68,15 @@ std::vector<PaperShape> paper_shapes(int M) {
 HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& o) {
   const double r = o.roughness;
   constexpr int kDense = 600;
-  const Polyline unit = ideal_shape(c, 1.0, kDense);
+  Polyline unit = ideal_shape(c, 1.0, kDense);
+  if (c == ShapeClass::circle) {
+    // People's circles are often fuller than a true circle: a superellipse |x|^n + |y|^n = 1.
+    const double n = 2.0 + rng.uniform(0, 0.7) * std::min(r, 1.5);
+    for (Point2& p : unit) {
+      const double len = std::pow(std::pow(std::fabs(p.x), n) + std::pow(std::fabs(p.y), n), 1.0 / n);
+      p.x /= len, p.y /= len;
+    }
+  }
 
   // Place, size, aspect and a slight tilt: this is the "true" shape the person had in mind.
   const double size = rng.uniform(30, 300);  // half-size in pixels
@@ -82,8 +90,9 @@ HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& 
   };
   HumanStroke h;
   h.shape = c;
-  h.truth.reserve(unit.size());
-  for (const Point2& p : unit) h.truth.push_back(place(p));
+  const Polyline ideal = ideal_shape(c, 1.0, kDense);
+  h.truth.reserve(ideal.size());
+  for (const Point2& p : ideal) h.truth.push_back(place(p));
 
   // Where the pen starts, which way it goes, and how far past (or short of) the start it stops.
   const double start = rng.uniform();

@@ -5,6 +5,7 @@ add_executable(gancnmp
   cmd_shapes.cpp
   cmd_eval.cpp
   cmd_bench.cpp
+  cmd_figure.cpp
 )
 target_link_libraries(gancnmp PRIVATE gancnmp_core)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)

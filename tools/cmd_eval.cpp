@@ -11,6 +11,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "model_loader.hpp"
+#include "quickdraw.hpp"
 
 namespace gancnmp::cli {
 
@@ -49,25 +50,6 @@ Stroke head(const Stroke& s, double share) {
     out.push_back(s[i]);
   }
   return out;
-}
-
-std::vector<std::vector<Stroke>> read_quickdraw(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<Stroke>> drawings;
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.contains("drawing")) continue;
-    std::vector<Stroke> d;
-    for (const auto& s : j["drawing"]) {
-      Stroke st;
-      for (std::size_t i = 0; i < s[0].size(); ++i)
-        st.push_back({s[0][i].get<double>(), s[1][i].get<double>(), s.size() > 2 ? s[2][i].get<double>() : NAN});
-      d.push_back(st);
-    }
-    drawings.push_back(d);
-  }
-  return drawings;
 }
 
 }  // namespace

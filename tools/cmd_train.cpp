@@ -139,7 +139,10 @@ int cmd_train(const Argv& argv) {
                    rate, format_eta((info.steps - s) / std::max(rate, 1e-9)).c_str(), tty ? "   " : "\n");
     }
     if (s % 100 == 0) avg = {}, avg_n = 0;
-    if (s % every == 0 && s < info.steps) save(false);
+    if (s % every == 0 && s < info.steps) {
+      save(false);
+      if (log) log->flush();
+    }
   }
   if (log) log->flush();
   if (!quiet && tty) std::fputc('\n', stderr);

@@ -14,6 +14,7 @@ int cmd_group(const Argv& args);
 int cmd_latent(const Argv& args);
 int cmd_eval(const Argv& args);
 int cmd_bench(const Argv& args);
+int cmd_figure(const Argv& args);
 
 
 }  // namespace gancnmp::cli

@@ -18,7 +18,8 @@ const char* kUsage =
     "  group     split whole drawings into shapes and correct each one\n"
     "  latent    print the CNMP latent vector of each stroke\n"
     "  eval      measure a model on human-like strokes (and Quick, Draw! files)\n"
-    "  bench     training steps/s and auto-correct latency (optionally against PyTorch)\n";
+    "  bench     training steps/s and auto-correct latency (optionally against PyTorch)\n"
+    "  figure    before/after picture of real strokes (SVG)\n";
 
 }  // namespace
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (cmd == "latent") return cmd_latent(rest);
     if (cmd == "eval") return cmd_eval(rest);
     if (cmd == "bench") return cmd_bench(rest);
+    if (cmd == "figure") return cmd_figure(rest);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::fputs(kUsage, stdout);
       return 0;
