@@ -5,8 +5,12 @@
 # Build: cmake --preset wasm && cmake --build build/wasm     (needs NODE_PATH, see below)
 
 option(GANCNMP_WASM_SIMD "Use WASM SIMD (Eigen's SSE2 path over Emscripten's SSE emulation)" ON)
-set(GANCNMP_WASM_EH "js" CACHE STRING
-    "C++ exceptions in the WASM build: js (-fexceptions, catchable), wasm (-fwasm-exceptions), off (throw aborts)")
+# C++ exceptions. Measured (wasm/README.md): no difference in correct()/complete() latency
+# (nothing throws on the hot path); size of .wasm + .js: off 238 KB (but a bad stroke would
+# abort the module), wasm 277 KB, js 331 KB. Default wasm: native WASM exception handling
+# (Chrome 95, Firefox 100, Safari 15.2) - no stricter than the SIMD requirement in practice.
+set(GANCNMP_WASM_EH "wasm" CACHE STRING
+    "C++ exceptions in the WASM build: wasm (-fwasm-exceptions), js (-fexceptions, JS-based), off (throw aborts)")
 set_property(CACHE GANCNMP_WASM_EH PROPERTY STRINGS js wasm off)
 
 # emcc 3.1.6 (Debian) runs its JS optimiser with node and needs acorn from here.
@@ -85,3 +89,22 @@ if(GANCNMP_WASM_COPY_TO_WEB)
 endif()
 # Re-run the copy when only the wrapper changed.
 set_property(TARGET gancnmp_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js)
+
+# Node tests and benchmark of this build:  cmake --build build/wasm --target wasm_tests
+find_program(GANCNMP_NODE node)
+if(GANCNMP_NODE)
+  add_custom_target(wasm_tests
+    COMMAND ${CMAKE_COMMAND} -E env GANCNMP_WASM_DIR=${CMAKE_BINARY_DIR}
+            ${GANCNMP_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/
+    DEPENDS gancnmp_wasm
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    USES_TERMINAL
+    COMMENT "node --test wasm/tests/ against ${CMAKE_BINARY_DIR}")
+  add_custom_target(wasm_bench
+    COMMAND ${CMAKE_COMMAND} -E env GANCNMP_WASM_DIR=${CMAKE_BINARY_DIR}
+            ${GANCNMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/correct_latency.mjs
+    DEPENDS gancnmp_wasm
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    USES_TERMINAL
+    COMMENT "correct() latency of ${CMAKE_BINARY_DIR}")
+endif()
