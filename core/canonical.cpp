@@ -29,20 +29,24 @@ Frame bounding_frame(const Polyline& line, bool y_down) {
 
 Polyline trim_overshoot(const Polyline& line) {
   if (line.size() < 4) return line;
-  const double total = path_length(line);
-  const double size = extent(line);
-  // Look for the closest return to the start in the last 40% of the stroke.
-  double acc = 0, best = INFINITY;
-  std::size_t best_i = line.size() - 1;
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    acc += distance(line[i - 1], line[i]);
-    if (acc < 0.6 * total) continue;
-    const double d = distance(line[i], line[0]);
-    if (d < best) best = d, best_i = i;
-  }
-  const double end_gap = distance(line.back(), line[0]);
-  if (best_i + 1 < line.size() && best < 0.15 * size && best < end_gap)
-    return Polyline(line.begin(), line.begin() + static_cast<long>(best_i) + 1);
+  // On an arc-length copy (so that 100k-point strokes cost the same as short ones), find where
+  // the stroke closes: the closest pair of a point in its first 20% and one in its last 30%.
+  // Everything outside that pair is overshoot or a hook at the pen's landing or lifting.
+  constexpr int n = 200;
+  const Polyline r = resample_open(line, n);
+  const double size = extent(r);
+  const double end_gap = distance(r.front(), r.back());
+  double best = INFINITY;
+  int best_i = 0, best_j = n - 1;
+  for (int i = 0; i < n / 5; ++i)
+    for (int j = n - 1; j >= 7 * n / 10; --j) {
+      // A small price for every point cut, so that a closed stroke is left whole.
+      const double d = distance(r[i], r[j]) + 0.02 * size * (i + (n - 1 - j)) / n;
+      if (d < best) best = d, best_i = i, best_j = j;
+    }
+  if ((best_i > 0 || best_j < n - 1) && distance(r[best_i], r[best_j]) < 0.15 * size &&
+      distance(r[best_i], r[best_j]) < end_gap)
+    return Polyline(r.begin() + best_i, r.begin() + best_j + 1);
   return line;
 }
 

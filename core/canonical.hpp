@@ -45,7 +45,8 @@ double clock_time(Point2 p);
 // the time (angle / 2 pi) of loop[0].
 Polyline resample_by_angle(const Polyline& loop, int M, double* start_time = nullptr);
 
-// Cuts a stroke that runs on past its starting point at the closest return to the start.
+// Cuts what runs on past the point where a stroke closes (overshoot), and hooks at its ends:
+// the stroke is kept between the closest pair of points near its start and near its end.
 Polyline trim_overshoot(const Polyline& line);
 
 // Steps 1-4 above; `line` must have at least 2 distinct points and a non-zero size.

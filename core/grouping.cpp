@@ -18,9 +18,17 @@ void check_group(const std::vector<Stroke>& strokes) {
   std::size_t total = 0;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     if (strokes[i].empty()) throw InputError("stroke " + std::to_string(i) + " of the group is empty");
-    for (const StrokePoint& p : strokes[i])
+    double last_t = -INFINITY;
+    for (const StrokePoint& p : strokes[i]) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > kMaxCoordinate || std::fabs(p.y) > kMaxCoordinate)
         throw InputError("stroke " + std::to_string(i) + " of the group has a coordinate that is not a finite number within +-1e7");
+      if (std::isinf(p.t)) throw InputError("stroke " + std::to_string(i) + " of the group has an infinite time");
+      if (!std::isnan(p.t)) {
+        if (p.t < last_t)
+          throw InputError("stroke " + std::to_string(i) + " of the group has a time earlier than the point before it");
+        last_t = p.t;
+      }
+    }
     total += strokes[i].size();
   }
   if (total > kMaxStrokePoints)

@@ -97,6 +97,46 @@ double confidence_from_fit(double fit_error, double closure_gap) {
   return fit * open;
 }
 
+namespace {
+
+// The bounding box of a stroke is pushed out by wobble, hooks and tilt. Refit the result's
+// place and size per axis (least squares, timestep by timestep, ignoring the worst 20% of
+// points: hooks and overshoot) so that it sits on the stroke rather than around it.
+Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke) {
+  const std::size_t n = result.size() - 1;  // the last point repeats the first
+  std::vector<char> use(n, 1);
+  double a[2] = {1, 1}, b[2] = {0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int axis = 0; axis < 2; ++axis) {
+      double sq = 0, sp = 0, sqq = 0, sqp = 0, cnt = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!use[j]) continue;
+        const double q = axis ? result[j].y : result[j].x, p = axis ? stroke[j].y : stroke[j].x;
+        sq += q, sp += p, sqq += q * q, sqp += q * p, cnt += 1;
+      }
+      const double var = sqq - sq * sq / cnt;
+      a[axis] = var > 1e-9 ? std::clamp((sqp - sq * sp / cnt) / var, 0.75, 1.25) : 1.0;
+      b[axis] = std::clamp((sp - a[axis] * sq) / cnt, -0.15, 0.15);
+    }
+    // Drop the points that fit worst and fit again.
+    std::vector<double> res(n);
+    for (std::size_t j = 0; j < n; ++j)
+      res[j] = std::hypot(a[0] * result[j].x + b[0] - stroke[j].x, a[1] * result[j].y + b[1] - stroke[j].y);
+    std::vector<double> sorted = res;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(0.8 * n), sorted.end());
+    const double cut = sorted[static_cast<std::size_t>(0.8 * n)];
+    for (std::size_t j = 0; j < n; ++j) use[j] = res[j] <= cut;
+  }
+  Frame g = f;
+  g.cx = f.cx + 2 * f.hx * b[0];
+  g.hx = f.hx * a[0];
+  g.cy = f.cy + f.y_sign * 2 * f.hy * b[1];
+  g.hy = f.hy * a[1];
+  return g;
+}
+
+}  // namespace
+
 ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o) {
   const Stroke stroke = checked(raw);
   const int M = model.config.timesteps;
@@ -107,7 +147,7 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   decode(model, t, c.points, mu, sigma);
 
   ShapeResult r;
-  to_user(mu, sigma, c.frame, c.user_start, c.reversed, r);
+  to_user(mu, sigma, refit_frame(c.frame, mu, c.points), c.user_start, c.reversed, r);
   r.shape = shape_name(nearest_template(model, mu));
   r.fit_error = std::max(windowed_curve_distance(c.points, mu, kFitWindow), windowed_curve_distance(mu, c.points, kFitWindow));
   r.confidence = c.aspect < kMinAspect ? 0.0 : confidence_from_fit(r.fit_error, c.closure_gap);

@@ -84,15 +84,16 @@ HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& 
   const double tilt = rng.uniform(-8, 8) * r * kPi / 180;
   const Point2 centre{rng.uniform(-400, 800), rng.uniform(-400, 800)};
   const double ys = o.y_down ? -1 : 1;
-  auto place = [&](Point2 p) {
+  auto place = [&](Point2 p, double turn) {
     const double x = p.x * size * std::sqrt(aspect), y = p.y * size / std::sqrt(aspect);
-    return Point2{centre.x + std::cos(tilt) * x - std::sin(tilt) * y, centre.y + ys * (std::sin(tilt) * x + std::cos(tilt) * y)};
+    return Point2{centre.x + std::cos(turn) * x - std::sin(turn) * y, centre.y + ys * (std::sin(turn) * x + std::cos(turn) * y)};
   };
   HumanStroke h;
   h.shape = c;
+  // The intended shape is upright; the tilt is the hand's error, as the wobble is.
   const Polyline ideal = ideal_shape(c, 1.0, kDense);
   h.truth.reserve(ideal.size());
-  for (const Point2& p : ideal) h.truth.push_back(place(p));
+  for (const Point2& p : ideal) h.truth.push_back(place(p, 0.0));
 
   // Where the pen starts, which way it goes, and how far past (or short of) the start it stops.
   const double start = rng.uniform();
@@ -137,7 +138,7 @@ HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& 
     const double tail = hook_end ? std::max(0.0, 1 - (1 - tau) / 0.08) : 0.0;
     p.x += hook_len * (lead * lead * std::cos(hook_angle[0]) + tail * tail * std::cos(hook_angle[1]));
     p.y += hook_len * (lead * lead * std::sin(hook_angle[0]) + tail * tail * std::sin(hook_angle[1]));
-    const Point2 q = place(p);
+    const Point2 q = place(p, tilt);
     h.stroke.push_back({q.x, q.y, t0 + i * dt});
   }
   return h;

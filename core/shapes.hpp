@@ -41,7 +41,7 @@ struct HumanStrokeOptions {
 struct HumanStroke {
   ShapeClass shape;
   Stroke stroke;   // what the "person" drew, with times in ms
-  Polyline truth;  // the ideal shape at the stroke's place, size and aspect (closed, dense)
+  Polyline truth;  // the intended shape: ideal, upright, at the stroke's place, size and aspect
 };
 HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& options = {});
 

@@ -55,9 +55,10 @@ StrokeRequest parse_stroke_request(const std::string& line) {
   } else if (j.contains("strokes")) {
     const json& ss = j["strokes"];
     if (!ss.is_array()) throw InputError("\"strokes\" must be an array of strokes");
-    if (ss.size() > kMaxGroupStrokes)
+    // A whole drawing (for `gancnmp group`); one shape is limited to kMaxGroupStrokes later.
+    if (ss.size() > 4 * kMaxGroupStrokes)
       throw InputError("\"strokes\" has " + std::to_string(ss.size()) + " strokes; the limit is " +
-                       std::to_string(kMaxGroupStrokes));
+                       std::to_string(4 * kMaxGroupStrokes));
     for (std::size_t i = 0; i < ss.size(); ++i) r.strokes.push_back(parse_points(ss[i], "stroke " + std::to_string(i)));
     r.is_group = true;
   } else {

@@ -69,24 +69,26 @@ int cmd_eval(const Argv& argv) {
   nlohmann::json report;
 
   std::printf("human-like strokes, roughness %.2f, %d per class\n", ho.roughness, n);
-  std::printf("%-9s %8s %10s %10s %10s %8s\n", "class", "correct", "err_out", "err_raw", "complete", "conf_med");
+  std::printf("%-9s %8s %10s %10s %10s %8s %8s\n", "class", "correct", "err_out", "err_raw", "complete", "conf_med",
+              "raw_fit");
   int total_ok = 0, total_cok = 0;
   for (ShapeClass c : kAllShapes) {
     int ok = 0, cok = 0;
-    std::vector<double> err_out, err_raw, conf;
+    std::vector<double> err_out, err_raw, conf, raw_fit;
     for (int i = 0; i < n; ++i) {
       const HumanStroke h = human_like_stroke(c, rng, ho);
       const ShapeResult r = correct(model, h.stroke);
       ok += classify_outline(r.points, true).shape == c;
       err_out.push_back(shape_error(r.points, h.truth));
       err_raw.push_back(shape_error(positions(h.stroke), h.truth));
+      raw_fit.push_back(classify_outline(positions(h.stroke), true).distance);
       conf.push_back(r.confidence);
       const ShapeResult cr = complete(model, head(h.stroke, rng.uniform(0.5, 0.8)));
       cok += classify_outline(cr.points, true).shape == c;
     }
     total_ok += ok, total_cok += cok;
-    std::printf("%-9s %7.1f%% %10.4f %10.4f %9.1f%% %8.3f\n", shape_name(c), 100.0 * ok / n, median(err_out),
-                median(err_raw), 100.0 * cok / n, median(conf));
+    std::printf("%-9s %7.1f%% %10.4f %10.4f %9.1f%% %8.3f %8.4f\n", shape_name(c), 100.0 * ok / n, median(err_out),
+                median(err_raw), 100.0 * cok / n, median(conf), median(raw_fit));
     report["synthetic"][shape_name(c)] = {{"correct_accuracy", double(ok) / n},   {"median_error_out", median(err_out)},
                                          {"median_error_raw", median(err_raw)},   {"complete_accuracy", double(cok) / n},
                                          {"median_confidence", median(conf)}};
@@ -96,8 +98,8 @@ int cmd_eval(const Argv& argv) {
 
   if (a.has("--quickdraw")) {
     const std::string dir = a.str("--quickdraw");
-    std::printf("\nQuick, Draw! (%s)\n%-9s %6s %8s %8s %8s %10s\n", dir.c_str(), "class", "single", "correct", "multi",
-                "grouped", "conf_med");
+    std::printf("\nQuick, Draw! (%s)\n%-9s %6s %8s %8s %8s %10s %8s\n", dir.c_str(), "class", "single", "correct", "multi",
+                "grouped", "conf_med", "raw_fit");
     std::vector<double> shape_conf;
     std::map<std::string, std::vector<double>> other_conf;
     for (const char* name : {"circle", "square", "triangle", "diamond", "line", "zigzag", "star", "hexagon", "octagon"}) {
@@ -105,12 +107,13 @@ int cmd_eval(const Argv& argv) {
       const bool known = std::string(name) == "circle" || std::string(name) == "square" ||
                          std::string(name) == "triangle" || std::string(name) == "diamond";
       int single = 0, single_ok = 0, multi = 0, multi_ok = 0;
-      std::vector<double> conf;
+      std::vector<double> conf, raw_fit;
       for (const auto& d : drawings) {
         try {
           if (d.size() == 1) {
             const ShapeResult r = correct(model, d[0]);
             ++single;
+            raw_fit.push_back(classify_outline(positions(d[0]), true).distance);
             conf.push_back(r.confidence);
             if (known) single_ok += classify_outline(r.points, true).shape == shape_from_name(name);
           } else if (known) {
@@ -126,8 +129,8 @@ int cmd_eval(const Argv& argv) {
       }
       (known ? shape_conf : other_conf[name]).insert((known ? shape_conf : other_conf[name]).end(), conf.begin(),
                                                       conf.end());
-      std::printf("%-9s %6d %7.1f%% %8d %7.1f%% %10.3f\n", name, single, single ? 100.0 * single_ok / single : NAN,
-                  multi, multi ? 100.0 * multi_ok / multi : NAN, median(conf));
+      std::printf("%-9s %6d %7.1f%% %8d %7.1f%% %10.3f %8.4f\n", name, single, single ? 100.0 * single_ok / single : NAN,
+                  multi, multi ? 100.0 * multi_ok / multi : NAN, median(conf), median(raw_fit));
       report["quickdraw"][name] = {{"single", single},
                                    {"single_accuracy", single ? double(single_ok) / single : 0.0},
                                    {"multi", multi},

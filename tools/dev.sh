@@ -2,6 +2,7 @@
 # The project's two commands (see README):
 #   bash tools/dev.sh serve   install what is missing, build, serve the app on http://127.0.0.1:8080
 #   bash tools/dev.sh test    install what is missing, build native + asan + wasm, run every test
+#                             (and each libFuzzer target for FUZZ_SECONDS, default 10)
 # Both are idempotent: packages and builds that are already there are left alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -81,6 +82,8 @@ case "${1:-}" in
     ctest --test-dir build/native --output-on-failure -j2
     log "unit tests under AddressSanitizer + UndefinedBehaviorSanitizer"
     ctest --test-dir build/asan --output-on-failure -j2
+    log "fuzzers, ${FUZZ_SECONDS:-10} s each (longer: bash native_tests/fuzz/run_fuzzers.sh 600)"
+    bash native_tests/fuzz/run_fuzzers.sh "${FUZZ_SECONDS:-10}"
     log "WASM module tests (node)"
     node --test wasm/tests/
     log "real-browser tests (playwright-core + Debian chromium)"
