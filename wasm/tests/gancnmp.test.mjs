@@ -9,7 +9,7 @@ import os from 'node:os';
 import path from 'node:path';
 
 import {
-  MODEL_FILE, NATIVE_CLI, SHAPES, WASM_DIR, extent, loadEngine, makeStroke, nativeAvailable, readModel,
+  MODEL_FILE, NATIVE_CLI, ROOT, SHAPES, WASM_DIR, extent, loadEngine, makeStroke, nativeAvailable, readModel,
   runNative, runNativeWithModel, wasmBuilt,
 } from './helpers.mjs';
 
@@ -278,10 +278,19 @@ describe('shipped model', { skip: noModel }, () => {
   });
 });
 
+// Both builds must come from the same core sources; say so when one is older than them.
+function staleBuilds() {
+  const newest = Math.max(...fs.readdirSync(path.join(ROOT, 'core')).map((f) => fs.statSync(path.join(ROOT, 'core', f)).mtimeMs));
+  const old = [NATIVE_CLI, path.join(WASM_DIR, 'gancnmp_wasm.wasm')].filter((f) => fs.statSync(f).mtimeMs < newest);
+  return old.length ? `built before the latest change in core/ (rebuild): ${old.join(', ')}` : '';
+}
+
 describe('native vs WASM', { skip: noNative }, () => {
   let model;
   before(() => {
     model = engine.loadModel(readModel());
+    const stale = staleBuilds();
+    if (stale) console.log(`# WARNING: ${stale}`);
   });
 
   // Points and sigma within 1e-3 of the stroke's size, confidence within 1e-3, same class.
