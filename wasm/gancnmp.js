@@ -2,7 +2,7 @@
 // Served as web/wasm/gancnmp.js next to gancnmp_wasm.js / gancnmp_wasm.wasm (copied there by
 // the wasm build). The page uses only this file; the embind names behind it are internal.
 //
-//   const engine = await createEngine();            // opts.wasmBinary: the .wasm bytes (node)
+//   const engine = await createEngine();            // opts.wasmBinary: the .wasm bytes (optional)
 //   const model = engine.loadModel(jsonText);       // throws Error(message) on a bad file
 //   const r = model.correct([[x, y, t], ...]);      // or a Float64Array [x, y, t, x, y, t, ...]
 //   // r = { points: [[x, y], ...], sigma: [[sx, sy], ...], confidence, shape, fraction,
@@ -231,7 +231,8 @@ class Engine {
 
 // Loads and instantiates the WASM module. Rejects with Error(message) if it cannot (missing
 // or corrupt .wasm, no WebAssembly SIMD in this browser, ...).
-//   opts.wasmBinary: the .wasm bytes (ArrayBuffer / Uint8Array), e.g. read with fs in node
+//   opts.wasmBinary: the .wasm bytes (ArrayBuffer / Uint8Array); in node, without it, the
+//                    gancnmp_wasm.wasm beside this file is read with fs
 //   opts.locateFile: (name, prefix) => URL of a module file, if not next to this one
 export async function createEngine(opts = {}) {
   if (typeof WebAssembly !== 'object') throw new Error('WebAssembly is not supported here');
@@ -244,6 +245,11 @@ export async function createEngine(opts = {}) {
   if (opts.locateFile) args.locateFile = opts.locateFile;
   let mod;
   try {
+    // node: the module is built for the web (fetch), so read the .wasm beside this file.
+    if (!args.wasmBinary && !args.locateFile && typeof process === 'object' && process.versions?.node) {
+      const { readFile } = await import('node:fs/promises');
+      args.wasmBinary = await readFile(new URL('./gancnmp_wasm.wasm', import.meta.url));
+    }
     mod = await createGanCnmpModule(args);
   } catch (e) {
     throw new Error(`the GAN-CNMP WebAssembly module could not be loaded: ${describe(e)}`);

@@ -356,3 +356,8 @@ describe('native vs WASM', { skip: noNative }, () => {
     });
   });
 });
+
+test('node: createEngine() without wasmBinary reads the .wasm beside gancnmp.js', async () => {
+  const e = await createEngine();
+  assert.equal(e.buildInfo.wasmSimd, true);
+});
