@@ -81,9 +81,11 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
   const double step = kTwoPi / rays;
   std::vector<double> best_r(rays, -1.0);
   Polyline out(M);
+  std::vector<double> angle(K);
+  for (std::size_t i = 0; i < K; ++i) angle[i] = clock_angle(loop[i]);
   for (std::size_t i = 0; i + 1 < K; ++i) {
     const Point2 a = loop[i], b = loop[i + 1];
-    double a0 = clock_angle(a), span = clock_angle(b) - a0;
+    double a0 = angle[i], span = angle[i + 1] - a0;
     span -= kTwoPi * std::round(span / kTwoPi);  // the short way round, in [-pi, pi]
     if (span < 0) a0 += span, span = -span;      // now [a0, a0 + span] clockwise
     const long first = static_cast<long>(std::ceil(a0 / step - 1e-12));

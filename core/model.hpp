@@ -31,6 +31,7 @@ struct TrainingInfo {
   double lr = 1e-3;
   double lr_final = 1e-5;
   double gan_weight = 1.0;
+  double d_lr = 1e-4;  // the discriminator's Adam rate, constant (the paper's); faster kills its ReLUs
   double partial_prob = 0.3;
   int pool_per_class = 1024;
   double max_roughness = 2.0;  // the pool's strokes have roughness U(0, max_roughness)

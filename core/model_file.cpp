@@ -145,7 +145,7 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
   j["training"] = {{"mode", t.mode},           {"steps", t.steps},
                    {"batch", t.batch},         {"seed", t.seed},
                    {"lr", t.lr},               {"lr_final", t.lr_final},
-                   {"gan_weight", t.gan_weight}, {"partial_prob", t.partial_prob},
+                   {"gan_weight", t.gan_weight}, {"d_lr", t.d_lr}, {"partial_prob", t.partial_prob},
                    {"pool_per_class", t.pool_per_class}, {"max_roughness", t.max_roughness},
                    {"wall_seconds", t.wall_seconds}};
   j["weights"] = {{"cnmp", {{"encoder", layers_json(m.cnmp.params, m.cnmp.encoder)},
@@ -183,6 +183,14 @@ LoadedModel model_from_json(const std::string& text) {
   m.config.cnmp.sigma_floor = number(a, "architecture", "sigma_floor", 1e-9, 1.0);
   m.config.max_obs = static_cast<int>(integer(a, "architecture", "max_obs", 1, 1000));
   m.config.half_window = static_cast<int>(integer(a, "architecture", "half_window", 0, 100));
+  // The CNMP has 5 matrices of about hidden x hidden weights, each weight at least two bytes
+  // of JSON ("0,"): refuse a width the file cannot hold before allocating memory for it (a
+  // 1 KB file claiming hidden 2048 would otherwise cost 200 MB and a second).
+  const json& w = field(j, "top level", "weights");
+  const std::size_t h = static_cast<std::size_t>(m.config.cnmp.hidden);
+  if (text.size() / 2 < 5 * h * h)
+    fail("architecture.hidden", std::to_string(h) + " needs more weights than a file of " + std::to_string(text.size()) +
+                                    " bytes can hold");
   m.cnmp = Cnmp<float>(m.config.cnmp);
   expect_widths(field(a, "architecture", "encoder"), "architecture.encoder", widths(m.cnmp.encoder));
   expect_widths(field(a, "architecture", "decoder"), "architecture.decoder", widths(m.cnmp.decoder));
@@ -200,12 +208,13 @@ LoadedModel model_from_json(const std::string& text) {
   m.training.lr = number(t, "training", "lr", 0, 10);
   m.training.lr_final = number(t, "training", "lr_final", 0, 10);
   m.training.gan_weight = number(t, "training", "gan_weight", 0, 1e3);
+  // Added after the first models were trained: optional, with the value they were trained with.
+  m.training.d_lr = t.contains("d_lr") ? number(t, "training", "d_lr", 0, 10) : m.training.lr;
   m.training.partial_prob = number(t, "training", "partial_prob", 0, 1);
   m.training.pool_per_class = static_cast<int>(integer(t, "training", "pool_per_class", 1, 1 << 20));
   m.training.max_roughness = number(t, "training", "max_roughness", 0, 10);
   m.training.wall_seconds = number(t, "training", "wall_seconds", 0, 1e12);
 
-  const json& w = field(j, "top level", "weights");
   const json& c = field(w, "weights", "cnmp");
   read_layers(field(c, "weights.cnmp", "encoder"), "weights.cnmp.encoder", m.cnmp.params, m.cnmp.encoder);
   read_layers(field(c, "weights.cnmp", "decoder"), "weights.cnmp.decoder", m.cnmp.params, m.cnmp.decoder);

@@ -12,7 +12,7 @@ namespace gancnmp {
 namespace {
 
 // How far (in timesteps) a stroke may run ahead of or behind its result when measuring the fit.
-constexpr int kFitWindow = 12;
+constexpr int kFitWindow = 6;
 
 CnmpBatch<float> observation_batch(const std::vector<float>& t, const Polyline& uv, int queries) {
   CnmpBatch<float> batch;

@@ -39,7 +39,8 @@ Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training)
   Rng init_rng(training.seed * 7919 + 1);
   G_.init(init_rng);
   D_.init(init_rng);
-  state_.generator.lr = state_.discriminator.lr = training.lr;
+  state_.generator.lr = training.lr;
+  state_.discriminator.lr = training.d_lr;
 
   // The data pool, deterministic from the seed.
   const int M = config.timesteps;
@@ -100,9 +101,11 @@ void Trainer::sample_batch() {
     }
     batch_.obs_count[b] = n;
     const Polyline& target = targets_[pool_class_[drawings[b]]];
-    const int c = rng_.integer(0, M - 1);
+    // The loops are closed (timestep M-1 is timestep 0), so windows wrap round instead of
+    // being clamped at the ends: the seam at the top is judged like any other stretch.
+    const int c = rng_.integer(0, M - 2);
     for (int k = 0; k < T; ++k) {
-      const int j = std::clamp(c - w + k, 0, M - 1);
+      const int j = ((c - w + k) % (M - 1) + (M - 1)) % (M - 1);
       batch_.query_t(b * T + k, 0) = static_cast<float>(j) / (M - 1);
       target_(b * T + k, 0) = static_cast<float>(target[j].x);
       target_(b * T + k, 1) = static_cast<float>(target[j].y);
@@ -114,7 +117,7 @@ StepLosses Trainer::step() {
   const int T = 2 * config_.half_window + 1;
   const double lr = current_lr();
   state_.generator.lr = lr;
-  state_.discriminator.lr = lr;
+  state_.discriminator.lr = training_.d_lr;
   sample_batch();
   cnmp_forward(G_, batch_, gcache_);
 

@@ -6,7 +6,7 @@
 // One step, as in the paper (and the PyTorch reference in shared/peers):
 //   1. B drawings, n_b ~ U{1..max_obs} observations each (with probability partial_prob taken
 //      from one contiguous stretch of the loop, so that auto-complete is in distribution),
-//      and an 11-step target window per drawing (indices clamped at the ends);
+//      and an 11-step target window per drawing (wrapping round the closed loop);
 //   2. L_rec = Gaussian NLL of the clean target under (mu, sigma);
 //   3. gan mode: D is stepped on L_D (generated means vs real windows), then the generator
 //      on L_rec + gan_weight * L_G through D (D's own gradients from that pass are dropped).

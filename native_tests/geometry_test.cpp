@@ -74,8 +74,8 @@ TEST(Canonical, OvershootPastTheStartIsTrimmed) {
     s.push_back({std::sin(a), std::cos(a)});
   }
   const Polyline t = trim_overshoot(s);
-  EXPECT_LT(t.size(), 205u);
-  EXPECT_GT(t.size(), 195u);
+  EXPECT_NEAR(path_length(t), 2 * M_PI, 0.1);  // one full turn is left
+  EXPECT_LT(distance(t.front(), t.back()), 0.05);
 }
 
 TEST(HumanStrokes, AreNoisyButCloseToTheirTrueShape) {

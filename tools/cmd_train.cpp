@@ -28,6 +28,7 @@ const char* kHelp =
     "  --seed S               random seed: same seed, same model on one machine (default 1)\n"
     "  --lr X                 Adam learning rate at the start (default 1e-3)\n"
     "  --lr-final X           ... cosine-decayed to this at the end (default 1e-5)\n"
+    "  --d-lr X               discriminator learning rate, constant (default 1e-4, the paper's)\n"
     "  --gan-weight X         weight of L_G in the generator loss (default 1)\n"
     "  --partial-prob X       share of batches observing one stretch of the loop (default 0.3)\n"
     "  --pool N               human-like training strokes per class (default 1024)\n"
@@ -51,7 +52,7 @@ std::string format_eta(double seconds) {
 }  // namespace
 
 int cmd_train(const Argv& argv) {
-  const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--gan-weight", "--partial-prob",
+  const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--d-lr", "--gan-weight", "--partial-prob",
                       "--pool", "--max-obs", "--roughness", "--out", "--log", "--checkpoint-every"},
                {"--resume", "--quiet"});
   if (a.help()) {
@@ -72,6 +73,7 @@ int cmd_train(const Argv& argv) {
   info.lr = a.number("--lr", 1e-3, 1e-8, 1.0);
   info.lr_final = a.number("--lr-final", 1e-5, 0.0, 1.0);
   info.gan_weight = a.number("--gan-weight", 1.0, 0.0, 1000.0);
+  info.d_lr = a.number("--d-lr", 1e-4, 0.0, 1.0);
   info.partial_prob = a.number("--partial-prob", 0.3, 0.0, 1.0);
   info.pool_per_class = static_cast<int>(a.integer("--pool", 1024, 1, 100000));
   info.max_roughness = a.number("--roughness", 2.0, 0.0, 10.0);
