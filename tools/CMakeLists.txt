@@ -6,6 +6,9 @@ add_executable(gancnmp
   cmd_eval.cpp
   cmd_bench.cpp
   cmd_figure.cpp
+  cmd_measure.cpp
+  cmd_report.cpp
+  cmd_scaling.cpp
 )
 target_link_libraries(gancnmp PRIVATE gancnmp_core)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)

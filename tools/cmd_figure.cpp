@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "args.hpp"
+#include "measures.hpp"
 #include "commands.hpp"
 #include "model_loader.hpp"
 #include "quickdraw.hpp"
@@ -14,11 +15,12 @@ const char* kHelp =
     "usage: gancnmp figure --model FILE [--compare FILE] --quickdraw DIR --out FILE.svg [--per-class N]\n"
     "  draws the first N single-stroke Quick, Draw! drawings of each class (grey) with the model's\n"
     "  correction (blue; dashed grey when the confidence is below 0.5 and the stroke stays as drawn),\n"
-    "  a second model's in orange with --compare, and a row of multi-stroke drawings corrected as groups\n";
+    "  a second model's in orange with --compare, and a row of multi-stroke drawings corrected as groups\n"
+    "  --complete: auto-complete instead: the first 30/50/70% of each stroke (black) and the completion\n";
 }
 
 int cmd_figure(const Argv& argv) {
-  const Args a(argv, {"--model", "--compare", "--quickdraw", "--out", "--per-class"}, {});
+  const Args a(argv, {"--model", "--compare", "--quickdraw", "--out", "--per-class"}, {"--complete"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -30,6 +32,47 @@ int cmd_figure(const Argv& argv) {
   const Model other = compare ? load_model_file(a.str("--compare")) : model;
   const int per = static_cast<int>(a.integer("--per-class", 8, 1, 50));
   const double cell = 110, label = 90;
+  if (a.has("--complete")) {
+    const std::vector<double> shares = {0.3, 0.5, 0.7};
+    Svg svg(label + per * cell, 30 + 4 * shares.size() * cell);
+    svg.text({8, 20}, "auto-complete, Quick, Draw!: black = part given, light grey = rest as drawn, blue = " +
+                          model.training.mode + (compare ? ", orange = " + other.training.mode : ""), 12);
+    int row = 0;
+    for (ShapeClass c : kAllShapes) {
+      std::vector<Stroke> singles;
+      for (const Drawing& d : read_quickdraw(a.str("--quickdraw") + "/" + shape_name(c) + ".ndjson"))
+        if (d.size() == 1 && static_cast<int>(singles.size()) < per) singles.push_back(d[0]);
+      for (double share : shares) {
+        const double y0 = 30 + row++ * cell;
+        svg.text({6, y0 + cell / 2}, std::string(shape_name(c)) + " " + std::to_string(int(share * 100 + 0.5)) + "%", 12);
+        for (std::size_t k = 0; k < singles.size(); ++k) {
+          const Polyline drawn = positions(singles[k]);
+          const Stroke part = head_of_stroke(singles[k], share);
+          auto completion = [&](const Model& m) {
+            try {
+              return complete(m, part).points;
+            } catch (const InputError&) {
+              return Polyline{};
+            }
+          };
+          const Polyline mine = completion(model), theirs = compare ? completion(other) : Polyline{};
+          Polyline all = drawn;  // the cell holds the stroke and the completions
+          all.insert(all.end(), mine.begin(), mine.end());
+          all.insert(all.end(), theirs.begin(), theirs.end());
+          const CellMap map = fit_cell(all, label + k * cell, y0, cell, 12);
+          svg.polyline(map(drawn), "#dddddd", 2.2);
+          svg.polyline(map(positions(part)), "#222222", 2.2);
+          auto draw = [&](const Polyline& pts, const std::string& colour) {
+            if (!pts.empty()) svg.polyline(map(pts), colour, 1.6, 0.9);
+          };
+          if (compare) draw(theirs, "#e08a1e");
+          draw(mine, "#1f5fd1");
+        }
+      }
+    }
+    write_file_atomic(a.str("--out"), svg.str());
+    return 0;
+  }
 
   struct Row {
     std::string title;

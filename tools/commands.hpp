@@ -15,6 +15,9 @@ int cmd_latent(const Argv& args);
 int cmd_eval(const Argv& args);
 int cmd_bench(const Argv& args);
 int cmd_figure(const Argv& args);
+int cmd_measure(const Argv& args);   // cmd_measure.cpp: every measure of docs/RESULTS.md for one model
+int cmd_report(const Argv& args);    // cmd_report.cpp: measure files -> docs/results tables and figures
+int cmd_scaling(const Argv& args);   // cmd_scaling.cpp: cost vs observations, targets, batch
 
 
 }  // namespace gancnmp::cli

@@ -19,7 +19,10 @@ const char* kUsage =
     "  latent    print the CNMP latent vector of each stroke\n"
     "  eval      measure a model on human-like strokes (and Quick, Draw! files)\n"
     "  bench     training steps/s and auto-correct latency (optionally against PyTorch)\n"
-    "  figure    before/after picture of real strokes (SVG)\n";
+    "  figure    before/after picture of real strokes (SVG)\n"
+    "  measure   every measure of docs/RESULTS.md for one model (JSON)\n"
+    "  report    measure files and training logs -> Markdown tables and SVG figures\n"
+    "  scaling   how inference and training cost grow with observations, targets, batch\n";
 
 }  // namespace
 
@@ -40,6 +43,9 @@ int main(int argc, char** argv) {
     if (cmd == "eval") return cmd_eval(rest);
     if (cmd == "bench") return cmd_bench(rest);
     if (cmd == "figure") return cmd_figure(rest);
+    if (cmd == "measure") return cmd_measure(rest);
+    if (cmd == "report") return cmd_report(rest);
+    if (cmd == "scaling") return cmd_scaling(rest);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::fputs(kUsage, stdout);
       return 0;

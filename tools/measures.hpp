@@ -1,0 +1,106 @@
+// Helpers shared by `gancnmp measure` and `gancnmp report`: statistics, the turning of a
+// polyline, the model-frame decode of a stroke, the ideal shape at a stroke's place and size.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "gancnmp.hpp"
+#include "svg.hpp"
+
+namespace gancnmp::cli {
+
+inline double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+inline double mean(const std::vector<double>& v) {
+  if (v.empty()) return NAN;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / v.size();
+}
+inline double stddev(const std::vector<double>& v) {  // sample sd (n - 1)
+  if (v.size() < 2) return 0;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / (v.size() - 1));
+}
+inline double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1)))];
+}
+
+// Total absolute turning of a closed polyline (last point == first, or closed implicitly), in
+// degrees: 360 for any convex loop, more for wiggles, kinks and loops.
+inline double total_turning_deg(const Polyline& in) {
+  Polyline p;
+  const double eps = 1e-9 * std::max(extent(in), 1e-12);
+  for (const Point2& q : in)
+    if (p.empty() || distance(p.back(), q) > eps) p.push_back(q);
+  if (p.size() > 1 && distance(p.front(), p.back()) <= eps) p.pop_back();
+  const std::size_t n = p.size();
+  if (n < 3) return 0;
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 a = p[(i + n - 1) % n], b = p[i], c = p[(i + 1) % n];
+    double d = std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x);
+    while (d > M_PI) d -= 2 * M_PI;
+    while (d < -M_PI) d += 2 * M_PI;
+    total += std::fabs(d);
+  }
+  return total * 180 / M_PI;
+}
+
+// The turning of an outline at a fixed scale: closed and resampled at 100 equal arc-length
+// steps (1% of its perimeter), so that bunched points and the sampling do not count, only
+// wiggles, kinks and loops at least that long.
+inline double outline_turning_deg(const Polyline& line) { return total_turning_deg(resample_closed(line, 101)); }
+
+// What the network sees and says for a whole stroke, in the model frame (before the result is
+// mapped back and closed): the canonical loop and the decoded mean at all M timesteps.
+struct ModelFrameOutput {
+  CanonicalLoop loop;
+  Polyline mu, sigma;
+};
+inline ModelFrameOutput decode_all(const Model& model, const Stroke& stroke, bool y_down) {
+  validate_stroke(stroke);
+  const int M = model.config.timesteps;
+  ModelFrameOutput o;
+  o.loop = canonicalise_closed(positions(stroke), M, y_down);
+  std::vector<float> t(M);
+  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
+  decode(model, t, o.loop.points, o.mu, o.sigma);
+  return o;
+}
+
+// The ideal shape of class c at a stroke's place and size: the canonical target mapped into the
+// stroke's own frame (its bounding box after overshoot and hooks are trimmed).
+inline Polyline ideal_at_stroke(const Polyline& stroke, ShapeClass c, bool y_down) {
+  const CanonicalLoop loop = canonicalise_closed(stroke, 100, y_down);
+  Polyline out;
+  for (const Point2& p : canonical_target(c, 400)) out.push_back(from_model(loop.frame, p));
+  return out;
+}
+
+// The first `share` of a stroke by arc length.
+inline Stroke head_of_stroke(const Stroke& s, double share) {
+  const Polyline p = positions(s);
+  const double total = path_length(p);
+  Stroke out{s[0]};
+  double acc = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    acc += std::hypot(s[i].x - s[i - 1].x, s[i].y - s[i - 1].y);
+    if (acc > share * total) break;
+    out.push_back(s[i]);
+  }
+  return out;
+}
+
+}  // namespace gancnmp::cli
