@@ -50,6 +50,28 @@ target_compile_options(gancnmp_core PRIVATE
 
 add_executable(gancnmp_wasm adapters.cpp bindings.cpp)
 target_link_libraries(gancnmp_wasm PRIVATE gancnmp_core)
+
+# --- strtod through fast_float: musl's strtod is most of loadModel's time in WASM (~220 of
+# ~250 ms for the shipped model's 84k weights; fast_float: ~8 ms, same values). See
+# compat/fast_strtod.cpp. Needs Debian's libfast-float-dev (header only); off without it.
+option(GANCNMP_WASM_FAST_STRTOD "strtod/strtof via fast_float (libfast-float-dev) in the WASM build" ON)
+find_path(GANCNMP_FAST_FLOAT_DIR fast_float/fast_float.h PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH)
+if(GANCNMP_WASM_FAST_STRTOD AND GANCNMP_FAST_FLOAT_DIR)
+  # A directory holding only a `fast_float` link (as for nlohmann): /usr/include itself must
+  # never shadow Emscripten's sysroot.
+  set(_gancnmp_ff_shim ${CMAKE_BINARY_DIR}/fast_float_shim)
+  file(MAKE_DIRECTORY ${_gancnmp_ff_shim})
+  if(NOT EXISTS ${_gancnmp_ff_shim}/fast_float)
+    file(CREATE_LINK ${GANCNMP_FAST_FLOAT_DIR}/fast_float ${_gancnmp_ff_shim}/fast_float SYMBOLIC)
+  endif()
+  target_sources(gancnmp_wasm PRIVATE compat/fast_strtod.cpp)
+  set_source_files_properties(compat/fast_strtod.cpp PROPERTIES INCLUDE_DIRECTORIES ${_gancnmp_ff_shim})
+  target_link_options(gancnmp_wasm PRIVATE -Wl,--wrap=strtod -Wl,--wrap=strtof)
+  message(STATUS "gancnmp wasm: strtod/strtof via fast_float (${GANCNMP_FAST_FLOAT_DIR})")
+elseif(GANCNMP_WASM_FAST_STRTOD)
+  message(STATUS "gancnmp wasm: no fast_float headers (apt-get install libfast-float-dev): "
+                 "musl strtod, model loading ~220 ms slower")
+endif()
 target_compile_options(gancnmp_wasm PRIVATE -Wall -Wextra)
 set_target_properties(gancnmp_wasm PROPERTIES
   SUFFIX ".js"

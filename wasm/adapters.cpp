@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include <emscripten/emscripten.h>
+
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -148,6 +150,51 @@ val WasmModel::latent(const val& flat, bool y_down) {
   });
 }
 
+val WasmModel::observations(const val& flat, bool y_down) {
+  return guarded([&] {
+    const Stroke stroke = stroke_from_js(flat);
+    validate_stroke(stroke);
+    const int M = model().config.timesteps;
+    const CanonicalLoop c = canonicalise_closed(positions(stroke), M, y_down);
+    obs_.resize(3 * std::size_t(M));
+    for (int j = 0; j < M; ++j) {
+      obs_[3 * j] = static_cast<float>(j) / (M - 1);  // the float times correct() uses
+      obs_[3 * j + 1] = c.points[j].x;
+      obs_[3 * j + 2] = c.points[j].y;
+    }
+    val o = val::object();
+    o.set("obs", val(emscripten::typed_memory_view(obs_.size(), obs_.data())));
+    return o;
+  });
+}
+
+val WasmModel::decode(const val& obs_flat) {
+  return guarded([&] {
+    const std::vector<double> v = doubles_from_js(obs_flat);
+    if (v.empty() || v.size() % 3 != 0) throw InputError("observations must be (t, u, v) triples");
+    const std::size_t n = v.size() / 3;
+    if (n > kMaxStrokePoints) throw InputError("too many observations");
+    std::vector<float> t(n);
+    Polyline uv(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      t[i] = static_cast<float>(v[3 * i]);
+      uv[i] = {v[3 * i + 1], v[3 * i + 2]};
+    }
+    Polyline mu, sigma;
+    gancnmp::decode(model(), t, uv, mu, sigma);
+    points_.resize(2 * mu.size());
+    sigma_.resize(2 * sigma.size());
+    for (std::size_t j = 0; j < mu.size(); ++j) {
+      points_[2 * j] = mu[j].x, points_[2 * j + 1] = mu[j].y;
+      sigma_[2 * j] = sigma[j].x, sigma_[2 * j + 1] = sigma[j].y;
+    }
+    val o = val::object();
+    o.set("mu", val(emscripten::typed_memory_view(points_.size(), points_.data())));
+    o.set("sigma", val(emscripten::typed_memory_view(sigma_.size(), sigma_.data())));
+    return o;
+  });
+}
+
 val continues_group(const val& group_flat, const val& group_counts, const val& next_flat) {
   return guarded([&] {
     const bool v = gancnmp::continues_group(strokes_from_js(group_flat, group_counts), stroke_from_js(next_flat));
@@ -162,6 +209,27 @@ val group_is_closed(const val& group_flat, const val& group_counts) {
     const bool v = gancnmp::group_is_closed(strokes_from_js(group_flat, group_counts));
     val o = val::object();
     o.set("value", v);
+    return o;
+  });
+}
+
+val load_profile(const std::string& json_text) {
+  return guarded([&] {
+    const double t0 = emscripten_get_now();
+    nlohmann::json j = nlohmann::json::parse(json_text);
+    const double t1 = emscripten_get_now();
+    j = nlohmann::json();
+    const double t2 = emscripten_get_now();
+    LoadedModel lm = model_from_json(json_text);
+    const double t3 = emscripten_get_now();
+    prepare(lm.model);
+    const double t4 = emscripten_get_now();
+    val o = val::object();
+    o.set("entry", t0);
+    o.set("jsonParseMs", t1 - t0);
+    o.set("jsonFreeMs", t2 - t1);
+    o.set("modelFromJsonMs", t3 - t2);
+    o.set("prepareMs", t4 - t3);
     return o;
   });
 }

@@ -45,6 +45,15 @@ class WasmModel {
   // {latent: Float32Array view} or {error}.
   emscripten::val latent(const emscripten::val& flat, bool y_down);
 
+  // Diagnostics for benchmarks and cross-checks (web/bench/): the two halves of correct().
+  //   observations: the stroke's canonical observations, {obs: Float64Array view
+  //                 [t0, u0, v0, t1, ...]} (M rows, t_j = j / (M - 1)), exactly what correct()
+  //                 feeds the network;
+  //   decode:       the CNMP on given (t, u, v) observations, all M query times:
+  //                 {mu: Float64Array view [x0, y0, ...], sigma: ...} in the model frame.
+  emscripten::val observations(const emscripten::val& flat, bool y_down);
+  emscripten::val decode(const emscripten::val& obs_flat);
+
  private:
   const Model& model() const;  // throws Error if no model is loaded
   emscripten::val to_js(const ShapeResult& r);
@@ -54,12 +63,19 @@ class WasmModel {
   // Output buffers behind the typed_memory_views handed to JS (valid until the next call).
   std::vector<double> points_, sigma_;
   std::vector<float> latent_;
+  std::vector<double> obs_;
 };
 
 // Model-free grouping rules: {value: bool} or {error: message}.
 emscripten::val continues_group(const emscripten::val& group_flat, const emscripten::val& group_counts,
                                 const emscripten::val& next_flat);
 emscripten::val group_is_closed(const emscripten::val& group_flat, const emscripten::val& group_counts);
+
+// Diagnostics (web/bench/): where loadModel's time goes, by in-WASM timers (ms):
+// {entry (performance.now() on entry, after the string crossed), jsonParseMs (nlohmann
+// parse alone), jsonFreeMs, modelFromJsonMs (the whole core reader, prepare() included),
+// prepareMs (prepare() alone, run again)} or {error}.
+emscripten::val load_profile(const std::string& json_text);
 
 // Build information for the page and the tests: SIMD, exceptions, versions.
 emscripten::val build_info();

@@ -16,9 +16,12 @@ EMSCRIPTEN_BINDINGS(gancnmp) {
       .function("complete", &WasmModel::complete)
       .function("correctGroup", &WasmModel::correct_group)
       .function("completeGroup", &WasmModel::complete_group)
-      .function("latent", &WasmModel::latent);
+      .function("latent", &WasmModel::latent)
+      .function("observations", &WasmModel::observations)  // diagnostics (web/bench/)
+      .function("decode", &WasmModel::decode);
 
   function("continuesGroup", &gancnmp::wasm::continues_group);
   function("groupIsClosed", &gancnmp::wasm::group_is_closed);
   function("buildInfo", &gancnmp::wasm::build_info);
+  function("loadProfile", &gancnmp::wasm::load_profile);  // diagnostics (web/bench/)
 }

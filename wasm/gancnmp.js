@@ -9,6 +9,7 @@
 //   //       closed, fitError }
 //   model.complete(stroke); model.correctGroup([stroke, ...]); model.completeGroup([...]);
 //   model.latent(stroke) -> Float32Array;  model.info -> the file's architecture/training
+//   model.observations(stroke) / model.decode(obs): diagnostics, the halves of correct()
 //   engine.continuesGroup(groupStrokes, stroke) -> bool;  engine.groupIsClosed(strokes) -> bool
 //   model.dispose()
 //
@@ -169,6 +170,21 @@ class Model {
     return unwrap(this.#handle().latent(s, yDown(opts))).latent.slice();
   }
 
+  // Diagnostics (benchmarks, cross-checks with other runtimes; web/bench/): the two halves
+  // of correct(). observations(stroke) -> Float64Array [t0, u0, v0, ...]: the canonical
+  // observations correct() gives the network; decode(obs) -> { mu, sigma }, each a
+  // Float64Array [x0, y0, ...] in the model frame: the CNMP at all M query times.
+  observations(stroke, opts) {
+    const s = packStroke(stroke);
+    return unwrap(this.#handle().observations(s, yDown(opts))).obs.slice();
+  }
+
+  decode(obs) {
+    const o = obs instanceof Float64Array ? obs : Float64Array.from(obs);
+    const r = unwrap(this.#handle().decode(o));
+    return { mu: r.mu.slice(), sigma: r.sigma.slice() };
+  }
+
   get disposed() {
     return !this.#native;
   }
@@ -215,6 +231,23 @@ class Engine {
       info = Object.freeze({});
     }
     return new Model(native, info);
+  }
+
+  // Diagnostics (web/bench/): where loadModel's time goes, in ms. stringInMs: the text
+  // crossing into WASM (UTF-8 copy); jsonParseMs: nlohmann-json alone; modelFromJsonMs: the
+  // core's whole reader (parse + checks + prepare); prepareMs: prepare() alone.
+  loadProfile(jsonText) {
+    const t0 = performance.now();
+    const r = unwrap(this.#mod.loadProfile(jsonText));
+    const totalMs = performance.now() - t0;
+    return {
+      stringInMs: r.entry - t0,
+      jsonParseMs: r.jsonParseMs,
+      jsonFreeMs: r.jsonFreeMs,
+      modelFromJsonMs: r.modelFromJsonMs,
+      prepareMs: r.prepareMs,
+      totalMs,
+    };
   }
 
   continuesGroup(groupStrokes, newStroke) {
