@@ -243,6 +243,12 @@ LoadedModel model_from_json(const std::string& text) {
     out.checkpoint = std::move(s);
   }
   prepare(m);
+  // Weights within the bounds above can still overflow float arithmetic together; a model
+  // whose output for its own clean shapes is not finite would hand NaN to every stroke.
+  for (const Polyline& tpl : m.templates)
+    for (const Point2& p : tpl)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        throw ModelFileError("model file: weights: the network's output is not finite (damaged weights?)");
   return out;
 }
 
