@@ -33,6 +33,7 @@ setup_build_tools() {
     /usr/bin/g++ g++ \
     /usr/include/eigen3/Eigen/Core libeigen3-dev \
     /usr/include/nlohmann/json.hpp nlohmann-json3-dev \
+    /usr/include/fast_float/fast_float.h libfast-float-dev \
     /usr/bin/emcc emscripten \
     /usr/bin/node nodejs
 }
