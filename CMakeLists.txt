@@ -47,6 +47,12 @@ else()
   endif()
 endif()
 
+# GCC 12 reports "may be used uninitialized" inside its own AVX-512 intrinsics headers when
+# Eigen uses them: noise that would bury real warnings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+
 add_subdirectory(core)
 
 if(EMSCRIPTEN)

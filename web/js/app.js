@@ -595,6 +595,7 @@ syncControls();
 $('status').textContent = 'Loading the engine…';
 
 app.ready = (async () => {
+  Engine.prefetch(settings.model);
   try {
     engine = await Engine.create();
   } catch (e) {

@@ -42,6 +42,8 @@ function normalise(r, what) {
   };
 }
 
+let prefetched = null;  // { name, response: Promise<Response> } from Engine.prefetch
+
 export class Engine {
   constructor(wasm) {
     this.wasm = wasm;
@@ -61,13 +63,22 @@ export class Engine {
     return new Engine(await mod.createEngine());
   }
 
+  // Starts downloading a model before the engine exists, so that the two load side by side;
+  // the next loadModel(name) uses it.
+  static prefetch(name) {
+    const spec = MODELS[name];
+    if (spec) prefetched = { name, response: fetch(spec.file, { cache: 'no-cache' }) };
+  }
+
   // Fetches and loads a model; the previous model stays active if this fails.
   async loadModel(name, fetchFn = fetch) {
     const spec = MODELS[name];
     if (!spec) throw new Error(`unknown model "${name}"`);
     let text;
     try {
-      const res = await fetchFn(spec.file, { cache: 'no-cache' });
+      const early = prefetched && prefetched.name === name && fetchFn === fetch ? prefetched.response : null;
+      prefetched = null;
+      const res = await (early || fetchFn(spec.file, { cache: 'no-cache' }));
       if (!res.ok) throw new Error(`HTTP ${res.status}`);
       text = await res.text();
     } catch (e) {
