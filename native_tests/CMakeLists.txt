@@ -9,7 +9,14 @@ add_executable(gancnmp_tests
   bad_input_test.cpp
   grouping_test.cpp
   trained_model_test.cpp
+  limits_test.cpp
+  train_resume_test.cpp
+  fuzz_regression_test.cpp
+  fuzz/targets.cpp
 )
 target_link_libraries(gancnmp_tests PRIVATE gancnmp_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(gancnmp_tests PRIVATE GANCNMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(gancnmp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gancnmp_tests PRIVATE GANCNMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 GANCNMP_CLI="$<TARGET_FILE:gancnmp>")
+add_dependencies(gancnmp_tests gancnmp)  # limits_test and train_resume_test run the CLI
 gtest_discover_tests(gancnmp_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,222 @@
+// Every documented limit (README "Limits") is enforced: just inside it works, just beyond it
+// is refused with a message that names the limit, never a crash, a hang or a huge allocation.
+// The library limits are tested directly, the CLI's (line length, model file size) through
+// the real `gancnmp` binary.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "gancnmp.hpp"
+
+namespace gancnmp {
+namespace {
+
+const Model& untrained_model() {
+  static const Model m = [] {
+    TrainingInfo info;
+    info.steps = 1;
+    info.pool_per_class = 1;
+    return Trainer(ModelConfig{}, info).snapshot();
+  }();
+  return m;
+}
+
+// Runs f, which must throw an Error whose message contains `part`.
+template <class F> void expect_refused(F&& f, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "accepted input that should be refused with '" << part << "'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+Stroke circle(std::size_t n, double r = 50, double t0 = NAN) {
+  Stroke s(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 6.283185307179586 * static_cast<double>(i) / static_cast<double>(n);
+    s[i] = {r * std::sin(a), -r * std::cos(a), std::isnan(t0) ? NAN : t0 + static_cast<double>(i)};
+  }
+  return s;
+}
+
+std::string points_json(std::size_t n) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < n; ++i) s += (i ? ",[" : "[") + std::to_string(i % 97) + "," + std::to_string(i % 89) + "]";
+  return s + "]";
+}
+
+TEST(Limits, TheNumbersAreTheDocumentedOnes) {
+  // README "Limits"; change both together.
+  EXPECT_EQ(kMaxStrokePoints, 100000u);
+  EXPECT_EQ(kMaxGroupStrokes, 256u);
+  EXPECT_EQ(kMaxLineBytes, 16u << 20);
+  EXPECT_EQ(kMaxCoordinate, 1e7);
+  EXPECT_EQ(kMaxModelFileBytes, 64u << 20);
+}
+
+TEST(Limits, PointsInOneStroke) {
+  EXPECT_EQ(parse_stroke_request("{\"points\": " + points_json(kMaxStrokePoints) + "}").strokes[0].size(),
+            kMaxStrokePoints);
+  expect_refused([] { parse_stroke_request("{\"points\": " + points_json(kMaxStrokePoints + 1) + "}"); },
+                 "has 100001 points; the limit is 100000");
+  expect_refused([] { correct(untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
+  expect_refused([] { complete(untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
+  expect_refused([] { latent(untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
+}
+
+TEST(Limits, PointsInOneGroup) {
+  // Each stroke is fine, together they are too many.
+  const std::vector<Stroke> group = {circle(60000), circle(40001, 60)};
+  expect_refused([&] { correct_group(untrained_model(), group); }, "group has 100001 points; the limit is 100000");
+  expect_refused([&] { complete_group(untrained_model(), group); }, "the limit is 100000");
+  expect_refused([&] { join_strokes(group); }, "the limit is 100000");
+}
+
+TEST(Limits, StrokesInOneGroupAndInOneDrawing) {
+  std::vector<Stroke> strokes;
+  for (std::size_t i = 0; i <= kMaxGroupStrokes; ++i) strokes.push_back({{double(i), 0, NAN}, {double(i), 1, NAN}});
+  expect_refused([&] { correct_group(untrained_model(), strokes); }, "group has 257 strokes; the limit is 256");
+  expect_refused([&] { complete_group(untrained_model(), strokes); }, "the limit is 256");
+  EXPECT_NO_THROW(group_strokes(strokes));  // a drawing may hold more strokes than one shape
+
+  std::vector<Stroke> drawing;
+  for (std::size_t i = 0; i <= 4 * kMaxGroupStrokes; ++i) drawing.push_back({{10.0 * i, 0, NAN}, {10.0 * i, 1, NAN}});
+  expect_refused([&] { group_strokes(drawing); }, "drawing has 1025 strokes; the limit is 1024");
+
+  // A request line: up to a drawing's worth of strokes (for `gancnmp group`).
+  auto line = [](std::size_t n) {
+    std::string s = "{\"strokes\": [";
+    for (std::size_t i = 0; i < n; ++i) s += std::string(i ? "," : "") + "[[" + std::to_string(i) + ",0],[0,1]]";
+    return s + "]}";
+  };
+  EXPECT_EQ(parse_stroke_request(line(4 * kMaxGroupStrokes)).strokes.size(), 4 * kMaxGroupStrokes);
+  expect_refused([&] { parse_stroke_request(line(4 * kMaxGroupStrokes + 1)); },
+                 "\"strokes\" has 1025 strokes; the limit is 1024");
+}
+
+TEST(Limits, LongestInputLine) {
+  std::string line = "{\"points\": [[0, 0], [1, 1]]}";
+  line.resize(kMaxLineBytes, ' ');  // JSON allows trailing white space
+  EXPECT_NO_THROW(parse_stroke_request(line));
+  line.push_back(' ');
+  expect_refused([&] { parse_stroke_request(line); }, "input line is 16777217 bytes; the limit is 16777216");
+}
+
+TEST(Limits, Coordinates) {
+  for (double big : {kMaxCoordinate, -kMaxCoordinate}) {
+    const Stroke ok = {{0, 0, NAN}, {big, 0, NAN}, {0, big, NAN}};
+    EXPECT_NO_THROW(correct(untrained_model(), ok)) << big;
+  }
+  for (double bad : {std::nextafter(kMaxCoordinate, INFINITY), -1.5e7, 1e300, double(NAN), double(INFINITY),
+                     -double(INFINITY)}) {
+    const Stroke s = {{0, 0, NAN}, {bad, 0, NAN}, {0, 5, NAN}};
+    const Stroke sy = {{0, 0, NAN}, {5, 0, NAN}, {0, bad, NAN}};
+    const char* part = std::isfinite(bad) ? "out of range" : "not a finite number";
+    for (const Stroke& x : {s, sy}) {
+      expect_refused([&] { correct(untrained_model(), x); }, part);
+      expect_refused([&] { complete(untrained_model(), x); }, part);
+      expect_refused([&] { correct_group(untrained_model(), {circle(20), x}); }, "within +-1e7");
+      expect_refused([&] { group_strokes({circle(20), x}); }, "within +-1e7");
+    }
+  }
+}
+
+TEST(Limits, Times) {
+  expect_refused([] { correct(untrained_model(), {{0, 0, 0}, {5, 0, INFINITY}, {0, 5, 9}}); }, "infinite time");
+  expect_refused([] { correct(untrained_model(), {{0, 0, 5}, {5, 0, 4}, {0, 5, 9}}); }, "earlier than the point before");
+  // NaN (unknown) times are allowed anywhere and do not break the order of the others.
+  EXPECT_NO_THROW(correct(untrained_model(), {{0, 0, 5}, {5, 0, NAN}, {0, 5, 9}}));
+  // In a group too: each stroke's times must be finite and not decreasing.
+  expect_refused([] { correct_group(untrained_model(), {circle(20, 50, 0), {{0, 0, 5}, {5, 0, 4}}}); },
+                 "earlier than the point before");
+  expect_refused([] { group_strokes({circle(20, 50, 0), {{0, 0, 5}, {5, 0, -INFINITY}}}); }, "infinite time");
+}
+
+TEST(Limits, LargestModelFile) {
+  std::string text(kMaxModelFileBytes + 1, ' ');
+  expect_refused([&] { model_from_json(text); }, "too large (67108865 bytes; the limit is 67108864)");
+}
+
+TEST(Limits, ModelFileCannotClaimMoreWeightsThanItHolds) {
+  // Found by fuzz_model_file: a 1.4 KB file saying hidden 2048 made the loader allocate
+  // ~200 MB before it noticed the weights were missing.
+  std::ifstream in(std::string(GANCNMP_SOURCE_DIR) + "/native_tests/fuzz/regressions/model_file/hidden_2048_in_1kb.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_LT(text.size(), 4096u);
+  expect_refused([&] { model_from_json(text); }, "architecture.hidden: 2048 needs more weights than a file of");
+}
+
+// ---- the CLI ----
+
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    std::string t = (std::filesystem::temp_directory_path() / "gancnmp-limits-XXXXXX").string();
+    path = ::mkdtemp(t.data());
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs the CLI with stdin from `in_file`; stdout and stderr are captured.
+CliRun run_cli(const std::string& args, const std::filesystem::path& dir, const std::string& in_file) {
+  const std::string cmd = std::string("'") + GANCNMP_CLI + "' " + args + " < '" + in_file + "' > '" +
+                          (dir / "out.txt").string() + "' 2> '" + (dir / "err.txt").string() + "'";
+  CliRun r;
+  const int s = std::system(cmd.c_str());
+  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  r.out = slurp(dir / "out.txt");
+  r.err = slurp(dir / "err.txt");
+  return r;
+}
+
+TEST(Limits, CliRefusesAnOverlongLineAndGoesOn) {
+  TempDir d;
+  const std::string model = (d.path / "m.json").string();
+  std::ofstream(model) << model_to_json(untrained_model());
+  const std::string in = (d.path / "in.jsonl").string();
+  {
+    std::ofstream f(in);
+    f << std::string(kMaxLineBytes + 10, ' ') << "\n";
+    f << "{\"points\": [[10, 10], [60, 12], [62, 60], [12, 58], [10, 12]]}\n";
+  }
+  const CliRun r = run_cli("correct --model '" + model + "'", d.path, in);
+  EXPECT_EQ(r.status, 1) << r.err;  // one line failed
+  const auto nl = r.out.find('\n');
+  ASSERT_NE(nl, std::string::npos) << r.out;
+  EXPECT_NE(r.out.substr(0, nl).find("longer than the limit of 16777216 bytes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"points\"", nl), std::string::npos) << "the next line was not answered: " << r.out;
+}
+
+TEST(Limits, CliRefusesAnOversizedModelFile) {
+  TempDir d;
+  const std::filesystem::path model = d.path / "big.json";
+  std::ofstream(model).close();
+  std::filesystem::resize_file(model, kMaxModelFileBytes + 1);  // sparse: no real disk use
+  const std::string in = (d.path / "in.jsonl").string();
+  std::ofstream(in).close();
+  const CliRun r = run_cli("correct --model '" + model.string() + "'", d.path, in);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("is too large (67108865 bytes; the limit is 67108864)"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace gancnmp
