@@ -379,6 +379,9 @@ test('Tab accepts the dashed completion of a partial stroke', async () => {
   const page = await openApp(browser, server.url);
   const part = sloppy('circle', 420, 320, 220, { rand, start: 0.1, from: 0, to: 0.7, n: 90 });
   await drawStroke(page, part, { release: false });
+  // The ghost follows the pen frame by frame: let it catch up with the last point (a loaded
+  // machine may still show the ghost of an earlier, shorter part of the stroke).
+  await page.waitForTimeout(400);
   await page.waitForFunction(() => window.app.state.ghost !== null, null, { timeout: 2000 });
   const ghost = await page.evaluate(() => window.app.state.ghost);
   assert.ok(ghost.fraction > 0.3 && ghost.fraction < 0.97, `fraction ${ghost.fraction}`);
