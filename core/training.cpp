@@ -155,6 +155,14 @@ StepLosses Trainer::step() {
   return losses;
 }
 
+Model untrained_model(std::uint64_t seed) {
+  TrainingInfo info;
+  info.steps = 1;
+  info.seed = seed;
+  info.pool_per_class = 1;
+  return Trainer(ModelConfig{}, info).snapshot();
+}
+
 Model Trainer::snapshot() const {
   Model m;
   m.config = config_;

@@ -70,6 +70,10 @@ class Trainer {
   DiscriminatorCache<float> dcache_;
 };
 
+// A model with freshly initialised (untrained) weights, e.g. for tests, fuzzers and
+// benchmarks that need a model of the right shape but not a good one.
+Model untrained_model(std::uint64_t seed = 1);
+
 // Windows [B*T, 2] -> discriminator input [B, 2*T] as [x0, y0, x1, y1, ...].
 Mat<float> to_windows(const Mat<float>& points, int T);
 

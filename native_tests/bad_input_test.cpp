@@ -11,20 +11,15 @@
 namespace gancnmp {
 namespace {
 
-const Model& untrained_model() {
-  static const Model m = [] {
-    TrainingInfo info;
-    info.steps = 1;
-    info.pool_per_class = 1;
-    return Trainer(ModelConfig{}, info).snapshot();
-  }();
+const Model& cached_untrained_model() {
+  static const Model m = untrained_model(1);
   return m;
 }
 
 void expect_error(const Stroke& s, const char* part) {
   for (auto op : {&correct, &complete}) {
     try {
-      op(untrained_model(), s, {});
+      op(cached_untrained_model(), s, {});
       ADD_FAILURE() << "accepted a stroke that should fail with '" << part << "'";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
@@ -59,7 +54,7 @@ TEST(BadStrokes, OddButValidStrokesGiveFiniteResults) {
     for (auto op : {&correct, &complete}) {
       ShapeResult r;
       try {
-        r = op(untrained_model(), s, {});
+        r = op(cached_untrained_model(), s, {});
       } catch (const InputError&) {
         continue;  // a clear refusal is fine too
       }
@@ -76,7 +71,7 @@ TEST(BadStrokes, OddButValidStrokesGiveFiniteResults) {
 TEST(BadStrokes, LinesAndDotsAreNotForcedIntoShapes) {
   Stroke line;
   for (int i = 0; i < 50; ++i) line.push_back({10.0 + 4 * i, 20.0 + 0.1 * (i % 3), NAN});
-  EXPECT_EQ(correct(untrained_model(), line).confidence, 0.0);
+  EXPECT_EQ(correct(cached_untrained_model(), line).confidence, 0.0);
 }
 
 TEST(StrokeJson, ParsesBothFormsAndNamesWhatIsWrong) {

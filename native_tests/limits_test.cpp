@@ -20,13 +20,8 @@
 namespace gancnmp {
 namespace {
 
-const Model& untrained_model() {
-  static const Model m = [] {
-    TrainingInfo info;
-    info.steps = 1;
-    info.pool_per_class = 1;
-    return Trainer(ModelConfig{}, info).snapshot();
-  }();
+const Model& cached_untrained_model() {
+  static const Model m = untrained_model(1);
   return m;
 }
 
@@ -69,24 +64,24 @@ TEST(Limits, PointsInOneStroke) {
             kMaxStrokePoints);
   expect_refused([] { parse_stroke_request("{\"points\": " + points_json(kMaxStrokePoints + 1) + "}"); },
                  "has 100001 points; the limit is 100000");
-  expect_refused([] { correct(untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
-  expect_refused([] { complete(untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
-  expect_refused([] { latent(untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
+  expect_refused([] { correct(cached_untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
+  expect_refused([] { complete(cached_untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
+  expect_refused([] { latent(cached_untrained_model(), circle(kMaxStrokePoints + 1)); }, "the limit is 100000");
 }
 
 TEST(Limits, PointsInOneGroup) {
   // Each stroke is fine, together they are too many.
   const std::vector<Stroke> group = {circle(60000), circle(40001, 60)};
-  expect_refused([&] { correct_group(untrained_model(), group); }, "group has 100001 points; the limit is 100000");
-  expect_refused([&] { complete_group(untrained_model(), group); }, "the limit is 100000");
+  expect_refused([&] { correct_group(cached_untrained_model(), group); }, "group has 100001 points; the limit is 100000");
+  expect_refused([&] { complete_group(cached_untrained_model(), group); }, "the limit is 100000");
   expect_refused([&] { join_strokes(group); }, "the limit is 100000");
 }
 
 TEST(Limits, StrokesInOneGroupAndInOneDrawing) {
   std::vector<Stroke> strokes;
   for (std::size_t i = 0; i <= kMaxGroupStrokes; ++i) strokes.push_back({{double(i), 0, NAN}, {double(i), 1, NAN}});
-  expect_refused([&] { correct_group(untrained_model(), strokes); }, "group has 257 strokes; the limit is 256");
-  expect_refused([&] { complete_group(untrained_model(), strokes); }, "the limit is 256");
+  expect_refused([&] { correct_group(cached_untrained_model(), strokes); }, "group has 257 strokes; the limit is 256");
+  expect_refused([&] { complete_group(cached_untrained_model(), strokes); }, "the limit is 256");
   EXPECT_NO_THROW(group_strokes(strokes));  // a drawing may hold more strokes than one shape
 
   std::vector<Stroke> drawing;
@@ -115,7 +110,7 @@ TEST(Limits, LongestInputLine) {
 TEST(Limits, Coordinates) {
   for (double big : {kMaxCoordinate, -kMaxCoordinate}) {
     const Stroke ok = {{0, 0, NAN}, {big, 0, NAN}, {0, big, NAN}};
-    EXPECT_NO_THROW(correct(untrained_model(), ok)) << big;
+    EXPECT_NO_THROW(correct(cached_untrained_model(), ok)) << big;
   }
   for (double bad : {std::nextafter(kMaxCoordinate, INFINITY), -1.5e7, 1e300, double(NAN), double(INFINITY),
                      -double(INFINITY)}) {
@@ -123,21 +118,21 @@ TEST(Limits, Coordinates) {
     const Stroke sy = {{0, 0, NAN}, {5, 0, NAN}, {0, bad, NAN}};
     const char* part = std::isfinite(bad) ? "out of range" : "not a finite number";
     for (const Stroke& x : {s, sy}) {
-      expect_refused([&] { correct(untrained_model(), x); }, part);
-      expect_refused([&] { complete(untrained_model(), x); }, part);
-      expect_refused([&] { correct_group(untrained_model(), {circle(20), x}); }, "within +-1e7");
+      expect_refused([&] { correct(cached_untrained_model(), x); }, part);
+      expect_refused([&] { complete(cached_untrained_model(), x); }, part);
+      expect_refused([&] { correct_group(cached_untrained_model(), {circle(20), x}); }, "within +-1e7");
       expect_refused([&] { group_strokes({circle(20), x}); }, "within +-1e7");
     }
   }
 }
 
 TEST(Limits, Times) {
-  expect_refused([] { correct(untrained_model(), {{0, 0, 0}, {5, 0, INFINITY}, {0, 5, 9}}); }, "infinite time");
-  expect_refused([] { correct(untrained_model(), {{0, 0, 5}, {5, 0, 4}, {0, 5, 9}}); }, "earlier than the point before");
+  expect_refused([] { correct(cached_untrained_model(), {{0, 0, 0}, {5, 0, INFINITY}, {0, 5, 9}}); }, "infinite time");
+  expect_refused([] { correct(cached_untrained_model(), {{0, 0, 5}, {5, 0, 4}, {0, 5, 9}}); }, "earlier than the point before");
   // NaN (unknown) times are allowed anywhere and do not break the order of the others.
-  EXPECT_NO_THROW(correct(untrained_model(), {{0, 0, 5}, {5, 0, NAN}, {0, 5, 9}}));
+  EXPECT_NO_THROW(correct(cached_untrained_model(), {{0, 0, 5}, {5, 0, NAN}, {0, 5, 9}}));
   // In a group too: each stroke's times must be finite and not decreasing.
-  expect_refused([] { correct_group(untrained_model(), {circle(20, 50, 0), {{0, 0, 5}, {5, 0, 4}}}); },
+  expect_refused([] { correct_group(cached_untrained_model(), {circle(20, 50, 0), {{0, 0, 5}, {5, 0, 4}}}); },
                  "earlier than the point before");
   expect_refused([] { group_strokes({circle(20, 50, 0), {{0, 0, 5}, {5, 0, -INFINITY}}}); }, "infinite time");
 }
@@ -191,7 +186,7 @@ CliRun run_cli(const std::string& args, const std::filesystem::path& dir, const 
 TEST(Limits, CliRefusesAnOverlongLineAndGoesOn) {
   TempDir d;
   const std::string model = (d.path / "m.json").string();
-  std::ofstream(model) << model_to_json(untrained_model());
+  std::ofstream(model) << model_to_json(cached_untrained_model());
   const std::string in = (d.path / "in.jsonl").string();
   {
     std::ofstream f(in);

@@ -99,10 +99,7 @@ TEST_P(ShippedModel, IsMoreConfidentAboutShapesThanAboutZigzagsAndLines) {
 }
 
 TEST_P(ShippedModel, BeatsAnUntrainedNetwork) {
-  TrainingInfo info;
-  info.steps = 1;
-  info.pool_per_class = 1;
-  const Model untrained = Trainer(ModelConfig{}, info).snapshot();
+  const Model untrained = untrained_model();
   Rng rng(3);
   double err_trained = 0, err_untrained = 0;
   for (int i = 0; i < 20; ++i) {

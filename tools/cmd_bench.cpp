@@ -68,10 +68,7 @@ int cmd_bench(const Argv& argv) {
   const double gan = train_rate("gan", steps), cnmp = train_rate("cnmp", steps);
   std::printf("training steps/s (batch 32, 1 thread): gan-cnmp %.1f  cnmp %.1f\n", gan, cnmp);
 
-  TrainingInfo info;
-  info.steps = 1;
-  info.pool_per_class = 1;
-  const Model model = Trainer(ModelConfig{}, info).snapshot();
+  const Model model = untrained_model();
   Rng rng(5);
   const Stroke stroke = [&] {
     Stroke s = human_like_stroke(ShapeClass::square, rng).stroke;

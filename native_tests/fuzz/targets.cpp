@@ -13,12 +13,7 @@ namespace {
 // The model of the entry-point fuzzers: untrained (one snapshot of a tiny Trainer), built
 // once. Its weights are random, which is fine: the fuzzers look for crashes, not shapes.
 const Model& model() {
-  static const Model m = [] {
-    TrainingInfo info;
-    info.steps = 1;
-    info.pool_per_class = 1;
-    return Trainer(ModelConfig{}, info).snapshot();
-  }();
+  static const Model m = untrained_model();
   return m;
 }
 
