@@ -69,6 +69,10 @@ void decode(const Model& model, const std::vector<float>& t, const Polyline& uv,
   const CnmpBatch<float> batch = observation_batch(t, uv, M);
   CnmpCache<float> cache;
   cnmp_forward(model.cnmp, batch, cache);
+  // Loading checks that a model's outputs for its own shapes are finite; any other input
+  // stays in the model frame, but never hand NaN to a user.
+  if (!cache.mu.allFinite() || !cache.sigma.allFinite())
+    throw Error("the model gave a result that is not a finite number for this stroke");
   mu.resize(M);
   sigma.resize(M);
   for (int j = 0; j < M; ++j) {
