@@ -135,9 +135,36 @@ void range_of(const std::vector<double>& v, double& lo, double& hi) {
 }  // namespace
 
 int cmd_report(const Argv& argv) {
-  const Args a(argv, {"--dir", "--out"}, {});
+  const Args a(argv, {"--dir", "--out", "--browser"}, {});
   if (a.help()) {
     std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (a.has("--browser")) {  // summary of the wasm/ browser benchmark's JSON, Markdown on stdout
+    const json b = json::parse(read_file(a.str("--browser"), 1 << 26));
+    auto num = [&](const std::string& p, double scale = 1, int dec = 2) {
+      const json::json_pointer ptr(p);
+      if (!b.contains(ptr) || !b.at(ptr).is_number()) return std::string("–");
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*f", dec, b.at(ptr).get<double>() * scale);
+      return std::string(buf);
+    };
+    auto str = [&](const std::string& p) {
+      const json::json_pointer ptr(p);
+      return b.contains(ptr) ? (b.at(ptr).is_string() ? b.at(ptr).get<std::string>() : b.at(ptr).dump()) : std::string("–");
+    };
+    std::string md = "Measured " + str("/when") + " in " + str("/browser/userAgent") + " (load average " + str("/machine/loadavg") +
+                     ").\n\n| what | median | p90 |\n|---|---:|---:|\n";
+    md += "| auto-correct, WASM, 100-point stroke, JS in/out (ms) | " + num("/correct/median", 1, 3) + " | " + num("/correct/p90", 1, 3) + " |\n";
+    md += "| the same network in TF.js " + str("/tfjs/backend/version") + " (" + str("/tfjs/backend/backend") + " backend) (ms) | " +
+          num("/tfjs/median", 1, 3) + " | " + num("/tfjs/p90", 1, 3) + " |\n";
+    md += "| pen-up to corrected shape on the page (ms) | " + num("/penUp/latencyMs/median", 1, 1) + " | " + num("/penUp/latencyMs/p90", 1, 1) + " |\n";
+    md += "| page ready, cold (ms) | " + num("/load/app/cold/readyMs/median", 1, 0) + " | " + num("/load/app/cold/readyMs/p90", 1, 0) + " |\n";
+    md += "| page ready, warm (ms) | " + num("/load/app/warm/readyMs/median", 1, 0) + " | " + num("/load/app/warm/readyMs/p90", 1, 0) + " |\n";
+    md += "\nTF.js / WASM time ratio: " + num("/ratios/tfjsOverWasmCorrect", 1, 2) + "x (whole auto-correct), " +
+          num("/ratios/tfjsOverWasmNetwork", 1, 2) + "x (network only). Sizes: WASM module " + num("/wasm/wasmBytes", 1e-3, 0) +
+          " kB, JS wrapper " + num("/wasm/jsBytes", 1e-3, 0) + " kB, model " + num("/load/modelBytes", 1e-3, 0) + " kB (JSON).\n";
+    std::fputs(md.c_str(), stdout);
     return 0;
   }
   for (const char* k : {"--dir", "--out"})
@@ -319,8 +346,8 @@ int cmd_report(const Argv& argv) {
       draw_legend(svg, {rec.x0 + rec.w - 150, rec.y0 + 16}, {{"GAN-CNMP", kGan}, {"CNMP", kCnmp}, {"seed 1", "#555"},
                                                                {"seed 2", "#555", "6,3"}, {"seed 3", "#555", "2,2"}});
       draw_legend(svg, {adv.x0 + adv.w - 170, adv.y0 + 16}, {{"L_D (discriminator)", "#6a3d9a"}, {"L_G (generator)", "#33a02c"}});
-      svg.text({20, 390}, "Mean over each 100 steps, from the training CSV logs. ln 2 = 0.693 is the loss of a discriminator that "
-                          "cannot tell real from generated.", 11);
+      svg.text({20, 390}, "Mean over each 100 steps, from the training CSV logs. Grey line: ln 2 = 0.693. L_G = ln 2 and L_D = 2 ln 2 = 1.386 "
+                          "(real + generated terms) mean the discriminator is at chance.", 11);
       svg.line({adv.x0, adv.py(std::log(2.0))}, {adv.x0 + adv.w, adv.py(std::log(2.0))}, "#999", 0.8);
       write_file_atomic(out + "/loss_curves.svg", svg.str());
     }
@@ -470,8 +497,8 @@ int cmd_report(const Argv& argv) {
       svg.text({x + 8, y}, shape_name(static_cast<ShapeClass>(c)), 11);
       x += 80;
     }
-    svg.marker({x + 10, y - 4}, "o", 2.5, "#555", 0.5), svg.text({x + 18, y}, "human-like training-like strokes", 11), x += 210;
-    svg.marker({x + 10, y - 4}, "^", 5, "#555"), svg.text({x + 18, y}, "paper's 40 shapes", 11), x += 130;
+    svg.marker({x + 10, y - 4}, "o", 2.5, "#555", 0.5), svg.text({x + 18, y}, "human-like strokes (PCA fit)", 11), x += 190;
+    svg.marker({x + 10, y - 4}, "^", 5, "#555"), svg.text({x + 18, y}, "paper's 40 shapes (sizes coincide)", 11), x += 200;
     svg.marker({x + 10, y - 4}, "x", 3.5, "#555"), svg.text({x + 18, y}, "Quick, Draw! strokes (projected)", 11);
     write_file_atomic(out + "/latent_pca.svg", svg.str());
   }

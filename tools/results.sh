@@ -44,6 +44,7 @@ cmake --build build/native --target gancnmp -j2 >/dev/null
 mkdir -p "$DIR" "$OUT"
 # Our own copy: others may rebuild build/native while we run.
 cp build/native/tools/gancnmp "$DIR/gancnmp"
+COMMIT="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- core tools 2>/dev/null || echo ' + uncommitted changes in core/ or tools/')"
 G=$ROOT/$DIR/gancnmp
 
 # --- a tiny job pool: at most $JOBS commands at once
@@ -132,11 +133,9 @@ if [ $BENCH = 1 ]; then
     echo "## Browser (WASM)"
     echo
     if [ -f build/results/browser_bench.json ]; then
-      echo "From \`build/results/browser_bench.json\` (written by the wasm/ benchmark):"
+      echo "Summary of \`build/results/browser_bench.json\` (written by the wasm/ browser benchmark, not by this script):"
       echo
-      echo '```json'
-      cat build/results/browser_bench.json
-      echo '```'
+      "$G" report --browser build/results/browser_bench.json
     else
       echo "Not measured in this run. The WASM latency benchmark lives in \`wasm/\` (owned by the WASM engineer);"
       echo "save its JSON output as \`build/results/browser_bench.json\` and rerun this script to include it here."
@@ -148,8 +147,8 @@ fi
 {
   echo "# Run"
   echo
-  echo "- command: \`bash tools/results.sh$([ $QUICK = 1 ] && echo ' --quick')\`"
-  echo "- commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes in the tree)')"
+  echo "- command: \`bash tools/results.sh$([ $QUICK = 1 ] && echo ' --quick')$([ $BENCH = 0 ] && echo ' --no-bench')\`"
+  echo "- commit the tool was built from: $COMMIT"
   echo "- date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo "- budget: $STEPS training steps per model, batch 32; $N human-like strokes per class and roughness"
   echo "- models: $DIR (reused when present); headline figure from $HEAD_NOTE"
