@@ -614,3 +614,4 @@ app.ready = (async () => {
 
 // Exposed for tests and the console; the UI does not use these.
 Object.assign(app, { drawing, settings, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting });
+Object.defineProperty(app, 'engine', { get: () => engine }); // tests simulate a crashed module through it

@@ -219,6 +219,28 @@ test('the drawing survives a reload', async () => {
   await page.close();
 });
 
+test('a crash of the WASM module mid-session shows a message, keeps the drawing, and a reload restores it', async () => {
+  const page = await openApp(browser, server.url);
+  await drawStroke(page, sloppy('square', 300, 300, 160, { rand }));
+  assert.equal(shapes(await settled(page)).length, 1);
+  // What an aborted module does: every later call into it throws.
+  await page.evaluate(() => {
+    const m = window.app.engine.model;
+    for (const k of ['correct', 'correctGroup', 'complete'])
+      m[k] = () => { throw new WebAssembly.RuntimeError('unreachable executed'); };
+  });
+  await drawStroke(page, sloppy('circle', 650, 300, 160, { rand }));
+  const items = await settled(page);
+  assert.match(await page.locator('#status').textContent(), /not corrected \(unreachable executed\); kept as drawn/i);
+  assert.deepEqual(items.map((i) => i.kind), ['shape', 'raw'], 'the shape stays and the new stroke is kept as drawn');
+  await page.waitForFunction((n) => (JSON.parse(localStorage.getItem('gancnmp.scene.v1') || '{}').items || []).length === n, items.length, { timeout: 5000 });
+  await page.reload();
+  await page.evaluate(() => window.app.ready);
+  const again = await page.evaluate(() => window.app.state.items);
+  assert.deepEqual(again.map((i) => [i.kind, i.points]), items.map((i) => [i.kind, i.points]), 'a reload brings both back');
+  await page.close();
+});
+
 test('a full localStorage shows a message and drawing goes on', async () => {
   const page = await openApp(browser, server.url, {
     setup: (p) => p.addInitScript(() => {
