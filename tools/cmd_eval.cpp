@@ -10,6 +10,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "measures.hpp"
 #include "model_loader.hpp"
 #include "quickdraw.hpp"
 
@@ -25,32 +26,6 @@ const char* kHelp =
     "    complete: class accuracy from the first 50-80% of each stroke\n"
     "  --quickdraw DIR: the same on real single-stroke drawings (*.ndjson), grouped multi-stroke\n"
     "    ones, and how well the confidence rejects lines, zigzags and stars\n";
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1)))];
-}
-
-// The first `share` of a stroke by arc length.
-Stroke head(const Stroke& s, double share) {
-  const Polyline p = positions(s);
-  const double total = path_length(p);
-  Stroke out{s[0]};
-  double acc = 0;
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    acc += std::hypot(s[i].x - s[i - 1].x, s[i].y - s[i - 1].y);
-    if (acc > share * total) break;
-    out.push_back(s[i]);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -83,7 +58,7 @@ int cmd_eval(const Argv& argv) {
       err_raw.push_back(shape_error(positions(h.stroke), h.truth));
       raw_fit.push_back(classify_outline(positions(h.stroke), true).distance);
       conf.push_back(r.confidence);
-      const ShapeResult cr = complete(model, head(h.stroke, rng.uniform(0.5, 0.8)));
+      const ShapeResult cr = complete(model, head_of_stroke(h.stroke, rng.uniform(0.5, 0.8)));
       cok += classify_outline(cr.points, true).shape == c;
     }
     total_ok += ok, total_cok += cok;
