@@ -93,7 +93,7 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
     for (long k = first; k <= last; ++k) {
       const int ray = static_cast<int>(((k % rays) + rays) % rays);
       const Point2 hit = ray_hit(a, b, ray * step);
-      const double r = std::hypot(hit.x, hit.y);
+      const double r = std::sqrt(hit.x * hit.x + hit.y * hit.y);
       if (r > best_r[ray]) best_r[ray] = r, out[ray] = hit;
     }
   }

@@ -47,7 +47,12 @@ Polyline positions(const Stroke& stroke) {
   return out;
 }
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+// sqrt of the sum of squares, not std::hypot: coordinates are limited to 1e7, so nothing can
+// overflow, and hypot's care for that is most of the cost of auto-correct outside the network.
+double distance(Point2 a, Point2 b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 double path_length(const Polyline& line) {
   double len = 0;
@@ -116,7 +121,7 @@ double segment_distance(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
   const double u = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
+  return distance(p, {a.x + u * dx, a.y + u * dy});
 }
 }  // namespace
 

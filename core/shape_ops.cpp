@@ -126,7 +126,7 @@ Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke
     // Drop the points that fit worst and fit again.
     std::vector<double> res(n);
     for (std::size_t j = 0; j < n; ++j)
-      res[j] = std::hypot(a[0] * result[j].x + b[0] - stroke[j].x, a[1] * result[j].y + b[1] - stroke[j].y);
+      res[j] = distance({a[0] * result[j].x + b[0], a[1] * result[j].y + b[1]}, stroke[j]);
     std::vector<double> sorted = res;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(0.8 * n), sorted.end());
     const double cut = sorted[static_cast<std::size_t>(0.8 * n)];
