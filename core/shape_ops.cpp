@@ -79,6 +79,16 @@ void decode(const Model& model, const std::vector<float>& t, const Polyline& uv,
     mu[j] = {cache.mu(j, 0), cache.mu(j, 1)};
     sigma[j] = {cache.sigma(j, 0), cache.sigma(j, 1)};
   }
+  // Timesteps 0 and M-1 are the same point of the closed loop, but the network predicts them
+  // separately and they end a few % apart. Meet half way, easing the correction in over the
+  // last and first few timesteps instead of leaving a kink at the start.
+  const Point2 half{0.5 * (mu[M - 1].x - mu[0].x), 0.5 * (mu[M - 1].y - mu[0].y)};
+  const int ease = std::max(1, M / 12);
+  for (int k = 0; k <= ease; ++k) {
+    const double w = 1.0 - static_cast<double>(k) / (ease + 1);
+    mu[k].x += w * half.x, mu[k].y += w * half.y;
+    mu[M - 1 - k].x -= w * half.x, mu[M - 1 - k].y -= w * half.y;
+  }
 }
 
 ShapeClass nearest_template(const Model& model, const Polyline& loop) {
