@@ -9,7 +9,8 @@ import {
 } from './helpers.mjs';
 
 let server, browser;
-const SEED = Number(process.env.TEST_SEED || Date.now() % 100000);
+// A fixed seed by default, so that CI is repeatable; TEST_SEED=n explores other strokes.
+const SEED = Number(process.env.TEST_SEED || 1);
 console.log(`# random seed ${SEED} (repeat with TEST_SEED=${SEED})`);
 const rand = rng(SEED);
 
