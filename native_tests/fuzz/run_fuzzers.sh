@@ -32,7 +32,9 @@ for t in "${targets[@]}"; do
   work=build/fuzz/corpus/$t
   artifacts=build/fuzz/artifacts/$t
   mkdir -p "$work" "$artifacts"
-  dirs=("$work" native_tests/fuzz/corpus/"$t" native_tests/fuzz/regressions/"$t")
+  dirs=("$work" native_tests/fuzz/corpus/"$t")
+  # A target with no saved crash yet has no regressions folder (git keeps no empty folders).
+  [ -d native_tests/fuzz/regressions/"$t" ] && dirs+=(native_tests/fuzz/regressions/"$t")
   [ "$t" = model_file ] && dirs+=(build/fuzz/seeds/model_file)
   opts=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=512
         -print_final_stats=1 -artifact_prefix="$artifacts/")
