@@ -400,7 +400,8 @@ test('strength 0 keeps the geometry of the stroke, strength 0.5 lies in between'
 
 test('Tab accepts the dashed completion of a partial stroke', async () => {
   const page = await openApp(browser, server.url);
-  const part = sloppy('circle', 420, 320, 220, { rand, start: 0.1, from: 0, to: 0.7, n: 90 });
+  // Its own generator, so that this stroke does not depend on which tests ran before it.
+  const part = sloppy('circle', 420, 320, 220, { rand: rng(SEED), start: 0.1, from: 0, to: 0.7, n: 90 });
   await drawStroke(page, part, { release: false });
   // The ghost follows the pen frame by frame: let it catch up with the last point (a loaded
   // machine may still show the ghost of an earlier, shorter part of the stroke).
