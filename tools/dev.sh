@@ -71,7 +71,7 @@ case "${1:-}" in
   serve)
     setup_build_tools
     build_wasm
-    log "serving the drawing app on http://127.0.0.1:8080 (Ctrl-C to stop)"
+    log "serving the drawing app on http://127.0.0.1:${PORT:-8080} (Ctrl-C to stop)"
     exec node web/serve.mjs --host 127.0.0.1 --port "${PORT:-8080}"
     ;;
   test)
