@@ -413,7 +413,8 @@ test('Tab accepts the dashed completion of a partial stroke', async () => {
   // The dashed ghost is on screen beyond the drawn part (the missing 30% of the circle).
   const missing = ideal('circle', 420, 320, 220, 100).filter((_, k) => ((k / 100 - 0.1 + 1) % 1) > 0.8 && ((k / 100 - 0.1 + 1) % 1) < 0.95);
   const ghostInk = await inkNear(page, missing, 12, 200);
-  assert.ok(ghostInk > 0.5, `ghost drawn over only ${(ghostInk * 100).toFixed(0)}% of the missing arc`);
+  // The ghost is dashed: about half of the arc carries ink even when it lies exactly on it.
+  assert.ok(ghostInk > 0.3, `ghost drawn over only ${(ghostInk * 100).toFixed(0)}% of the missing arc`);
   await page.keyboard.press('Tab');
   await page.mouse.up();
   const items = await settled(page);
