@@ -41,8 +41,10 @@ Polyline trim_overshoot(const Polyline& line) {
   for (int i = 0; i < n / 5; ++i)
     for (int j = n - 1; j >= 7 * n / 10; --j) {
       // A small price for every point cut, so that a closed stroke is left whole.
-      const double d = distance(r[i], r[j]) + 0.02 * size * (i + (n - 1 - j)) / n;
-      if (d < best) best = d, best_i = i, best_j = j;
+      const double price = 0.02 * size * (i + (n - 1 - j)) / n;
+      if (price >= best) break;  // the price only grows as j goes down
+      const double dx = r[i].x - r[j].x, dy = r[i].y - r[j].y, room = best - price;
+      if (dx * dx + dy * dy < room * room) best = std::sqrt(dx * dx + dy * dy) + price, best_i = i, best_j = j;
     }
   if ((best_i > 0 || best_j < n - 1) && distance(r[best_i], r[best_j]) < 0.15 * size &&
       distance(r[best_i], r[best_j]) < end_gap)
@@ -59,9 +61,8 @@ double clock_angle(Point2 p) {
   return a < 0 ? a + kTwoPi : a;
 }
 
-// Where the ray from the origin at clockwise angle `theta` meets segment a-b.
-Point2 ray_hit(Point2 a, Point2 b, double theta) {
-  const Point2 d{std::sin(theta), std::cos(theta)};
+// Where the ray from the origin in direction d (a unit vector) meets segment a-b.
+Point2 ray_hit(Point2 a, Point2 b, Point2 d) {
   const double denom = d.x * (b.y - a.y) - d.y * (b.x - a.x);
   double s = std::fabs(denom) > 1e-15 ? -(d.x * a.y - d.y * a.x) / denom : 0.0;
   s = std::clamp(s, 0.0, 1.0);
@@ -79,8 +80,9 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
   // ignored. Each segment is visited once and only tried against the rays it spans.
   const int rays = M - 1;
   const double step = kTwoPi / rays;
-  std::vector<double> best_r(rays, -1.0);
-  Polyline out(M);
+  std::vector<double> best_r2(rays, -1.0);  // squared radius of the farthest crossing so far
+  Polyline out(M), direction(rays);
+  for (int j = 0; j < rays; ++j) direction[j] = {std::sin(j * step), std::cos(j * step)};
   std::vector<double> angle(K);
   for (std::size_t i = 0; i < K; ++i) angle[i] = clock_angle(loop[i]);
   for (std::size_t i = 0; i + 1 < K; ++i) {
@@ -92,23 +94,24 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
     const long last = static_cast<long>(std::floor((a0 + span) / step + 1e-12));
     for (long k = first; k <= last; ++k) {
       const int ray = static_cast<int>(((k % rays) + rays) % rays);
-      const Point2 hit = ray_hit(a, b, ray * step);
-      const double r = std::sqrt(hit.x * hit.x + hit.y * hit.y);
-      if (r > best_r[ray]) best_r[ray] = r, out[ray] = hit;
+      const Point2 hit = ray_hit(a, b, direction[ray]);
+      const double r2 = hit.x * hit.x + hit.y * hit.y;
+      if (r2 > best_r2[ray]) best_r2[ray] = r2, out[ray] = hit;
     }
   }
   // A ray that nothing crossed (a loop that does not go round the centre): take the
   // neighbours' radius, so that the result is still a finite closed outline.
   for (int j = 0; j < rays; ++j)
-    if (best_r[j] < 0) {
+    if (best_r2[j] < 0) {
       double r = 0;
       int found = 0;
       for (int d = 1; d < rays && !found; ++d)
         for (int k : {j - d, j + d}) {
-          const double rk = best_r[((k % rays) + rays) % rays];
-          if (rk >= 0) r += rk, ++found;
+          const double rk2 = best_r2[((k % rays) + rays) % rays];
+          if (rk2 >= 0) r += std::sqrt(rk2), ++found;
         }
-      out[j] = {r / std::max(found, 1) * std::sin(j * step), r / std::max(found, 1) * std::cos(j * step)};
+      r /= std::max(found, 1);
+      out[j] = {r * direction[j].x, r * direction[j].y};
     }
   out[M - 1] = out[0];
   return out;

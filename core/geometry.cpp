@@ -128,14 +128,30 @@ double segment_distance(Point2 p, Point2 a, Point2 b) {
 double windowed_curve_distance(const Polyline& a, const Polyline& b, int window) {
   const int n = static_cast<int>(b.size()) - 1;  // segments of the closed loop b
   if (a.empty() || n < 1) return INFINITY;
+  // Each segment of b is tried by up to 2 * window + 1 points: set it up once.
+  struct Segment {
+    Point2 a, d;
+    double inv_len2;
+  };
+  std::vector<Segment> seg(n);
+  for (int j = 0; j < n; ++j) {
+    const Point2 d{b[j + 1].x - b[j].x, b[j + 1].y - b[j].y};
+    const double len2 = d.x * d.x + d.y * d.y;
+    seg[j] = {b[j], d, len2 > 0 ? 1.0 / len2 : 0.0};
+  }
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    double best = INFINITY;
-    for (int k = -window; k <= window; ++k) {
-      const int j = ((static_cast<int>(i) + k) % n + n) % n;
-      best = std::min(best, segment_distance(a[i], b[j], b[j + 1]));
+    const Point2 p = a[i];
+    double best = INFINITY;  // squared: one square root per point, not per segment
+    int j = ((static_cast<int>(i) - window) % n + n) % n;
+    for (int k = -window; k <= window; ++k, j = j + 1 == n ? 0 : j + 1) {
+      const Segment& s = seg[j];
+      const double px = p.x - s.a.x, py = p.y - s.a.y;
+      const double u = std::clamp((px * s.d.x + py * s.d.y) * s.inv_len2, 0.0, 1.0);
+      const double ex = px - u * s.d.x, ey = py - u * s.d.y;
+      best = std::min(best, ex * ex + ey * ey);
     }
-    sum += best;
+    sum += std::sqrt(best);
   }
   return sum / static_cast<double>(a.size());
 }
