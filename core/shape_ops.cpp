@@ -64,7 +64,8 @@ Stroke checked(const Stroke& stroke) {
 
 }  // namespace
 
-void decode(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu, Polyline& sigma) {
+void decode_network(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu,
+                    Polyline& sigma) {
   const int M = model.config.timesteps;
   const CnmpBatch<float> batch = observation_batch(t, uv, M);
   CnmpCache<float> cache;
@@ -79,6 +80,11 @@ void decode(const Model& model, const std::vector<float>& t, const Polyline& uv,
     mu[j] = {cache.mu(j, 0), cache.mu(j, 1)};
     sigma[j] = {cache.sigma(j, 0), cache.sigma(j, 1)};
   }
+}
+
+void decode(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu, Polyline& sigma) {
+  decode_network(model, t, uv, mu, sigma);
+  const int M = static_cast<int>(mu.size());
   // Timesteps 0 and M-1 are the same point of the closed loop, but the network predicts them
   // separately and they end a few % apart. Meet half way, easing the correction in over the
   // last and first few timesteps instead of leaving a kink at the start.

@@ -36,8 +36,12 @@ std::vector<float> latent(const Model& model, const Stroke& stroke, const ShapeO
 // mean distance to the result (fit_error, in units of its size) grows, or when it is open.
 double confidence_from_fit(double fit_error, double closure_gap);
 
-// Decodes the model at all M timesteps from canonical-frame observations (t, u, v).
-// Returns the mean loop (M points) and sigma; used by correct, complete and the tools.
+// The CNMP alone at all M timesteps from canonical-frame observations (t, u, v): mean and
+// sigma per timestep. Throws if the network gives a value that is not finite.
+void decode_network(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu,
+                    Polyline& sigma);
+// decode_network, then the loop's two ends (timesteps 0 and M-1, the same point of a closed
+// shape) eased to meet half way. Used by correct, complete and the tools.
 void decode(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu, Polyline& sigma);
 // Name of the template nearest to a model-frame loop.
 ShapeClass nearest_template(const Model& model, const Polyline& loop);

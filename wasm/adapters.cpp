@@ -181,7 +181,7 @@ val WasmModel::decode(const val& obs_flat) {
       uv[i] = {v[3 * i + 1], v[3 * i + 2]};
     }
     Polyline mu, sigma;
-    gancnmp::decode(model(), t, uv, mu, sigma);
+    gancnmp::decode_network(model(), t, uv, mu, sigma);
     points_.resize(2 * mu.size());
     sigma_.resize(2 * sigma.size());
     for (std::size_t j = 0; j < mu.size(); ++j) {

@@ -173,7 +173,8 @@ class Model {
   // Diagnostics (benchmarks, cross-checks with other runtimes; web/bench/): the two halves
   // of correct(). observations(stroke) -> Float64Array [t0, u0, v0, ...]: the canonical
   // observations correct() gives the network; decode(obs) -> { mu, sigma }, each a
-  // Float64Array [x0, y0, ...] in the model frame: the CNMP at all M query times.
+  // Float64Array [x0, y0, ...] in the model frame: the CNMP alone at all M query times
+  // (correct() then makes the loop's two ends meet).
   observations(stroke, opts) {
     const s = packStroke(stroke);
     return unwrap(this.#handle().observations(s, yDown(opts))).obs.slice();
