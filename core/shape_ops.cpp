@@ -13,6 +13,9 @@ namespace {
 
 // How far (in timesteps) a stroke may run ahead of or behind its result when measuring the fit.
 constexpr int kFitWindow = 6;
+// How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
+// the box's size).
+constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
 
 CnmpBatch<float> observation_batch(const std::vector<float>& t, const Polyline& uv, int queries) {
   CnmpBatch<float> batch;
@@ -120,33 +123,51 @@ double confidence_from_fit(double fit_error, double closure_gap) {
 
 namespace {
 
-// The bounding box of a stroke is pushed out by wobble, hooks and tilt. Refit the result's
-// place and size per axis (least squares, timestep by timestep, ignoring the worst 20% of
-// points: hooks and overshoot) so that it sits on the stroke rather than around it.
+// The bounding box of a stroke is pushed out a little by wobble, hooks and tilt. Refit the
+// result's place and size per axis (least squares) so that it sits on the stroke rather than
+// around it, by a little only: on real drawings the box is the better guide (a refit free to
+// move 25% put 10% of Quick, Draw! results farther from the shape than the stroke; +-5% in
+// size and +-3% in place: 5%, while keeping most of the gain on wobbly strokes). Each stroke point is matched to the nearest point of the result within kFitWindow
+// timesteps (not the same timestep: a stroke that cuts a corner would shrink a sharp
+// result), and the worst 20% of matches (hooks, overshoot) are dropped after the first pass.
 Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke) {
-  const std::size_t n = result.size() - 1;  // the last point repeats the first
+  const int n = static_cast<int>(result.size()) - 1;  // the last point repeats the first
   std::vector<char> use(n, 1);
+  std::vector<Point2> match(n), framed(n + 1);
+  std::vector<double> res(n);
   double a[2] = {1, 1}, b[2] = {0, 0};
-  for (int pass = 0; pass < 2; ++pass) {
+  for (int pass = 0; pass < 3; ++pass) {
+    // Nearest point of the (currently framed) result to each stroke point.
+    for (int i = 0; i <= n; ++i) framed[i] = {a[0] * result[i].x + b[0], a[1] * result[i].y + b[1]};
+    for (int j = 0; j < n; ++j) {
+      double best = INFINITY;
+      for (int k = -kFitWindow; k <= kFitWindow; ++k) {
+        const int i = ((j + k) % n + n) % n;
+        const Point2 q0 = result[i], q1 = result[i + 1], p0 = framed[i], p1 = framed[i + 1];
+        const double dx = p1.x - p0.x, dy = p1.y - p0.y, len2 = dx * dx + dy * dy;
+        const double u = len2 > 0 ? std::clamp(((stroke[j].x - p0.x) * dx + (stroke[j].y - p0.y) * dy) / len2, 0.0, 1.0) : 0.0;
+        const double ex = stroke[j].x - (p0.x + u * dx), ey = stroke[j].y - (p0.y + u * dy);
+        if (ex * ex + ey * ey < best)
+          best = ex * ex + ey * ey, match[j] = {q0.x + u * (q1.x - q0.x), q0.y + u * (q1.y - q0.y)}, res[j] = best;
+      }
+    }
+    if (pass > 0) {  // drop the points that fit worst
+      std::vector<double> sorted = res;
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(0.8 * n), sorted.end());
+      const double cut = sorted[static_cast<std::size_t>(0.8 * n)];
+      for (int j = 0; j < n; ++j) use[j] = res[j] <= cut;
+    }
     for (int axis = 0; axis < 2; ++axis) {
       double sq = 0, sp = 0, sqq = 0, sqp = 0, cnt = 0;
-      for (std::size_t j = 0; j < n; ++j) {
+      for (int j = 0; j < n; ++j) {
         if (!use[j]) continue;
-        const double q = axis ? result[j].y : result[j].x, p = axis ? stroke[j].y : stroke[j].x;
+        const double q = axis ? match[j].y : match[j].x, p = axis ? stroke[j].y : stroke[j].x;
         sq += q, sp += p, sqq += q * q, sqp += q * p, cnt += 1;
       }
       const double var = sqq - sq * sq / cnt;
-      a[axis] = var > 1e-9 ? std::clamp((sqp - sq * sp / cnt) / var, 0.75, 1.25) : 1.0;
-      b[axis] = std::clamp((sp - a[axis] * sq) / cnt, -0.15, 0.15);
+      a[axis] = var > 1e-9 ? std::clamp((sqp - sq * sp / cnt) / var, 1 - kRefitScale, 1 + kRefitScale) : 1.0;
+      b[axis] = std::clamp((sp - a[axis] * sq) / cnt, -kRefitShift, kRefitShift);
     }
-    // Drop the points that fit worst and fit again.
-    std::vector<double> res(n);
-    for (std::size_t j = 0; j < n; ++j)
-      res[j] = distance({a[0] * result[j].x + b[0], a[1] * result[j].y + b[1]}, stroke[j]);
-    std::vector<double> sorted = res;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(0.8 * n), sorted.end());
-    const double cut = sorted[static_cast<std::size_t>(0.8 * n)];
-    for (std::size_t j = 0; j < n; ++j) use[j] = res[j] <= cut;
   }
   Frame g = f;
   g.cx = f.cx + 2 * f.hx * b[0];
@@ -166,10 +187,15 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
   Polyline mu, sigma;
   decode(model, t, c.points, mu, sigma);
+  const ShapeClass shape = nearest_template(model, mu);
+  // The network's output for a stroke between two classes is a blend of them (a rounded
+  // square for a full circle). Decisive: give the model's own output for the clean shape of
+  // the class it is nearest to instead (sharp corners), still framed on the stroke.
+  if (o.decisive) mu = model.templates[static_cast<int>(shape)];
 
   ShapeResult r;
   to_user(mu, sigma, refit_frame(c.frame, mu, c.points), c.user_start, c.reversed, r);
-  r.shape = shape_name(nearest_template(model, mu));
+  r.shape = shape_name(shape);
   r.fit_error = std::max(windowed_curve_distance(c.points, mu, kFitWindow), windowed_curve_distance(mu, c.points, kFitWindow));
   r.confidence = c.aspect < kMinAspect ? 0.0 : confidence_from_fit(r.fit_error, c.closure_gap);
   return r;

@@ -13,6 +13,10 @@ namespace gancnmp {
 
 struct ShapeOptions {
   bool y_down = true;  // input y axis points down (screen, Quick, Draw!); false for maths y-up
+  // correct(): true gives the model's clean shape of the class its output is nearest to (its
+  // own output for that class's ideal shape) on the stroke's frame; false gives the network's
+  // output for the stroke itself, which blends classes when the stroke is between them.
+  bool decisive = true;
 };
 
 struct ShapeResult {

@@ -15,6 +15,43 @@ Polyline polygon(const std::vector<Point2>& vertices, int n) {
   loop.push_back(vertices.front());
   return resample_open(loop, n);
 }
+// How people draw each shape, beyond a noisy copy of the ideal one (seen in real drawings):
+// circles fuller than round; squares a little
+// skewed; diamonds as kites (the side corners above the middle) or as gems (a flat top above
+// wide shoulders). y up, within [-1, 1]^2, the same extremes as the ideal shape.
+Polyline drawn_style(ShapeClass c, Rng& rng, double r, int n) {
+  const double k = std::min(r, 1.5);
+  switch (c) {
+    case ShapeClass::circle: {
+      // Fuller than round: a superellipse |x|^e + |y|^e = 1.
+      const double e = 2.0 + rng.uniform(0, 0.7) * k;
+      Polyline out = ideal_shape(c, 1.0, n);
+      for (Point2& p : out) {
+        const double len = std::pow(std::pow(std::fabs(p.x), e) + std::pow(std::fabs(p.y), e), 1.0 / e);
+        p.x /= len, p.y /= len;
+      }
+      return out;
+    }
+    case ShapeClass::square: {
+      // The top and bottom differ a little in width.
+      const double skew = rng.uniform(-0.08, 0.08) * k;
+      Polyline out = ideal_shape(c, 1.0, n);
+      for (Point2& p : out) p.x *= 1.0 + skew * p.y;
+      return out;
+    }
+    case ShapeClass::diamond: {
+      const double side_y = rng.uniform(-0.1, 0.35) * k;  // a kite: the side corners higher
+      if (rng.uniform() < 0.35 * k) {
+        const double top = rng.uniform(0.25, 0.65);  // half-width of the gem's flat top
+        return polygon({{0, 1}, {top, 1}, {1, side_y + 0.2}, {0, -1}, {-1, side_y + 0.2}, {-top, 1}}, n);
+      }
+      return polygon({{0, 1}, {1, side_y}, {0, -1}, {-1, side_y}}, n);
+    }
+    case ShapeClass::triangle: break;
+  }
+  return ideal_shape(c, 1.0, n);
+}
+
 }  // namespace
 
 const char* shape_name(ShapeClass c) {
@@ -68,15 +105,7 @@ std::vector<PaperShape> paper_shapes(int M) {
 HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& o) {
   const double r = o.roughness;
   constexpr int kDense = 600;
-  Polyline unit = ideal_shape(c, 1.0, kDense);
-  if (c == ShapeClass::circle) {
-    // People's circles are often fuller than a true circle: a superellipse |x|^n + |y|^n = 1.
-    const double n = 2.0 + rng.uniform(0, 0.7) * std::min(r, 1.5);
-    for (Point2& p : unit) {
-      const double len = std::pow(std::pow(std::fabs(p.x), n) + std::pow(std::fabs(p.y), n), 1.0 / n);
-      p.x /= len, p.y /= len;
-    }
-  }
+  const Polyline unit = drawn_style(c, rng, r, kDense);
 
   // Place, size, aspect and a slight tilt: this is the "true" shape the person had in mind.
   const double size = rng.uniform(30, 300);  // half-size in pixels

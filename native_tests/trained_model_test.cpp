@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -60,9 +61,7 @@ TEST_P(ShippedModel, CorrectsHumanLikeStrokesOfEveryClassCloserToTheTrueShape) {
       EXPECT_NEAR(extent(r.points) / extent(h.truth), 1.0, 0.2);
     }
     EXPECT_GE(right, n * 95 / 100) << shape_name(c);
-    // Fuller-than-round circles are corrected towards the round one only partly (the model keeps
-    // some of the stroke's character): a majority, not all, end up closer.
-    EXPECT_GE(closer, n * (c == ShapeClass::circle ? 40 : 75) / 100) << shape_name(c);
+    EXPECT_GE(closer, n * 85 / 100) << shape_name(c);
     EXPECT_LT(median(out_errors), median(raw_errors)) << shape_name(c);
   }
 }
@@ -120,6 +119,45 @@ TEST_P(ShippedModel, CorrectsADiamondDrawnAsTwoVsAsOneDiamond) {
   const ShapeResult r = correct_group(model(GetParam()), {v1, v2});
   EXPECT_EQ(classify_outline(r.points, true).shape, ShapeClass::diamond);
   EXPECT_GT(r.confidence, 0.5);
+}
+
+TEST_P(ShippedModel, CorrectsAGemDrawnInStrokesWithFacetsAsADiamond) {
+  // How people draw "a diamond" (Quick, Draw!): a flat top, two shoulders, a point at the
+  // bottom, and facet lines inside; here in three outline strokes and a facet (y down).
+  const auto line = [](std::vector<Point2> corners) {
+    Stroke s;
+    for (std::size_t k = 0; k + 1 < corners.size(); ++k)
+      for (int i = 0; i < 10; ++i) {
+        const double a = i / 10.0;
+        s.push_back({corners[k].x + a * (corners[k + 1].x - corners[k].x),
+                     corners[k].y + a * (corners[k + 1].y - corners[k].y), NAN});
+      }
+    s.push_back({corners.back().x, corners.back().y, NAN});
+    return s;
+  };
+  const std::vector<Stroke> gem = {line({{-30, 0}, {30, 0}}), line({{30, 0}, {50, 25}, {0, 100}}),
+                                   line({{0, 100}, {-50, 25}, {-30, 0}}), line({{-50, 25}, {50, 25}})};
+  const ShapeResult r = correct_group(model(GetParam()), gem);
+  EXPECT_EQ(classify_outline(r.points, true).shape, ShapeClass::diamond);
+}
+
+TEST_P(ShippedModel, DecisiveResultIsACleanShapeWhereTheNetworkBlends) {
+  const Model& m = model(GetParam());
+  // A stroke between two classes: a full circle (superellipse |x|^3 + |y|^3 = 1). The
+  // network's own output for it blends circle and square; the decisive result is the model's
+  // clean shape of one class, within 1% (of the size) of an ideal shape.
+  Stroke full_circle;
+  for (int i = 0; i < 120; ++i) {
+    const double th = 6.283185307179586 * i / 119, c = std::cos(th), s = std::sin(th);
+    const double len = std::cbrt(std::pow(std::fabs(c), 3) + std::pow(std::fabs(s), 3));
+    full_circle.push_back({200 + 80 * c / len, 150 + 80 * s / len, NAN});
+  }
+  ShapeOptions network_output;
+  network_output.decisive = false;
+  const ShapeResult decisive = correct(m, full_circle), blended = correct(m, full_circle, network_output);
+  EXPECT_EQ(decisive.shape, blended.shape);
+  EXPECT_LT(classify_outline(decisive.points, true).distance, 0.01);
+  EXPECT_LT(2 * classify_outline(decisive.points, true).distance, classify_outline(blended.points, true).distance);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ShippedModel, ::testing::Values("gan-cnmp.json", "cnmp.json"));

@@ -23,12 +23,14 @@ const char* kStrokeHelp =
     "  or {\"error\": \"...\"} for a bad line (exit status 1 if any line failed)\n"
     "options:\n"
     "  --model FILE   model file (e.g. web/models/gan-cnmp.json)\n"
-    "  --y-up         input y axis points up (default: y down, as on screens)\n";
+    "  --y-up         input y axis points up (default: y down, as on screens)\n"
+    "  --network-output  correct: the network's own output for the stroke, which blends classes\n"
+    "                 for a stroke between them (default: the model's clean shape of the nearest class)\n";
 
 enum class Op { correct, complete, group, latent };
 
 int run(const Argv& argv, Op op, const char* usage) {
-  const Args a(argv, {"--model"}, {"--y-up"});
+  const Args a(argv, {"--model"}, {"--y-up", "--network-output"});
   if (a.help()) {
     std::printf("%s%s", usage, kStrokeHelp);
     return 0;
@@ -37,6 +39,7 @@ int run(const Argv& argv, Op op, const char* usage) {
   const Model model = load_model_file(a.str("--model"));
   ShapeOptions o;
   o.y_down = !a.has("--y-up");
+  o.decisive = !a.has("--network-output");
 
   std::ios::sync_with_stdio(false);
   std::string line;
