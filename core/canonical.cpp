@@ -117,6 +117,44 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
   return out;
 }
 
+namespace {
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+double box_area_turned(const Polyline& loop, double deg, std::size_t stride) {
+  const double c = std::cos(deg * kDegree), s = std::sin(deg * kDegree);
+  double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
+  for (std::size_t i = 0; i < loop.size(); i += stride) {
+    const double x = c * loop[i].x - s * loop[i].y, y = s * loop[i].x + c * loop[i].y;
+    min_x = std::min(min_x, x), max_x = std::max(max_x, x);
+    min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+  }
+  return (max_x - min_x) * (max_y - min_y);
+}
+
+Polyline turned(const Polyline& loop, double deg, Point2 about) {
+  const double c = std::cos(deg * kDegree), s = std::sin(deg * kDegree);
+  Polyline out(loop.size());
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const double x = loop[i].x - about.x, y = loop[i].y - about.y;
+    out[i] = {about.x + c * x - s * y, about.y + s * x + c * y};
+  }
+  return out;
+}
+}  // namespace
+
+double upright_tilt_deg(const Polyline& loop) {
+  if (loop.empty()) return 0;
+  const std::size_t stride = std::max<std::size_t>(1, loop.size() / 100);  // 100 points are plenty
+  const double flat = box_area_turned(loop, 0, stride);
+  double best = flat, best_deg = 0;
+  for (int deg = -static_cast<int>(kMaxTilt); deg <= static_cast<int>(kMaxTilt); ++deg) {
+    const double a = box_area_turned(loop, deg, stride);
+    if (a < best) best = a, best_deg = deg;
+  }
+  if (std::fabs(best_deg) >= kMaxTilt || best > 0.99 * flat) return 0;
+  return best_deg;
+}
+
 CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down) {
   CanonicalLoop c;
   const Polyline trimmed = trim_overshoot(line);
@@ -124,10 +162,17 @@ CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down) {
   c.closure_gap = size > 0 ? distance(trimmed.front(), trimmed.back()) / size : 0;
 
   constexpr int kDense = 400;
-  const Polyline dense = resample_closed(trimmed, kDense);  // dense[0] is the user's first point
-  c.frame = bounding_frame(dense, y_down);
+  Polyline dense = resample_closed(trimmed, kDense);  // dense[0] is the user's first point
+  c.box = bounding_frame(dense, y_down);
+  // The model sees the stroke turned upright, and the result is the upright shape at the
+  // turned stroke's size (a tilted square's side, not its wider box), centred on the box.
+  c.tilt_deg = upright_tilt_deg(dense);
+  if (c.tilt_deg != 0) dense = turned(dense, c.tilt_deg, {c.box.cx, c.box.cy});
+  const Frame upright = c.tilt_deg != 0 ? bounding_frame(dense, y_down) : c.box;
+  c.frame = c.box;
+  c.frame.hx = upright.hx, c.frame.hy = upright.hy;
   Polyline loop(dense.size());
-  for (std::size_t i = 0; i < dense.size(); ++i) loop[i] = to_model(c.frame, dense[i]);
+  for (std::size_t i = 0; i < dense.size(); ++i) loop[i] = to_model(upright, dense[i]);
   {
     double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
     for (const Point2& p : dense) {

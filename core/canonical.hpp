@@ -3,6 +3,10 @@
 // So every closed stroke is first brought into one canonical form:
 //   1. overshoot past the closing point is trimmed, and the loop is closed;
 //   2. resampled uniformly in arc length (speed no longer matters);
+//   2b. turned upright: a tilt of up to kMaxTilt degrees is the hand's error, undone by the
+//      turn (within those limits) that gives the smallest bounding box (a diamond, a square
+//      turned 45 degrees, is not a tilted square); the result is upright, at the size of
+//      the turned stroke;
 //   3. mapped per axis so that its bounding box is [-0.5, 0.5]^2, y up (place, size, aspect);
 //   4. turned clockwise and sampled by angle: timestep j is where the ray from the centre at
 //      clockwise angle 360 * j / (M - 1) degrees from straight up last meets the loop (the
@@ -30,11 +34,13 @@ Frame bounding_frame(const Polyline& line, bool y_down);
 
 struct CanonicalLoop {
   Polyline points;           // M points in the model frame; points.back() == points.front()
-  Frame frame;               // how to map them back
+  Frame frame;               // how to map them back: the box's centre, the turned stroke's size
   bool reversed = false;     // the user went counter-clockwise (as seen on screen)
   double user_start = 0;     // timestep (as a fraction of the loop) where the user's stroke began
   double closure_gap = 0;    // distance between the stroke's (trimmed) ends / its extent
   double aspect = 1;         // smaller / larger side of the bounding box
+  double tilt_deg = 0;       // the turn of step 2b (0 when the stroke is upright already)
+  Frame box;                 // the stroke's own bounding box, untilted (the measures' frame)
 };
 
 // The model time of a model-frame point: its clockwise angle from straight up / 2 pi, in [0, 1).
@@ -54,5 +60,11 @@ Polyline trim_overshoot(const Polyline& line);
 // caller decides; the points are still produced with the short side padded.
 CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down);
 constexpr double kMinAspect = 0.08;
+constexpr double kMaxTilt = 15;
+
+// Step 2b: the turn in [-kMaxTilt, kMaxTilt] degrees (whole degrees) that gives `loop` the
+// smallest bounding box, or 0 when the smallest is at a limit (a diamond's box shrinks all
+// the way to 45 degrees) or saves less than 1% of the area (a circle's barely changes).
+double upright_tilt_deg(const Polyline& loop);
 
 }  // namespace gancnmp

@@ -12,7 +12,7 @@ Polyline canonical_target(ShapeClass c, int M) {
 void prepare(Model& model) {
   const int M = model.config.timesteps;
   for (ShapeClass c : kAllShapes) {
-    const Polyline target = canonical_target(c, M);
+    const Polyline& target = model.targets[static_cast<int>(c)] = canonical_target(c, M);
     std::vector<float> t(M);
     for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
     Polyline sigma;

@@ -49,6 +49,8 @@ struct Model {
   std::array<Polyline, kShapeClasses> templates;
   // The same resampled uniformly in arc length (for fitting partial strokes, which are).
   std::array<Polyline, kShapeClasses> templates_by_arc;
+  // The ideal shapes themselves (canonical_target) at the model's M timesteps.
+  std::array<Polyline, kShapeClasses> targets;
 };
 
 // Computes the derived fields; call after the weights change (loading does it).

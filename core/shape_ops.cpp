@@ -16,6 +16,12 @@ constexpr int kFitWindow = 6;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
+// decide_class: the weight of the stroke's own distance to each ideal shape beside the
+// network output's distance to the model's clean shapes. On Quick, Draw! strokes the network
+// alone named 88-95% of single strokes rightly (varying from one training run to another),
+// the stroke alone 94%, the two together 95-96% for every model tried, and 87-90% of
+// multi-stroke shapes (network alone 76-85%).
+constexpr double kStrokeEvidence = 4.0;
 
 CnmpBatch<float> observation_batch(const std::vector<float>& t, const Polyline& uv, int queries) {
   CnmpBatch<float> batch;
@@ -112,6 +118,20 @@ ShapeClass nearest_template(const Model& model, const Polyline& loop) {
   return best;
 }
 
+ShapeClass decide_class(const Model& model, const Polyline& output, const Polyline& stroke) {
+  ShapeClass best = ShapeClass::circle;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (ShapeClass c : kAllShapes) {
+    const int k = static_cast<int>(c);
+    double to_template = 0;  // point by point: both follow the model's timesteps
+    for (std::size_t j = 0; j < output.size(); ++j) to_template += distance(output[j], model.templates[k][j]);
+    to_template /= static_cast<double>(output.size());
+    const double score = to_template + kStrokeEvidence * windowed_curve_distance(stroke, model.targets[k], 3);
+    if (score < best_score) best_score = score, best = c;
+  }
+  return best;
+}
+
 double confidence_from_fit(double fit_error, double closure_gap) {
   // Calibrated on human-like strokes and checked on real ones: 0.5 (a fit error of 13% of
   // the size) keeps about 95% of real circles, squares, triangles and diamonds.
@@ -134,18 +154,22 @@ Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke
   const int n = static_cast<int>(result.size()) - 1;  // the last point repeats the first
   std::vector<char> use(n, 1);
   std::vector<Point2> match(n), framed(n + 1);
-  std::vector<double> res(n);
+  std::vector<double> res(n), inv_len2(n);
   double a[2] = {1, 1}, b[2] = {0, 0};
-  for (int pass = 0; pass < 3; ++pass) {
+  for (int pass = 0; pass < 2; ++pass) {
     // Nearest point of the (currently framed) result to each stroke point.
     for (int i = 0; i <= n; ++i) framed[i] = {a[0] * result[i].x + b[0], a[1] * result[i].y + b[1]};
+    for (int i = 0; i < n; ++i) {
+      const double dx = framed[i + 1].x - framed[i].x, dy = framed[i + 1].y - framed[i].y;
+      inv_len2[i] = dx * dx + dy * dy > 0 ? 1.0 / (dx * dx + dy * dy) : 0.0;
+    }
     for (int j = 0; j < n; ++j) {
       double best = INFINITY;
       for (int k = -kFitWindow; k <= kFitWindow; ++k) {
         const int i = ((j + k) % n + n) % n;
         const Point2 q0 = result[i], q1 = result[i + 1], p0 = framed[i], p1 = framed[i + 1];
-        const double dx = p1.x - p0.x, dy = p1.y - p0.y, len2 = dx * dx + dy * dy;
-        const double u = len2 > 0 ? std::clamp(((stroke[j].x - p0.x) * dx + (stroke[j].y - p0.y) * dy) / len2, 0.0, 1.0) : 0.0;
+        const double dx = p1.x - p0.x, dy = p1.y - p0.y;
+        const double u = std::clamp(((stroke[j].x - p0.x) * dx + (stroke[j].y - p0.y) * dy) * inv_len2[i], 0.0, 1.0);
         const double ex = stroke[j].x - (p0.x + u * dx), ey = stroke[j].y - (p0.y + u * dy);
         if (ex * ex + ey * ey < best)
           best = ex * ex + ey * ey, match[j] = {q0.x + u * (q1.x - q0.x), q0.y + u * (q1.y - q0.y)}, res[j] = best;
@@ -187,7 +211,7 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
   Polyline mu, sigma;
   decode(model, t, c.points, mu, sigma);
-  const ShapeClass shape = nearest_template(model, mu);
+  const ShapeClass shape = decide_class(model, mu, c.points);
   // The network's output for a stroke between two classes is a blend of them (a rounded
   // square for a full circle). Decisive: give the model's own output for the clean shape of
   // the class it is nearest to instead (sharp corners), still framed on the stroke.

@@ -49,5 +49,9 @@ void decode_network(const Model& model, const std::vector<float>& t, const Polyl
 void decode(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu, Polyline& sigma);
 // Name of the template nearest to a model-frame loop.
 ShapeClass nearest_template(const Model& model, const Polyline& loop);
+// The class of a corrected stroke, from two kinds of evidence: how near the network's output
+// is to the model's clean shape of each class (its templates), and how near the stroke's own
+// canonical loop is to each ideal shape. Both loops follow the model's timesteps.
+ShapeClass decide_class(const Model& model, const Polyline& output, const Polyline& stroke);
 
 }  // namespace gancnmp

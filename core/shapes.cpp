@@ -16,9 +16,9 @@ Polyline polygon(const std::vector<Point2>& vertices, int n) {
   return resample_open(loop, n);
 }
 // How people draw each shape, beyond a noisy copy of the ideal one (seen in real drawings):
-// circles fuller than round; squares a little
-// skewed; diamonds as kites (the side corners above the middle) or as gems (a flat top above
-// wide shoulders). y up, within [-1, 1]^2, the same extremes as the ideal shape.
+// circles fuller than round; squares a little skewed; diamonds as kites (the side corners
+// above the middle) or as gems (a flat top above wide shoulders). y up, within [-1, 1]^2,
+// the same extremes as the ideal shape.
 Polyline drawn_style(ShapeClass c, Rng& rng, double r, int n) {
   const double k = std::min(r, 1.5);
   switch (c) {

@@ -67,6 +67,30 @@ TEST(Canonical, StartPointDirectionPlaceAndSizeDoNotMatter) {
     }
 }
 
+Polyline turned_deg(const Polyline& p, double deg) {
+  const double a = deg * M_PI / 180;
+  Polyline out;
+  for (const Point2& q : p) out.push_back({std::cos(a) * q.x - std::sin(a) * q.y, std::sin(a) * q.x + std::cos(a) * q.y});
+  return out;
+}
+
+TEST(Canonical, ATiltedSquareIsTurnedUprightButADiamondAndACircleAreLeft) {
+  const Polyline square = ideal_shape(ShapeClass::square, 50.0, 201);
+  for (double tilt : {-12.0, -7.0, 4.0, 10.0}) {
+    EXPECT_NEAR(upright_tilt_deg(turned_deg(square, tilt)), -tilt, 1.0) << tilt;
+    // The model sees the upright square: its canonical points match the untilted square's.
+    const CanonicalLoop c = canonicalise_closed(turned_deg(square, tilt), 100, false);
+    const Polyline reference = canonical_target(ShapeClass::square, 100);
+    double worst = 0;
+    for (int j = 0; j < 100; ++j) worst = std::max(worst, distance(c.points[j], reference[j]));
+    EXPECT_LT(worst, 0.03) << tilt;
+  }
+  EXPECT_EQ(upright_tilt_deg(square), 0);
+  EXPECT_EQ(upright_tilt_deg(ideal_shape(ShapeClass::diamond, 50.0, 201)), 0);  // turning shrinks it up to 45 deg
+  EXPECT_EQ(upright_tilt_deg(turned_deg(ideal_shape(ShapeClass::circle, 50.0, 201), 9)), 0);
+  EXPECT_EQ(upright_tilt_deg(turned_deg(square, 30)), 0);  // beyond kMaxTilt: meant so
+}
+
 TEST(Canonical, OvershootPastTheStartIsTrimmed) {
   Polyline s;
   for (int i = 0; i <= 230; ++i) {  // 15% past the start

@@ -81,11 +81,11 @@ inline ModelFrameOutput decode_all(const Model& model, const Stroke& stroke, boo
 }
 
 // The ideal shape of class c at a stroke's place and size: the canonical target mapped into the
-// stroke's own frame (its bounding box after overshoot and hooks are trimmed).
+// stroke's own bounding box (after overshoot and hooks are trimmed; not turned upright).
 inline Polyline ideal_at_stroke(const Polyline& stroke, ShapeClass c, bool y_down) {
   const CanonicalLoop loop = canonicalise_closed(stroke, 100, y_down);
   Polyline out;
-  for (const Point2& p : canonical_target(c, 400)) out.push_back(from_model(loop.frame, p));
+  for (const Point2& p : canonical_target(c, 400)) out.push_back(from_model(loop.box, p));
   return out;
 }
 
