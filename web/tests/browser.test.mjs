@@ -131,6 +131,8 @@ test('one click (or R) reverts a correction to the stroke as drawn', async () =>
   assert.deepEqual(items.map((i) => i.kind), ['raw']);
   assert.ok(items[0].points.length >= stroke.length * 0.8, 'the original points are back');
   assert.ok(distToPolyline(stroke[10], items[0].points) < 1.5, 'and they are the ones drawn');
+  // The chip is hidden at the next frame the app draws.
+  await chip.waitFor({ state: 'hidden', timeout: 2000 }).catch(() => {});
   assert.ok(await chip.isHidden(), 'chip goes away');
   // R does the same, and the faint original goes away at the next action.
   await drawStroke(page, sloppy('triangle', 750, 350, 200, { rand }));
