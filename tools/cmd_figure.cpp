@@ -16,11 +16,12 @@ const char* kHelp =
     "  draws the first N single-stroke Quick, Draw! drawings of each class (grey) with the model's\n"
     "  correction (blue; dashed grey when the confidence is below 0.5 and the stroke stays as drawn),\n"
     "  a second model's in orange with --compare, and a row of multi-stroke drawings corrected as groups\n"
+    "  --network-output: orange is the same model's network output for the stroke (not decisive)\n"
     "  --complete: auto-complete instead: the first 30/50/70% of each stroke (black) and the completion\n";
 }
 
 int cmd_figure(const Argv& argv) {
-  const Args a(argv, {"--model", "--compare", "--quickdraw", "--out", "--per-class"}, {"--complete"});
+  const Args a(argv, {"--model", "--compare", "--quickdraw", "--out", "--per-class"}, {"--complete", "--network-output"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -28,8 +29,12 @@ int cmd_figure(const Argv& argv) {
   for (const char* k : {"--model", "--quickdraw", "--out"})
     if (!a.has(k)) throw UsageError(std::string(k) + " is required");
   const Model model = load_model_file(a.str("--model"));
-  const bool compare = a.has("--compare");
-  const Model other = compare ? load_model_file(a.str("--compare")) : model;
+  const bool network_output = a.has("--network-output");
+  if (network_output && a.has("--compare")) throw UsageError("--network-output and --compare both use orange: give one");
+  if (network_output && a.has("--complete")) throw UsageError("--network-output is for corrections, not --complete");
+  const bool compare = a.has("--compare") || network_output;
+  const Model other = a.has("--compare") ? load_model_file(a.str("--compare")) : model;
+  const std::string other_name = network_output ? "its network output (not decisive)" : other.training.mode + " model";
   const int per = static_cast<int>(a.integer("--per-class", 8, 1, 50));
   const double cell = 110, label = 90;
   if (a.has("--complete")) {
@@ -90,7 +95,7 @@ int cmd_figure(const Argv& argv) {
   }
   Svg svg(label + per * cell, 30 + rows.size() * cell);
   svg.text({8, 20}, "grey: drawn by a person (Quick, Draw!)   blue: " + model.training.mode + " model" +
-                        (compare ? "   orange: " + other.training.mode + " model" : "") +
+                        (compare ? "   orange: " + other_name : "") +
                         "   dashed: left as drawn (low confidence)", 13);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y0 = 30 + r * cell;
@@ -102,16 +107,18 @@ int cmd_figure(const Argv& argv) {
         for (const StrokePoint& p : s) all.push_back({p.x, p.y});
       const CellMap map = fit_cell(all, label + k * cell, y0, cell, 12);
       for (const Stroke& s : d) svg.polyline(map(positions(s)), "#9a9a9a", 2.2);
-      auto draw = [&](const Model& m, const std::string& colour, double width) {
+      auto draw = [&](const Model& m, const std::string& colour, double width, bool decisive) {
         try {
-          const ShapeResult res = d.size() == 1 ? correct(m, d[0]) : correct_group(m, d);
+          ShapeOptions o;
+          o.decisive = decisive;
+          const ShapeResult res = d.size() == 1 ? correct(m, d[0], o) : correct_group(m, d, o);
           if (res.confidence >= 0.5) svg.polyline(map(res.points), colour, width);
           else svg.polyline(map(res.points), "#bbbbbb", 1, 1.0, "3,3");
         } catch (const InputError&) {
         }
       };
-      if (compare) draw(other, "#e08a1e", 1.4);
-      draw(model, "#1f5fd1", 1.8);
+      if (compare) draw(other, "#e08a1e", 1.4, !network_output);
+      draw(model, "#1f5fd1", 1.8, true);
     }
   }
   write_file_atomic(a.str("--out"), svg.str());

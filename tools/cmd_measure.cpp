@@ -20,10 +20,23 @@ namespace gancnmp::cli {
 
 namespace {
 
+// --network-output: measure the network's own outputs instead of the decisive results
+// (ShapeOptions::decisive), for the ablation table.
+bool g_network_output = false;
+
+ShapeOptions options(bool y_down) {
+  ShapeOptions o;
+  o.y_down = y_down;
+  o.decisive = !g_network_output;
+  return o;
+}
+
+
 using nlohmann::json;
 
 const char* kHelp =
     "usage: gancnmp measure --model FILE --out FILE.json [--n N] [--seed S] [--quickdraw DIR] [--label NAME]\n"
+    "                       [--network-output]   (the network's own outputs, not the decisive results)\n"
     "  measures one model (see docs/RESULTS.md for the definitions) and writes one JSON report:\n"
     "    sets: paper shapes clean/noisy, human-like strokes at roughness 0.5/1/2 (N per class),\n"
     "          Quick, Draw! single strokes and multi-stroke groups of the four classes\n"
@@ -70,9 +83,7 @@ void measure_correct(const Model& model, const Stroke& stroke, const Polyline& t
                      SetStats& s) {
   ++s.n;
   try {
-    ShapeOptions o;
-    o.y_down = y_down;
-    const ShapeResult r = correct(model, stroke, o);
+    const ShapeResult r = correct(model, stroke, options(y_down));
     const int pred = static_cast<int>(classify_outline(r.points, y_down).shape);
     const int raw_pred = static_cast<int>(classify_outline(positions(stroke), y_down).shape);
     s.confusion[static_cast<int>(c)][pred]++;
@@ -136,10 +147,8 @@ void measure_consistency(const Model& model, const Stroke& stroke, bool y_down, 
         const int j = dir == 0 ? (start + i) % 100 : ((start - i) % 100 + 100) % 100;
         v.push_back({loop[j].x, loop[j].y, NAN});
       }
-      ShapeOptions o;
-      o.y_down = y_down;
       try {
-        outs.push_back(correct(model, v, o).points);
+        outs.push_back(correct(model, v, options(y_down)).points);
       } catch (const std::exception&) {
       }
     }
@@ -198,7 +207,7 @@ double silhouette(const std::vector<std::vector<float>>& x, const std::vector<in
 }  // namespace
 
 int cmd_measure(const Argv& argv) {
-  const Args a(argv, {"--model", "--out", "--n", "--seed", "--quickdraw", "--label"}, {});
+  const Args a(argv, {"--model", "--out", "--n", "--seed", "--quickdraw", "--label"}, {"--network-output"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -206,6 +215,7 @@ int cmd_measure(const Argv& argv) {
   for (const char* k : {"--model", "--out"})
     if (!a.has(k)) throw UsageError(std::string(k) + " is required");
   const Model model = load_model_file(a.str("--model"));
+  g_network_output = a.has("--network-output");
   const int n = static_cast<int>(a.integer("--n", 100, 4, 100000));
   const std::uint64_t seed = static_cast<std::uint64_t>(a.integer("--seed", 2024, 0, 1LL << 62));
   const int M = model.config.timesteps;
@@ -219,7 +229,8 @@ int cmd_measure(const Argv& argv) {
                      {"max_roughness", model.training.max_roughness},
                      {"wall_seconds", model.training.wall_seconds},
                      {"n_per_class", n},
-                     {"eval_seed", seed}};
+                     {"eval_seed", seed},
+                     {"network_output", g_network_output}};
 
   // --- the paper's 40 shapes: as in the paper (top start, clockwise, centred), clean and noisy.
   {
@@ -334,7 +345,7 @@ int cmd_measure(const Argv& argv) {
             // joined trajectory.
             const Stroke joined = join_strokes(d);
             const Polyline truth = ideal_at_stroke(positions(joined), c, true);
-            const ShapeResult r = correct_group(model, d);
+            const ShapeResult r = correct_group(model, d, options(true));
             const int pred = static_cast<int>(classify_outline(r.points, true).shape);
             const int raw_pred = static_cast<int>(classify_outline(positions(joined), true).shape);
             const double eo = shape_error(r.points, truth), er = shape_error(positions(joined), truth);
@@ -366,7 +377,7 @@ int cmd_measure(const Argv& argv) {
       for (const Drawing& d : read_quickdraw(dir + "/" + name + ".ndjson"))
         for (const Stroke& s : d) {
           try {
-            other_conf[name].push_back(correct(model, s).confidence);
+            other_conf[name].push_back(correct(model, s, options(true)).confidence);
           } catch (const std::exception&) {
             other_conf[name].push_back(0.0);  // refused: never forced into a shape
           }

@@ -296,6 +296,8 @@ int cmd_report(const Argv& argv) {
         {"gan-obs10", "GAN-CNMP, max-obs 10"},
         {"gan-rough0", "GAN-CNMP, roughness 0 (no stroke augmentation)"},
         {"cnmp-rough0", "CNMP, roughness 0 (no stroke augmentation)"},
+        {"gan-network-output", "GAN-CNMP, the network's own output (not decisive)"},
+        {"cnmp-network-output", "CNMP, the network's own output (not decisive)"},
         {"shipped-gan", "shipped web/models/gan-cnmp.json"},
         {"shipped-cnmp", "shipped web/models/cnmp.json"}};
     for (const auto& [label, V] : variants) {

@@ -64,7 +64,8 @@ inline double total_turning_deg(const Polyline& in) {
 inline double outline_turning_deg(const Polyline& line) { return total_turning_deg(resample_closed(line, 101)); }
 
 // What the network sees and says for a whole stroke, in the model frame (before the result is
-// mapped back and closed): the canonical loop and the decoded mean at all M timesteps.
+// mapped back and its ends are made to meet): the canonical loop and the network's mean at all
+// M timesteps.
 struct ModelFrameOutput {
   CanonicalLoop loop;
   Polyline mu, sigma;
@@ -76,7 +77,7 @@ inline ModelFrameOutput decode_all(const Model& model, const Stroke& stroke, boo
   o.loop = canonicalise_closed(positions(stroke), M, y_down);
   std::vector<float> t(M);
   for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
-  decode(model, t, o.loop.points, o.mu, o.sigma);
+  decode_network(model, t, o.loop.points, o.mu, o.sigma);
   return o;
 }
 

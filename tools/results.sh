@@ -79,14 +79,20 @@ log "all models trained"
 
 # --- measure every model (label = name without the seed)
 measure_one() {
-  local model=$1 label=$2 out=$3
+  local model=$1 label=$2 out=$3; shift 3
   if [ $FORCE = 0 ] && [ -f "$out" ] && [ "$out" -nt "$model" ] && [ "$out" -nt "$ROOT/tools/cmd_measure.cpp" ]; then return 0; fi
-  log "measuring $model"
-  nice "$G" measure --model "$model" --label "$label" --n "$N" --quickdraw "$QD" --out "$out" 2>/dev/null
+  log "measuring $model $*"
+  nice "$G" measure --model "$model" --label "$label" --n "$N" --quickdraw "$QD" --out "$out" "$@" 2>/dev/null
 }
 for m in "${MODELS[@]}"; do
   name=${m%%|*}
   run_bg measure_one "$DIR/$name.json" "${name%-s*}" "$DIR/$name.measure.json"
+done
+# The main models once more with the network's own outputs (not the decisive results).
+for s in 1 2 3; do
+  for mode in gan cnmp; do
+    run_bg measure_one "$DIR/$mode-s$s.json" "$mode-network-output" "$DIR/$mode-s$s.network.measure.json" --network-output
+  done
 done
 # The shipped models, when present, are measured too (label shipped-gan / shipped-cnmp).
 for s in gan-cnmp:shipped-gan cnmp:shipped-cnmp; do
@@ -104,6 +110,7 @@ else
   HEAD_GAN=$DIR/gan-s1.json HEAD_CNMP=$DIR/cnmp-s1.json HEAD_NOTE="seed 1 of this run ($DIR; web/models/ holds no models)"
 fi
 "$G" figure --model "$HEAD_GAN" --compare "$HEAD_CNMP" --quickdraw "$QD" --per-class 8 --out "$OUT/before_after.svg"
+"$G" figure --model "$HEAD_GAN" --network-output --quickdraw "$QD" --per-class 8 --out "$OUT/decisive.svg"
 "$G" figure --model "$DIR/gan-s1.json" --quickdraw "$QD" --per-class 8 --complete --out "$OUT/complete_examples.svg"
 
 # --- benchmarks (after the trainings, so that they do not compete with them)
