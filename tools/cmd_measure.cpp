@@ -204,6 +204,21 @@ double silhouette(const std::vector<std::vector<float>>& x, const std::vector<in
   return n ? total / n : NAN;
 }
 
+// Ablation: the same network without the canonical frame's start point and direction: the
+// stroke (overshoot trimmed, closed) resampled by arc length from the person's own first point,
+// in their own direction, only its box normalised. Returns whether the network's output is the
+// right class (model-free classifier).
+bool right_without_start_direction(const Model& model, const Stroke& stroke, ShapeClass c, bool y_down) {
+  const int M = model.config.timesteps;
+  const Polyline dense = resample_closed(trim_overshoot(positions(stroke)), M);
+  const Frame frame = bounding_frame(dense, y_down);
+  std::vector<float> t(M);
+  Polyline uv(M), mu, sigma;
+  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1), uv[j] = to_model(frame, dense[j]);
+  decode_network(model, t, uv, mu, sigma);
+  return classify_outline(mu, /*y_down=*/false).shape == c;
+}
+
 }  // namespace
 
 int cmd_measure(const Argv& argv) {
@@ -256,6 +271,7 @@ int cmd_measure(const Argv& argv) {
   std::map<int, std::vector<double>> obs_err;  // observations at inference -> shape errors
   std::map<int, int> obs_ok;
   const std::vector<int> obs_counts = {1, 2, 3, 5, 10, 25, 50, 99};
+  std::vector<double> no_start_dir_human, no_start_dir_qd;  // 1 = right class
   for (double rough : {0.5, 1.0, 2.0}) {
     SetStats st;
     Rng rng(seed + 100 + static_cast<std::uint64_t>(rough * 10));
@@ -266,6 +282,11 @@ int cmd_measure(const Argv& argv) {
         const HumanStroke h = human_like_stroke(c, rng, ho);
         measure_correct(model, h.stroke, h.truth, c, true, st);
         if (rough != 1.0) continue;
+        try {
+          no_start_dir_human.push_back(right_without_start_direction(model, h.stroke, c, true));
+        } catch (const std::exception&) {
+          no_start_dir_human.push_back(0);
+        }
         if (i < std::max(4, n / 4)) measure_consistency(model, h.stroke, true, rng, consistency);
         for (double share : {0.3, 0.5, 0.7}) measure_complete(model, h.stroke, h.truth, c, share, comp_h[fmt(share, 2)]);
         try {
@@ -294,6 +315,7 @@ int cmd_measure(const Argv& argv) {
   for (int k : obs_counts)
     report["obs_ablation"][std::to_string(k)] = {{"err_median", median(obs_err[k])},
                                                  {"accuracy", obs_err[k].empty() ? NAN : double(obs_ok[k]) / obs_err[k].size()}};
+  report["no_start_direction"]["human_r1_accuracy"] = mean(no_start_dir_human);
 
   // --- latent space: fitted on training-like shapes (paper shapes + human-like strokes),
   // applied to held-out human-like strokes and to Quick, Draw! strokes.
@@ -337,6 +359,11 @@ int cmd_measure(const Argv& argv) {
             measure_correct(model, d[0], truth, c, true, single);
             measure_correct(model, d[0], truth, c, true, cs);
             measure_correct(model, d[0], truth, c, true, all);
+            try {
+              no_start_dir_qd.push_back(right_without_start_direction(model, d[0], c, true));
+            } catch (const std::exception&) {
+              no_start_dir_qd.push_back(0);
+            }
             shape_conf.push_back(single.conf.size() > before ? single.conf.back() : 0.0);
             for (double share : {0.3, 0.5, 0.7}) measure_complete(model, d[0], truth, c, share, comp_q[fmt(share, 2)]);
             lat_qd.push_back(latent(model, d[0])), y_qd.push_back(static_cast<int>(c));
@@ -366,6 +393,7 @@ int cmd_measure(const Argv& argv) {
       per_class[name] = {{"single", cs.to_json()}, {"grouped", cg.to_json()}};
     }
     report["quickdraw"]["single"] = single.to_json();
+    report["no_start_direction"]["quickdraw_single_accuracy"] = mean(no_start_dir_qd);
     report["quickdraw"]["grouped"] = grouped.to_json();
     report["quickdraw"]["all"] = all.to_json();
     report["quickdraw"]["per_class"] = per_class;

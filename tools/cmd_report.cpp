@@ -285,6 +285,17 @@ int cmd_report(const Argv& argv) {
             pm(values(C, std::string("/obs_ablation/") + k + "/err_median"), 100, 2) + " | " +
             pm(values(G, std::string("/obs_ablation/") + k + "/accuracy"), 100, 1) + " | " +
             pm(values(C, std::string("/obs_ablation/") + k + "/accuracy"), 100, 1) + " |\n";
+    md += "\n## Without the canonical start point and direction (at inference)\n\n"
+          "The same networks given the stroke resampled by arc length from the person's own first point, in their own\n"
+          "direction (only the box normalised), instead of the canonical frame's clockwise, angle-timed loop from the top;\n"
+          "class of the network's output.\n\n"
+          "| set | GAN-CNMP accuracy (%) | CNMP accuracy (%) | with the canonical frame: GAN-CNMP / CNMP (%) |\n|---|---:|---:|---:|\n";
+    md += "| human-like, roughness 1 | " + pm(values(G, "/no_start_direction/human_r1_accuracy"), 100, 1) + " | " +
+          pm(values(C, "/no_start_direction/human_r1_accuracy"), 100, 1) + " | " + pm(values(G, "/sets/human_r1/accuracy"), 100, 1) +
+          " / " + pm(values(C, "/sets/human_r1/accuracy"), 100, 1) + " |\n";
+    md += "| Quick, Draw! single strokes | " + pm(values(G, "/no_start_direction/quickdraw_single_accuracy"), 100, 1) + " | " +
+          pm(values(C, "/no_start_direction/quickdraw_single_accuracy"), 100, 1) + " | " +
+          pm(values(G, "/quickdraw/single/accuracy"), 100, 1) + " / " + pm(values(C, "/quickdraw/single/accuracy"), 100, 1) + " |\n";
     md += "\n## Training variants (one seed each unless noted; main models: all seeds)\n\n"
           "| variant | seeds | human r=1 error (%) | human r=2 error (%) | human r=2 accuracy (%) | Q,D! single accuracy (%) | "
           "Q,D! closer than raw (%) | Q,D! grouped accuracy (%) | extra turning r=1 (deg) | error with 5 obs (%) | rejected non-shapes, keep-95 (%) |\n"
