@@ -133,9 +133,11 @@ ShapeClass decide_class(const Model& model, const Polyline& output, const Polyli
 }
 
 double confidence_from_fit(double fit_error, double closure_gap) {
-  // Calibrated on human-like strokes and checked on real ones: 0.5 (a fit error of 13% of
-  // the size) keeps about 95% of real circles, squares, triangles and diamonds.
-  const double fit = std::exp(-std::pow(fit_error / 0.13, 2));
+  // Calibrated so that 0.5 (a fit error of 11.7% of the size) keeps about 95% of the real
+  // circles, squares, triangles and diamonds (Quick, Draw! single strokes). Decisive results,
+  // being clean, sit a little farther from a sloppy stroke than the network's own output did:
+  // the scale went from 0.13 to 0.14 with them.
+  const double fit = std::exp(-std::pow(fit_error / 0.14, 2));
   // An open stroke (its ends far apart) is no closed shape: a line, a zigzag, a letter.
   const double open = closure_gap > 0.35 ? std::exp(-std::pow((closure_gap - 0.35) / 0.15, 2)) : 1.0;
   return fit * open;

@@ -43,7 +43,7 @@ log "building the native tool"
 cmake --build build/native --target gancnmp -j2 >/dev/null
 mkdir -p "$DIR" "$OUT"
 # Our own copy: others may rebuild build/native while we run.
-cp build/native/tools/gancnmp "$DIR/gancnmp"
+cp -p build/native/tools/gancnmp "$DIR/gancnmp"  # -p: its time says when the tool was built
 COMMIT="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- core tools 2>/dev/null || echo ' + uncommitted changes in core/ or tools/')"
 G=$ROOT/$DIR/gancnmp
 
@@ -80,7 +80,8 @@ log "all models trained"
 # --- measure every model (label = name without the seed)
 measure_one() {
   local model=$1 label=$2 out=$3; shift 3
-  if [ $FORCE = 0 ] && [ -f "$out" ] && [ "$out" -nt "$model" ] && [ "$out" -nt "$ROOT/tools/cmd_measure.cpp" ]; then return 0; fi
+  # Measured already, after the model was trained and the tool built (a rebuilt tool may measure differently).
+  if [ $FORCE = 0 ] && [ -f "$out" ] && [ "$out" -nt "$model" ] && [ "$out" -nt "$G" ]; then return 0; fi
   log "measuring $model $*"
   nice "$G" measure --model "$model" --label "$label" --n "$N" --quickdraw "$QD" --out "$out" "$@" 2>/dev/null
 }
