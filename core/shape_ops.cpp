@@ -106,30 +106,37 @@ void decode(const Model& model, const std::vector<float>& t, const Polyline& uv,
   }
 }
 
-ShapeClass nearest_template(const Model& model, const Polyline& loop) {
-  ShapeClass best = ShapeClass::circle;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (ShapeClass c : kAllShapes) {
-    const Polyline& tpl = model.templates[static_cast<int>(c)];
-    double d = 0;  // both follow the model's time steps, so compare them point by point
-    for (std::size_t j = 0; j < loop.size(); ++j) d += distance(loop[j], tpl[j]);
-    if (d < best_d) best_d = d, best = c;
-  }
-  return best;
+namespace {
+// Mean distance of a model-frame loop to the model's template of class c, point by point:
+// both follow the model's timesteps.
+double template_distance(const Model& model, const Polyline& loop, ShapeClass c) {
+  const Polyline& tpl = model.templates[static_cast<int>(c)];
+  double d = 0;
+  for (std::size_t j = 0; j < loop.size(); ++j) d += distance(loop[j], tpl[j]);
+  return d / static_cast<double>(loop.size());
 }
 
-ShapeClass decide_class(const Model& model, const Polyline& output, const Polyline& stroke) {
+// The class with the lowest score(c).
+template <class Score> ShapeClass lowest(Score score) {
   ShapeClass best = ShapeClass::circle;
   double best_score = std::numeric_limits<double>::infinity();
   for (ShapeClass c : kAllShapes) {
-    const int k = static_cast<int>(c);
-    double to_template = 0;  // point by point: both follow the model's timesteps
-    for (std::size_t j = 0; j < output.size(); ++j) to_template += distance(output[j], model.templates[k][j]);
-    to_template /= static_cast<double>(output.size());
-    const double score = to_template + kStrokeEvidence * windowed_curve_distance(stroke, model.targets[k], 3);
-    if (score < best_score) best_score = score, best = c;
+    const double v = score(c);
+    if (v < best_score) best_score = v, best = c;
   }
   return best;
+}
+}  // namespace
+
+ShapeClass nearest_template(const Model& model, const Polyline& loop) {
+  return lowest([&](ShapeClass c) { return template_distance(model, loop, c); });
+}
+
+ShapeClass decide_class(const Model& model, const Polyline& output, const Polyline& stroke) {
+  return lowest([&](ShapeClass c) {
+    return template_distance(model, output, c) +
+           kStrokeEvidence * windowed_curve_distance(stroke, model.targets[static_cast<int>(c)], 3);
+  });
 }
 
 double confidence_from_fit(double fit_error, double closure_gap) {
@@ -147,10 +154,11 @@ namespace {
 
 // The bounding box of a stroke is pushed out a little by wobble, hooks and tilt. Refit the
 // result's place and size per axis (least squares) so that it sits on the stroke rather than
-// around it, by a little only: on real drawings the box is the better guide (a refit free to
-// move 25% put 10% of Quick, Draw! results farther from the shape than the stroke; +-5% in
-// size and +-3% in place: 5%, while keeping most of the gain on wobbly strokes). Each stroke point is matched to the nearest point of the result within kFitWindow
-// timesteps (not the same timestep: a stroke that cuts a corner would shrink a sharp
+// around it, by a little only (kRefitScale, kRefitShift): on real drawings the box is the
+// better guide. A refit free to move 25% put 10% of Quick, Draw! results farther from the shape
+// than the stroke; within +-5% in size and +-3% in place, 5%, keeping most of the gain on
+// wobbly strokes. Each stroke point is matched to the nearest point of the result within
+// kFitWindow timesteps (not the same timestep: a stroke that cuts a corner would shrink a sharp
 // result), and the worst 20% of matches (hooks, overshoot) are dropped after the first pass.
 Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke) {
   const int n = static_cast<int>(result.size()) - 1;  // the last point repeats the first
