@@ -13,10 +13,8 @@ void prepare(Model& model) {
   const int M = model.config.timesteps;
   for (ShapeClass c : kAllShapes) {
     const Polyline& target = model.targets[static_cast<int>(c)] = canonical_target(c, M);
-    std::vector<float> t(M);
-    for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
     Polyline sigma;
-    decode(model, t, target, model.templates[static_cast<int>(c)], sigma);
+    decode(model, model_times(M), target, model.templates[static_cast<int>(c)], sigma);
     model.templates_by_arc[static_cast<int>(c)] = resample_closed(model.templates[static_cast<int>(c)], M);
   }
 }

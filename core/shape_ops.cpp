@@ -73,6 +73,12 @@ Stroke checked(const Stroke& stroke) {
 
 }  // namespace
 
+std::vector<float> model_times(int M) {
+  std::vector<float> t(M);
+  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
+  return t;
+}
+
 void decode_network(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu,
                     Polyline& sigma) {
   const int M = model.config.timesteps;
@@ -217,8 +223,7 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   const Stroke stroke = checked(raw);
   const int M = model.config.timesteps;
   const CanonicalLoop c = canonicalise_closed(positions(stroke), M, o.y_down);
-  std::vector<float> t(M);
-  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
+  const std::vector<float> t = model_times(M);
   Polyline mu, sigma;
   decode(model, t, c.points, mu, sigma);
   const ShapeClass shape = decide_class(model, mu, c.points);
@@ -239,8 +244,7 @@ std::vector<float> latent(const Model& model, const Stroke& raw, const ShapeOpti
   const Stroke stroke = checked(raw);
   const int M = model.config.timesteps;
   const CanonicalLoop c = canonicalise_closed(positions(stroke), M, o.y_down);
-  std::vector<float> t(M);
-  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
+  const std::vector<float> t = model_times(M);
   CnmpBatch<float> batch = observation_batch(t, c.points, 1);
   CnmpCache<float> cache;
   cnmp_encode(model.cnmp, batch, cache);

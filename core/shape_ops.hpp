@@ -40,6 +40,8 @@ std::vector<float> latent(const Model& model, const Stroke& stroke, const ShapeO
 // mean distance to the result (fit_error, in units of its size) grows, or when it is open.
 double confidence_from_fit(double fit_error, double closure_gap);
 
+// The model's M timesteps, t_j = j / (M - 1): where correct() observes and queries a loop.
+std::vector<float> model_times(int M);
 // The CNMP alone at all M timesteps from canonical-frame observations (t, u, v): mean and
 // sigma per timestep. Throws if the network gives a value that is not finite.
 void decode_network(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu,

@@ -212,10 +212,9 @@ bool right_without_start_direction(const Model& model, const Stroke& stroke, Sha
   const int M = model.config.timesteps;
   const Polyline dense = resample_closed(trim_overshoot(positions(stroke)), M);
   const Frame frame = bounding_frame(dense, y_down);
-  std::vector<float> t(M);
   Polyline uv(M), mu, sigma;
-  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1), uv[j] = to_model(frame, dense[j]);
-  decode_network(model, t, uv, mu, sigma);
+  for (int j = 0; j < M; ++j) uv[j] = to_model(frame, dense[j]);
+  decode_network(model, model_times(M), uv, mu, sigma);
   return classify_outline(mu, /*y_down=*/false).shape == c;
 }
 

@@ -75,9 +75,7 @@ inline ModelFrameOutput decode_all(const Model& model, const Stroke& stroke, boo
   const int M = model.config.timesteps;
   ModelFrameOutput o;
   o.loop = canonicalise_closed(positions(stroke), M, y_down);
-  std::vector<float> t(M);
-  for (int j = 0; j < M; ++j) t[j] = static_cast<float>(j) / (M - 1);
-  decode_network(model, t, o.loop.points, o.mu, o.sigma);
+  decode_network(model, model_times(M), o.loop.points, o.mu, o.sigma);
   return o;
 }
 
