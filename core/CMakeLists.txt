@@ -2,6 +2,8 @@
 add_library(gancnmp_core STATIC
   geometry.cpp
   canonical.cpp
+  vocabulary.cpp
+  pose.cpp
   shapes.cpp
   cnmp.cpp
   discriminator.cpp

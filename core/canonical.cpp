@@ -6,9 +6,13 @@
 namespace gancnmp {
 
 Point2 to_model(const Frame& f, Point2 p) {
-  return {(p.x - f.cx) / (2 * f.hx), f.y_sign * (p.y - f.cy) / (2 * f.hy)};
+  const double dx = p.x - f.cx, dy = f.y_sign * (p.y - f.cy), c = std::cos(f.turn), s = std::sin(f.turn);
+  return {(c * dx + s * dy) / (2 * f.hx), (-s * dx + c * dy) / (2 * f.hy)};
 }
-Point2 from_model(const Frame& f, Point2 p) { return {f.cx + 2 * f.hx * p.x, f.cy + f.y_sign * 2 * f.hy * p.y}; }
+Point2 from_model(const Frame& f, Point2 p) {
+  const double u = 2 * f.hx * p.x, v = 2 * f.hy * p.y, c = std::cos(f.turn), s = std::sin(f.turn);
+  return {f.cx + c * u - s * v, f.cy + f.y_sign * (s * u + c * v)};
+}
 
 Frame bounding_frame(const Polyline& line, bool y_down) {
   double min_x = line[0].x, max_x = min_x, min_y = line[0].y, max_y = min_y;
@@ -72,29 +76,75 @@ Point2 ray_hit(Point2 a, Point2 b, Point2 d) {
 
 double clock_time(Point2 p) { return clock_angle(p) / kTwoPi; }
 
+namespace {
+// A cheap stand-in for the clockwise angle from straight up: monotonic in it, in [0, 4), one
+// unit per quadrant, and a half turn is exactly 2 (no atan2 in the hot loop).
+double pseudo_angle(double x, double y) {
+  if (x >= 0 && y > 0) return x / (x + y);
+  if (x > 0 && y <= 0) return 1 + (-y) / (x - y);
+  if (x <= 0 && y < 0) return 2 + (-x) / (-x - y);
+  if (x < 0 && y >= 0) return 3 + y / (y - x);
+  return 0;  // the centre itself
+}
+}  // namespace
+
+// The M - 1 rays' directions and pseudo-angles, computed once per M (per thread).
+struct Rays {
+  int M = 0;
+  Polyline direction;
+  std::vector<double> pseudo;
+};
+const Rays& rays_for(int M) {
+  static thread_local Rays r;
+  if (r.M != M) {
+    const int n = M - 1;
+    r.M = M;
+    r.direction.resize(n);
+    r.pseudo.resize(n);
+    for (int j = 0; j < n; ++j) {
+      r.direction[j] = {std::sin(j * kTwoPi / n), std::cos(j * kTwoPi / n)};
+      r.pseudo[j] = j == 0 ? 0.0 : pseudo_angle(r.direction[j].x, r.direction[j].y);
+    }
+  }
+  return r;
+}
+
 Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
   const std::size_t K = loop.size();
   if (start_time) *start_time = clock_angle(loop[0]) / kTwoPi;
   // For every ray, the FARTHEST point where the loop crosses it: the outline. Strokes inside
-  // the shape (facets of a gem, a hook, a letter in a box) and loops that double back are
-  // ignored. Each segment is visited once and only tried against the rays it spans.
+  // the shape (facets of a gem, a hook) and loops that double back are ignored. Each segment
+  // is visited once and only tried against the rays it spans.
   const int rays = M - 1;
-  const double step = kTwoPi / rays;
+  const Rays& R = rays_for(M);
   std::vector<double> best_r2(rays, -1.0);  // squared radius of the farthest crossing so far
-  Polyline out(M), direction(rays);
-  for (int j = 0; j < rays; ++j) direction[j] = {std::sin(j * step), std::cos(j * step)};
+  Polyline out(M);
+  // For each point: F = the first ray at or after its pseudo-angle, G = one past the last ray
+  // at or before it; neighbouring points are close, so both are found by walking.
   std::vector<double> angle(K);
-  for (std::size_t i = 0; i < K; ++i) angle[i] = clock_angle(loop[i]);
+  std::vector<int> F(K), G(K);
+  int f = 0, g = 0;
+  constexpr double eps = 1e-12;
+  for (std::size_t i = 0; i < K; ++i) {
+    const double a = angle[i] = pseudo_angle(loop[i].x, loop[i].y);
+    while (f < rays && R.pseudo[f] < a - eps) ++f;
+    while (f > 0 && R.pseudo[f - 1] >= a - eps) --f;
+    while (g < rays && R.pseudo[g] <= a + eps) ++g;
+    while (g > 0 && R.pseudo[g - 1] > a + eps) --g;
+    F[i] = f, G[i] = g;
+  }
   for (std::size_t i = 0; i + 1 < K; ++i) {
     const Point2 a = loop[i], b = loop[i + 1];
-    double a0 = angle[i], span = angle[i + 1] - a0;
-    span -= kTwoPi * std::round(span / kTwoPi);  // the short way round, in [-pi, pi]
-    if (span < 0) a0 += span, span = -span;      // now [a0, a0 + span] clockwise
-    const long first = static_cast<long>(std::ceil(a0 / step - 1e-12));
-    const long last = static_cast<long>(std::floor((a0 + span) / step + 1e-12));
+    double span = angle[i + 1] - angle[i];
+    if (span > 2) span -= 4;
+    if (span < -2) span += 4;  // the short way round
+    // The rays from the clockwise-first end (lo) to the other (hi), wrapping past the top.
+    const std::size_t lo = span >= 0 ? i : i + 1, hi = span >= 0 ? i + 1 : i;
+    const bool wraps = angle[hi] < angle[lo];
+    const long first = F[lo], last = (wraps ? rays : 0) + G[hi] - 1;
     for (long k = first; k <= last; ++k) {
-      const int ray = static_cast<int>(((k % rays) + rays) % rays);
-      const Point2 hit = ray_hit(a, b, direction[ray]);
+      const int ray = static_cast<int>(k % rays);
+      const Point2 hit = ray_hit(a, b, R.direction[ray]);
       const double r2 = hit.x * hit.x + hit.y * hit.y;
       if (r2 > best_r2[ray]) best_r2[ray] = r2, out[ray] = hit;
     }
@@ -111,83 +161,156 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
           if (rk2 >= 0) r += std::sqrt(rk2), ++found;
         }
       r /= std::max(found, 1);
-      out[j] = {r * direction[j].x, r * direction[j].y};
+      out[j] = {r * R.direction[j].x, r * R.direction[j].y};
     }
   out[M - 1] = out[0];
   return out;
 }
 
+
 namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180;
 
-double box_area_turned(const Polyline& loop, double deg, std::size_t stride) {
-  const double c = std::cos(deg * kDegree), s = std::sin(deg * kDegree);
+struct Box {
   double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
-  for (std::size_t i = 0; i < loop.size(); i += stride) {
-    const double x = c * loop[i].x - s * loop[i].y, y = s * loop[i].x + c * loop[i].y;
+  void add(double x, double y) {
     min_x = std::min(min_x, x), max_x = std::max(max_x, x);
     min_y = std::min(min_y, y), max_y = std::max(max_y, y);
   }
-  return (max_x - min_x) * (max_y - min_y);
+};
+
+// p (user coordinates) -> y up, relative to `centre`.
+Polyline y_up_about(const Polyline& line, Point2 centre, double y_sign) {
+  Polyline out(line.size());
+  for (std::size_t i = 0; i < line.size(); ++i) out[i] = {line[i].x - centre.x, y_sign * (line[i].y - centre.y)};
+  return out;
 }
 
-Polyline turned(const Polyline& loop, double deg, Point2 about) {
-  const double c = std::cos(deg * kDegree), s = std::sin(deg * kDegree);
-  Polyline out(loop.size());
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const double x = loop[i].x - about.x, y = loop[i].y - about.y;
-    out[i] = {about.x + c * x - s * y, about.y + s * x + c * y};
-  }
-  return out;
+// The frame whose centre is `centre` + the turned point b (y up), with the given half sizes.
+Frame turned_frame(Point2 centre, double y_sign, double turn, Point2 b, double hx, double hy) {
+  const double c = std::cos(turn), s = std::sin(turn);
+  Frame f;
+  f.cx = centre.x + c * b.x - s * b.y;
+  f.cy = centre.y + y_sign * (s * b.x + c * b.y);
+  f.hx = hx, f.hy = hy, f.y_sign = y_sign, f.turn = turn;
+  return f;
 }
 }  // namespace
 
-double upright_tilt_deg(const Polyline& loop) {
-  if (loop.empty()) return 0;
-  const std::size_t stride = std::max<std::size_t>(1, loop.size() / 100);  // 100 points are plenty
-  const double flat = box_area_turned(loop, 0, stride);
-  double best = flat, best_deg = 0;
-  for (int deg = -static_cast<int>(kMaxTilt); deg <= static_cast<int>(kMaxTilt); ++deg) {
-    const double a = box_area_turned(loop, deg, stride);
-    if (a < best) best = a, best_deg = deg;
-  }
-  if (std::fabs(best_deg) >= kMaxTilt || best > 0.99 * flat) return 0;
-  return best_deg;
-}
-
-CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down) {
-  CanonicalLoop c;
+ClosedFramer::ClosedFramer(const Polyline& line, bool y_down) {
+  y_sign_ = y_down ? -1 : 1;
   const Polyline trimmed = trim_overshoot(line);
   const double size = extent(trimmed);
-  c.closure_gap = size > 0 ? distance(trimmed.front(), trimmed.back()) / size : 0;
+  closure_gap_ = size > 0 ? distance(trimmed.front(), trimmed.back()) / size : 0;
+  const Polyline loop = resample_closed(trimmed, 240);  // loop[0] is the user's first point
+  const Frame box = bounding_frame(loop, y_down);
+  centre_ = {box.cx, box.cy};
+  loop_ = y_up_about(loop, centre_, y_sign_);
+  // Clockwise (y up) means negative signed area; reversing keeps the user's start first.
+  reversed_ = signed_area(loop_) > 0;
+  if (reversed_) std::reverse(loop_.begin(), loop_.end());
+  for (std::size_t i = 0; i < loop_.size(); i += 4) coarse_.push_back(loop_[i]);
+  coarse_.push_back(loop_.back());
+}
 
-  constexpr int kDense = 400;
-  Polyline dense = resample_closed(trimmed, kDense);  // dense[0] is the user's first point
-  c.box = bounding_frame(dense, y_down);
-  // The model sees the stroke turned upright, and the result is the upright shape at the
-  // turned stroke's size (a tilted square's side, not its wider box), centred on the box.
-  c.tilt_deg = upright_tilt_deg(dense);
-  if (c.tilt_deg != 0) dense = turned(dense, c.tilt_deg, {c.box.cx, c.box.cy});
-  const Frame upright = c.tilt_deg != 0 ? bounding_frame(dense, y_down) : c.box;
-  c.frame = c.box;
-  c.frame.hx = upright.hx, c.frame.hy = upright.hy;
-  Polyline loop(dense.size());
-  for (std::size_t i = 0; i < dense.size(); ++i) loop[i] = to_model(upright, dense[i]);
-  {
-    double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
-    for (const Point2& p : dense) {
-      min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
-      min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
-    }
-    const double w = max_x - min_x, h = max_y - min_y;
-    c.aspect = std::max(w, h) > 0 ? std::min(w, h) / std::max(w, h) : 0;
+CanonicalLoop ClosedFramer::at(double turn_deg, int M, bool coarse) const {
+  const double turn = turn_deg * kDegree, c = std::cos(turn), s = std::sin(turn);
+  const Polyline& loop = coarse ? coarse_ : loop_;
+  Polyline turned(loop.size());
+  Box box;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    turned[i] = {c * loop[i].x + s * loop[i].y, -s * loop[i].x + c * loop[i].y};
+    box.add(turned[i].x, turned[i].y);
   }
+  const double w = box.max_x - box.min_x, h = box.max_y - box.min_y, big = std::max(w, h);
+  const Point2 b{0.5 * (box.min_x + box.max_x), 0.5 * (box.min_y + box.max_y)};
+  // A line has one side near zero: pad it so that the mapping stays finite.
+  const double hx = 0.5 * std::max(w, kMinAspect * big), hy = 0.5 * std::max(h, kMinAspect * big);
+  CanonicalLoop out;
+  out.frame = turned_frame(centre_, y_sign_, turn, b, hx, hy);
+  out.aspect = big > 0 ? std::min(w, h) / big : 0;
+  out.closure_gap = closure_gap_;
+  out.reversed = reversed_;
+  for (Point2& p : turned) p = {(p.x - b.x) / (2 * hx), (p.y - b.y) / (2 * hy)};
+  out.points = resample_by_angle(turned, M, &out.user_start);
+  return out;
+}
 
-  // Clockwise in the y-up model frame means negative signed area.
-  c.reversed = signed_area(loop) > 0;
-  if (c.reversed) std::reverse(loop.begin(), loop.end());  // still starts and ends at the user's start
-  c.points = resample_by_angle(loop, M, &c.user_start);
-  return c;
+OpenFramer::OpenFramer(const Polyline& line, bool y_down) {
+  y_sign_ = y_down ? -1 : 1;
+  const double size = extent(line);
+  closure_gap_ = size > 0 ? distance(line.front(), line.back()) / size : 0;
+  const Polyline path = resample_open(line, 200);
+  Point2 mean{0, 0};
+  for (const Point2& p : path) mean.x += p.x / path.size(), mean.y += p.y / path.size();
+  centre_ = mean;
+  path_ = y_up_about(path, centre_, y_sign_);
+  // The main axis: the direction of largest spread, pointed from the start towards the end.
+  double sxx = 0, syy = 0, sxy = 0;
+  for (const Point2& p : path_) sxx += p.x * p.x, syy += p.y * p.y, sxy += p.x * p.y;
+  double axis = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  const Point2 along{path_.back().x - path_.front().x, path_.back().y - path_.front().y};
+  if (along.x * std::cos(axis) + along.y * std::sin(axis) < 0) axis += 3.14159265358979323846;
+  axis_deg_ = axis / kDegree;
+}
+
+CanonicalLoop OpenFramer::at(double turn_deg, int M) const {
+  const double turn = turn_deg * kDegree, c = std::cos(turn), s = std::sin(turn);
+  Polyline turned(path_.size());
+  Box box;
+  double mean_y = 0;
+  for (std::size_t i = 0; i < path_.size(); ++i) {
+    turned[i] = {c * path_[i].x + s * path_[i].y, -s * path_[i].x + c * path_[i].y};
+    box.add(turned[i].x, turned[i].y);
+    mean_y += turned[i].y / path_.size();
+  }
+  // Uniform scale: an arrow's head keeps its proportions and a line stays a line.
+  const double length = std::max(box.max_x - box.min_x, 1e-12 * std::max(1.0, box.max_y - box.min_y));
+  const Point2 b{0.5 * (box.min_x + box.max_x), mean_y};
+  for (Point2& p : turned) p = {(p.x - b.x) / length, (p.y - b.y) / length};
+
+  // The envelopes at H positions u_k = -0.5 + k / (H - 1): the first H timesteps are the upper
+  // envelope from the tail (u = -0.5) to the head, the rest the lower one back to the tail.
+  const int H = M / 2;
+  std::vector<double> upper(H, -INFINITY), lower(H, INFINITY);
+  for (std::size_t i = 0; i + 1 < turned.size(); ++i) {
+    const Point2 a = turned[i], q = turned[i + 1];
+    const double lo = std::min(a.x, q.x), hi = std::max(a.x, q.x);
+    const int k0 = std::max(0, static_cast<int>(std::ceil((lo + 0.5) * (H - 1) - 1e-9)));
+    const int k1 = std::min(H - 1, static_cast<int>(std::floor((hi + 0.5) * (H - 1) + 1e-9)));
+    for (int k = k0; k <= k1; ++k) {
+      const double u = -0.5 + static_cast<double>(k) / (H - 1);
+      const double w = hi > lo ? std::clamp((u - a.x) / (q.x - a.x), 0.0, 1.0) : 0.5;
+      const double v = a.y + w * (q.y - a.y);
+      upper[k] = std::max(upper[k], v), lower[k] = std::min(lower[k], v);
+    }
+  }
+  // Positions no segment reached (rounding at the very ends): the nearest one that was.
+  for (int k = 0; k < H; ++k)
+    if (!std::isfinite(upper[k]))
+      for (int d = 1; d < H; ++d) {
+        const int n = k - d >= 0 && std::isfinite(upper[k - d]) ? k - d : k + d < H && std::isfinite(upper[k + d]) ? k + d : -1;
+        if (n >= 0) {
+          upper[k] = upper[n], lower[k] = lower[n];
+          break;
+        }
+      }
+  CanonicalLoop out;
+  out.points.resize(M);
+  for (int j = 0; j < M - 1; ++j) {
+    const bool up = j < H;
+    const int k = up ? j : (M - 2) - j;
+    out.points[j] = {-0.5 + static_cast<double>(k) / (H - 1), up ? upper[k] : lower[k]};
+  }
+  out.points[M - 1] = out.points[0];
+  out.frame = turned_frame(centre_, y_sign_, turn, b, 0.5 * length, 0.5 * length);
+  out.closure_gap = closure_gap_;
+  out.aspect = (box.max_y - box.min_y) / length;
+  return out;
+}
+
+CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down, double turn_deg) {
+  return ClosedFramer(line, y_down).at(turn_deg, M);
 }
 
 }  // namespace gancnmp

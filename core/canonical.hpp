@@ -1,46 +1,55 @@
-// The model's frame. The paper's shapes all start at the top, go clockwise and sit centred at
-// the origin; people start anywhere, go either way, at any place, size, aspect and speed.
-// So every closed stroke is first brought into one canonical form:
+// The model's frames. The paper's shapes all start at the top, go clockwise and sit centred at
+// the origin; people start anywhere, go either way, at any place, size, aspect, turn and speed.
+// So every stroke is first brought into one canonical form, at a given turn (pose.hpp finds
+// the turn that fits each shape of the vocabulary best).
+//
+// Closed outlines (ClosedFramer):
 //   1. overshoot past the closing point is trimmed, and the loop is closed;
 //   2. resampled uniformly in arc length (speed no longer matters);
-//   2b. turned upright: a tilt of up to kMaxTilt degrees is the hand's error, undone by the
-//      turn (within those limits) that gives the smallest bounding box (a diamond, a square
-//      turned 45 degrees, is not a tilted square); the result is upright, at the size of
-//      the turned stroke;
-//   3. mapped per axis so that its bounding box is [-0.5, 0.5]^2, y up (place, size, aspect);
+//   3. turned back by the turn being tried, then mapped per axis so that its bounding box is
+//      [-0.5, 0.5]^2, y up (place, size, aspect);
 //   4. turned clockwise and sampled by angle: timestep j is where the ray from the centre at
 //      clockwise angle 360 * j / (M - 1) degrees from straight up last meets the loop (the
-//      outline: strokes inside the shape are ignored).
+//      outline: strokes inside the shape, a pentagram's crossings, are ignored).
 // Sampling by angle (not arc length) makes time robust to wobble, speed, overshoot and to
 // where the user started: a corner of a square is always at the same timestep, so the
 // model can keep corners sharp.
+//
+// Open marks (OpenFramer: lines, arrows):
+//   1. resampled uniformly in arc length;
+//   2. turned back by the turn being tried (the main axis for a line; an arrow's tail to tip),
+//      scaled uniformly so that the mark spans u in [-0.5, 0.5] along that axis, centred;
+//   3. sampled as a loop: the first half of the timesteps is the upper envelope (the largest v
+//      where the mark crosses u) from the tail to the head, the second half the lower
+//      envelope back. Drawing order, the number of strokes and retraced head strokes drop out,
+//      as wobble and start point do for closed outlines.
 // The model is trained on shapes put through the very same steps, and its output is mapped
-// back with the stored frame, so the result sits where the user drew it, at the same size.
+// back with the stored frame, so the result sits where the user drew it, at the same size
+// and turn.
 #pragma once
 
 #include "geometry.hpp"
 
 namespace gancnmp {
 
-// model u = (x - cx) / (2 hx),  v = y_sign * (y - cy) / (2 hy)
+// d = rotate(-turn) * ((p - c) with y * y_sign);  model u = d.x / (2 hx),  v = d.y / (2 hy)
 struct Frame {
   double cx = 0, cy = 0, hx = 0.5, hy = 0.5;
   double y_sign = 1;  // -1 when the input's y axis points down (screens, Quick, Draw!)
+  double turn = 0;    // radians, counter-clockwise as seen: the model's u axis in the drawing
 };
 Point2 to_model(const Frame& f, Point2 p);
 Point2 from_model(const Frame& f, Point2 p);
-// The frame that maps the bounding box of `line` onto [-0.5, 0.5]^2.
+// The frame that maps the bounding box of `line` onto [-0.5, 0.5]^2 (no turn).
 Frame bounding_frame(const Polyline& line, bool y_down);
 
 struct CanonicalLoop {
   Polyline points;           // M points in the model frame; points.back() == points.front()
-  Frame frame;               // how to map them back: the box's centre, the turned stroke's size
-  bool reversed = false;     // the user went counter-clockwise (as seen on screen)
-  double user_start = 0;     // timestep (as a fraction of the loop) where the user's stroke began
+  Frame frame;               // how to map them back
+  bool reversed = false;     // closed: the user went counter-clockwise (as seen on screen)
+  double user_start = 0;     // closed: timestep (as a fraction of the loop) where the user began
   double closure_gap = 0;    // distance between the stroke's (trimmed) ends / its extent
-  double aspect = 1;         // smaller / larger side of the bounding box
-  double tilt_deg = 0;       // the turn of step 2b (0 when the stroke is upright already)
-  Frame box;                 // the stroke's own bounding box, untilted (the measures' frame)
+  double aspect = 1;         // smaller / larger side of the turned bounding box
 };
 
 // The model time of a model-frame point: its clockwise angle from straight up / 2 pi, in [0, 1).
@@ -55,16 +64,42 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time = nul
 // the stroke is kept between the closest pair of points near its start and near its end.
 Polyline trim_overshoot(const Polyline& line);
 
-// Steps 1-4 above; `line` must have at least 2 distinct points and a non-zero size.
-// Aspect below kMinAspect (a line) cannot be framed per axis: aspect reports it and the
-// caller decides; the points are still produced with the short side padded.
-CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down);
-constexpr double kMinAspect = 0.08;
-constexpr double kMaxTilt = 15;
+// A closed stroke prepared once (steps 1-2), framed at any turn (steps 3-4).
+// `line` must have at least 2 distinct points and a non-zero size.
+class ClosedFramer {
+ public:
+  ClosedFramer(const Polyline& line, bool y_down);
+  // `coarse`: from a quarter of the points, for searching.
+  CanonicalLoop at(double turn_deg, int M, bool coarse = false) const;
+  double closure_gap() const { return closure_gap_; }
 
-// Step 2b: the turn in [-kMaxTilt, kMaxTilt] degrees (whole degrees) that gives `loop` the
-// smallest bounding box, or 0 when the smallest is at a limit (a diamond's box shrinks all
-// the way to 45 degrees) or saves less than 1% of the area (a circle's barely changes).
-double upright_tilt_deg(const Polyline& loop);
+ private:
+  // y up, relative to centre_, clockwise, from the user's first point: 240 and 60 points.
+  Polyline loop_, coarse_;
+  Point2 centre_;  // the untilted bounding box's centre, user coordinates
+  double y_sign_ = 1, closure_gap_ = 0;
+  bool reversed_ = false;
+};
+
+// An open stroke prepared once (step 1), framed at any turn (steps 2-3).
+class OpenFramer {
+ public:
+  OpenFramer(const Polyline& line, bool y_down);
+  CanonicalLoop at(double turn_deg, int M) const;
+  // The main axis (least squares line), pointing from where the pen started towards where it
+  // ended, in degrees counter-clockwise as seen.
+  double axis_deg() const { return axis_deg_; }
+  double closure_gap() const { return closure_gap_; }
+
+ private:
+  Polyline path_;  // y up, relative to centre_
+  Point2 centre_;
+  double y_sign_ = 1, closure_gap_ = 0, axis_deg_ = 0;
+};
+
+// A closed stroke at one turn (ClosedFramer in one call).
+CanonicalLoop canonicalise_closed(const Polyline& line, int M, bool y_down, double turn_deg = 0);
+// Aspect below kMinAspect cannot be framed per axis (a line): the short side is padded.
+constexpr double kMinAspect = 0.08;
 
 }  // namespace gancnmp

@@ -3,35 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
-#include "canonical.hpp"
-#include "model.hpp"
+#include "pose.hpp"
 
 namespace gancnmp {
 
-OutlineFit classify_outline(const Polyline& outline, bool y_down) {
+OutlineFit classify_outline(const Vocabulary& vocabulary, const Polyline& outline, bool y_down) {
   constexpr int M = 100;
-  // People tilt their shapes a little: try small rotations and keep each class's best fit.
-  std::vector<Polyline> loops;
-  const Point2 c0 = outline[0];
-  for (double deg : {-12.0, -6.0, 0.0, 6.0, 12.0}) {
-    const double a = deg * 3.14159265358979 / 180, ca = std::cos(a), sa = std::sin(a);
-    Polyline turned;
-    for (const Point2& p : outline)
-      turned.push_back({c0.x + ca * (p.x - c0.x) - sa * (p.y - c0.y), c0.y + sa * (p.x - c0.x) + ca * (p.y - c0.y)});
-    loops.push_back(canonicalise_closed(turned, M, y_down).points);
-  }
+  // The targets depend on the vocabulary only: compute them once per vocabulary in a row.
+  static thread_local std::vector<std::string> cached_names;
+  static thread_local Targets targets;
+  std::vector<std::string> names;
+  for (const ShapeSpec& s : vocabulary.shapes) names.push_back(s.name);
+  if (names != cached_names) targets = canonical_targets(vocabulary, M), cached_names = names;
+
+  const StrokePoser poser(outline, y_down);
   OutlineFit fit;
   double best = INFINITY, second = INFINITY;
-  for (ShapeClass c : kAllShapes) {
-    const Polyline ideal = canonical_target(c, M);
-    double d = INFINITY;
-    for (const Polyline& loop : loops)
-      d = std::min(d, 0.5 * (mean_distance_to_curve(loop, ideal) + mean_distance_to_curve(ideal, loop)));
+  for (const Pose& p : poser.fit(vocabulary, targets, M)) {
+    const ShapeSpec& spec = vocabulary.shapes[p.shape];
+    const Pose q = poser.snapped(p, spec, targets[p.shape][p.outline]);
+    const Polyline& ideal = targets[p.shape][p.outline];
+    const double d = 0.5 * (mean_distance_to_curve(q.loop.points, ideal) + mean_distance_to_curve(ideal, q.loop.points)) +
+                     closure_prior(spec, q.loop.closure_gap);
     if (d < best) {
-      second = best;
-      best = d;
-      fit.shape = c;
-    } else {
+      if (fit.shape != p.shape) second = best;
+      best = d, fit.shape = p.shape, fit.name = spec.name, fit.turn_deg = q.turn_deg;
+    } else if (p.shape != fit.shape) {
       second = std::min(second, d);
     }
   }

@@ -2,19 +2,23 @@
 // and how far an output is from the true shape.
 #pragma once
 
+#include <string>
+
 #include "geometry.hpp"
-#include "shapes.hpp"
+#include "vocabulary.hpp"
 
 namespace gancnmp {
 
 struct OutlineFit {
-  ShapeClass shape = ShapeClass::circle;
-  double distance = 0;  // symmetric mean distance to that ideal shape, in units of the size
-  double second = 0;    // the same for the runner-up class (a margin for confidence)
+  int shape = -1;        // index in the vocabulary
+  std::string name;
+  double distance = 0;   // symmetric mean distance to that clean outline in its frame (model units)
+  double second = 0;     // the same for the runner-up shape (a margin)
+  double turn_deg = 0;   // the turn it fits best at
 };
-// Puts the closed outline into the canonical frame (tilted by up to +-12 degrees) and compares
-// it with each ideal shape.
-OutlineFit classify_outline(const Polyline& outline, bool y_down);
+// Puts the outline into each shape's canonical frame at its best turn (pose.hpp) and compares
+// it with each clean outline.
+OutlineFit classify_outline(const Vocabulary& vocabulary, const Polyline& outline, bool y_down);
 
 // Symmetric mean curve distance between output and truth, divided by the truth's extent.
 double shape_error(const Polyline& output, const Polyline& truth);

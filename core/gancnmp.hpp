@@ -2,7 +2,9 @@
 //
 //   geometry.hpp    strokes, polylines, arc-length resampling, input limits and checks
 //   canonical.hpp   the model's frame: closed loop, bounding box, clockwise, start at the top
-//   shapes.hpp      the paper's shapes and human-like strokes made from them
+//   vocabulary.hpp  the shapes a model knows, as data (stored in its model file)
+//   pose.hpp        the turn that fits a stroke best to each shape
+//   shapes.hpp      human-like drawings of any shape of a vocabulary
 //   layers.hpp      dense layer, ReLU, MLP: forward and backward side by side
 //   cnmp.hpp        the conditional generator (encoder, mean, decoder)
 //   discriminator.hpp, losses.hpp, adam.hpp   the rest of GAN-CNMP training
@@ -21,7 +23,9 @@
 #include "grouping.hpp"
 #include "model.hpp"
 #include "model_file.hpp"
+#include "pose.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"
 #include "stroke_json.hpp"
 #include "training.hpp"
+#include "vocabulary.hpp"

@@ -1,22 +1,19 @@
 #include "model.hpp"
 
-#include "canonical.hpp"
 #include "shape_ops.hpp"
 
 namespace gancnmp {
 
-Polyline canonical_target(ShapeClass c, int M) {
-  return canonicalise_closed(ideal_shape(c, 1.0, 4 * M), M, /*y_down=*/false).points;
-}
-
 void prepare(Model& model) {
   const int M = model.config.timesteps;
-  for (ShapeClass c : kAllShapes) {
-    const Polyline& target = model.targets[static_cast<int>(c)] = canonical_target(c, M);
-    Polyline sigma;
-    decode(model, model_times(M), target, model.templates[static_cast<int>(c)], sigma);
-    model.templates_by_arc[static_cast<int>(c)] = resample_closed(model.templates[static_cast<int>(c)], M);
-  }
+  model.targets = canonical_targets(model.vocabulary, M);
+  model.templates = model.templates_by_arc = model.targets;
+  for (std::size_t s = 0; s < model.targets.size(); ++s)
+    for (std::size_t k = 0; k < model.targets[s].size(); ++k) {
+      Polyline sigma;
+      decode(model, model_times(M), model.targets[s][k], model.templates[s][k], sigma);
+      model.templates_by_arc[s][k] = resample_closed(model.templates[s][k], M);
+    }
 }
 
 }  // namespace gancnmp

@@ -1,7 +1,6 @@
 // A trained GAN-CNMP (or plain CNMP) model: the networks plus everything needed to use them.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -9,11 +8,13 @@
 #include "cnmp.hpp"
 #include "discriminator.hpp"
 #include "geometry.hpp"
-#include "shapes.hpp"
+#include "pose.hpp"
+#include "vocabulary.hpp"
 
 namespace gancnmp {
 
-constexpr int kModelFormatVersion = 1;
+// 2: the vocabulary is stored in the file (version 1 files are read with the paper's four shapes).
+constexpr int kModelFormatVersion = 2;
 
 struct ModelConfig {
   int timesteps = 100;  // M: every drawing is resampled to M points, t = j / (M - 1)
@@ -44,19 +45,18 @@ struct Model {
   Cnmp<float> cnmp;
   std::optional<Discriminator<float>> discriminator;  // kept in files so training can resume
 
-  // Derived from the weights by prepare() (not stored): the model's own output for each
-  // clean canonical shape, used to name the class of a result and to frame auto-complete.
-  std::array<Polyline, kShapeClasses> templates;
-  // The same resampled uniformly in arc length (for fitting partial strokes, which are).
-  std::array<Polyline, kShapeClasses> templates_by_arc;
-  // The ideal shapes themselves (canonical_target) at the model's M timesteps.
-  std::array<Polyline, kShapeClasses> targets;
+  Vocabulary vocabulary;  // the shapes it knows (stored in the file)
+
+  // Derived from the vocabulary and the weights by prepare() (not stored), per shape, per
+  // outline: the clean outline in its canonical frame, and the model's own output for it
+  // (its template: the decisive result of a correction, and what names a result's class).
+  Targets targets;
+  Targets templates;
+  // The templates resampled uniformly in arc length (for fitting partial strokes, which are).
+  Targets templates_by_arc;
 };
 
 // Computes the derived fields; call after the weights change (loading does it).
 void prepare(Model& model);
-
-// The canonical ideal shape of a class in the model frame (what the model is trained towards).
-Polyline canonical_target(ShapeClass c, int M);
 
 }  // namespace gancnmp

@@ -50,6 +50,33 @@ json adam_json(const Adam<float>& a) {
   return {{"t", a.t}, {"m", floats(a.m.data(), a.m.size())}, {"v", floats(a.v.data(), a.v.size())}};
 }
 
+json polyline_json(const Polyline& p) {
+  json a = json::array();
+  for (const Point2& q : p) a.push_back({q.x, q.y});
+  return a;
+}
+
+json vocabulary_json(const Vocabulary& v) {
+  json out = json::array();
+  for (const ShapeSpec& s : v.shapes) {
+    json outlines = json::array(), drawn = json::array();
+    for (const Polyline& o : s.outlines) outlines.push_back(polyline_json(o));
+    for (const DrawnStyle& d : s.drawn) {
+      json strokes = json::array();
+      for (const Polyline& st : d.strokes) strokes.push_back(polyline_json(st));
+      drawn.push_back({{"outline", d.outline}, {"strokes", strokes}});
+    }
+    out.push_back({{"name", s.name},
+                   {"kind", s.closed ? "closed" : "open"},
+                   {"outlines", outlines},
+                   {"symmetry", s.symmetry},
+                   {"turns", s.turns},
+                   {"snap_deg", s.snap_deg},
+                   {"drawn", drawn}});
+  }
+  return out;
+}
+
 // ---- reading, with a path in every message ----
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
@@ -123,6 +150,62 @@ void expect_widths(const json& v, const std::string& where, const std::vector<in
       fail(where, "does not match the layer sizes of this architecture");
 }
 
+Polyline read_polyline(const json& v, const std::string& where) {
+  if (!v.is_array() || v.empty()) fail(where, "must be a non-empty array of [x, y] points");
+  if (v.size() > kMaxOutlinePoints) fail(where, "has more than " + std::to_string(kMaxOutlinePoints) + " points");
+  Polyline p;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const json& q = v[i];
+    if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+      fail(where + "[" + std::to_string(i) + "]", "must be a point [x, y]");
+    p.push_back({q[0].get<double>(), q[1].get<double>()});
+  }
+  return p;
+}
+
+Vocabulary read_vocabulary(const json& v) {
+  if (!v.is_array()) fail("vocabulary", "must be an array of shapes");
+  if (v.size() > kMaxVocabulary) fail("vocabulary", "has more than " + std::to_string(kMaxVocabulary) + " shapes");
+  Vocabulary out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string w = "vocabulary[" + std::to_string(i) + "]";
+    ShapeSpec s;
+    const json& name = field(v[i], w, "name");
+    if (!name.is_string()) fail(w + ".name", "must be a string");
+    s.name = name.get<std::string>();
+    const json& kind = field(v[i], w, "kind");
+    if (!kind.is_string() || (kind != "closed" && kind != "open"))
+      fail(w + ".kind", "unknown shape kind (must be \"closed\" or \"open\")");
+    s.closed = kind == "closed";
+    const json& outlines = field(v[i], w, "outlines");
+    if (!outlines.is_array()) fail(w + ".outlines", "must be an array of outlines");
+    for (std::size_t k = 0; k < outlines.size() && k < 16; ++k)
+      s.outlines.push_back(read_polyline(outlines[k], w + ".outlines[" + std::to_string(k) + "]"));
+    s.symmetry = static_cast<int>(integer(v[i], w, "symmetry", 1, 12));
+    const json& turns = field(v[i], w, "turns");
+    if (!turns.is_boolean()) fail(w + ".turns", "must be true or false");
+    s.turns = turns.get<bool>();
+    s.snap_deg = number(v[i], w, "snap_deg", 1e-3, 360);
+    if (v[i].contains("drawn")) {
+      const json& drawn = v[i]["drawn"];
+      if (!drawn.is_array() || drawn.size() > 64) fail(w + ".drawn", "must be an array of at most 64 styles");
+      for (std::size_t k = 0; k < drawn.size(); ++k) {
+        const std::string wd = w + ".drawn[" + std::to_string(k) + "]";
+        DrawnStyle d;
+        d.outline = static_cast<int>(integer(drawn[k], wd, "outline", 0, 15));
+        const json& strokes = field(drawn[k], wd, "strokes");
+        if (!strokes.is_array() || strokes.size() > 16) fail(wd + ".strokes", "must be an array of 1 to 16 strokes");
+        for (std::size_t j = 0; j < strokes.size(); ++j)
+          d.strokes.push_back(read_polyline(strokes[j], wd + ".strokes[" + std::to_string(j) + "]"));
+        s.drawn.push_back(std::move(d));
+      }
+    }
+    out.shapes.push_back(std::move(s));
+  }
+  validate_vocabulary(out);
+  return out;
+}
+
 }  // namespace
 
 std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
@@ -137,10 +220,12 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
                        {"encoder", widths(m.cnmp.encoder)},
                        {"decoder", widths(m.cnmp.decoder)},
                        {"discriminator", m.discriminator ? json(widths(m.discriminator->layers)) : json()}};
-  j["normalisation"] = {{"resampling", "closed loop, uniform in arc length, overshoot trimmed"},
-                        {"frame", "bounding box mapped to [-0.5, 0.5]^2 per axis, y up"},
-                        {"direction", "clockwise"},
-                        {"start", "where the vertical line through the centre meets the top"}};
+  j["normalisation"] = {
+      {"closed", "overshoot trimmed, uniform in arc length, turned to the shape's best turn, bounding box mapped to "
+                 "[-0.5, 0.5]^2 per axis (y up), clockwise, sampled by angle from straight up"},
+      {"open", "uniform in arc length, turned along the main axis, scaled uniformly to u in [-0.5, 0.5], sampled as "
+               "the upper envelope from the tail to the head and the lower one back"}};
+  j["vocabulary"] = vocabulary_json(m.vocabulary);
   const TrainingInfo& t = m.training;
   j["training"] = {{"mode", t.mode},           {"steps", t.steps},
                    {"batch", t.batch},         {"seed", t.seed},
@@ -171,7 +256,7 @@ LoadedModel model_from_json(const std::string& text) {
   if (!format.is_string() || format.get<std::string>() != kFormat)
     fail("format", std::string("must be \"") + kFormat + "\" (is this a GAN-CNMP model file?)");
   const long long version = integer(j, "top level", "version", 0, 1 << 20);
-  if (version != kModelFormatVersion)
+  if (version != kModelFormatVersion && version != 1)
     fail("version", std::to_string(version) + " is not supported (this build reads version " +
                         std::to_string(kModelFormatVersion) + ")");
 
@@ -226,6 +311,9 @@ LoadedModel model_from_json(const std::string& text) {
     m.discriminator = std::move(d);
   }
 
+  // Version 1 files knew the paper's four shapes and did not store them.
+  m.vocabulary = version == 1 ? paper_vocabulary() : read_vocabulary(field(j, "top level", "vocabulary"));
+
   if (j.contains("checkpoint")) {
     const json& cp = j["checkpoint"];
     OptimizerState s;
@@ -245,10 +333,11 @@ LoadedModel model_from_json(const std::string& text) {
   prepare(m);
   // Weights within the bounds above can still overflow float arithmetic together; a model
   // whose output for its own clean shapes is not finite would hand NaN to every stroke.
-  for (const Polyline& tpl : m.templates)
-    for (const Point2& p : tpl)
-      if (!std::isfinite(p.x) || !std::isfinite(p.y))
-        throw ModelFileError("model file: weights: the network's output is not finite (damaged weights?)");
+  for (const auto& shape : m.templates)
+    for (const Polyline& tpl : shape)
+      for (const Point2& p : tpl)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+          throw ModelFileError("model file: weights: the network's output is not finite (damaged weights?)");
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "canonical.hpp"
 #include "errors.hpp"
+#include "pose.hpp"
 
 namespace gancnmp {
 
@@ -16,12 +17,6 @@ constexpr int kFitWindow = 6;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
-// decide_class: the weight of the stroke's own distance to each ideal shape beside the
-// network output's distance to the model's clean shapes. On Quick, Draw! strokes the network
-// alone named 88-95% of single strokes rightly (varying from one training run to another),
-// the stroke alone 94%, the two together 95-96% for every model tried, and 87-90% of
-// multi-stroke shapes (network alone 76-85%).
-constexpr double kStrokeEvidence = 4.0;
 
 CnmpBatch<float> observation_batch(const std::vector<float>& t, const Polyline& uv, int queries) {
   CnmpBatch<float> batch;
@@ -51,7 +46,10 @@ Point2 point_at_time(const Polyline& loop, double tau) {
 }
 
 // mu/sigma loops in the model frame -> result in user coordinates, from the user's start.
-void to_user(const Polyline& mu, const Polyline& sigma, const Frame& f, double start, bool reversed,
+// `place` maps a model-frame point into the drawing; sigma is scaled by (sx, sy), along the
+// shape's own axes.
+template <class Place>
+void to_user(const Polyline& mu, const Polyline& sigma, Place place, double sx, double sy, double start, bool reversed,
              ShapeResult& r) {
   const int M = static_cast<int>(mu.size());
   r.points.resize(M);
@@ -59,11 +57,19 @@ void to_user(const Polyline& mu, const Polyline& sigma, const Frame& f, double s
   for (int j = 0; j < M; ++j) {
     const double step = static_cast<double>(j) / (M - 1);
     const double tau = reversed ? start - step : start + step;
-    r.points[j] = from_model(f, point_at_time(mu, tau));
+    r.points[j] = place(point_at_time(mu, tau));
     const Point2 s = point_at_time(sigma, tau);
-    r.sigma[j] = {2 * f.hx * s.x, 2 * f.hy * s.y};
+    r.sigma[j] = {sx * s.x, sy * s.y};
   }
   r.points.back() = r.points.front();
+}
+
+// An angle in degrees into (-180, 180].
+double normal_deg(double deg) {
+  deg = std::fmod(deg, 360.0);
+  if (deg > 180) deg -= 360;
+  if (deg <= -180) deg += 360;
+  return deg;
 }
 
 Stroke checked(const Stroke& stroke) {
@@ -112,46 +118,15 @@ void decode(const Model& model, const std::vector<float>& t, const Polyline& uv,
   }
 }
 
-namespace {
-// Mean distance of a model-frame loop to the model's template of class c, point by point:
-// both follow the model's timesteps.
-double template_distance(const Model& model, const Polyline& loop, ShapeClass c) {
-  const Polyline& tpl = model.templates[static_cast<int>(c)];
-  double d = 0;
-  for (std::size_t j = 0; j < loop.size(); ++j) d += distance(loop[j], tpl[j]);
-  return d / static_cast<double>(loop.size());
-}
-
-// The class with the lowest score(c).
-template <class Score> ShapeClass lowest(Score score) {
-  ShapeClass best = ShapeClass::circle;
-  double best_score = std::numeric_limits<double>::infinity();
-  for (ShapeClass c : kAllShapes) {
-    const double v = score(c);
-    if (v < best_score) best_score = v, best = c;
-  }
-  return best;
-}
-}  // namespace
-
-ShapeClass nearest_template(const Model& model, const Polyline& loop) {
-  return lowest([&](ShapeClass c) { return template_distance(model, loop, c); });
-}
-
-ShapeClass decide_class(const Model& model, const Polyline& output, const Polyline& stroke) {
-  return lowest([&](ShapeClass c) {
-    return template_distance(model, output, c) +
-           kStrokeEvidence * windowed_curve_distance(stroke, model.targets[static_cast<int>(c)], 3);
-  });
-}
-
-double confidence_from_fit(double fit_error, double closure_gap) {
+double confidence_from_fit(double fit_error, double closure_gap, bool closed_shape) {
   // Calibrated so that 0.5 (a fit error of 11.7% of the size) keeps about 95% of the real
   // circles, squares, triangles and diamonds (Quick, Draw! single strokes). Decisive results,
   // being clean, sit a little farther from a sloppy stroke than the network's own output did:
   // the scale went from 0.13 to 0.14 with them.
   const double fit = std::exp(-std::pow(fit_error / 0.14, 2));
-  // An open stroke (its ends far apart) is no closed shape: a line, a zigzag, a letter.
+  // An open stroke (its ends far apart) is no closed shape: a zigzag, a letter; a closed one
+  // is no line or arrow.
+  if (!closed_shape) return closure_gap < 0.45 ? fit * std::exp(-std::pow((0.45 - closure_gap) / 0.15, 2)) : fit;
   const double open = closure_gap > 0.35 ? std::exp(-std::pow((closure_gap - 0.35) / 0.15, 2)) : 1.0;
   return fit * open;
 }
@@ -209,43 +184,120 @@ Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke
       b[axis] = std::clamp((sp - a[axis] * sq) / cnt, -kRefitShift, kRefitShift);
     }
   }
+  // u -> a u + b in the model frame, composed with f (which may be turned).
   Frame g = f;
-  g.cx = f.cx + 2 * f.hx * b[0];
+  const Point2 centre = from_model(f, {b[0], b[1]});
+  g.cx = centre.x, g.cy = centre.y;
   g.hx = f.hx * a[0];
-  g.cy = f.cy + f.y_sign * 2 * f.hy * b[1];
   g.hy = f.hy * a[1];
   return g;
 }
 
 }  // namespace
 
+namespace {
+// How far the network's output may be from a shape's template, as evidence beside the stroke's
+// own distance to the shape's clean outline (kStrokeEvidence times it). The network alone named
+// 88-95% of the four paper shapes in Quick, Draw! single strokes rightly (varying from one
+// training run to another), the stroke alone 94%, the two together 95-96%.
+constexpr double kStrokeEvidence = 4.0;
+// The runner-up pose is decoded too when its score is within this of the best one's.
+constexpr double kAmbiguous = 0.012;
+
+// The mean distance of a model-frame loop to another, point by point (both follow the model's
+// timesteps).
+double pointwise_distance(const Polyline& a, const Polyline& b) {
+  double d = 0;
+  for (std::size_t j = 0; j < a.size(); ++j) d += distance(a[j], b[j]);
+  return d / static_cast<double>(a.size());
+}
+
+// An open mark's clean path (its outline, from the reference pose's [-1, 1] into the model
+// frame's [-0.5, 0.5]) placed on the drawing, with the network's sigma at the nearest step of
+// its upper envelope.
+void open_to_user(const ShapeSpec& spec, int outline, const Polyline& sigma, const Frame& f, ShapeResult& r) {
+  const int M = static_cast<int>(sigma.size()), H = M / 2;
+  r.points.clear();
+  r.sigma.clear();
+  for (const Point2& p : spec.outlines[outline]) {
+    const Point2 uv{0.5 * p.x, 0.5 * p.y};
+    r.points.push_back(from_model(f, uv));
+    const int k = std::clamp(static_cast<int>(std::lround((uv.x + 0.5) * (H - 1))), 0, H - 1);
+    r.sigma.push_back({2 * f.hx * sigma[k].x, 2 * f.hy * sigma[k].y});
+  }
+}
+
+struct Choice {
+  Pose pose;
+  Polyline mu, sigma;
+  double score = INFINITY;
+};
+
+// The pose to correct a stroke in: the best model-free one, or the runner-up when the network's
+// output for it agrees better with the shape's template.
+Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Pose>& poses) {
+  const int M = model.config.timesteps;
+  const std::vector<float> t = model_times(M);
+  Choice best;
+  for (std::size_t i = 0; i < std::min<std::size_t>(2, poses.size()); ++i) {
+    if (i == 1 && poses[1].score - poses[0].score > kAmbiguous) break;
+    const ShapeSpec& spec = model.vocabulary.shapes[poses[i].shape];
+    const Polyline& target = model.targets[poses[i].shape][poses[i].outline];
+    Choice c;
+    c.pose = poser.snapped(poses[i], spec, target);
+    decode(model, t, c.pose.loop.points, c.mu, c.sigma);
+    c.score = pointwise_distance(c.mu, model.templates[c.pose.shape][c.pose.outline]) +
+              kStrokeEvidence * windowed_curve_distance(c.pose.loop.points, target, 3) +
+              turn_prior(spec, c.pose.turn_deg) + closure_prior(spec, c.pose.loop.closure_gap);
+    if (c.score < best.score) best = std::move(c);
+  }
+  return best;
+}
+
+}  // namespace
+
 ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o) {
   const Stroke stroke = checked(raw);
-  const int M = model.config.timesteps;
-  const CanonicalLoop c = canonicalise_closed(positions(stroke), M, o.y_down);
-  const std::vector<float> t = model_times(M);
-  Polyline mu, sigma;
-  decode(model, t, c.points, mu, sigma);
-  const ShapeClass shape = decide_class(model, mu, c.points);
-  // The network's output for a stroke between two classes is a blend of them (a rounded
-  // square for a full circle). Decisive: give the model's own output for the clean shape of
-  // the class it is nearest to instead (sharp corners), still framed on the stroke.
-  if (o.decisive) mu = model.templates[static_cast<int>(shape)];
+  const Polyline line = positions(stroke);
+  const StrokePoser poser(line, o.y_down);
+  const std::vector<Pose> poses = poser.fit(model.vocabulary, model.targets, model.config.timesteps);
+  Choice c = choose(model, poser, poses);
+  const Pose& p = c.pose;
+  const ShapeSpec& spec = model.vocabulary.shapes[p.shape];
+  // The network's output for a stroke between two shapes is a blend of them (a rounded
+  // square for a full circle). Decisive: give the model's own output for the clean outline of
+  // the shape it is nearest to instead (sharp corners), still framed on the stroke.
+  const Polyline& mu = o.decisive ? model.templates[p.shape][p.outline] : c.mu;
 
   ShapeResult r;
-  to_user(mu, sigma, refit_frame(c.frame, mu, c.points), c.user_start, c.reversed, r);
-  r.shape = shape_name(shape);
-  r.fit_error = std::max(windowed_curve_distance(c.points, mu, kFitWindow), windowed_curve_distance(mu, c.points, kFitWindow));
-  r.confidence = c.aspect < kMinAspect ? 0.0 : confidence_from_fit(r.fit_error, c.closure_gap);
+  r.shape = spec.name;
+  r.closed = spec.closed;
+  r.angle_deg = normal_deg(p.turn_deg);
+  if (spec.closed) {
+    const Frame f = refit_frame(p.loop.frame, mu, p.loop.points);
+    to_user(mu, c.sigma, [&](Point2 q) { return from_model(f, q); }, 2 * f.hx, 2 * f.hy, p.loop.user_start,
+            p.loop.reversed, r);
+  } else if (o.decisive) {
+    open_to_user(spec, p.outline, c.sigma, p.loop.frame, r);
+  } else {
+    to_user(mu, c.sigma, [&](Point2 q) { return from_model(p.loop.frame, q); }, 2 * p.loop.frame.hx,
+            2 * p.loop.frame.hy, 0, false, r);
+  }
+  r.fit_error = std::max(windowed_curve_distance(p.loop.points, mu, kFitWindow),
+                         windowed_curve_distance(mu, p.loop.points, kFitWindow));
+  r.confidence = spec.closed && p.loop.aspect < kMinAspect
+                     ? 0.0
+                     : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);
   return r;
 }
 
 std::vector<float> latent(const Model& model, const Stroke& raw, const ShapeOptions& o) {
   const Stroke stroke = checked(raw);
   const int M = model.config.timesteps;
-  const CanonicalLoop c = canonicalise_closed(positions(stroke), M, o.y_down);
-  const std::vector<float> t = model_times(M);
-  CnmpBatch<float> batch = observation_batch(t, c.points, 1);
+  const StrokePoser poser(positions(stroke), o.y_down);
+  const Pose& best = poser.fit(model.vocabulary, model.targets, M).front();
+  const Pose p = poser.snapped(best, model.vocabulary.shapes[best.shape], model.targets[best.shape][best.outline]);
+  CnmpBatch<float> batch = observation_batch(model_times(M), p.loop.points, 1);
   CnmpCache<float> cache;
   cnmp_encode(model.cnmp, batch, cache);
   return std::vector<float>(cache.r.data(), cache.r.data() + cache.r.size());
@@ -253,61 +305,97 @@ std::vector<float> latent(const Model& model, const Stroke& raw, const ShapeOpti
 
 namespace {
 
+// A map from the model frame into the drawing (y up): p = A q + c. Fitting a partial stroke
+// to a template this way finds its place, size, aspect and turn at once.
+struct Affine {
+  double a = 1, b = 0, c = 0, d = 1, tx = 0, ty = 0;
+  Point2 operator()(Point2 q) const { return {a * q.x + b * q.y + tx, c * q.x + d * q.y + ty}; }
+  Point2 inverse(Point2 p) const {
+    const double det = a * d - b * c, x = p.x - tx, y = p.y - ty;
+    return {(d * x - b * y) / det, (-c * x + a * y) / det};
+  }
+};
+
 // One hypothesis for a partial stroke: which template, where on it the stroke began (phase,
-// in time), which way it goes and how much of it is drawn; and the per-axis frame that best
-// maps the template onto the stroke.
+// in time), which way it goes and how much of it is drawn; and the map that best puts the
+// template onto the stroke.
 struct CompletionFit {
-  int shape = 0;
+  int shape = 0, outline = 0;
   double phase = 0, fraction = 1;
   bool reversed = false;
-  Frame frame;
+  Affine map;
   double error = std::numeric_limits<double>::infinity();  // rms distance / stroke size
 };
 
-// Least squares  p_i ~= a q_i + b  for one axis; returns (a, b).
-std::pair<double, double> fit_axis(const std::vector<double>& q, const std::vector<double>& p) {
+// Least squares p ~= A q + c over matched points; false when q spans no area.
+bool fit_affine(const std::vector<Point2>& q, const std::vector<Point2>& p, Affine& m) {
   const double n = static_cast<double>(q.size());
-  double sq = 0, sp = 0, sqq = 0, sqp = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) sq += q[i], sp += p[i], sqq += q[i] * q[i], sqp += q[i] * p[i];
-  const double var = sqq - sq * sq / n;
-  const double a = var > 1e-12 ? (sqp - sq * sp / n) / var : 0.0;
-  return {a, (sp - a * sq) / n};
+  Point2 qm{0, 0}, pm{0, 0};
+  for (std::size_t i = 0; i < q.size(); ++i) qm.x += q[i].x / n, qm.y += q[i].y / n, pm.x += p[i].x / n, pm.y += p[i].y / n;
+  double sxx = 0, sxy = 0, syy = 0, px_x = 0, px_y = 0, py_x = 0, py_y = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double x = q[i].x - qm.x, y = q[i].y - qm.y, u = p[i].x - pm.x, v = p[i].y - pm.y;
+    sxx += x * x, sxy += x * y, syy += y * y;
+    px_x += u * x, px_y += u * y, py_x += v * x, py_y += v * y;
+  }
+  const double det = sxx * syy - sxy * sxy;
+  if (det <= 1e-12 * (sxx + syy) * (sxx + syy)) return false;
+  m.a = (px_x * syy - px_y * sxy) / det, m.b = (px_y * sxx - px_x * sxy) / det;
+  m.c = (py_x * syy - py_y * sxy) / det, m.d = (py_y * sxx - py_x * sxy) / det;
+  m.tx = pm.x - m.a * qm.x - m.b * qm.y, m.ty = pm.y - m.c * qm.x - m.d * qm.y;
+  return true;
+}
+
+// A map that only turns and stretches along the shape's axes (no mirror, no strong shear or
+// squash), and turns only as much as the shape may.
+bool plausible(const Affine& m, const ShapeSpec& spec) {
+  const double det = m.a * m.d - m.b * m.c;
+  if (det <= 0) return false;  // mirror images are not the same shape
+  const double sx = std::hypot(m.a, m.c), sy = std::hypot(m.b, m.d);
+  if (sx > 6 * sy || sy > 6 * sx) return false;
+  const double shear = std::fabs(m.a * m.b + m.c * m.d) / (sx * sy);  // cosine between the axes
+  if (shear > 0.35) return false;
+  return spec.turns || std::fabs(std::atan2(m.c, m.a)) * 180 / 3.14159265358979323846 <= kUprightTolerance;
 }
 
 CompletionFit best_completion_fit(const Model& model, const Polyline& partial, double y_sign) {
   constexpr int K = 32;
   const Polyline pts = resample_open(partial, K);
   const double size = std::max(extent(pts), 1e-12);
-  std::vector<double> px(K), py(K), qx(K), qy(K);
-  for (int i = 0; i < K; ++i) px[i] = pts[i].x, py[i] = y_sign * pts[i].y;  // y up, like the model frame
+  std::vector<Point2> p(K), q(K);
+  for (int i = 0; i < K; ++i) p[i] = {pts[i].x, y_sign * pts[i].y};  // y up, like the model frame
 
   CompletionFit best;
   constexpr int kPhases = 48;
-  for (int shape = 0; shape < kShapeClasses; ++shape)
-    for (int ph = 0; ph < kPhases; ++ph)
-      for (int fr = 0; fr <= 15; ++fr)
-        for (int dir = 0; dir < 2; ++dir) {
-          const double phase = static_cast<double>(ph) / kPhases, fraction = 0.25 + 0.05 * fr;
-          for (int i = 0; i < K; ++i) {
-            const double step = fraction * i / (K - 1);
-            const Point2 q = point_at_time(model.templates_by_arc[shape], dir ? phase - step : phase + step);
-            qx[i] = q.x, qy[i] = q.y;
+  for (int s = 0; s < static_cast<int>(model.vocabulary.shapes.size()); ++s) {
+    const ShapeSpec& spec = model.vocabulary.shapes[s];
+    if (!spec.closed) continue;  // open marks are completed by correcting them (complete())
+    for (int k = 0; k < static_cast<int>(spec.outlines.size()); ++k)
+      for (int ph = 0; ph < kPhases; ++ph)
+        for (int fr = 0; fr <= 15; ++fr)
+          for (int dir = 0; dir < 2; ++dir) {
+            const double phase = static_cast<double>(ph) / kPhases, fraction = 0.25 + 0.05 * fr;
+            for (int i = 0; i < K; ++i) {
+              const double step = fraction * i / (K - 1);
+              q[i] = point_at_time(model.templates_by_arc[s][k], dir ? phase - step : phase + step);
+            }
+            Affine m;
+            if (!fit_affine(q, p, m) || !plausible(m, spec)) continue;
+            double sse = 0;
+            for (int i = 0; i < K; ++i) {
+              const Point2 e = m(q[i]);
+              sse += (e.x - p[i].x) * (e.x - p[i].x) + (e.y - p[i].y) * (e.y - p[i].y);
+            }
+            const double err = std::sqrt(sse / K) / size;
+            if (err < best.error) best = {s, k, phase, fraction, dir == 1, m, err};
           }
-          const auto [ax, bx] = fit_axis(qx, px);
-          const auto [ay, by] = fit_axis(qy, py);
-          // Mirror images and extreme squashing are not the same shape.
-          if (ax <= 0 || ay <= 0 || ax > 6 * ay || ay > 6 * ax) continue;
-          double sse = 0;
-          for (int i = 0; i < K; ++i) sse += std::pow(ax * qx[i] + bx - px[i], 2) + std::pow(ay * qy[i] + by - py[i], 2);
-          const double err = std::sqrt(sse / K) / size;
-          if (err < best.error) {
-            best = {shape, phase, fraction, dir == 1, {}, err};
-            best.frame.cx = bx, best.frame.hx = ax / 2;
-            best.frame.cy = y_sign * by, best.frame.hy = ay / 2, best.frame.y_sign = y_sign;
-          }
-        }
+  }
   return best;
 }
+
+// Open marks drawn so far (a shaft) are completed by correcting them: the ghost is the clean
+// line or arrow. A partial stroke straighter than this (its best open pose's distance) is one.
+constexpr double kOpenCompletion = 0.03;
 
 }  // namespace
 
@@ -315,6 +403,14 @@ ShapeResult complete(const Model& model, const Stroke& raw, const ShapeOptions& 
   const Stroke stroke = checked(raw);
   const int M = model.config.timesteps;
   const Polyline partial = positions(stroke);
+  {
+    const StrokePoser poser(partial, o.y_down);
+    for (const Pose& p : poser.fit(model.vocabulary, model.targets, M))
+      if (!model.vocabulary.shapes[p.shape].closed) {
+        if (p.distance < kOpenCompletion) return correct(model, stroke, o);
+        break;
+      }
+  }
   const double y_sign = o.y_down ? -1 : 1;
   const CompletionFit fit = best_completion_fit(model, partial, y_sign);
   if (!std::isfinite(fit.error)) throw InputError("stroke is too straight to say which shape it starts");
@@ -326,16 +422,19 @@ ShapeResult complete(const Model& model, const Stroke& raw, const ShapeOptions& 
   std::vector<float> t(n);
   Polyline uv(n);
   for (int i = 0; i < n; ++i) {
-    uv[i] = to_model(fit.frame, pts[i]);
+    uv[i] = fit.map.inverse({pts[i].x, y_sign * pts[i].y});
     t[i] = static_cast<float>(clock_time(uv[i]));
   }
   Polyline mu, sigma;
   decode(model, t, uv, mu, sigma);
 
   ShapeResult r;
-  to_user(mu, sigma, fit.frame, t[0], fit.reversed, r);
+  const Affine& m = fit.map;
+  to_user(mu, sigma, [&](Point2 q) { const Point2 e = m(q); return Point2{e.x, y_sign * e.y}; },
+          std::hypot(m.a, m.c), std::hypot(m.b, m.d), t[0], fit.reversed, r);
   r.fraction = fit.fraction;
-  r.shape = shape_name(nearest_template(model, mu));
+  r.shape = model.vocabulary.shapes[fit.shape].name;
+  r.angle_deg = normal_deg(std::atan2(m.c, m.a) * 180 / 3.14159265358979323846);
   r.fit_error = mean_distance_to_curve(uv, mu);
   r.confidence = confidence_from_fit(r.fit_error, 0.0);
   return r;

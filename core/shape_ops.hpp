@@ -20,12 +20,17 @@ struct ShapeOptions {
 };
 
 struct ShapeResult {
-  Polyline points;        // M points from the user's first point, the user's way round; closed
+  // Closed shapes: M points from the user's first point, the user's way round, the last
+  // repeating the first. Open marks: the clean path (a line's two ends from where the pen
+  // started; an arrow's tail, tip, one barb, the tip again, the other barb).
+  Polyline points;
   Polyline sigma;         // the model's sigma (x, y) at each point, in input units
   double confidence = 0;  // 0..1: how sure the model is that this is one of its shapes
-  std::string shape;      // nearest known class: circle, square, triangle, diamond
+  std::string shape;      // the name of the vocabulary's shape it is nearest to
+  double angle_deg = 0;   // the result's turn from its reference pose, counter-clockwise as
+                          // seen, in (-180, 180]; a line's or arrow's direction from east
   double fraction = 1;    // auto-complete: the part of the shape already drawn
-  bool closed = true;
+  bool closed = true;     // the shape's kind: a closed outline or an open mark
   double fit_error = 0;   // mean distance of the stroke to the result, in units of the shape size
 };
 
@@ -37,8 +42,9 @@ ShapeResult complete(const Model& model, const Stroke& stroke, const ShapeOption
 std::vector<float> latent(const Model& model, const Stroke& stroke, const ShapeOptions& o = {});
 
 // The confidence of a fit: 1 for a stroke on the shape, falling towards 0 as the stroke's
-// mean distance to the result (fit_error, in units of its size) grows, or when it is open.
-double confidence_from_fit(double fit_error, double closure_gap);
+// mean distance to the result (fit_error, in units of its size) grows, or when the stroke is
+// open and the shape closed (its ends are closure_gap of its size apart), or the other way.
+double confidence_from_fit(double fit_error, double closure_gap, bool closed_shape = true);
 
 // The model's M timesteps, t_j = j / (M - 1): where correct() observes and queries a loop.
 std::vector<float> model_times(int M);
@@ -49,11 +55,4 @@ void decode_network(const Model& model, const std::vector<float>& t, const Polyl
 // decode_network, then the loop's two ends (timesteps 0 and M-1, the same point of a closed
 // shape) eased to meet half way. Used by correct, complete and the tools.
 void decode(const Model& model, const std::vector<float>& t, const Polyline& uv, Polyline& mu, Polyline& sigma);
-// Name of the template nearest to a model-frame loop.
-ShapeClass nearest_template(const Model& model, const Polyline& loop);
-// The class of a corrected stroke, from two kinds of evidence: how near the network's output
-// is to the model's clean shape of each class (its templates), and how near the stroke's own
-// canonical loop is to each ideal shape. Both loops follow the model's timesteps.
-ShapeClass decide_class(const Model& model, const Polyline& output, const Polyline& stroke);
-
 }  // namespace gancnmp

@@ -1,48 +1,42 @@
-// Training and test data: the paper's formula-made shapes, and human-like strokes made from
-// them (any start point, either direction, any place, size and aspect, uneven speed, wobble,
-// rounded corners, overshoot or a gap at the closing point).
+// Training and test data: human-like drawings of any shape of a vocabulary, made from its
+// drawn styles (vocabulary.hpp): any start point, either direction, one or several strokes,
+// any place, size, aspect and turn, uneven speed, wobble, rounded corners, hooks, overshoot or
+// a gap at the closing point. The one stroke generator of the project: training, tests,
+// benchmarks and tools all draw from here.
 #pragma once
 
-#include <array>
-#include <string>
 #include <vector>
 
 #include "geometry.hpp"
 #include "rng.hpp"
+#include "vocabulary.hpp"
 
 namespace gancnmp {
-
-enum class ShapeClass { circle = 0, square = 1, triangle = 2, diamond = 3 };
-constexpr int kShapeClasses = 4;
-constexpr std::array<ShapeClass, kShapeClasses> kAllShapes = {ShapeClass::circle, ShapeClass::square,
-                                                               ShapeClass::triangle, ShapeClass::diamond};
-const char* shape_name(ShapeClass c);
-// Throws InputError for an unknown name.
-ShapeClass shape_from_name(const std::string& name);
-
-// The paper's shape of half-size (or radius) s: centred at the origin, y up, starting at the
-// top, clockwise, n points uniform in arc length, last point == first.
-//   circle radius s; square half-size s from (0, s); equilateral triangle of circumradius s
-//   with its apex up; diamond with vertices (0, s), (s, 0), (0, -s), (-s, 0).
-Polyline ideal_shape(ShapeClass c, double s, int n);
-
-struct PaperShape {
-  ShapeClass shape;
-  double size;
-  Polyline points;  // M points
-};
-// The paper's training set: 4 classes x 10 sizes linspace(0.1, 0.5, 10), M timesteps.
-std::vector<PaperShape> paper_shapes(int M = 100);
 
 struct HumanStrokeOptions {
   double roughness = 1.0;  // 0 = a perfect shape, 1 = a typical quick human stroke, 2 = sloppy
   bool y_down = true;      // produce screen coordinates (y grows downwards)
+  // For shapes that may be turned: the chance that the drawing is turned by a random angle
+  // (otherwise it is upright, up to the hand's tilt). -1: the turn is `turn_deg` exactly.
+  double turn_probability = 0.5;
+  double turn_deg = 0;
 };
-struct HumanStroke {
-  ShapeClass shape;
-  Stroke stroke;   // what the "person" drew, with times in ms
-  Polyline truth;  // the intended shape: ideal, upright, at the stroke's place, size and aspect
+
+struct HumanDrawing {
+  int shape = 0;     // index in the vocabulary
+  int outline = 0;   // which clean outline of the shape was meant
+  std::vector<Stroke> strokes;  // what the "person" drew, in order, with times in ms
+  Polyline truth;    // the clean outline at the drawing's place, size, aspect and turn
+  double turn_deg = 0;  // the intended turn, counter-clockwise as seen
+
+  // The strokes as one (joined in drawing order as grouping.hpp joins them), or the stroke.
+  Stroke joined() const;
 };
-HumanStroke human_like_stroke(ShapeClass c, Rng& rng, const HumanStrokeOptions& options = {});
+
+HumanDrawing human_like_drawing(const Vocabulary& vocabulary, int shape, Rng& rng, const HumanStrokeOptions& options = {});
+
+// The clean outline k of a shape, densely resampled (n points uniform in arc length; closed
+// ones end where they start), y up, in its reference pose.
+Polyline clean_outline(const ShapeSpec& shape, int k, int n);
 
 }  // namespace gancnmp

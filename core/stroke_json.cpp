@@ -69,7 +69,8 @@ StrokeRequest parse_stroke_request(const std::string& line) {
 
 std::string result_to_json(const ShapeResult& r) {
   json j = {{"points", pairs(r.points)}, {"sigma", pairs(r.sigma)}, {"confidence", r.confidence},
-            {"shape", r.shape},          {"fraction", r.fraction}, {"closed", r.closed}};
+            {"shape", r.shape},          {"angle_deg", r.angle_deg}, {"fraction", r.fraction}, {"fit_error", r.fit_error},
+            {"closed", r.closed}};
   return j.dump();
 }
 

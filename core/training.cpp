@@ -5,6 +5,8 @@
 #include <numeric>
 
 #include "canonical.hpp"
+#include "pose.hpp"
+#include "shapes.hpp"
 #include "losses.hpp"
 
 namespace gancnmp {
@@ -34,8 +36,23 @@ Mat<float> from_windows(const Mat<float>& d_windows, int T) {
 }
 }  // namespace
 
-Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training)
-    : config_(config), training_(training), G_(config.cnmp), D_(2 * config.half_window + 1), rng_(training.seed) {
+Polyline canonical_observation(const Vocabulary& vocabulary, const Targets& targets, const Polyline& line, bool y_down,
+                               int shape, int outline, int M) {
+  const StrokePoser poser(line, y_down);
+  for (const Pose& p : poser.fit(vocabulary, targets, M))
+    if (p.shape == shape && p.outline == outline)
+      return poser.snapped(p, vocabulary.shapes[shape], targets[shape][outline]).loop.points;
+  return {};  // unreachable: fit() gives a pose for every outline
+}
+
+Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training, const Vocabulary& vocabulary)
+    : config_(config),
+      training_(training),
+      G_(config.cnmp),
+      D_(2 * config.half_window + 1),
+      rng_(training.seed),
+      vocabulary_(vocabulary) {
+  validate_vocabulary(vocabulary_);
   Rng init_rng(training.seed * 7919 + 1);
   G_.init(init_rng);
   D_.init(init_rng);
@@ -44,16 +61,17 @@ Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training)
 
   // The data pool, deterministic from the seed.
   const int M = config.timesteps;
+  targets_ = canonical_targets(vocabulary_, M);
   Rng data_rng(training.seed * 104729 + 3);
-  for (ShapeClass c : kAllShapes) targets_[static_cast<int>(c)] = canonical_target(c, M);
+  pool_obs_.reserve(static_cast<std::size_t>(training.pool_per_class) * vocabulary_.shapes.size());
   for (int i = 0; i < training.pool_per_class; ++i)
-    for (ShapeClass c : kAllShapes) {
+    for (int s = 0; s < static_cast<int>(vocabulary_.shapes.size()); ++s) {
       HumanStrokeOptions o;
       o.roughness = data_rng.uniform(0.0, training.max_roughness);
       o.y_down = data_rng.uniform() < 0.5;
-      const HumanStroke h = human_like_stroke(c, data_rng, o);
-      pool_obs_.push_back(canonicalise_closed(positions(h.stroke), M, o.y_down).points);
-      pool_class_.push_back(static_cast<int>(c));
+      const HumanDrawing h = human_like_drawing(vocabulary_, s, data_rng, o);
+      pool_obs_.push_back(canonical_observation(vocabulary_, targets_, positions(h.joined()), o.y_down, s, h.outline, M));
+      pool_target_.push_back(&targets_[s][h.outline]);
     }
 }
 
@@ -100,7 +118,7 @@ void Trainer::sample_batch() {
       ++row;
     }
     batch_.obs_count[b] = n;
-    const Polyline& target = targets_[pool_class_[drawings[b]]];
+    const Polyline& target = *pool_target_[drawings[b]];
     // The loops are closed (timestep M-1 is timestep 0), so windows wrap round instead of
     // being clamped at the ends: the seam at the top is judged like any other stretch.
     const int c = rng_.integer(0, M - 2);
@@ -167,6 +185,7 @@ Model Trainer::snapshot() const {
   Model m;
   m.config = config_;
   m.training = training_;
+  m.vocabulary = vocabulary_;
   m.cnmp = G_;
   if (training_.mode == "gan") m.discriminator = D_;
   prepare(m);

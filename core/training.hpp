@@ -1,8 +1,9 @@
 // Training GAN-CNMP: data pool, batch sampling, one optimisation step, checkpoint state.
 //
-// Each drawing in the pool is a human-like stroke of one of the four classes put into the
-// canonical frame (canonical.hpp); its target is the clean canonical shape of its class, so the
-// CNMP learns to map sloppy observations to clean, decisive shapes (a denoising CNMP).
+// Each drawing in the pool is a human-like drawing of one shape of the vocabulary (shapes.hpp),
+// put into that shape's canonical frame at its best turn (pose.hpp, exactly as a user's stroke
+// is at inference); its target is the clean canonical outline it was meant to be, so the CNMP
+// learns to map sloppy observations to clean, decisive shapes (a denoising CNMP).
 // One step, as in the paper (and the PyTorch reference in shared/peers):
 //   1. B drawings, n_b ~ U{1..max_obs} observations each (with probability partial_prob taken
 //      from one contiguous stretch of the loop, so that auto-complete is in distribution),
@@ -35,7 +36,7 @@ struct OptimizerState {
 class Trainer {
  public:
   // training.mode, steps, batch, seed, lr, lr_final, gan_weight, partial_prob, pool_per_class
-  Trainer(const ModelConfig& config, const TrainingInfo& training);
+  Trainer(const ModelConfig& config, const TrainingInfo& training, const Vocabulary& vocabulary = builtin_vocabulary());
 
   StepLosses step();
   long long step_count() const { return state_.step; }
@@ -60,8 +61,9 @@ class Trainer {
   Rng rng_;
 
   std::vector<Polyline> pool_obs_;  // canonical human-like strokes, M points each
-  std::vector<int> pool_class_;     // their classes
-  std::array<Polyline, kShapeClasses> targets_;
+  std::vector<const Polyline*> pool_target_;  // the clean canonical outline each was meant to be
+  Vocabulary vocabulary_;
+  Targets targets_;
 
   // Reused buffers.
   CnmpBatch<float> batch_;
@@ -69,6 +71,11 @@ class Trainer {
   CnmpCache<float> gcache_;
   DiscriminatorCache<float> dcache_;
 };
+
+// A drawing of `shape` (its outline `outline`) in that shape's canonical frame at its best turn,
+// as inference sees it: what the training pool holds.
+Polyline canonical_observation(const Vocabulary& vocabulary, const Targets& targets, const Polyline& line, bool y_down,
+                               int shape, int outline, int M);
 
 // A model with freshly initialised (untrained) weights, e.g. for tests, fuzzers and
 // benchmarks that need a model of the right shape but not a good one.

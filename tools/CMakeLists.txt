@@ -6,9 +6,8 @@ add_executable(gancnmp
   cmd_eval.cpp
   cmd_bench.cpp
   cmd_figure.cpp
-  cmd_measure.cpp
-  cmd_report.cpp
   cmd_scaling.cpp
+  cmd_realeval.cpp
 )
 target_link_libraries(gancnmp PRIVATE gancnmp_core)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)

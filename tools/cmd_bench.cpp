@@ -71,7 +71,7 @@ int cmd_bench(const Argv& argv) {
   const Model model = untrained_model();
   Rng rng(5);
   const Stroke stroke = [&] {
-    Stroke s = human_like_stroke(ShapeClass::square, rng).stroke;
+    Stroke s = human_like_drawing(builtin_vocabulary(), builtin_vocabulary().find("square"), rng).joined();
     const Polyline p = resample_open(positions(s), 100);
     Stroke out;
     for (const Point2& q : p) out.push_back({q.x, q.y, NAN});

@@ -39,17 +39,17 @@ int cmd_figure(const Argv& argv) {
   const double cell = 110, label = 90;
   if (a.has("--complete")) {
     const std::vector<double> shares = {0.3, 0.5, 0.7};
-    Svg svg(label + per * cell, 30 + 4 * shares.size() * cell);
+    Svg svg(label + per * cell, 30 + 6 * shares.size() * cell);
     svg.text({8, 20}, "auto-complete, Quick, Draw!: black = part given, light grey = rest as drawn, blue = " +
                           model.training.mode + (compare ? ", orange = " + other.training.mode : ""), 12);
     int row = 0;
-    for (ShapeClass c : kAllShapes) {
+    for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star"}) {
       std::vector<Stroke> singles;
-      for (const Drawing& d : read_quickdraw(a.str("--quickdraw") + "/" + shape_name(c) + ".ndjson"))
+      for (const Drawing& d : read_quickdraw(a.str("--quickdraw") + "/" + name + ".ndjson"))
         if (d.size() == 1 && static_cast<int>(singles.size()) < per) singles.push_back(d[0]);
       for (double share : shares) {
         const double y0 = 30 + row++ * cell;
-        svg.text({6, y0 + cell / 2}, std::string(shape_name(c)) + " " + std::to_string(int(share * 100 + 0.5)) + "%", 12);
+        svg.text({6, y0 + cell / 2}, std::string(name) + " " + std::to_string(int(share * 100 + 0.5)) + "%", 12);
         for (std::size_t k = 0; k < singles.size(); ++k) {
           const Polyline drawn = positions(singles[k]);
           const Stroke part = head_of_stroke(singles[k], share);
@@ -84,14 +84,14 @@ int cmd_figure(const Argv& argv) {
     std::vector<Drawing> drawings;
   };
   std::vector<Row> rows;
-  for (const char* name : {"circle", "square", "triangle", "diamond", "star", "zigzag"}) {
+  for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "line", "zigzag"}) {
     Row single{name, {}}, multi{std::string(name) + " (strokes)", {}};
     for (const Drawing& d : read_quickdraw(a.str("--quickdraw") + "/" + name + ".ndjson"))
       ((d.size() == 1) ? single : multi).drawings.push_back(d);
     single.drawings.resize(std::min<std::size_t>(single.drawings.size(), per));
     multi.drawings.resize(std::min<std::size_t>(multi.drawings.size(), per));
     rows.push_back(single);
-    if (std::string(name) != "star" && std::string(name) != "zigzag" && !multi.drawings.empty()) rows.push_back(multi);
+    if (!multi.drawings.empty()) rows.push_back(multi);
   }
   Svg svg(label + per * cell, 30 + rows.size() * cell);
   svg.text({8, 20}, "grey: drawn by a person (Quick, Draw!)   blue: " + model.training.mode + " model" +
@@ -112,7 +112,7 @@ int cmd_figure(const Argv& argv) {
           ShapeOptions o;
           o.decisive = decisive;
           const ShapeResult res = d.size() == 1 ? correct(m, d[0], o) : correct_group(m, d, o);
-          if (res.confidence >= 0.5) svg.polyline(map(res.points), colour, width);
+          if (res.confidence >= 0.5) svg.polyline(map(res.points), colour, width);  // open marks: a path
           else svg.polyline(map(res.points), "#bbbbbb", 1, 1.0, "3,3");
         } catch (const InputError&) {
         }

@@ -18,6 +18,7 @@ int cmd_figure(const Argv& args);
 int cmd_measure(const Argv& args);   // cmd_measure.cpp: every measure of docs/RESULTS.md for one model
 int cmd_report(const Argv& args);    // cmd_report.cpp: measure files -> docs/results tables and figures
 int cmd_scaling(const Argv& args);   // cmd_scaling.cpp: cost vs observations, targets, batch
+int cmd_realeval(const Argv& args);  // cmd_realeval.cpp: the product's bars on all real drawings
 
 
 }  // namespace gancnmp::cli

@@ -22,7 +22,8 @@ const char* kUsage =
     "  figure    before/after picture of real strokes (SVG)\n"
     "  measure   every measure of docs/RESULTS.md for one model (JSON)\n"
     "  report    measure files and training logs -> Markdown tables and SVG figures\n"
-    "  scaling   how inference and training cost grow with observations, targets, batch\n";
+    "  scaling   how inference and training cost grow with observations, targets, batch\n"
+    "  realeval  the product's bars on all real drawings (Quick, Draw!, unistroke gestures)\n";
 
 }  // namespace
 
@@ -43,9 +44,10 @@ int main(int argc, char** argv) {
     if (cmd == "eval") return cmd_eval(rest);
     if (cmd == "bench") return cmd_bench(rest);
     if (cmd == "figure") return cmd_figure(rest);
-    if (cmd == "measure") return cmd_measure(rest);
-    if (cmd == "report") return cmd_report(rest);
+    // PORTING: if (cmd == "measure") return cmd_measure(rest);
+    // PORTING: if (cmd == "report") return cmd_report(rest);
     if (cmd == "scaling") return cmd_scaling(rest);
+    if (cmd == "realeval") return cmd_realeval(rest);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -38,17 +38,18 @@ inline double quantile(std::vector<double> v, double q) {
 }
 
 // Total absolute turning of a closed polyline (last point == first, or closed implicitly), in
-// degrees: 360 for any convex loop, more for wiggles, kinks and loops.
-inline double total_turning_deg(const Polyline& in) {
+// degrees: 360 for any convex loop, more for wiggles, kinks and loops. closed = false: an open
+// polyline, without the turn from its end back to its start (0 for a straight line).
+inline double total_turning_deg(const Polyline& in, bool closed = true) {
   Polyline p;
   const double eps = 1e-9 * std::max(extent(in), 1e-12);
   for (const Point2& q : in)
     if (p.empty() || distance(p.back(), q) > eps) p.push_back(q);
-  if (p.size() > 1 && distance(p.front(), p.back()) <= eps) p.pop_back();
+  if (closed && p.size() > 1 && distance(p.front(), p.back()) <= eps) p.pop_back();
   const std::size_t n = p.size();
   if (n < 3) return 0;
   double total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
     const Point2 a = p[(i + n - 1) % n], b = p[i], c = p[(i + 1) % n];
     double d = std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x);
     while (d > M_PI) d -= 2 * M_PI;
@@ -62,6 +63,8 @@ inline double total_turning_deg(const Polyline& in) {
 // steps (1% of its perimeter), so that bunched points and the sampling do not count, only
 // wiggles, kinks and loops at least that long.
 inline double outline_turning_deg(const Polyline& line) { return total_turning_deg(resample_closed(line, 101)); }
+// The same for an open polyline (a line, an arrow): 100 steps of 1% of its length.
+inline double open_turning_deg(const Polyline& line) { return total_turning_deg(resample_open(line, 101), false); }
 
 // What the network sees and says for a whole stroke, in the model frame (before the result is
 // mapped back and its ends are made to meet): the canonical loop and the network's mean at all
@@ -74,18 +77,31 @@ inline ModelFrameOutput decode_all(const Model& model, const Stroke& stroke, boo
   validate_stroke(stroke);
   const int M = model.config.timesteps;
   ModelFrameOutput o;
-  o.loop = canonicalise_closed(positions(stroke), M, y_down);
+  const StrokePoser poser(positions(stroke), y_down);
+  const Pose best = poser.fit(model.vocabulary, model.targets, M).front();
+  o.loop = poser.snapped(best, model.vocabulary.shapes[best.shape], model.targets[best.shape][best.outline]).loop;
   decode_network(model, model_times(M), o.loop.points, o.mu, o.sigma);
   return o;
 }
 
-// The ideal shape of class c at a stroke's place and size: the canonical target mapped into the
-// stroke's own bounding box (after overshoot and hooks are trimmed; not turned upright).
-inline Polyline ideal_at_stroke(const Polyline& stroke, ShapeClass c, bool y_down) {
-  const CanonicalLoop loop = canonicalise_closed(stroke, 100, y_down);
-  Polyline out;
-  for (const Point2& p : canonical_target(c, 400)) out.push_back(from_model(loop.box, p));
-  return out;
+// The clean shape `shape` of a vocabulary at a stroke's place, size and turn: its best-fitting
+// clean outline in its canonical frame, at the turn that fits the stroke best (not snapped),
+// mapped back into the stroke's frame (after overshoot and hooks are trimmed).
+inline Polyline ideal_at_stroke(const Vocabulary& vocabulary, const Polyline& stroke, int shape, bool y_down) {
+  const Targets targets = canonical_targets(vocabulary, 100);
+  const StrokePoser poser(stroke, y_down);
+  for (const Pose& p : poser.fit(vocabulary, targets, 100))
+    if (p.shape == shape) {
+      // A closed outline as the model frames it; an open mark as its clean path.
+      const ShapeSpec& spec = vocabulary.shapes[shape];
+      Polyline out;
+      if (spec.closed)
+        for (const Point2& q : canonical_target(spec, p.outline, 400)) out.push_back(from_model(p.loop.frame, q));
+      else
+        for (const Point2& q : clean_outline(spec, p.outline, 400)) out.push_back(from_model(p.loop.frame, {q.x / 2, q.y / 2}));
+      return out;
+    }
+  return {};
 }
 
 // The first `share` of a stroke by arc length.

@@ -1,0 +1,154 @@
+#include "pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "shapes.hpp"
+
+namespace gancnmp {
+
+namespace {
+// Steps of the pose search: the coarse grid of turns, how many shapes are refined from it,
+// and the refining steps (each tried either way).
+constexpr double kCoarseStep = 15;
+constexpr int kRefined = 3;
+constexpr double kRefineSteps[] = {5, 2.5};
+// Priors, in the units of the distance (model frame; a good fit is 0.01-0.03, another shape
+// 0.05 and more): a full half-period away from upright costs kTurnPrior; an open stroke
+// (ends more than kOpenGap of its size apart) is no closed shape, a closed one no open mark.
+constexpr double kTurnPrior = 0.004;
+constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
+
+double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
+double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
+// The coarse search samples closed loops at every third timestep when M allows (a third of
+// the rays; an outline's corners still fall on rays within 4 degrees).
+std::size_t coarse_stride(int M) { return (M - 1) % 3 == 0 && M > 30 ? 3 : 1; }
+
+// Mean distance of loop a to loop b point by point; b may have `stride` times the steps of a
+// (the coarse search's loops are sampled at every stride-th timestep).
+double mean_pointwise(const Polyline& a, const Polyline& b, std::size_t stride = 1) {
+  double d = 0;
+  for (std::size_t j = 0; j + 1 < a.size(); ++j) {  // the last point repeats the first
+    const double dx = a[j].x - b[j * stride].x, dy = a[j].y - b[j * stride].y;
+    d += std::sqrt(dx * dx + dy * dy);
+  }
+  return d / static_cast<double>(a.size() - 1);
+}
+}  // namespace
+
+Polyline canonical_target(const ShapeSpec& shape, int outline, int M) {
+  const Polyline dense = clean_outline(shape, outline, 4 * M);
+  return shape.closed ? ClosedFramer(dense, /*y_down=*/false).at(0, M).points
+                      : OpenFramer(dense, /*y_down=*/false).at(0, M).points;
+}
+
+Targets canonical_targets(const Vocabulary& vocabulary, int M) {
+  Targets t;
+  for (const ShapeSpec& s : vocabulary.shapes) {
+    t.emplace_back();
+    for (int k = 0; k < static_cast<int>(s.outlines.size()); ++k) t.back().push_back(canonical_target(s, k, M));
+  }
+  return t;
+}
+
+double turn_prior(const ShapeSpec& shape, double turn_deg) {
+  const double p = period_of(shape);
+  return kTurnPrior * std::fabs(wrap(turn_deg, p)) / (0.5 * p);
+}
+
+double closure_prior(const ShapeSpec& shape, double gap) {
+  return shape.closed ? kGapPrior * std::max(0.0, gap - kOpenGap) : kGapPrior * std::max(0.0, kClosedGap - gap);
+}
+
+StrokePoser::StrokePoser(const Polyline& line, bool y_down)
+    : closed_(line, y_down), open_(line, y_down) {}
+
+CanonicalLoop StrokePoser::frame(const ShapeSpec& shape, double turn_deg, int M) const {
+  return shape.closed ? closed_.at(turn_deg, M) : open_.at(turn_deg, M);
+}
+
+Pose StrokePoser::pose_at(const ShapeSpec& shape, int index, int outline, const Polyline& target, double turn_deg,
+                          int M, bool coarse) const {
+  // coarse: the search's cheaper framing, at every third timestep of a closed shape
+  Pose p;
+  p.shape = index, p.outline = outline, p.turn_deg = turn_deg;
+  const std::size_t stride = coarse && shape.closed ? coarse_stride(M) : 1;
+  p.loop = shape.closed ? closed_.at(turn_deg, static_cast<int>((M - 1) / stride) + 1, coarse) : open_.at(turn_deg, M);
+  p.distance = mean_pointwise(p.loop.points, target, stride);
+  p.score = p.distance + turn_prior(shape, turn_deg) + closure_prior(shape, p.loop.closure_gap);
+  return p;
+}
+
+Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const {
+  const int M = static_cast<int>(target.size());
+  double turn = pose.turn_deg;
+  const double nearest = shape.snap_deg * std::round(turn / shape.snap_deg);
+  if (std::fabs(turn - nearest) <= kSnapTolerance) turn = nearest;
+  // Report the turn nearest upright among the equivalent ones (a square at 100 degrees is at 10).
+  if (shape.closed) turn = wrap(turn, period_of(shape));
+  return pose_at(shape, pose.shape, pose.outline, target, turn, M, false);
+}
+
+std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& targets, int M) const {
+  const std::size_t stride = coarse_stride(M);
+  const int coarse_M = static_cast<int>((M - 1) / stride) + 1;
+  // Coarse framings, shared by every closed shape tried at the same turn (keyed in tenths of a degree).
+  std::deque<std::pair<long, CanonicalLoop>> framed;  // (a deque: the references handed out stay valid)
+  auto coarse_loop = [&](const ShapeSpec& shape, double turn) -> const CanonicalLoop& {
+    const long key = shape.closed ? std::lround(turn * 10) : 1000000 + std::lround(turn * 10);
+    for (const auto& f : framed)
+      if (f.first == key) return f.second;
+    framed.emplace_back(key, shape.closed ? closed_.at(turn, coarse_M, true) : open_.at(turn, M));
+    return framed.back().second;
+  };
+  std::vector<Pose> best;
+  for (int s = 0; s < static_cast<int>(vocabulary.shapes.size()); ++s) {
+    const ShapeSpec& shape = vocabulary.shapes[s];
+    std::vector<double> turns;
+    if (!shape.closed) {
+      turns = {open_.axis_deg()};
+      if (shape.symmetry == 1) turns.push_back(open_.axis_deg() + 180);  // the head at either end
+    } else if (!shape.turns) {
+      turns = {-kUprightTolerance, -kUprightTolerance / 2, 0, kUprightTolerance / 2, kUprightTolerance};
+    } else {
+      for (double t = 0; t < period_of(shape) - 1e-9; t += kCoarseStep) turns.push_back(t);
+    }
+    for (int k = 0; k < static_cast<int>(shape.outlines.size()); ++k) {
+      const Polyline& target = targets[s][k];
+      Pose b;
+      b.score = INFINITY;
+      const CanonicalLoop* best_loop = nullptr;
+      for (double t : turns) {
+        const CanonicalLoop& loop = coarse_loop(shape, t);
+        const double d = mean_pointwise(loop.points, target, shape.closed ? stride : 1);
+        const double score = d + turn_prior(shape, t) + closure_prior(shape, loop.closure_gap);
+        if (score < b.score) b.shape = s, b.outline = k, b.turn_deg = t, b.distance = d, b.score = score, best_loop = &loop;
+      }
+      b.loop = *best_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
+      best.push_back(b);
+    }
+  }
+  std::sort(best.begin(), best.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });
+
+  // Refine the best few: step the turn either way while that helps (snapped() frames the
+  // chosen one finely).
+  for (int i = 0; i < std::min<int>(kRefined, static_cast<int>(best.size())); ++i) {
+    const ShapeSpec& shape = vocabulary.shapes[best[i].shape];
+    const Polyline& target = targets[best[i].shape][best[i].outline];
+    Pose b = best[i];
+    for (double step : kRefineSteps)
+      for (double dir : {-1.0, 1.0}) {
+        double turn = b.turn_deg + dir * step;
+        if (shape.closed && !shape.turns && std::fabs(wrap(turn, period_of(shape))) > kUprightTolerance) continue;
+        Pose p = pose_at(shape, b.shape, b.outline, target, turn, M, true);
+        if (p.score < b.score) b = std::move(p);
+      }
+    best[i] = b;
+  }
+  std::sort(best.begin(), best.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });
+  return best;
+}
+
+}  // namespace gancnmp

@@ -1,0 +1,58 @@
+// Which turn puts a stroke best onto each shape of a vocabulary, before any network runs.
+// People draw shapes at any turn; the model sees every stroke in its shape's frame at the turn
+// where the stroke looks most like the shape's clean outline (canonical.hpp), so it never has
+// to learn turns. Model-free: the stroke's canonical loop is compared with each outline's
+// canonical loop (its "target") at a grid of turns, the best ones refined.
+//   closed shapes: turns every 15 degrees over 360 / symmetry, refined to about 1 degree;
+//                  shapes that do not turn only near upright (within kUprightTolerance);
+//   open shapes:   the stroke's main axis, either way round for a shape with a head.
+// Scores add two priors to the distance: people draw shapes upright more often than not (a
+// right-angled rhombus drawn upright is a diamond, not a square turned 45 degrees), and an
+// open stroke is not a closed shape (nor the other way round).
+#pragma once
+
+#include <vector>
+
+#include "canonical.hpp"
+#include "vocabulary.hpp"
+
+namespace gancnmp {
+
+// Per shape, per outline: the clean outline in its canonical frame at M timesteps.
+using Targets = std::vector<std::vector<Polyline>>;
+Targets canonical_targets(const Vocabulary& vocabulary, int M);
+Polyline canonical_target(const ShapeSpec& shape, int outline, int M);
+
+struct Pose {
+  int shape = -1, outline = 0;
+  double turn_deg = 0;    // counter-clockwise as seen
+  double distance = 0;    // mean distance of the stroke's loop to the target (model units)
+  double score = 0;       // distance plus the priors: lower is better
+  CanonicalLoop loop;     // the stroke in this pose's frame
+};
+
+class StrokePoser {
+ public:
+  // `line`: at least 2 distinct points, non-zero size (validate_stroke checks).
+  StrokePoser(const Polyline& line, bool y_down);
+  // The best pose of every shape, best first.
+  std::vector<Pose> fit(const Vocabulary& vocabulary, const Targets& targets, int M) const;
+  // The stroke framed for `shape` at a turn.
+  CanonicalLoop frame(const ShapeSpec& shape, double turn_deg, int M) const;
+  // The same pose at the turn snapped to the nearest multiple of the shape's snap_deg when
+  // within kSnapTolerance of it (the loop, distance and score recomputed).
+  Pose snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const;
+
+ private:
+  Pose pose_at(const ShapeSpec& shape, int index, int outline, const Polyline& target, double turn_deg, int M,
+               bool coarse) const;
+
+  ClosedFramer closed_;
+  OpenFramer open_;
+};
+
+// The score's priors, exposed for tests.
+double turn_prior(const ShapeSpec& shape, double turn_deg);
+double closure_prior(const ShapeSpec& shape, double closure_gap);
+
+}  // namespace gancnmp
