@@ -113,6 +113,7 @@ val WasmModel::to_js(const ShapeResult& r) {
   val o = val::object();
   o.set("confidence", r.confidence);
   o.set("shape", r.shape);
+  o.set("angleDeg", r.angle_deg);
   o.set("fraction", r.fraction);
   o.set("closed", r.closed);
   o.set("fitError", r.fit_error);
@@ -150,19 +151,53 @@ val WasmModel::latent(const val& flat, bool y_down) {
   });
 }
 
+val WasmModel::vocabulary() const {
+  return guarded([&] {
+    const Vocabulary& v = model().vocabulary;
+    val shapes = val::array();
+    for (std::size_t i = 0; i < v.shapes.size(); ++i) {
+      const ShapeSpec& s = v.shapes[i];
+      val outline = val::array();
+      const Polyline& first = s.outlines.front();  // validated: every shape has one
+      for (std::size_t k = 0; k < first.size(); ++k) {
+        val p = val::array();
+        p.set(0, first[k].x);
+        p.set(1, first[k].y);
+        outline.set(k, p);
+      }
+      val o = val::object();
+      o.set("name", s.name);
+      o.set("closed", s.closed);
+      o.set("outline", outline);
+      o.set("symmetry", s.symmetry);
+      o.set("turns", s.turns);
+      shapes.set(i, o);
+    }
+    return shapes;
+  });
+}
+
+// What correct() feeds the network: the stroke framed in its best pose, snapped (as
+// correct() does before decoding; core/shape_ops.cpp, tools/measures.hpp decode_all).
 val WasmModel::observations(const val& flat, bool y_down) {
   return guarded([&] {
     const Stroke stroke = stroke_from_js(flat);
     validate_stroke(stroke);
-    const int M = model().config.timesteps;
-    const CanonicalLoop c = canonicalise_closed(positions(stroke), M, y_down);
+    const Model& m = model();
+    const int M = m.config.timesteps;
+    const StrokePoser poser(positions(stroke), y_down);
+    const Pose best = poser.fit(m.vocabulary, m.targets, M).front();
+    const Pose p = poser.snapped(best, m.vocabulary.shapes[best.shape], m.targets[best.shape][best.outline]);
+    const std::vector<float> t = model_times(M);
     obs_.resize(3 * std::size_t(M));
     for (int j = 0; j < M; ++j) {
-      obs_[3 * j] = static_cast<float>(j) / (M - 1);  // the float times correct() uses
-      obs_[3 * j + 1] = c.points[j].x;
-      obs_[3 * j + 2] = c.points[j].y;
+      obs_[3 * j] = t[j];  // the float times correct() uses
+      obs_[3 * j + 1] = p.loop.points[j].x;
+      obs_[3 * j + 2] = p.loop.points[j].y;
     }
     val o = val::object();
+    o.set("shape", m.vocabulary.shapes[p.shape].name);
+    o.set("turnDeg", p.turn_deg);
     o.set("obs", val(emscripten::typed_memory_view(obs_.size(), obs_.data())));
     return o;
   });

@@ -37,18 +37,28 @@ class WasmModel {
 
   // Each returns a result object, or {error: message}.
   //   {points: Float64Array view [x0,y0,...], sigma: Float64Array view, confidence, shape,
-  //    fraction, closed, fitError}
+  //    angleDeg, fraction, closed, fitError}
+  // closed: the shape's kind. Closed shapes: M points, the last repeating the first; open
+  // marks (line, arrow): the clean path (a line's two ends, an arrow's tail, tip, barb, tip,
+  // barb). angleDeg: the turn from the shape's reference pose, counter-clockwise as seen, in
+  // (-180, 180] (a line's or arrow's direction from east).
   emscripten::val correct(const emscripten::val& flat, bool y_down);
   emscripten::val complete(const emscripten::val& flat, bool y_down);
   emscripten::val correct_group(const emscripten::val& flat, const emscripten::val& counts, bool y_down);
   emscripten::val complete_group(const emscripten::val& flat, const emscripten::val& counts, bool y_down);
   // {latent: Float32Array view} or {error}.
   emscripten::val latent(const emscripten::val& flat, bool y_down);
+  // The shapes the loaded model knows, in its order (a version 1 file: the paper's four):
+  // [{name, closed, outline: [[x, y], ...] (its first clean outline, y up, reference pose),
+  //   symmetry, turns}, ...] or {error}.
+  emscripten::val vocabulary() const;
 
   // Diagnostics for benchmarks and cross-checks (web/bench/): the two halves of correct().
   //   observations: the stroke's canonical observations, {obs: Float64Array view
-  //                 [t0, u0, v0, t1, ...]} (M rows, t_j = j / (M - 1)), exactly what correct()
-  //                 feeds the network;
+  //                 [t0, u0, v0, t1, ...]} (M rows, t_j = j / (M - 1)), what correct() feeds
+  //                 the network: the stroke in the frame of its best pose (the shape and turn
+  //                 that fit it best, snapped as correct() snaps it), and that pose's
+  //                 {shape, turnDeg};
   //   decode:       the CNMP on given (t, u, v) observations, all M query times:
   //                 {mu: Float64Array view [x0, y0, ...], sigma: ...} in the model frame.
   emscripten::val observations(const emscripten::val& flat, bool y_down);

@@ -17,6 +17,7 @@ EMSCRIPTEN_BINDINGS(gancnmp) {
       .function("correctGroup", &WasmModel::correct_group)
       .function("completeGroup", &WasmModel::complete_group)
       .function("latent", &WasmModel::latent)
+      .function("vocabulary", &WasmModel::vocabulary)
       .function("observations", &WasmModel::observations)  // diagnostics (web/bench/)
       .function("decode", &WasmModel::decode);
 

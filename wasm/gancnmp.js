@@ -5,10 +5,17 @@
 //   const engine = await createEngine();            // opts.wasmBinary: the .wasm bytes (optional)
 //   const model = engine.loadModel(jsonText);       // throws Error(message) on a bad file
 //   const r = model.correct([[x, y, t], ...]);      // or a Float64Array [x, y, t, x, y, t, ...]
-//   // r = { points: [[x, y], ...], sigma: [[sx, sy], ...], confidence, shape, fraction,
-//   //       closed, fitError }
+//   // r = { points: [[x, y], ...], sigma: [[sx, sy], ...], confidence, shape, angleDeg,
+//   //       fraction, closed, fitError }
+//   //   closed: the shape's kind. true: an outline of M points, the last repeating the first,
+//   //   from where the pen started; false (line, arrow): the clean open PATH (a line's two ends
+//   //   from where the pen started; an arrow's tail, tip, barb, tip, barb).
+//   //   angleDeg: the turn from the shape's reference pose, counter-clockwise as seen on
+//   //   screen, in (-180, 180]; a line's or arrow's direction from east.
 //   model.complete(stroke); model.correctGroup([stroke, ...]); model.completeGroup([...]);
 //   model.latent(stroke) -> Float32Array;  model.info -> the file's architecture/training
+//   model.vocabulary() -> [{ name, closed, outline: [[x, y], ...], symmetry, turns }, ...]:
+//     the shapes of the loaded model (its first clean outline, y up, about [-1, 1]^2)
 //   model.observations(stroke) / model.decode(obs): diagnostics, the halves of correct()
 //   engine.continuesGroup(groupStrokes, stroke) -> bool;  engine.groupIsClosed(strokes) -> bool
 //   model.dispose()
@@ -108,6 +115,7 @@ function shapeResult(r) {
     sigma: pairs(sigma),
     confidence: r.confidence,
     shape: r.shape,
+    angleDeg: r.angleDeg,
     fraction: r.fraction,
     closed: r.closed,
     fitError: r.fitError,
@@ -127,9 +135,21 @@ function modelInfo(text) {
   return Object.freeze(info);
 }
 
+// The vocabulary as plain frozen data (it never changes for a loaded model).
+function frozenVocabulary(list) {
+  return Object.freeze(list.map((s) => Object.freeze({
+    name: s.name,
+    closed: s.closed,
+    outline: Object.freeze(s.outline.map((p) => Object.freeze([p[0], p[1]]))),
+    symmetry: s.symmetry,
+    turns: s.turns,
+  })));
+}
+
 class Model {
   #native;
   #info;
+  #vocabulary = null;
 
   constructor(native, info) {
     this.#native = native;
@@ -170,14 +190,31 @@ class Model {
     return unwrap(this.#handle().latent(s, yDown(opts))).latent.slice();
   }
 
+  // The shapes this model knows, in the file's order: [{ name, closed, outline: [[x, y], ...],
+  // symmetry, turns }] (outline: the first clean form, y up, reference pose, about [-1, 1]^2;
+  // closed ones are loops, open ones paths from tail to head along +x). Frozen; read once.
+  vocabulary() {
+    const native = this.#handle();
+    if (!this.#vocabulary) this.#vocabulary = frozenVocabulary(unwrap(native.vocabulary()));
+    return this.#vocabulary;
+  }
+
   // Diagnostics (benchmarks, cross-checks with other runtimes; web/bench/): the two halves
   // of correct(). observations(stroke) -> Float64Array [t0, u0, v0, ...]: the canonical
-  // observations correct() gives the network; decode(obs) -> { mu, sigma }, each a
+  // observations correct() gives the network (the stroke in the frame of its best pose, the
+  // shape and turn that fit it best, snapped as correct() snaps it; observationsPose(stroke)
+  // says which: { shape, turnDeg }); decode(obs) -> { mu, sigma }, each a
   // Float64Array [x0, y0, ...] in the model frame: the CNMP alone at all M query times
   // (correct() then makes the loop's two ends meet).
   observations(stroke, opts) {
     const s = packStroke(stroke);
     return unwrap(this.#handle().observations(s, yDown(opts))).obs.slice();
+  }
+
+  observationsPose(stroke, opts) {
+    const s = packStroke(stroke);
+    const r = unwrap(this.#handle().observations(s, yDown(opts)));
+    return { shape: r.shape, turnDeg: r.turnDeg };
   }
 
   decode(obs) {

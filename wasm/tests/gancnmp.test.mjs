@@ -9,8 +9,8 @@ import os from 'node:os';
 import path from 'node:path';
 
 import {
-  MODEL_FILE, NATIVE_CLI, ROOT, SHAPES, WASM_DIR, extent, loadEngine, makeStroke, nativeAvailable, readModel,
-  runNative, runNativeWithModel, wasmBuilt,
+  BUILTIN, MODEL_FILE, NATIVE_CLI, OPEN_SHAPES, ROOT, SHAPES, WASM_DIR, angleDiff, extent, loadEngine, makeStroke,
+  nativeAvailable, readModel, runNative, runNativeWithModel, wasmBuilt,
 } from './helpers.mjs';
 
 if (!wasmBuilt()) {
@@ -127,15 +127,23 @@ describe('shipped model', { skip: noModel }, () => {
     assert.equal(model.info.weights, undefined);
   });
 
+  // The number of points of an open mark's clean path: a line's two ends; an arrow's tail,
+  // tip, barb, tip, barb.
+  const PATH_POINTS = { line: 2, arrow: 5 };
+
   function checkResult(r, stroke) {
-    assert.equal(r.points.length, M);
-    assert.equal(r.sigma.length, M);
+    assert.equal(typeof r.closed, 'boolean');
+    assert.equal(r.closed, !OPEN_SHAPES.includes(r.shape), `${r.shape}: closed ${r.closed}`);
+    const n = r.closed ? M : PATH_POINTS[r.shape];
+    assert.equal(r.points.length, n, `${r.shape}: ${r.points.length} points`);
+    assert.equal(r.sigma.length, n);
     for (const p of r.points) assert.ok(Number.isFinite(p[0]) && Number.isFinite(p[1]));
     for (const s of r.sigma) assert.ok(s[0] > 0 && s[1] > 0);
-    assert.deepEqual(r.points[0], r.points[M - 1]);
+    if (r.closed) assert.deepEqual(r.points[0], r.points[M - 1]);
+    else assert.notDeepEqual(r.points[0], r.points[n - 1], 'an open mark is not a loop');
     assert.ok(r.confidence >= 0 && r.confidence <= 1, `confidence ${r.confidence}`);
-    assert.ok(SHAPES.includes(r.shape), r.shape);
-    assert.equal(typeof r.closed, 'boolean');
+    assert.ok(BUILTIN.includes(r.shape), r.shape);
+    assert.ok(Number.isFinite(r.angleDeg) && r.angleDeg > -180 && r.angleDeg <= 180, `angleDeg ${r.angleDeg}`);
     // The result is where the stroke is, about its size.
     const e = extent(stroke);
     const d = Math.hypot(r.points[0][0] - stroke[0][0], r.points[0][1] - stroke[0][1]);
@@ -166,6 +174,150 @@ describe('shipped model', { skip: noModel }, () => {
       assert.ok(SHAPES.includes(r.shape));
     });
   }
+
+  test('vocabulary(): the nine built-in shapes, from the file', () => {
+    const v = model.vocabulary();
+    assert.deepEqual(v.map((s) => s.name), BUILTIN);
+    const j = JSON.parse(readModel());
+    assert.deepEqual(v.map((s) => s.name), j.vocabulary.map((s) => s.name), 'in the file\'s order');
+    for (const s of v) {
+      assert.equal(s.closed, !OPEN_SHAPES.includes(s.name), `${s.name}: closed`);
+      assert.ok(s.outline.length >= (s.closed ? 3 : 2), `${s.name}: ${s.outline.length} outline points`);
+      for (const p of s.outline) assert.ok(p.length === 2 && p.every((x) => Number.isFinite(x) && Math.abs(x) <= 2), `${s.name}: ${p}`);
+      assert.ok(Number.isInteger(s.symmetry) && s.symmetry >= 1, `${s.name}: symmetry ${s.symmetry}`);
+      assert.equal(typeof s.turns, 'boolean');
+      const spec = j.vocabulary.find((x) => x.name === s.name);
+      assert.deepEqual(s.outline, spec.outlines[0], `${s.name}: the file's first outline`);
+      assert.equal(s.symmetry, spec.symmetry);
+      assert.equal(s.turns, spec.turns);
+    }
+    // Open marks run from tail to head along +x.
+    const line = v.find((s) => s.name === 'line').outline;
+    assert.ok(line[0][0] < line[line.length - 1][0]);
+    assert.equal(model.vocabulary(), v, 'read once, the same frozen list');
+    assert.ok(Object.isFrozen(v) && Object.isFrozen(v[0]) && Object.isFrozen(v[0].outline));
+  });
+
+  test('vocabulary(): a version 1 file (no vocabulary) has the paper\'s four shapes', () => {
+    const j = JSON.parse(readModel());
+    j.version = 1;
+    delete j.vocabulary;
+    const m1 = engine.loadModel(JSON.stringify(j));
+    try {
+      assert.deepEqual(m1.vocabulary().map((s) => s.name), SHAPES);
+      assert.ok(m1.vocabulary().every((s) => s.closed));
+      const r = m1.correct(makeStroke('square', 3));
+      assert.ok(SHAPES.includes(r.shape));
+      assert.equal(r.points.length, M);
+    } finally {
+      m1.dispose();
+    }
+  });
+
+  // Clean-ish strokes of the new shapes, turned away from their snapping angles (a result
+  // within 8 degrees of a multiple of 90, or 45 for lines and arrows, is turned onto it). A
+  // regular hexagon is itself every 60 degrees (its vocabulary symmetry, 2, allows for
+  // stretching). Arrows: the right name and direction; their confidence is the model's
+  // quality (still being tuned: clean arrows score 0.4-0.6), not the module's, so not tested.
+  const TURNED = [
+    ['square', 30, 4], ['hexagon', 20, 6], ['star', 20, 5], ['heart', 25, 1], ['heart', -20, 1],
+    ['line', 30, 2], ['line', -115, 2], ['arrow', -60, 1], ['arrow', 160, 1],
+  ];
+  for (const [shape, angle, symmetry] of TURNED) {
+    const a = /^[aeiou]/.test(shape) ? 'an' : 'a';
+    test(`correct: ${a} ${shape} turned ${angle} degrees is ${a} ${shape} at ${angle} degrees`, () => {
+      let right = 0;
+      const seeds = [1, 2, 3, 4];
+      const notes = [];
+      for (const seed of seeds) {
+        const stroke = makeStroke(shape, 3000 + 37 * seed + angle, { angle, noise: 0.008 });
+        const r = model.correct(stroke);
+        checkResult(r, stroke);
+        const off = angleDiff(r.angleDeg, angle, symmetry);
+        notes.push(`${r.shape} ${r.angleDeg.toFixed(1)} (${r.confidence.toFixed(2)})`);
+        if (r.shape === shape && off < 4 && (OPEN_SHAPES.includes(shape) || r.confidence >= 0.5)) ++right;
+      }
+      assert.ok(right >= seeds.length - 1, `${right} of ${seeds.length}: ${notes.join(', ')}`);
+    });
+  }
+
+  test('correct: open marks are clean open paths from where the pen started', () => {
+    const stroke = makeStroke('line', 71, { angle: 30, noise: 0.005 });
+    const r = model.correct(stroke);
+    assert.equal(r.shape, 'line');
+    assert.equal(r.closed, false);
+    assert.equal(r.points.length, 2);
+    const [a, b] = r.points;
+    const e = extent(stroke);
+    assert.ok(Math.hypot(a[0] - stroke[0][0], a[1] - stroke[0][1]) < 0.1 * e, 'the first end is where the pen started');
+    const last = stroke[stroke.length - 1];
+    assert.ok(Math.hypot(b[0] - last[0], b[1] - last[1]) < 0.1 * e, 'the second where it ended');
+    // On screen (y down) a line turned 30 degrees counter-clockwise goes up to the right.
+    assert.ok(Math.abs(Math.atan2(a[1] - b[1], b[0] - a[0]) * 180 / Math.PI - r.angleDeg) < 0.5);
+
+    const arrow = makeStroke('arrow', 72, { angle: -60, noise: 0.005 });
+    const q = model.correct(arrow).points;
+    assert.equal(q.length, 5);
+    const [tail, tip, b1, tip2, b2] = q;
+    assert.deepEqual(tip, tip2, 'the head is drawn from one tip');
+    assert.ok(Math.hypot(tail[0] - arrow[0][0], tail[1] - arrow[0][1]) < 0.1 * extent(arrow), 'the tail is where the pen started');
+    // A symmetric head: both barbs as far from the tip, mirrored about the shaft.
+    const len = (p, o) => Math.hypot(p[0] - o[0], p[1] - o[1]);
+    assert.ok(Math.abs(len(b1, tip) - len(b2, tip)) < 1e-6 * len(tail, tip), `barbs ${len(b1, tip)} and ${len(b2, tip)}`);
+    const shaft = [tip[0] - tail[0], tip[1] - tail[1]];
+    const cross = (p) => shaft[0] * (p[1] - tail[1]) - shaft[1] * (p[0] - tail[0]);
+    assert.ok(Math.abs(cross(b1) + cross(b2)) < 1e-6 * len(tail, tip) ** 2, 'the barbs on either side of the shaft, mirrored');
+  });
+
+  test('complete: a straight partial stroke gives the clean line', () => {
+    const stroke = makeStroke('line', 73, { angle: 30, noise: 0.005, fraction: 0.6 });
+    const r = model.complete(stroke);
+    assert.equal(r.shape, 'line');
+    assert.equal(r.closed, false);
+    assert.equal(r.points.length, 2);
+    assert.ok(angleDiff(r.angleDeg, 30, 2) < 3, `angle ${r.angleDeg}`);
+  });
+
+  test('correctGroup: an arrow drawn as a shaft and two barbs is one arrow', () => {
+    // y down: the shaft to the right, the barbs drawn from the tip back.
+    const shaft = [], barb1 = [], barb2 = [];
+    for (let i = 0; i <= 30; ++i) shaft.push([100 + 10 * i, 300, 10 * i]);
+    for (let i = 0; i <= 10; ++i) barb1.push([400 - 6.75 * i, 300 - 3.75 * i, 1000 + 10 * i]);
+    for (let i = 0; i <= 10; ++i) barb2.push([400 - 6.75 * i, 300 + 3.75 * i, 2000 + 10 * i]);
+    assert.equal(engine.continuesGroup([shaft], barb1), true);
+    assert.equal(engine.groupIsClosed([shaft, barb1]), false);
+    assert.equal(engine.continuesGroup([shaft, barb1], barb2), true);
+    assert.equal(engine.groupIsClosed([shaft, barb1, barb2]), false);
+    const r = model.correctGroup([shaft, barb1, barb2]);
+    checkResult(r, [...shaft, ...barb1, ...barb2]);
+    assert.equal(r.shape, 'arrow');
+    assert.ok(r.confidence >= 0.5, `confidence ${r.confidence}`);
+    assert.ok(angleDiff(r.angleDeg, 0) < 2, `angle ${r.angleDeg}`);
+  });
+
+  test('observations: what correct() feeds the network, in the best pose', () => {
+    const stroke = makeStroke('square', 81, { angle: 30, noise: 0.005 });
+    const obs = model.observations(stroke);
+    assert.ok(obs instanceof Float64Array);
+    assert.equal(obs.length, 3 * M);
+    for (let j = 0; j < M; ++j) assert.equal(obs[3 * j], Math.fround(j / (M - 1)));
+    // In the square's frame at its turn, the stroke is the upright unit square: its corners at
+    // (+-0.5, +-0.5), every point on its edges.
+    let far = 0;
+    for (let j = 0; j < M; ++j) far = Math.max(far, Math.min(Math.abs(Math.abs(obs[3 * j + 1]) - 0.5), Math.abs(Math.abs(obs[3 * j + 2]) - 0.5)));
+    assert.ok(far < 0.05, `a point ${far} off the unit square's edges`);
+    const pose = model.observationsPose(stroke);
+    assert.equal(pose.shape, 'square');
+    assert.ok(angleDiff(pose.turnDeg, 30, 4) < 3, `turn ${pose.turnDeg}`);
+    // The network on them is the network correct() runs (finite, M steps).
+    const d = model.decode(obs);
+    assert.equal(d.mu.length, 2 * M);
+    assert.ok(d.mu.every(Number.isFinite));
+    // A line's observations are its upper then lower envelope, in the line's frame: flat.
+    const lineObs = model.observations(makeStroke('line', 82, { angle: 30, noise: 0.005 }));
+    assert.equal(model.observationsPose(makeStroke('line', 82, { angle: 30, noise: 0.005 })).shape, 'line');
+    for (let j = 0; j < M; ++j) assert.ok(Math.abs(lineObs[3 * j + 2]) < 0.05, `v ${lineObs[3 * j + 2]}`);
+  });
 
   test('correctGroup: a square drawn as two L strokes', () => {
     const l1 = [];
@@ -307,6 +459,8 @@ describe('native vs WASM', { skip: noNative }, () => {
     assert.ok(worst <= tol, `${label}: largest difference ${worst} > ${tol}`);
     assert.ok(Math.abs(wasm.confidence - native.confidence) <= 1e-3, `${label}: confidence ${wasm.confidence} vs ${native.confidence}`);
     assert.equal(wasm.shape, native.shape, label);
+    assert.equal(wasm.closed, native.closed, `${label}: closed`);
+    assert.ok(angleDiff(wasm.angleDeg, native.angle_deg) <= 1e-2, `${label}: angle ${wasm.angleDeg} vs ${native.angle_deg}`);
     assert.ok(Math.abs(wasm.fraction - native.fraction) <= 1e-3, `${label}: fraction ${wasm.fraction} vs ${native.fraction}`);
     return worst / extent(stroke);
   }
@@ -314,6 +468,10 @@ describe('native vs WASM', { skip: noNative }, () => {
   const strokes = [];
   for (const shape of SHAPES) {
     for (let seed = 0; seed < 5; ++seed) strokes.push([`${shape} ${seed}`, makeStroke(shape, 500 + 10 * SHAPES.indexOf(shape) + seed)]);
+  }
+  // The rest of the vocabulary, turned; open marks.
+  for (const [shape, angle] of [['hexagon', 20], ['star', 20], ['pentagram', -35], ['heart', 25], ['square', 30], ['line', 30], ['line', 100], ['arrow', -60], ['arrow', 135]]) {
+    for (let seed = 0; seed < 2; ++seed) strokes.push([`${shape} ${angle} ${seed}`, makeStroke(shape, 700 + angle + seed, { angle })]);
   }
   // Also no times, and a short stroke.
   strokes.push(['circle without t', makeStroke('circle', 77).map(([x, y]) => [x, y])]);
@@ -342,8 +500,12 @@ describe('native vs WASM', { skip: noNative }, () => {
   test('correct group', () => {
     const l1 = [[100, 100, 0], [150, 100, 50], [200, 100, 100], [200, 150, 150], [200, 200, 200]];
     const l2 = [[200, 200, 900], [150, 200, 950], [100, 200, 1000], [100, 150, 1050], [100, 100, 1100]];
-    const { answers } = runNative('correct', [{ strokes: [l1, l2] }]);
+    const shaft = [[100, 300, 0], [250, 290, 50], [400, 300, 100]];
+    const barb1 = [[330, 260, 900], [365, 280, 950], [400, 300, 1000]];
+    const barb2 = [[400, 300, 1500], [365, 320, 1550], [330, 340, 1600]];
+    const { answers } = runNative('correct', [{ strokes: [l1, l2] }, { strokes: [shaft, barb1, barb2] }]);
     compare(model.correctGroup([l1, l2]), answers[0], [...l1, ...l2], 'two Ls');
+    compare(model.correctGroup([shaft, barb1, barb2]), answers[1], [...shaft, ...barb1, ...barb2], 'arrow in three strokes');
   });
 
   test('the same error messages', () => {
