@@ -8,12 +8,16 @@
 //             a continuation, then is corrected alone (auto mode)
 //          -> the correction replaces the raw strokes by one 'shape' (another undo step),
 //             unless its confidence is below the threshold
+// The shapes are the model's vocabulary (engine.vocabulary()): closed outlines (circle, star,
+// heart...) and open marks (line, arrow), whose clean result is an open path (a line's two
+// ends; an arrow's tail, tip, barb, tip, barb) and is kept and drawn as that path. An open
+// stroke waits for a continuation (an arrow's head drawn as one or two more strokes).
 import { Engine, MODELS } from './engine.js';
 import { Drawing, serialise } from './drawing.js';
-import { Renderer } from './render.js';
+import { Renderer, shapePicture } from './render.js';
 import { attachPointer, attachToolbar, attachKeys, SHORTCUTS } from './input.js';
 import * as store from './storage.js';
-import { blend, concatStrokes, pathLength, bbox } from './geometry.js';
+import { blend, blendOpen, concatStrokes, pathLength, bbox } from './geometry.js';
 
 const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
 const GHOST_INTERVAL_MS = 60; // completion is cheap, but 60 ms is as fast as the eye needs
@@ -48,6 +52,7 @@ const ui = {
   holdArmed: false,
   latencyStart: null,
   ghostScheduled: false,
+  ghostTimer: null,
   lastGhostAt: 0,
 };
 
@@ -62,7 +67,10 @@ const app = {
     return {
       items: drawing.items,
       group: ui.group ? [...ui.group.ids] : [],
-      ghost: ui.ghost ? { shape: ui.ghost.shape, fraction: ui.ghost.fraction, points: ui.ghost.points, forId: ui.ghost.forId } : null,
+      ghost: ui.ghost ? {
+        shape: ui.ghost.shape, fraction: ui.ghost.fraction, points: ui.ghost.points, forId: ui.ghost.forId,
+        closed: ui.ghost.closed, angleDeg: ui.ghost.angleDeg, confidence: ui.ghost.confidence,
+      } : null,
       faint: ui.faint ? ui.faint.id : null,
       drawing: !!ui.current,
       canUndo: drawing.canUndo(),
@@ -97,10 +105,17 @@ function flash(text) {
   clearTimeout(statusTimer);
   statusTimer = setTimeout(() => { statusTimer = null; s.textContent = idleStatus(); }, 4000);
 }
+// "a, b, c or d"
+function listOf(words, last = 'or') {
+  if (words.length < 2) return words.join('');
+  return `${words.slice(0, -1).join(', ')} ${last} ${words[words.length - 1]}`;
+}
+const shapeNames = () => (engine && engine.ready ? engine.vocabulary().map((s) => s.name) : []);
 function idleStatus() {
   if (!engine || !engine.ready) return 'Drawing without correction';
   const n = drawing.items.length;
-  return n ? `${n} item${n === 1 ? '' : 's'}` : 'Draw a circle, square, triangle or diamond';
+  const names = shapeNames();
+  return n ? `${n} item${n === 1 ? '' : 's'}` : names.length ? `Draw a ${listOf(names)}` : 'Draw a shape';
 }
 
 // ---------------------------------------------------------------- helpers
@@ -151,10 +166,14 @@ function correctIds(ids, t0) {
   const pct = Math.round(r.confidence * 100);
   if (!(r.confidence >= settings.threshold)) {
     flash(`Kept as drawn: ${r.shape} only ${pct}% sure (threshold ${Math.round(settings.threshold * 100)}%)`);
+    // Not a shape (a word, a doodle): no dashed suggestion to complete it into one either.
+    if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
     return false;
   }
   const raw = strokes.length === 1 ? strokes[0] : concatStrokes(strokes);
-  const b = blend(raw, r.points, r.sigma, settings.strength);
+  // Open marks stay open paths: at full strength exactly the clean path (straight shaft,
+  // symmetric head), never blended into a loop.
+  const b = r.closed ? blend(raw, r.points, r.sigma, settings.strength) : blendOpen(raw, r.points, r.sigma, settings.strength);
   const shape = {
     id: drawing.newId(),
     kind: 'shape',
@@ -163,6 +182,7 @@ function correctIds(ids, t0) {
     shape: r.shape,
     confidence: r.confidence,
     closed: r.closed,
+    angleDeg: r.angleDeg,
     via: strokes.length > 1 ? 'group' : 'correct',
     source: strokes,
   };
@@ -189,16 +209,27 @@ function armGroupTimer() {
   ui.group.timer = setTimeout(() => settleGroup(performance.now()), GROUP_PAUSE_MS);
 }
 
+// The dashed suggestion for a stroke in progress. A closed shape: the rest of its outline (not
+// when the stroke is all but complete). A straight stroke so far: the engine says it is a
+// line and gives the clean line itself (fraction 1), shown when it is confident about it.
 function completion(points) {
   if (!engineReady() || points.length < GHOST_MIN_POINTS || pathLength(points) < GHOST_MIN_LENGTH) return null;
   const r = guarded(() => engine.complete(points), null);
-  if (!r || !(r.fraction < GHOST_MAX_FRACTION)) return null;
+  if (!r) return null;
+  if (!r.closed) return r.confidence >= settings.threshold ? r : null;
+  if (!(r.fraction < GHOST_MAX_FRACTION)) return null;
   return r;
 }
 
 function scheduleGhost() {
   if (ui.ghostScheduled || !engineReady()) return;
-  if (performance.now() - ui.lastGhostAt < GHOST_INTERVAL_MS) return;
+  const wait = GHOST_INTERVAL_MS - (performance.now() - ui.lastGhostAt);
+  if (wait > 0) {
+    // Too soon: come back when the interval is over, so that the ghost always catches up with
+    // the stroke's last points (the pen may have stopped moving meanwhile).
+    if (!ui.ghostTimer) ui.ghostTimer = setTimeout(() => { ui.ghostTimer = null; if (ui.current) scheduleGhost(); }, wait);
+    return;
+  }
   ui.ghostScheduled = true;
   requestAnimationFrame(() => {
     ui.ghostScheduled = false;
@@ -239,6 +270,7 @@ function acceptGhost() {
     shape: g.shape,
     confidence: g.confidence,
     closed: g.closed,
+    angleDeg: g.angleDeg,
     via: 'complete',
     source: [stroke],
   };
@@ -400,6 +432,7 @@ async function setModel(name) {
     const info = await engine.loadModel(name);
     app.modelName = name;
     app.modelInfo = info;
+    showVocabulary();
     settings.model = name;
     saveSettings();
     hideMessage('model');
@@ -495,6 +528,29 @@ $('shortcuts').append(
   }),
 );
 
+// The help lists the shapes the loaded model knows (its vocabulary), each with a small picture
+// drawn from its clean outline.
+function showVocabulary() {
+  const shapes = engineReady() ? engine.vocabulary() : [];
+  const list = $('vocabulary');
+  list.replaceChildren(
+    ...shapes.map((s) => {
+      const li = document.createElement('li');
+      li.dataset.shape = s.name;
+      li.dataset.closed = String(s.closed);
+      li.title = s.closed ? `${s.name}: a closed outline` : `${s.name}: an open mark (one stroke, or several)`;
+      const name = document.createElement('span');
+      name.textContent = s.name;
+      li.append(shapePicture(s, 28), name);
+      return li;
+    }),
+  );
+  const names = shapes.map((s) => s.name);
+  $('help-draw').textContent = names.length
+    ? `Draw a ${listOf(names)} — in one stroke or several, at any size and turn. The clean shape replaces it when you lift the pen; the stroke you drew stays faint until your next action. Anything else (a word, a doodle) stays as drawn.`
+    : 'No model is loaded: strokes stay as drawn.';
+}
+
 const actions = {
   undo, redo, revert, clear: clearAll,
   accept: () => acceptGhost(),
@@ -571,6 +627,9 @@ const autosave = store.createAutosave(() => drawing.items, {
   onSaved: () => hideMessage('storage'),
 });
 drawing.onChange(() => {
+  // The buttons follow the history at once (not a frame later).
+  $('undo').disabled = !drawing.canUndo();
+  $('redo').disabled = !drawing.canRedo();
   autosave.schedule();
   renderer.request();
   if (!statusTimer) $('status').textContent = idleStatus();
@@ -601,12 +660,14 @@ app.ready = (async () => {
   } catch (e) {
     app.engineError = e.message;
     showMessage(`${e.message}. Drawing works, but strokes are not corrected.`, 'engine');
+    showVocabulary();
     syncControls();
     $('status').textContent = idleStatus();
     return false;
   }
   const ok = await setModel(settings.model);
   if (!ok && settings.model !== 'gan-cnmp' && !engine.ready) await setModel('gan-cnmp');
+  if (!engine.ready) showVocabulary();
   $('status').textContent = idleStatus();
   renderer.request();
   return engine.ready;

@@ -6,15 +6,23 @@
 //   id: number,
 //   kind: 'raw' | 'shape',
 //   points: [[x, y, t?], ...]      CSS pixels of the canvas, y down; t in ms from stroke start
-//   shape?: 'circle' | 'square' | 'triangle' | 'diamond'     (kind 'shape' only)
-//   confidence?: number, closed?: boolean,
+//   shape?: string                  (kind 'shape' only) a name of the model's vocabulary:
+//                                   'circle', 'square', ..., 'heart', 'line', 'arrow'
+//   closed?: boolean                the shape's kind: true (or absent, in older files) an
+//                                   outline whose last point repeats the first; false an open
+//                                   mark: its clean path (a line's two ends, an arrow's tail,
+//                                   tip, barb, tip, barb), never closed
+//   angleDeg?: number               its turn, counter-clockwise as seen (a line's direction)
+//   confidence?: number,
 //   sigma?: [[sx, sy], ...] | null  one per point: the model's uncertainty
 //   source?: [stroke, ...]          the strokes as drawn, kept so that a shape can be reverted
 //   via?: 'correct' | 'group' | 'complete'
 // }
 import { isFinitePoint } from './geometry.js';
 
-export const SHAPES = ['circle', 'square', 'triangle', 'diamond'];
+// The shapes are the model's data (its vocabulary), so a drawing may name any shape; a name is
+// what a vocabulary allows (1 to 64 characters, not only spaces).
+export const isShapeName = (v) => typeof v === 'string' && v.length >= 1 && v.length <= 64 && v.trim() !== '';
 const HISTORY_LIMIT = 300;
 export const FORMAT = 'gancnmp-drawing';
 export const FORMAT_VERSION = 1;
@@ -140,10 +148,11 @@ export function validateDrawing(obj) {
     checkPoints(it.points, what);
     const out = { id: i + 1, kind: it.kind, points: it.points.map((p) => p.slice(0, 3).map(Number)) };
     if (it.kind === 'shape') {
-      if (!SHAPES.includes(it.shape)) throw new Error(`${what}: unknown shape ${JSON.stringify(it.shape)}`);
+      if (!isShapeName(it.shape)) throw new Error(`${what}: "shape" must be a shape's name, not ${JSON.stringify(it.shape)}`);
       out.shape = it.shape;
       out.confidence = Number.isFinite(it.confidence) ? it.confidence : null;
       out.closed = it.closed !== false;
+      if (Number.isFinite(it.angleDeg)) out.angleDeg = it.angleDeg;
       out.via = typeof it.via === 'string' ? it.via : 'correct';
       if (Array.isArray(it.sigma) && it.sigma.length === it.points.length && it.sigma.every(isFinitePoint)) {
         out.sigma = it.sigma.map((s) => [s[0], s[1]]);

@@ -21,7 +21,9 @@ function pack(stroke) {
 const toPairs = (list) => Array.from(list || [], (p) => [Number(p[0]), Number(p[1])]);
 
 // Copies the engine's result into plain data and checks it, so that a bad result is reported
-// here instead of becoming NaN on the canvas.
+// here instead of becoming NaN on the canvas. closed: the shape's kind; an open mark (line,
+// arrow) is a clean path (a line's two ends, an arrow's tail, tip, barb, tip, barb), never a
+// loop. angleDeg: its turn, counter-clockwise as seen (a line's or arrow's direction from east).
 function normalise(r, what) {
   if (!r || typeof r !== 'object') throw new Error(`${what}: the engine returned no result`);
   const points = toPairs(r.points);
@@ -37,9 +39,27 @@ function normalise(r, what) {
     sigma,
     confidence: Number.isFinite(r.confidence) ? r.confidence : 0,
     shape: String(r.shape),
+    angleDeg: Number.isFinite(r.angleDeg) ? r.angleDeg : 0,
     fraction: Number.isFinite(r.fraction) ? r.fraction : 1,
     closed: r.closed !== false,
   };
+}
+
+// The shapes of a model as plain data: [{ name, closed, outline: [[x, y], ...], symmetry, turns }].
+// outline: the shape's clean form, y up, about [-1, 1]^2 (for the help's pictures).
+function vocabularyOf(model) {
+  if (!model || typeof model.vocabulary !== 'function') return [];
+  const list = model.vocabulary();
+  if (!Array.isArray(list)) return [];
+  return list
+    .filter((s) => s && typeof s.name === 'string' && Array.isArray(s.outline))
+    .map((s) => ({
+      name: s.name,
+      closed: s.closed !== false,
+      outline: toPairs(s.outline).filter((p) => Number.isFinite(p[0]) && Number.isFinite(p[1])),
+      symmetry: Number.isFinite(s.symmetry) ? s.symmetry : 1,
+      turns: s.turns !== false,
+    }));
 }
 
 let prefetched = null;  // { name, response: Promise<Response> } from Engine.prefetch
@@ -49,6 +69,7 @@ export class Engine {
     this.wasm = wasm;
     this.model = null;
     this.modelName = null;
+    this.shapes = [];
   }
 
   // Loads the module; rejects with an Error saying why (missing build, bad WASM, ...).
@@ -95,7 +116,17 @@ export class Engine {
     }
     this.model = model;
     this.modelName = name;
+    try {
+      this.shapes = vocabularyOf(model);
+    } catch {
+      this.shapes = []; // an engine without vocabulary() still corrects; the help just lists nothing
+    }
     return this.info();
+  }
+
+  // The loaded model's shapes (see vocabularyOf); [] before a model is loaded.
+  vocabulary() {
+    return this.shapes || [];
   }
 
   info() {

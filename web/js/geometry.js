@@ -112,6 +112,50 @@ export function alignShape(raw, shape, sigma) {
   };
 }
 
+// n points evenly spaced by arc length along an open path, with per-point values (sigma)
+// interpolated alongside; corners of the path between samples are cut, so this is for blends
+// only, never for the clean shape itself.
+function resampleWithValues(pts, values, n) {
+  const lens = [0];
+  for (let i = 1; i < pts.length; i++) lens.push(lens[i - 1] + dist(pts[i - 1], pts[i]));
+  const total = lens[lens.length - 1];
+  const out = [], vals = values ? [] : null;
+  let seg = 1;
+  for (let k = 0; k < n; k++) {
+    const target = n > 1 ? (total * k) / (n - 1) : 0;
+    while (seg < pts.length - 1 && lens[seg] < target) seg++;
+    const a = pts[seg - 1], b = pts[seg];
+    const d = lens[seg] - lens[seg - 1];
+    const u = d > 0 ? Math.min(1, Math.max(0, (target - lens[seg - 1]) / d)) : 0;
+    out.push([a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u]);
+    if (vals) {
+      const va = values[seg - 1], vb = values[seg];
+      vals.push([va[0] + (vb[0] - va[0]) * u, va[1] + (vb[1] - va[1]) * u]);
+    }
+  }
+  return { points: out, values: vals };
+}
+
+// The blend for open marks (lines, arrows), whose clean result is a short path of corners
+// (a line's two ends; an arrow's tail, tip, barb, tip, barb). Strength 1 keeps that path
+// exactly, a clean vector shape; below 1 both the path and the stroke are resampled by arc
+// length and blended point by point, the path taken the way round the stroke was drawn.
+export const OPEN_BLEND_POINTS = 96;
+export function blendOpen(raw, path, sigma, strength) {
+  const s = Math.min(1, Math.max(0, strength));
+  if (s >= 1) {
+    return { points: path.map((p) => [p[0], p[1]]), sigma: sigma ? sigma.map((q) => [q[0], q[1]]) : null };
+  }
+  const n = OPEN_BLEND_POINTS;
+  const rawN = resample(raw, n);
+  const fwd = resampleWithValues(path, sigma, n);
+  const rev = resampleWithValues([...path].reverse(), sigma ? [...sigma].reverse() : null, n);
+  const cost = (r) => r.points.reduce((c, p, i) => c + dist(p, rawN[i]), 0);
+  const best = cost(fwd) <= cost(rev) ? fwd : rev;
+  const pts = best.points.map((p, i) => [rawN[i][0] + (p[0] - rawN[i][0]) * s, rawN[i][1] + (p[1] - rawN[i][1]) * s]);
+  return { points: pts, sigma: best.values };
+}
+
 // strength 0 = the stroke as drawn (resampled), 1 = the clean shape.
 export function blend(raw, shape, sigma, strength) {
   const s = Math.min(1, Math.max(0, strength));

@@ -68,7 +68,30 @@ export function sigmaBand(pts, sigma) {
   return [...outer, ...inner.reverse()];
 }
 
-function fillBand(ctx, pts, sigma, color) {
+// An open mark (line, arrow) is a few corners whose path doubles back (an arrow's head), so its
+// band is not an outline offset either way: it is the path stroked as wide as its mean sigma
+// across it (one stroke() paints overlaps once).
+export function openBandWidth(pts, sigma) {
+  let sum = 0, n = 0;
+  for (let i = 1; i < pts.length; i++) {
+    const tx = pts[i][0] - pts[i - 1][0], ty = pts[i][1] - pts[i - 1][1];
+    const tl = Math.hypot(tx, ty);
+    if (!tl) continue;
+    const nx = -ty / tl, ny = tx / tl;
+    for (const s of [sigma[i - 1], sigma[i]]) sum += Math.hypot(nx * s[0], ny * s[1]), n++;
+  }
+  return n ? (2 * sum) / n : 0;
+}
+
+// Whether an item is drawn as a closed outline: raw strokes never, shapes by their kind (items
+// saved before open marks existed have no `closed` and were all closed).
+export const isClosedItem = (it) => it.kind === 'shape' && it.closed !== false;
+
+function fillBand(ctx, pts, sigma, color, closed = true) {
+  if (!closed) {
+    strokePath(ctx, pts, { color, width: Math.max(1, openBandWidth(pts, sigma)) });
+    return;
+  }
   const poly = sigmaBand(pts, sigma);
   ctx.beginPath();
   tracePath(ctx, poly, false);
@@ -81,15 +104,47 @@ export function drawItems(ctx, items, colors, { showSigma = false } = {}) {
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
   if (showSigma) {
-    for (const it of items) if (it.kind === 'shape' && it.sigma) fillBand(ctx, it.points, it.sigma, colors.sigma);
+    for (const it of items) if (it.kind === 'shape' && it.sigma) fillBand(ctx, it.points, it.sigma, colors.sigma, isClosedItem(it));
   }
   for (const it of items) {
     strokePath(ctx, it.points, {
       color: colors.ink,
       width: it.kind === 'shape' ? STYLE.shapeWidth : STYLE.rawWidth,
       smooth: it.kind === 'raw',
+      closed: isClosedItem(it),
     });
   }
+}
+
+// A small picture of a vocabulary shape from its clean outline (y up, about [-1, 1]^2), as an
+// inline SVG element of `size` CSS px: closed outlines as loops, open marks as open paths.
+export function shapePicture(shape, size = 28, doc = document) {
+  const NS = 'http://www.w3.org/2000/svg';
+  const svg = doc.createElementNS(NS, 'svg');
+  svg.setAttribute('viewBox', '-1.25 -1.25 2.5 2.5');
+  svg.setAttribute('width', String(size));
+  svg.setAttribute('height', String(size));
+  svg.setAttribute('aria-hidden', 'true');
+  svg.classList.add('shape-picture');
+  const pts = shape.outline || [];
+  if (pts.length >= 2) {
+    // Fit the outline into [-1, 1]^2 (it is about that already), keeping its aspect; y flipped.
+    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    for (const [x, y] of pts) minX = Math.min(minX, x), maxX = Math.max(maxX, x), minY = Math.min(minY, y), maxY = Math.max(maxY, y);
+    const k = 2 / Math.max(maxX - minX, maxY - minY, 1e-9);
+    const cx = (minX + maxX) / 2, cy = (minY + maxY) / 2;
+    const f = (v) => (Math.round(v * 1000) / 1000).toString();
+    const d = pts.map(([x, y], i) => `${i ? 'L' : 'M'}${f((x - cx) * k)} ${f(-(y - cy) * k)}`).join(' ') + (shape.closed ? ' Z' : '');
+    const path = doc.createElementNS(NS, 'path');
+    path.setAttribute('d', d);
+    path.setAttribute('fill', 'none');
+    path.setAttribute('stroke', 'currentColor');
+    path.setAttribute('stroke-width', String(0.16 * Math.max(1, 28 / size)));
+    path.setAttribute('stroke-linecap', 'round');
+    path.setAttribute('stroke-linejoin', 'round');
+    svg.append(path);
+  }
+  return svg;
 }
 
 export class Renderer {
@@ -168,8 +223,9 @@ export class Renderer {
     // The strokes of a shape in progress are highlighted until the group is corrected.
     if (s.group) for (const st of s.group) strokePath(ctx, st, { color: c.group, width: STYLE.rawWidth + 0.5, smooth: true });
     if (s.ghost) {
-      if (s.showSigma && s.ghost.sigma) fillBand(ctx, s.ghost.points, s.ghost.sigma, c.sigma);
-      strokePath(ctx, s.ghost.points, { color: c.ghost, width: 2, dash: [6, 6] });
+      const closed = s.ghost.closed !== false;
+      if (s.showSigma && s.ghost.sigma) fillBand(ctx, s.ghost.points, s.ghost.sigma, c.sigma, closed);
+      strokePath(ctx, s.ghost.points, { color: c.ghost, width: 2, dash: [6, 6], closed });
     }
     if (s.current && s.current.length) {
       strokePath(ctx, s.current, { color: s.groupLive ? c.group : c.ink, width: STYLE.rawWidth, smooth: true });

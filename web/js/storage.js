@@ -2,7 +2,7 @@
 // drawing directly: callers pass items in and get validated items back.
 import { serialise, validateDrawing } from './drawing.js';
 import { bbox } from './geometry.js';
-import { drawItems, sigmaBand } from './render.js';
+import { drawItems, sigmaBand, openBandWidth, isClosedItem } from './render.js';
 
 export const SCENE_KEY = 'gancnmp.scene.v1';
 export const SETTINGS_KEY = 'gancnmp.settings.v1';
@@ -96,23 +96,37 @@ function exportBounds(items, width, height, margin = 16) {
 
 const fmt = (v) => (Math.round(v * 100) / 100).toString();
 
+// Shapes are clean vector paths: a closed outline ends with Z (its repeated first point
+// dropped), an open mark (line, arrow) is its corners only, never closed. Raw strokes are the
+// points as drawn.
+const escapeAttr = (v) => String(v).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+
 export function toSVG(items, colors, { width, height, showSigma = false } = {}) {
   const b = exportBounds(items, width, height);
-  const d = (pts, close) =>
-    pts.map((p, i) => `${i ? 'L' : 'M'}${fmt(p[0])} ${fmt(p[1])}`).join(' ') + (close ? ' Z' : '');
+  const d = (pts, close) => {
+    let list = pts;
+    if (close && list.length > 2 && list[0][0] === list[list.length - 1][0] && list[0][1] === list[list.length - 1][1]) list = list.slice(0, -1);
+    return list.map((p, i) => `${i ? 'L' : 'M'}${fmt(p[0])} ${fmt(p[1])}`).join(' ') + (close ? ' Z' : '');
+  };
   const lines = [
     `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${fmt(b.x)} ${fmt(b.y)} ${fmt(b.w)} ${fmt(b.h)}" width="${fmt(b.w)}" height="${fmt(b.h)}">`,
     `<rect x="${fmt(b.x)}" y="${fmt(b.y)}" width="${fmt(b.w)}" height="${fmt(b.h)}" fill="${colors.bg}"/>`,
   ];
   if (showSigma) {
     for (const it of items) {
-      if (it.kind === 'shape' && it.sigma) lines.push(`<path class="sigma" fill="${colors.sigma}" d="${d(sigmaBand(it.points, it.sigma), true)}"/>`);
+      if (it.kind !== 'shape' || !it.sigma) continue;
+      if (isClosedItem(it)) lines.push(`<path class="sigma" fill="${colors.sigma}" d="${d(sigmaBand(it.points, it.sigma), true)}"/>`);
+      else {
+        lines.push(`<path class="sigma" fill="none" stroke="${colors.sigma}" stroke-width="${fmt(Math.max(1, openBandWidth(it.points, it.sigma)))}" ` +
+          `stroke-linecap="round" stroke-linejoin="round" d="${d(it.points, false)}"/>`);
+      }
     }
   }
   lines.push(`<g fill="none" stroke="${colors.ink}" stroke-width="2.5" stroke-linecap="round" stroke-linejoin="round">`);
   for (const it of items) {
-    const attrs = it.kind === 'shape' ? ` data-shape="${it.shape}"` : '';
-    lines.push(`<path class="${it.kind}"${attrs} d="${d(it.points, false)}"/>`);
+    const closed = isClosedItem(it);
+    const attrs = it.kind === 'shape' ? ` data-shape="${escapeAttr(it.shape)}" data-closed="${closed}"` : '';
+    lines.push(`<path class="${it.kind}"${attrs} d="${d(it.points, closed)}"/>`);
   }
   lines.push('</g>');
   lines.push('</svg>');

@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { resample, blend, pathLength, concatStrokes, bbox } from '../js/geometry.js';
+import { resample, blend, blendOpen, OPEN_BLEND_POINTS, pathLength, concatStrokes, bbox } from '../js/geometry.js';
 import { Drawing, validateDrawing, serialise } from '../js/drawing.js';
 import { resolveInRoot, createServer } from '../serve.mjs';
 
@@ -93,8 +93,40 @@ test('a saved drawing round-trips; bad files are refused with a message that say
   bad({ format: 'x', version: 1, items: [] }, /format/);
   bad({ format: 'gancnmp-drawing', version: 99, items: [] }, /version/);
   bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'raw', points: [[0, 'a']] }] }, /item 0: point 0/);
-  bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'shape', shape: 'blob', points: [[0, 0]] }] }, /unknown shape/);
+  bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'shape', shape: 7, points: [[0, 0]] }] }, /item 0: "shape" must be a shape's name/);
+  bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'shape', shape: ' ', points: [[0, 0]] }] }, /"shape" must be/);
   bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'raw', points: [] }] }, /non-empty/);
+});
+
+test('open shapes (lines, arrows) keep their kind, path and angle through a saved file; any vocabulary name is read', () => {
+  const items = [
+    { id: 1, kind: 'shape', shape: 'arrow', closed: false, angleDeg: -60, confidence: 0.7, points: [[0, 0], [100, 0], [80, -10], [100, 0], [80, 10]] },
+    { id: 2, kind: 'shape', shape: 'heart', closed: true, angleDeg: 25, points: [[0, 0], [1, 0], [1, 1], [0, 0]] },
+    { id: 3, kind: 'shape', shape: 'square', points: [[0, 0], [1, 0], [0, 0]] }, // saved before open marks: closed
+  ];
+  const back = validateDrawing(JSON.parse(JSON.stringify(serialise(items))));
+  assert.deepEqual(back.map((i) => [i.shape, i.closed, i.angleDeg, i.points]), [
+    ['arrow', false, -60, items[0].points], ['heart', true, 25, items[1].points], ['square', true, undefined, items[2].points],
+  ]);
+});
+
+test("blendOpen keeps an open mark's clean path at full strength and blends along it below", () => {
+  const path = [[0, 0], [100, 0], [80, -10], [100, 0], [80, 10]];
+  const sigma = path.map((_, i) => [i + 1, i + 1]);
+  const stroke = resample([[2, 3], [50, -2], [98, 2], [82, -9], [99, 1], [81, 11]], 50);
+  const full = blendOpen(stroke, path, sigma, 1);
+  assert.deepEqual(full.points, path, 'exactly the clean path: straight shaft, the head as given');
+  assert.deepEqual(full.sigma, sigma);
+  const none = blendOpen(stroke, path, sigma, 0);
+  assert.equal(none.points.length, OPEN_BLEND_POINTS);
+  const rs = resample(stroke, OPEN_BLEND_POINTS);
+  none.points.forEach((p, i) => assert.ok(Math.hypot(p[0] - rs[i][0], p[1] - rs[i][1]) < 1e-9));
+  assert.equal(none.sigma.length, OPEN_BLEND_POINTS);
+  // A stroke drawn from the other end: the path is taken that way round.
+  const rev = [...stroke].reverse();
+  const back = blendOpen(rev, path, sigma, 0.5).points;
+  assert.ok(Math.hypot(back[0][0] - rev[0][0], back[0][1] - rev[0][1]) < 2, `starts where that stroke starts (${back[0]})`);
+  assert.notDeepEqual(back[0], back[back.length - 1], 'still open');
 });
 
 test('the server never leaves its folder', () => {
