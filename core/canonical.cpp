@@ -50,7 +50,11 @@ Polyline trim_overshoot(const Polyline& line) {
       const double dx = r[i].x - r[j].x, dy = r[i].y - r[j].y, room = best - price;
       if (dx * dx + dy * dy < room * room) best = std::sqrt(dx * dx + dy * dy) + price, best_i = i, best_j = j;
     }
-  if ((best_i > 0 || best_j < n - 1) && distance(r[best_i], r[best_j]) < 0.15 * size &&
+  // Overshoot and hooks are short: a stroke that crosses itself far from its ends (a star
+  // drawn as a pentagram, a pigtail, a delete mark) is left whole, so that it stays what it is
+  // (a closed star; an open scribble). Real shapes' overshoot is up to 15% of the stroke.
+  const double cut = static_cast<double>(best_i + (n - 1 - best_j)) / n;
+  if ((best_i > 0 || best_j < n - 1) && cut <= kMaxOvershoot && distance(r[best_i], r[best_j]) < 0.15 * size &&
       distance(r[best_i], r[best_j]) < end_gap)
     return Polyline(r.begin() + best_i, r.begin() + best_j + 1);
   return line;

@@ -62,7 +62,9 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time = nul
 
 // Cuts what runs on past the point where a stroke closes (overshoot), and hooks at its ends:
 // the stroke is kept between the closest pair of points near its start and near its end.
+// Nothing is cut when that would take more than kMaxOvershoot of the stroke's length.
 Polyline trim_overshoot(const Polyline& line);
+constexpr double kMaxOvershoot = 0.22;
 
 // A closed stroke prepared once (steps 1-2), framed at any turn (steps 3-4).
 // `line` must have at least 2 distinct points and a non-zero size.

@@ -49,16 +49,31 @@ Polyline bounding_corners(const std::vector<Stroke>& strokes) {
 
 Stroke join_strokes(const std::vector<Stroke>& strokes) {
   check_group(strokes);
+  // People draw a shape's sides in any order (a square's two horizontal sides, then the two
+  // vertical ones): each next stroke is the one whose end is nearest to the chain's end, turned
+  // round as needed; the chain itself may be turned round once, for its second stroke.
   Stroke chain = strokes[0];
-  for (std::size_t i = 1; i < strokes.size(); ++i) {
-    Stroke next = strokes[i];
-    const Point2 end = last(chain), start = first(chain);
-    const double gap_at_end = std::min(distance(end, first(next)), distance(end, last(next)));
-    // Only the first stroke's direction is free: the second may fit its beginning better.
-    if (i == 1 && std::min(distance(start, first(next)), distance(start, last(next))) < gap_at_end)
-      std::reverse(chain.begin(), chain.end());
-    if (distance(last(chain), last(next)) < distance(last(chain), first(next))) std::reverse(next.begin(), next.end());
+  std::vector<char> used(strokes.size(), 0);
+  used[0] = 1;
+  for (std::size_t step = 1; step < strokes.size(); ++step) {
+    double best = INFINITY;
+    std::size_t best_j = 0;
+    bool flip_chain = false, flip_next = false;
+    for (std::size_t j = 0; j < strokes.size(); ++j) {
+      if (used[j]) continue;
+      for (int side = 0; side < (step == 1 ? 2 : 1); ++side) {
+        const Point2 end = side ? first(chain) : last(chain);
+        for (int e = 0; e < 2; ++e) {
+          const double d = distance(end, e ? last(strokes[j]) : first(strokes[j]));
+          if (d < best) best = d, best_j = j, flip_chain = side == 1, flip_next = e == 1;
+        }
+      }
+    }
+    if (flip_chain) std::reverse(chain.begin(), chain.end());
+    Stroke next = strokes[best_j];
+    if (flip_next) std::reverse(next.begin(), next.end());
     chain.insert(chain.end(), next.begin(), next.end());
+    used[best_j] = 1;
   }
   for (StrokePoint& p : chain) p.t = NAN;
   return chain;
@@ -82,11 +97,13 @@ bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const
   const double t_end = group.back().back().t, t_next = next.front().t;
   if (std::isfinite(t_end) && std::isfinite(t_next) && t_next - t_end > rule.max_pause_ms) return false;
   const double size = std::max(extent(bounding_corners(group)), extent(bounding_corners({next})));
-  // The open ends of the shape in progress, as joined so far.
-  const Stroke chain = join_strokes(group);
+  // Where the strokes of the shape in progress begin and end: a stroke of the same shape starts
+  // or ends at one of them (a square's second L at the first's end, an arrow's second barb at
+  // the tip where the shaft ended).
   double gap = INFINITY;
-  for (Point2 a : {first(chain), last(chain)})
-    for (Point2 b : {first(next), last(next)}) gap = std::min(gap, distance(a, b));
+  for (const Stroke& s : group)
+    for (Point2 a : {first(s), last(s)})
+      for (Point2 b : {first(next), last(next)}) gap = std::min(gap, distance(a, b));
   return gap < rule.join_distance * size;
 }
 
@@ -107,6 +124,34 @@ std::vector<std::vector<int>> group_strokes(const std::vector<Stroke>& strokes, 
     }
   }
   return groups;
+}
+
+std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o,
+                                          const GroupingRule& rule) {
+  std::vector<DrawingShape> out;
+  auto correct_one = [&](const std::vector<int>& members) {
+    DrawingShape d;
+    d.strokes = members;
+    std::vector<Stroke> group;
+    for (int i : members) group.push_back(strokes[i]);
+    try {
+      d.result = correct_group(model, group, o);
+    } catch (const InputError& e) {
+      d.error = e.what();  // e.g. a one-point dot: it stays as drawn
+    }
+    return d;
+  };
+  for (const std::vector<int>& g : group_strokes(strokes, rule)) {
+    DrawingShape whole = correct_one(g);
+    // Strokes that joined but make no shape together (two lines meeting at a corner) may each
+    // be one on their own.
+    if (g.size() > 1 && (!whole.result || whole.result->confidence < kConfident)) {
+      for (int i : g) out.push_back(correct_one({i}));
+    } else {
+      out.push_back(std::move(whole));
+    }
+  }
+  return out;
 }
 
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {

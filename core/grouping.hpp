@@ -7,6 +7,8 @@
 // was not lifted for too long. A group that closes finishes its shape.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "geometry.hpp"
@@ -20,9 +22,10 @@ struct GroupingRule {
   double closed_gap = 0.2;     // a trajectory whose ends are this close (of its extent) is closed
 };
 
-// The strokes joined in drawing order into one stroke: each stroke is turned round where that
-// connects it better to the trajectory so far (the first one too, when the second stroke
-// fits its start better); pen-up gaps become straight segments. Times are dropped (NaN).
+// The strokes joined into one stroke in the order that connects them best: from the first
+// stroke, each next one is the stroke whose end is nearest to the chain's end, turned round as
+// needed (the first one too, when the second fits its start better); pen-up gaps become
+// straight segments. Times are dropped (NaN).
 // Throws InputError for an empty group, too many strokes, or a bad stroke.
 Stroke join_strokes(const std::vector<Stroke>& strokes);
 
@@ -31,6 +34,18 @@ bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const
 
 // Splits a drawing (strokes in drawing order) into groups of stroke indices, one per shape.
 std::vector<std::vector<int>> group_strokes(const std::vector<Stroke>& strokes, const GroupingRule& rule = {});
+
+// One shape of a drawing: the strokes it is made of, and its correction (or why there is none).
+struct DrawingShape {
+  std::vector<int> strokes;
+  std::optional<ShapeResult> result;
+  std::string error;
+};
+// A whole drawing, shape by shape: split into groups (group_strokes), each corrected as one
+// shape; a group of several strokes that is not confidently a shape is corrected stroke by
+// stroke instead. Results below kConfident are for the caller to leave as drawn.
+std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes,
+                                          const ShapeOptions& o = {}, const GroupingRule& rule = {});
 
 // Correct / complete a group of strokes as one shape.
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o = {});

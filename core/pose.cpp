@@ -12,8 +12,9 @@ namespace {
 // Steps of the pose search: the coarse grid of turns, how many shapes are refined from it,
 // and the refining steps (each tried either way).
 constexpr double kCoarseStep = 15;
-constexpr int kRefined = 3;
+constexpr int kRefined = 6;
 constexpr double kRefineSteps[] = {5, 2.5};
+constexpr int kMatchWindow = 3;
 // Priors, in the units of the distance (model frame; a good fit is 0.01-0.03, another shape
 // 0.05 and more): a full half-period away from upright costs kTurnPrior; an open stroke
 // (ends more than kOpenGap of its size apart) is no closed shape, a closed one no open mark.
@@ -145,6 +146,15 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
         Pose p = pose_at(shape, b.shape, b.outline, target, turn, M, true);
         if (p.score < b.score) b = std::move(p);
       }
+    // Judge the refined ones by a distance that lets each point match the outline a few steps
+    // either way (both ways round): a sloppy star's points are never exactly where a clean
+    // star's are, and a point-by-point distance would prefer any blob to it.
+    const CanonicalLoop fine = frame(shape, b.turn_deg, M);
+    const double d = 0.5 * (windowed_curve_distance(fine.points, target, kMatchWindow) +
+                            windowed_curve_distance(target, fine.points, kMatchWindow));
+    b.score += d - b.distance;
+    b.distance = d;
+    b.loop = fine;
     best[i] = b;
   }
   std::sort(best.begin(), best.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });

@@ -125,8 +125,12 @@ double confidence_from_fit(double fit_error, double closure_gap, bool closed_sha
   // the scale went from 0.13 to 0.14 with them.
   const double fit = std::exp(-std::pow(fit_error / 0.14, 2));
   // An open stroke (its ends far apart) is no closed shape: a zigzag, a letter; a closed one
-  // is no line or arrow.
-  if (!closed_shape) return closure_gap < 0.45 ? fit * std::exp(-std::pow((0.45 - closure_gap) / 0.15, 2)) : fit;
+  // is no line or arrow. Open marks' fit is their worst stretch (0.5 at 7% of the length):
+  // keeps 92% of real lines, leaves 90% of braces and check marks as drawn.
+  if (!closed_shape) {
+    const double open_fit = std::exp(-std::pow(fit_error / 0.084, 2));
+    return closure_gap < 0.45 ? open_fit * std::exp(-std::pow((0.45 - closure_gap) / 0.15, 2)) : open_fit;
+  }
   const double open = closure_gap > 0.35 ? std::exp(-std::pow((closure_gap - 0.35) / 0.15, 2)) : 1.0;
   return fit * open;
 }
@@ -227,6 +231,20 @@ void open_to_user(const ShapeSpec& spec, int outline, const Polyline& sigma, con
   }
 }
 
+// The largest mean distance between two loops over any stretch of 7 timesteps (wrapping).
+double worst_stretch(const Polyline& a, const Polyline& b) {
+  const int n = static_cast<int>(a.size()) - 1, w = 3;
+  std::vector<double> d(n);
+  for (int j = 0; j < n; ++j) d[j] = distance(a[j], b[j]);
+  double worst = 0;
+  for (int j = 0; j < n; ++j) {
+    double sum = 0;
+    for (int k = -w; k <= w; ++k) sum += d[((j + k) % n + n) % n];
+    worst = std::max(worst, sum / (2 * w + 1));
+  }
+  return worst;
+}
+
 struct Choice {
   Pose pose;
   Polyline mu, sigma;
@@ -283,8 +301,11 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
     to_user(mu, c.sigma, [&](Point2 q) { return from_model(p.loop.frame, q); }, 2 * p.loop.frame.hx,
             2 * p.loop.frame.hy, 0, false, r);
   }
-  r.fit_error = std::max(windowed_curve_distance(p.loop.points, mu, kFitWindow),
-                         windowed_curve_distance(mu, p.loop.points, kFitWindow));
+  // Closed outlines are judged by their mean distance to the result; open marks by their worst
+  // stretch (a line with one kink, a check mark's short arm, a brace's point are no line).
+  r.fit_error = spec.closed ? std::max(windowed_curve_distance(p.loop.points, mu, kFitWindow),
+                                       windowed_curve_distance(mu, p.loop.points, kFitWindow))
+                            : worst_stretch(p.loop.points, mu);
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
                      : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);

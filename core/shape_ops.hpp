@@ -19,6 +19,10 @@ struct ShapeOptions {
   bool decisive = true;
 };
 
+// A result is applied (the drawing changed) at and above this confidence; below, the stroke is
+// left as drawn.
+constexpr double kConfident = 0.5;
+
 struct ShapeResult {
   // Closed shapes: M points from the user's first point, the user's way round, the last
   // repeating the first. Open marks: the clean path (a line's two ends from where the pen

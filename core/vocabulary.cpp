@@ -145,10 +145,11 @@ Vocabulary builtin_vocabulary() {
                                    {0, {loop_of({{-0.93, 1}, {0.93, 1}, {1, -1}, {-1, -1}})}},
                                    {0, {loop_of({{-1, 1}, {1, 1}, {0.93, -1}, {-0.93, -1}})}}}));
   v.shapes.push_back(closed_shape("triangle", {isosceles, right_angled}, 1, true));
-  v.shapes.push_back(closed_shape("diamond", {rhombus}, 4, false,
-                                  {{0, {rhombus}},
-                                   {0, {loop_of({{0, 1}, {1, 0.25}, {0, -1}, {-1, 0.25}})}},
-                                   {0, {loop_of({{0.45, 1}, {1, 0.3}, {0, -1}, {-1, 0.3}, {-0.45, 1}})}}}));
+  // Diamonds as people draw them: a rhombus, a kite (the side corners higher), a gem (a flat
+  // top above wide shoulders, often with facets inside, which the outline ignores).
+  const Polyline kite = loop_of({{0, 1}, {1, 0.3}, {0, -1}, {-1, 0.3}});
+  const Polyline gem = loop_of({{-0.5, 1}, {0.5, 1}, {1, 0.4}, {0, -1}, {-1, 0.4}});
+  v.shapes.push_back(closed_shape("diamond", {rhombus, kite, gem}, 1, false));
   v.shapes.push_back(closed_shape("hexagon", {regular(6, 0)}, 2, true));
   v.shapes.push_back(closed_shape("star", {star_outline()}, 5, true, {{0, {pentagram()}}, {0, {star_outline()}}}));
   // A heart from the notch round both lobes, or as two strokes from the notch to the point.
@@ -164,18 +165,23 @@ Vocabulary builtin_vocabulary() {
   line.snap_deg = 45;
   v.shapes.push_back(line);
   // An arrow: a shaft, then a head at its end, in one stroke (the head open or closed) or as
-  // a shaft and a head of one or two strokes.
-  const Point2 tail{-1, 0}, tip{1, 0}, barb1{0.55, 0.24}, barb2{0.55, -0.24};
+  // a shaft and a head of one or two strokes. Heads come small or large (real arrows' barbs
+  // reach back from a fifth to half of the shaft).
   ShapeSpec arrow;
   arrow.name = "arrow";
   arrow.closed = false;
-  arrow.outlines = {{tail, tip, barb1, tip, barb2}};
   arrow.symmetry = 1;
   arrow.snap_deg = 45;
-  arrow.drawn = {{0, {{tail, tip, barb1, tip, barb2}}},
-                 {0, {{tail, tip, barb1, barb2, tip}}},
-                 {0, {{tail, tip}, {barb1, tip, barb2}}},
-                 {0, {{tail, tip}, {barb1, tip}, {barb2, tip}}}};
+  const Point2 tail{-1, 0}, tip{1, 0};
+  for (const Point2 barb : {Point2{0.55, 0.25}, Point2{0.15, 0.45}}) {
+    const Point2 b1{barb.x, barb.y}, b2{barb.x, -barb.y};
+    const int k = static_cast<int>(arrow.outlines.size());
+    arrow.outlines.push_back({tail, tip, b1, tip, b2});
+    arrow.drawn.push_back({k, {{tail, tip, b1, tip, b2}}});
+    arrow.drawn.push_back({k, {{tail, tip, b1, b2, tip}}});
+    arrow.drawn.push_back({k, {{tail, tip}, {b1, tip, b2}}});
+    arrow.drawn.push_back({k, {{tail, tip}, {b1, tip}, {b2, tip}}});
+  }
   v.shapes.push_back(arrow);
   return v;
 }

@@ -64,16 +64,9 @@ int run(const Argv& argv, Op op, const char* usage) {
         }
         case Op::group: {
           nlohmann::json shapes = nlohmann::json::array();
-          for (const std::vector<int>& g : group_strokes(req.strokes)) {
-            std::vector<Stroke> members;
-            for (int i : g) members.push_back(req.strokes[i]);
-            nlohmann::json item;
-            try {
-              item = nlohmann::json::parse(result_to_json(correct_group(model, members, o)));
-            } catch (const InputError& e) {
-              item = {{"error", e.what()}};  // e.g. a one-point dot: it stays as drawn
-            }
-            item["strokes"] = g;
+          for (const DrawingShape& d : correct_drawing(model, req.strokes, o)) {
+            nlohmann::json item = d.result ? nlohmann::json::parse(result_to_json(*d.result)) : nlohmann::json{{"error", d.error}};
+            item["strokes"] = d.strokes;
             shapes.push_back(item);
           }
           answer = nlohmann::json{{"shapes", shapes}}.dump();
@@ -104,7 +97,9 @@ int cmd_complete(const Argv& a) {
 int cmd_group(const Argv& a) {
   return run(a, Op::group, "usage: gancnmp group --model FILE [--y-up] < drawings.jsonl\n"
                            "each line is a whole drawing {\"strokes\": [...]}: it is split into shapes and each\n"
-                           "shape corrected; answers {\"shapes\": [{...result..., \"strokes\": [indices]}]}\n");
+                           "shape corrected (strokes that join but make no shape together, stroke by stroke);\n"
+                           "answers {\"shapes\": [{...result..., \"strokes\": [indices]}]}; a result below\n"
+                           "confidence 0.5 is to be left as drawn\n");
 }
 int cmd_latent(const Argv& a) {
   return run(a, Op::latent, "usage: gancnmp latent --model FILE [--y-up] < strokes.jsonl\n"
