@@ -201,12 +201,13 @@ Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke
 
 namespace {
 // How far the network's output may be from a shape's template, as evidence beside the stroke's
-// own distance to the shape's clean outline (kStrokeEvidence times it). The network alone named
-// 88-95% of the four paper shapes in Quick, Draw! single strokes rightly (varying from one
-// training run to another), the stroke alone 94%, the two together 95-96%.
+// own distance to the shape's clean outline (kStrokeEvidence times it), for the runner-up pose
+// when its score is within kAmbiguous of the best one's. With four shapes the network's
+// evidence helped (95-96% of Quick, Draw! single strokes against 94%); with nine, whose
+// templates blend their neighbours, it hurt on every real set (shapes named rightly 70.7%
+// without, 68.3% at 0.012, 67.8% at 0.03): the pose search alone decides, and one decode runs.
 constexpr double kStrokeEvidence = 4.0;
-// The runner-up pose is decoded too when its score is within this of the best one's.
-constexpr double kAmbiguous = 0.012;
+constexpr double kAmbiguous = 0.0;
 
 // The mean distance of a model-frame loop to another, point by point (both follow the model's
 // timesteps).
@@ -283,9 +284,11 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   const Pose& p = c.pose;
   const ShapeSpec& spec = model.vocabulary.shapes[p.shape];
   // The network's output for a stroke between two shapes is a blend of them (a rounded
-  // square for a full circle). Decisive: give the model's own output for the clean outline of
-  // the shape it is nearest to instead (sharp corners), still framed on the stroke.
-  const Polyline& mu = o.decisive ? model.templates[p.shape][p.outline] : c.mu;
+  // square for a full circle), and so is its output for a clean outline that has neighbours in
+  // the vocabulary (its template: an isosceles triangle pinched towards the right-angled one, a
+  // rhombus towards the kite and the gem). Decisive: give the clean outline the model's
+  // vocabulary holds for the shape decided on, in its canonical frame, framed on the stroke.
+  const Polyline& mu = o.decisive ? model.targets[p.shape][p.outline] : c.mu;
 
   ShapeResult r;
   r.shape = spec.name;

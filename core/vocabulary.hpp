@@ -45,7 +45,7 @@ struct ShapeSpec {
   std::vector<DrawnStyle> drawn;  // empty: each outline drawn in one stroke
 };
 
-constexpr double kUprightTolerance = 12;
+constexpr double kUprightTolerance = 10;
 constexpr double kSnapTolerance = 8;
 constexpr std::size_t kMaxVocabulary = 64;
 constexpr std::size_t kMaxOutlinePoints = 4096;
