@@ -8,6 +8,8 @@ add_executable(gancnmp
   cmd_figure.cpp
   cmd_scaling.cpp
   cmd_realeval.cpp
+  cmd_measure.cpp
+  cmd_report.cpp
 )
 target_link_libraries(gancnmp PRIVATE gancnmp_core)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)

@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
     if (cmd == "eval") return cmd_eval(rest);
     if (cmd == "bench") return cmd_bench(rest);
     if (cmd == "figure") return cmd_figure(rest);
-    // PORTING: if (cmd == "measure") return cmd_measure(rest);
-    // PORTING: if (cmd == "report") return cmd_report(rest);
+    if (cmd == "measure") return cmd_measure(rest);
+    if (cmd == "report") return cmd_report(rest);
     if (cmd == "scaling") return cmd_scaling(rest);
     if (cmd == "realeval") return cmd_realeval(rest);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {

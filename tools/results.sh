@@ -25,13 +25,17 @@ while [ $# -gt 0 ]; do
   shift
 done
 
+# N: human-like drawings per shape and roughness (9 shapes x 20 is about the 4 x 40 of the
+# paper's four shapes, so measuring takes about as long as it did).
 if [ $QUICK = 1 ]; then
-  STEPS=3000 N=16 DIR=build/results/quick OUT=${OUT:-build/results/quick/report}
+  STEPS=3000 N=8 DIR=build/results/quick OUT=${OUT:-build/results/quick/report}
 else
-  STEPS=30000 N=40 DIR=build/results/full OUT=${OUT:-docs/results}
+  STEPS=30000 N=20 DIR=build/results/full OUT=${OUT:-docs/results}
 fi
 QD=${QUICKDRAW:-$ROOT/../shared/data/quickdraw}
 [ -d "$QD" ] || QD=/work/shared/data/quickdraw
+UNI=${UNISTROKE:-$ROOT/../shared/data/unistroke/gestures.jsonl}
+[ -f "$UNI" ] || UNI=/work/shared/data/unistroke/gestures.jsonl
 TORCH=${TORCH_REF:-$ROOT/../shared/peers/torch_gancnmp.py}
 [ -f "$TORCH" ] || TORCH=/work/shared/peers/torch_gancnmp.py
 T0=$(date +%s)
@@ -83,7 +87,7 @@ measure_one() {
   # Measured already, after the model was trained and the tool built (a rebuilt tool may measure differently).
   if [ $FORCE = 0 ] && [ -f "$out" ] && [ "$out" -nt "$model" ] && [ "$out" -nt "$G" ]; then return 0; fi
   log "measuring $model $*"
-  nice "$G" measure --model "$model" --label "$label" --n "$N" --quickdraw "$QD" --out "$out" "$@" 2>/dev/null
+  nice "$G" measure --model "$model" --label "$label" --n "$N" --quickdraw "$QD" --unistroke "$UNI" --out "$out" "$@" 2>/dev/null
 }
 for m in "${MODELS[@]}"; do
   name=${m%%|*}
@@ -102,15 +106,17 @@ for s in gan-cnmp:shipped-gan cnmp:shipped-cnmp; do
 done
 wait_all
 
-# --- tables and figures
+# --- tables and figures (report also draws before_after.svg: every shape of the vocabulary,
+# from the shipped models' measure files when there are any)
 log "writing tables and figures to $OUT"
 "$G" report --dir "$DIR" --out "$OUT"
-if [ -f web/models/gan-cnmp.json ] && [ -f web/models/cnmp.json ]; then
-  HEAD_GAN=web/models/gan-cnmp.json HEAD_CNMP=web/models/cnmp.json HEAD_NOTE="the shipped models in web/models/"
+rm -f "$OUT/quickdraw.md"  # now real_drawings.md and real_classes.md
+# The figures of the shipped model when there is one (as report's before_after.svg).
+if [ -f web/models/gan-cnmp.json ]; then
+  HEAD_GAN=web/models/gan-cnmp.json HEAD_NOTE="the shipped models in web/models/"
 else
-  HEAD_GAN=$DIR/gan-s1.json HEAD_CNMP=$DIR/cnmp-s1.json HEAD_NOTE="seed 1 of this run ($DIR; web/models/ holds no models)"
+  HEAD_GAN=$DIR/gan-s1.json HEAD_NOTE="seed 1 of this run ($DIR; web/models/ holds no models)"
 fi
-"$G" figure --model "$HEAD_GAN" --compare "$HEAD_CNMP" --quickdraw "$QD" --per-class 8 --out "$OUT/before_after.svg"
 "$G" figure --model "$HEAD_GAN" --network-output --quickdraw "$QD" --per-class 8 --out "$OUT/decisive.svg"
 "$G" figure --model "$DIR/gan-s1.json" --quickdraw "$QD" --per-class 8 --complete --out "$OUT/complete_examples.svg"
 
@@ -158,7 +164,7 @@ fi
   echo "- command: \`bash tools/results.sh$([ $QUICK = 1 ] && echo ' --quick')$([ $BENCH = 0 ] && echo ' --no-bench')\`"
   echo "- commit the tool was built from: $COMMIT"
   echo "- date: $(date -u +%Y-%m-%dT%H:%MZ)"
-  echo "- budget: $STEPS training steps per model, batch 32; $N human-like strokes per class and roughness"
+  echo "- budget: $STEPS training steps per model, batch 32; $N human-like drawings per shape and roughness"
   echo "- models: $DIR (reused when present); headline figure from $HEAD_NOTE"
   echo "- wall time of this run: $(( $(date +%s) - T0 )) s on $(nproc) cores"
 } > "$OUT/run.md"

@@ -1,0 +1,247 @@
+// The product's bars on real drawings (real_sets.hpp), shared by `gancnmp realeval` (which
+// prints them) and `gancnmp measure` (which stores them for `gancnmp report`): shapes named
+// rightly, everything else left as drawn, and shapes drawn at any angle. Written against
+// correct / correct_group and ShapeResult's points, shape (a name), confidence and closed only,
+// so that it measures new shapes as the core learns them.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gancnmp.hpp"
+#include "measures.hpp"
+#include "real_sets.hpp"
+
+namespace gancnmp::cli {
+
+// The product's bars.
+constexpr double kMinConfidence = 0.5;   // the product changes a drawing at and above this
+constexpr double kMaxOffDrawing = 0.12;  // result to drawing: symmetric mean distance / drawing's extent
+constexpr double kMaxExtraTurnDeg = 10;  // result's turning over the drawing's own
+
+// The true shape of a drawing meant as `shape`: the vocabulary's clean outline at the
+// drawing's best place, size and turn for it, as `measure` and `eval` compare real drawings with.
+inline std::optional<Polyline> true_shape(const Vocabulary& vocabulary, const std::string& shape,
+                                          const Polyline& drawing) {
+  const int index = vocabulary.find(shape);
+  if (index < 0) return std::nullopt;
+  return ideal_at_stroke(vocabulary, drawing, index, /*y_down=*/true);
+}
+
+struct Tally {
+  int n = 0, ok = 0;
+  void add(bool good) { ++n, ok += good; }
+  double rate() const { return n ? double(ok) / n : NAN; }
+  Tally& operator+=(const Tally& o) { return n += o.n, ok += o.ok, *this; }
+};
+
+// What the drawings of one label (or several, pooled) came to.
+struct Stats {
+  Tally single, grouped;              // named rightly (shapes) or left as drawn (the others)
+  std::map<std::string, int> missed;  // shapes: each bar a miss failed
+  std::map<std::string, int> named;   // the others: what the confident results were called
+  Tally turned_class, turned_closer;  // closer: only shapes with a true shape
+  std::vector<double> turned_error;
+
+  Tally all() const { return Tally(single) += grouped; }
+  Stats& operator+=(const Stats& o) {
+    single += o.single, grouped += o.grouped, turned_class += o.turned_class, turned_closer += o.turned_closer;
+    for (const auto& [k, v] : o.missed) missed[k] += v;
+    for (const auto& [k, v] : o.named) named[k] += v;
+    turned_error.insert(turned_error.end(), o.turned_error.begin(), o.turned_error.end());
+    return *this;
+  }
+};
+
+// The product on one drawing: one stroke corrected on its own, several as one shape. Nothing
+// for a drawing it refuses (InputError), which therefore stays as drawn.
+inline std::optional<ShapeResult> product_result(const Model& model, const Drawing& d, const ShapeOptions& o = {}) {
+  try {
+    return d.size() == 1 ? correct(model, d[0], o) : correct_group(model, d, o);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+// shape_error against a drawing of one or more strokes: the pen-up gaps are not drawn, so the
+// result's points are measured to the nearest stroke.
+inline double distance_to_drawing(const Polyline& result, const Drawing& d) {
+  std::vector<Polyline> strokes;
+  Polyline all;
+  for (const Stroke& s : d) {
+    strokes.push_back(positions(s));
+    all.insert(all.end(), strokes.back().begin(), strokes.back().end());
+  }
+  double to_drawing = 0;
+  for (const Point2& p : result) {
+    double nearest = INFINITY;
+    for (const Polyline& s : strokes) nearest = std::min(nearest, distance_to_polyline(p, s));
+    to_drawing += nearest / result.size();
+  }
+  return 0.5 * (to_drawing + mean_distance_to_curve(all, result)) / std::max(extent(all), 1e-12);
+}
+
+// Result and drawing compared at the same scale (1% steps): a clean result has fewer points
+// than a raw stroke, and every pixel step of a stroke would count as turning otherwise.
+inline double turning(const Polyline& line, bool closed) {
+  return closed ? outline_turning_deg(line) : open_turning_deg(line);
+}
+
+// Every bar the result of a drawing meant as `shape` fails; none when it is named rightly.
+inline std::vector<std::string> misses(const std::optional<ShapeResult>& r, const Drawing& d, const std::string& shape) {
+  if (!r) return {"failed"};
+  std::vector<std::string> why;
+  if (r->shape != shape) why.push_back("name");
+  if (!(r->confidence >= kMinConfidence)) why.push_back("confidence");
+  if (distance_to_drawing(r->points, d) > kMaxOffDrawing) why.push_back("off");
+  // Several strokes: the drawing as the product joins them into one trajectory.
+  const Polyline drawn = positions(d.size() == 1 ? d[0] : join_strokes(d));
+  if (turning(r->points, r->closed) > turning(drawn, r->closed) + kMaxExtraTurnDeg) why.push_back("wiggly");
+  return why;
+}
+
+inline Point2 turned(Point2 p, Point2 c, double deg) {
+  const double a = deg * M_PI / 180, ca = std::cos(a), sa = std::sin(a);
+  return {c.x + ca * (p.x - c.x) - sa * (p.y - c.y), c.y + sa * (p.x - c.x) + ca * (p.y - c.y)};
+}
+
+// People draw shapes at any angle: the stroke turned by `deg` about its box centre, corrected,
+// the result turned back and compared with the true shape of the stroke as drawn.
+inline void measure_turned(const Model& model, const Stroke& stroke, const std::string& shape, double deg, Stats& st,
+                           const ShapeOptions& o = {}) {
+  const Polyline drawn = positions(stroke);
+  double x0 = drawn[0].x, x1 = x0, y0 = drawn[0].y, y1 = y0;
+  for (const Point2& p : drawn)
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  const Point2 centre{(x0 + x1) / 2, (y0 + y1) / 2};
+  Stroke turned_stroke = stroke;
+  for (StrokePoint& p : turned_stroke) {
+    const Point2 q = turned({p.x, p.y}, centre, deg);
+    p.x = q.x, p.y = q.y;
+  }
+  const std::optional<ShapeResult> r = product_result(model, {turned_stroke}, o);
+  st.turned_class.add(r && r->shape == shape);
+  const std::optional<Polyline> truth = true_shape(model.vocabulary, shape, drawn);
+  if (!truth) return;
+  if (!r) {
+    st.turned_closer.add(false);
+    return;
+  }
+  Polyline back;
+  for (const Point2& p : r->points) back.push_back(turned(p, centre, -deg));
+  st.turned_error.push_back(shape_error(back, *truth));
+  st.turned_closer.add(st.turned_error.back() < shape_error(drawn, *truth));
+}
+
+// Called for every drawing of a set with the product's result (nothing: refused) and why it
+// is a miss: the failed bars ("name, off"), "corrected" for a drawing that should have been
+// left alone, empty when the product did right.
+using RealDrawingHook = std::function<void(const Drawing&, const std::optional<ShapeResult>&, const std::string& why)>;
+
+// All drawings of one set. Shapes: named rightly, and each single stroke once more turned by
+// an angle from `rng` (one draw per single stroke, in order); the others: left as drawn.
+inline Stats measure_real_set(const Model& model, const RealSet& set, Rng& rng, const ShapeOptions& o = {},
+                              const RealDrawingHook& each = {}) {
+  Stats st;
+  for (const Drawing& d : set.drawings) {
+    const std::optional<ShapeResult> r = product_result(model, d, o);
+    Tally& column = d.size() == 1 ? st.single : st.grouped;
+    std::string why;
+    if (set.expect == Expect::shape) {
+      const std::vector<std::string> failed = misses(r, d, set.shape);
+      column.add(failed.empty());
+      for (const std::string& w : failed) ++st.missed[w], why += (why.empty() ? "" : ", ") + w;
+      if (d.size() == 1) measure_turned(model, d[0], set.shape, rng.uniform(0, 360), st, o);
+    } else {
+      const bool left = !r || r->confidence < kMinConfidence;
+      column.add(left);
+      if (!left) ++st.named[r->shape], why = "corrected";
+    }
+    if (each) each(d, r, why);
+  }
+  return st;
+}
+
+inline std::string expect_name(Expect e) {
+  return e == Expect::shape ? "shape" : e == Expect::leave_alone ? "leave alone" : "outside";
+}
+// "rectangle (square)" for a label named as another shape.
+inline std::string shape_title(const RealSet& s) { return s.label == s.shape ? s.label : s.label + " (" + s.shape + ")"; }
+
+// The sets of each collection pooled: its shapes, its drawings to leave alone, and its shape
+// named rightly least often; and the same over all collections.
+struct CollectionTotals {
+  std::string collection;
+  Stats shapes, left;
+  bool has_lowest = false;
+  std::pair<std::string, double> lowest{"", 0.0};  // shape title, rate
+};
+struct RealTotals {
+  std::vector<CollectionTotals> collections;  // in the order of the sets
+  Stats shapes, left;
+};
+inline RealTotals real_totals(const std::vector<RealSet>& sets, const std::vector<Stats>& stats) {
+  RealTotals t;
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    if (t.collections.empty() || t.collections.back().collection != sets[i].collection)
+      t.collections.push_back({sets[i].collection, {}, {}});
+    CollectionTotals& c = t.collections.back();
+    if (sets[i].expect == Expect::shape) {
+      c.shapes += stats[i];
+      const double rate = stats[i].all().rate();
+      if (!c.has_lowest || rate < c.lowest.second) c.lowest = {shape_title(sets[i]), rate}, c.has_lowest = true;
+    } else if (sets[i].expect == Expect::leave_alone) {
+      c.left += stats[i];
+    }
+  }
+  for (const CollectionTotals& c : t.collections) t.shapes += c.shapes, t.left += c.left;
+  return t;
+}
+
+inline nlohmann::json tally_json(const Tally& t) { return {{"n", t.n}, {"rate", t.rate()}}; }
+inline nlohmann::json stats_json(const Stats& s, Expect e) {
+  nlohmann::json j{{"single", tally_json(s.single)}, {"grouped", tally_json(s.grouped)}, {"all", tally_json(s.all())}};
+  if (e == Expect::shape) {
+    j["missed"] = s.missed;
+    j["turned"] = {{"n", s.turned_class.n},
+                   {"right_class", s.turned_class.rate()},
+                   {"with_truth", s.turned_closer.n},
+                   {"closer", s.turned_closer.rate()},
+                   {"median_error", median(s.turned_error)}};
+  } else {
+    j["corrected_as"] = s.named;
+  }
+  return j;
+}
+
+// Every number: "bars", "collections" (collection -> label -> stats_json, "expect", "shape"),
+// "totals" (collection -> shapes, leave_alone, lowest_shape) and "overall".
+inline nlohmann::json real_eval_json(const std::vector<RealSet>& sets, const std::vector<Stats>& stats,
+                                     const RealTotals& totals) {
+  nlohmann::json report;
+  report["bars"] = {{"min_confidence", kMinConfidence},
+                    {"max_off_drawing", kMaxOffDrawing},
+                    {"max_extra_turning_deg", kMaxExtraTurnDeg}};
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    nlohmann::json& j = report["collections"][sets[i].collection][sets[i].label];
+    j = stats_json(stats[i], sets[i].expect);
+    j["expect"] = expect_name(sets[i].expect);
+    if (sets[i].expect == Expect::shape) j["shape"] = sets[i].shape;
+  }
+  for (const CollectionTotals& c : totals.collections)
+    report["totals"][c.collection] = {{"shapes", stats_json(c.shapes, Expect::shape)},
+                                      {"leave_alone", stats_json(c.left, Expect::leave_alone)},
+                                      {"lowest_shape", {{"shape", c.lowest.first}, {"rate", c.lowest.second}}}};
+  report["overall"] = {{"shapes", stats_json(totals.shapes, Expect::shape)},
+                       {"leave_alone", stats_json(totals.left, Expect::leave_alone)}};
+  return report;
+}
+
+}  // namespace gancnmp::cli
