@@ -240,6 +240,15 @@ CanonicalLoop ClosedFramer::at(double turn_deg, int M, bool coarse) const {
   return out;
 }
 
+Polyline ClosedFramer::points_in(const Frame& frame) const {
+  Polyline out(loop_.size());
+  for (std::size_t i = 0; i < loop_.size(); ++i) {
+    const Point2 user{centre_.x + loop_[i].x, centre_.y + y_sign_ * loop_[i].y};
+    out[i] = to_model(frame, user);
+  }
+  return out;
+}
+
 OpenFramer::OpenFramer(const Polyline& line, bool y_down) {
   y_sign_ = y_down ? -1 : 1;
   const double size = extent(line);

@@ -73,6 +73,8 @@ class ClosedFramer {
   ClosedFramer(const Polyline& line, bool y_down);
   // `coarse`: from a quarter of the points, for searching.
   CanonicalLoop at(double turn_deg, int M, bool coarse = false) const;
+  // The stroke itself (its 240 points, not sampled by angle) in the frame of at(turn_deg).
+  Polyline points_in(const Frame& frame) const;
   double closure_gap() const { return closure_gap_; }
 
  private:

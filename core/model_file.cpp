@@ -64,7 +64,7 @@ json vocabulary_json(const Vocabulary& v) {
     for (const DrawnStyle& d : s.drawn) {
       json strokes = json::array();
       for (const Polyline& st : d.strokes) strokes.push_back(polyline_json(st));
-      drawn.push_back({{"outline", d.outline}, {"strokes", strokes}});
+      drawn.push_back({{"outline", d.outline}, {"strokes", strokes}, {"clean", d.clean}});
     }
     out.push_back({{"name", s.name},
                    {"kind", s.closed ? "closed" : "open"},
@@ -193,6 +193,10 @@ Vocabulary read_vocabulary(const json& v) {
         const std::string wd = w + ".drawn[" + std::to_string(k) + "]";
         DrawnStyle d;
         d.outline = static_cast<int>(integer(drawn[k], wd, "outline", 0, 15));
+        if (drawn[k].is_object() && drawn[k].contains("clean")) {
+          if (!drawn[k]["clean"].is_boolean()) fail(wd + ".clean", "must be true or false");
+          d.clean = drawn[k]["clean"].get<bool>();
+        }
         const json& strokes = field(drawn[k], wd, "strokes");
         if (!strokes.is_array() || strokes.size() > 16) fail(wd + ".strokes", "must be an array of 1 to 16 strokes");
         for (std::size_t j = 0; j < strokes.size(); ++j)

@@ -246,6 +246,28 @@ double worst_stretch(const Polyline& a, const Polyline& b) {
   return worst;
 }
 
+// A clean drawn style of the decided outline that the stroke follows more closely than the
+// outline itself (a star drawn as a pentagram keeps its inner lines), in the model frame `f`;
+// empty when there is none.
+Polyline clean_style_path(const ShapeSpec& spec, int outline, const Polyline& target, const StrokePoser& poser,
+                          const Frame& f) {
+  Polyline best;
+  const Polyline stroke = poser.closed_points_in(f);
+  double best_d = mean_distance_to_curve(stroke, target);
+  // The reference pose's bounding box of the outline maps onto [-0.5, 0.5]^2, as the target's.
+  const Polyline& ref = spec.outlines[outline];
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Point2& q : ref) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  for (const DrawnStyle& style : spec.drawn) {
+    if (!style.clean || style.outline != outline) continue;
+    Polyline path;
+    for (const Point2& q : style.strokes[0]) path.push_back({(q.x - x0) / (x1 - x0) - 0.5, (q.y - y0) / (y1 - y0) - 0.5});
+    const double d = mean_distance_to_curve(stroke, path);
+    if (d < best_d) best_d = d, best = path;
+  }
+  return best;
+}
+
 struct Choice {
   Pose pose;
   Polyline mu, sigma;
@@ -294,10 +316,20 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   r.shape = spec.name;
   r.closed = spec.closed;
   r.angle_deg = normal_deg(p.turn_deg);
+  const Polyline style = spec.closed && o.decisive ? clean_style_path(spec, p.outline, mu, poser, p.loop.frame) : Polyline{};
   if (spec.closed) {
     const Frame f = refit_frame(p.loop.frame, mu, p.loop.points);
     to_user(mu, c.sigma, [&](Point2 q) { return from_model(f, q); }, 2 * f.hx, 2 * f.hy, p.loop.user_start,
             p.loop.reversed, r);
+    if (!style.empty()) {  // its corners as the path joins them, the sigma of the nearest timestep
+      const int M = static_cast<int>(mu.size());
+      r.points.clear(), r.sigma.clear();
+      for (const Point2& q : style) {
+        r.points.push_back(from_model(f, q));
+        const Point2 sg = c.sigma[static_cast<std::size_t>(std::lround(clock_time(q) * (M - 1)))];
+        r.sigma.push_back({2 * f.hx * sg.x, 2 * f.hy * sg.y});
+      }
+    }
   } else if (o.decisive) {
     open_to_user(spec, p.outline, c.sigma, p.loop.frame, r);
   } else {

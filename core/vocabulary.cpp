@@ -125,6 +125,7 @@ void validate_vocabulary(const Vocabulary& v) {
       const std::string w = where + ": drawn style " + std::to_string(k);
       if (d.outline < 0 || d.outline >= static_cast<int>(s.outlines.size())) bad(w, "names an outline that does not exist");
       if (d.strokes.empty() || d.strokes.size() > 16) bad(w, "needs 1 to 16 strokes");
+      if (d.clean && (!s.closed || d.strokes.size() != 1)) bad(w, "a clean style is one stroke of a closed shape");
       for (std::size_t j = 0; j < d.strokes.size(); ++j) check_line(d.strokes[j], false, w + ": stroke " + std::to_string(j));
     }
   }
@@ -151,7 +152,7 @@ Vocabulary builtin_vocabulary() {
   const Polyline gem = loop_of({{-0.5, 1}, {0.5, 1}, {1, 0.4}, {0, -1}, {-1, 0.4}});
   v.shapes.push_back(closed_shape("diamond", {rhombus, kite, gem}, 1, false));
   v.shapes.push_back(closed_shape("hexagon", {regular(6, 0)}, 2, true));
-  v.shapes.push_back(closed_shape("star", {star_outline()}, 5, true, {{0, {pentagram()}}, {0, {star_outline()}}}));
+  v.shapes.push_back(closed_shape("star", {star_outline()}, 5, true, {{0, {pentagram()}, true}, {0, {star_outline()}}}));
   // A heart from the notch round both lobes, or as two strokes from the notch to the point.
   v.shapes.push_back(closed_shape("heart", {heart_curve(0, 2 * kPi)}, 1, true,
                                   {{0, {heart_curve(0, 2 * kPi)}},

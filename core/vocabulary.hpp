@@ -25,6 +25,9 @@ namespace gancnmp {
 struct DrawnStyle {
   int outline = 0;               // which of the shape's clean outlines this is a drawing of
   std::vector<Polyline> strokes;
+  // A clean way to draw the outline (a star as a pentagram): a one-stroke closed shape drawn
+  // nearer this path than the outline itself is given back as this path, cleaned.
+  bool clean = false;
 };
 
 struct ShapeSpec {
