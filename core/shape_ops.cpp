@@ -351,7 +351,7 @@ std::vector<float> latent(const Model& model, const Stroke& raw, const ShapeOpti
   const Stroke stroke = checked(raw);
   const int M = model.config.timesteps;
   const StrokePoser poser(positions(stroke), o.y_down);
-  const Pose& best = poser.fit(model.vocabulary, model.targets, M).front();
+  const Pose best = poser.fit(model.vocabulary, model.targets, M).front();
   const Pose p = poser.snapped(best, model.vocabulary.shapes[best.shape], model.targets[best.shape][best.outline]);
   CnmpBatch<float> batch = observation_batch(model_times(M), p.loop.points, 1);
   CnmpCache<float> cache;

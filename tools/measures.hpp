@@ -84,21 +84,11 @@ inline ModelFrameOutput decode_all(const Model& model, const Stroke& stroke, boo
   return o;
 }
 
-// The CNMP latent (mean encoder output) of a stroke's canonical loop at its best pose, as
-// latent() (shape_ops.hpp) means it. Here because latent() keeps a reference into the
-// temporary result of StrokePoser::fit and crashes (core/shape_ops.cpp); use latent() again
-// once that is fixed.
+// The CNMP latent (mean encoder output) of a stroke's canonical loop at its best pose.
 inline std::vector<float> stroke_latent(const Model& model, const Stroke& stroke, bool y_down) {
-  const Polyline uv = decode_all(model, stroke, y_down).loop.points;
-  const std::vector<float> t = model_times(model.config.timesteps);
-  CnmpBatch<float> batch;
-  batch.obs.resize(static_cast<int>(uv.size()), 3);
-  for (int i = 0; i < static_cast<int>(uv.size()); ++i)
-    batch.obs(i, 0) = t[i], batch.obs(i, 1) = static_cast<float>(uv[i].x), batch.obs(i, 2) = static_cast<float>(uv[i].y);
-  batch.obs_count = {static_cast<int>(uv.size())};
-  CnmpCache<float> cache;
-  cnmp_encode(model.cnmp, batch, cache);
-  return std::vector<float>(cache.r.data(), cache.r.data() + cache.r.size());
+  ShapeOptions o;
+  o.y_down = y_down;
+  return latent(model, stroke, o);
 }
 
 // The clean shape `shape` of a vocabulary at a stroke's place, size and turn: its best-fitting
