@@ -5,6 +5,8 @@ add_executable(gancnmp_tests
   gradient_test.cpp
   optimizer_test.cpp
   geometry_test.cpp
+  vocabulary_test.cpp
+  pose_test.cpp
   model_file_test.cpp
   bad_input_test.cpp
   grouping_test.cpp

@@ -6,10 +6,13 @@
 #include "errors.hpp"
 #include "grouping.hpp"
 #include "stroke_json.hpp"
+#include "test_support.hpp"
 #include "training.hpp"
 
 namespace gancnmp {
 namespace {
+
+using testing_support::expect_sane;
 
 const Model& cached_untrained_model() {
   static const Model m = untrained_model(1);
@@ -40,38 +43,115 @@ TEST(BadStrokes, AreRefusedWithMessagesNamingTheProblem) {
   expect_error(huge, "the limit is");
 }
 
-TEST(BadStrokes, OddButValidStrokesGiveFiniteResults) {
+std::vector<Stroke> odd_but_valid_strokes() {
   std::vector<Stroke> odd = {
       {{0, 0, NAN}, {1, 0, NAN}},                                // two points: a line
+      {{0, 0, NAN}, {0, 0, NAN}, {0, -50, NAN}, {0, -50, NAN}},  // two distinct points, each twice
       {{0, 0, NAN}, {1e-6, 0, NAN}, {0, 1e-6, NAN}},             // tiny
       {{-9e6, -9e6, NAN}, {9e6, -9e6, NAN}, {0, 9e6, NAN}},      // huge coordinates
       {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}},       // all at the same time
+      {{0, 0, NAN}, {100, 0, NAN}, {0, 0, NAN}},                 // along a line and back: no area
+      {{0, 0, NAN}, {100, 1e-9, NAN}, {200, 0, NAN}},            // three points on a line
+      {{0, 0, NAN}, {9e6, 1, NAN}},                              // a long thin line
   };
   Stroke many;  // 100k points: slow input, still fine
   for (int i = 0; i < 100000; ++i) many.push_back({std::cos(i * 6.3e-5) * 50, std::sin(i * 6.3e-5) * 50, double(i)});
   odd.push_back(many);
-  for (const Stroke& s : odd) {
+  return odd;
+}
+
+TEST(BadStrokes, OddButValidStrokesGiveFiniteResults) {
+  const Model& m = cached_untrained_model();
+  for (const Stroke& s : odd_but_valid_strokes()) {
+    SCOPED_TRACE(std::to_string(s.size()) + " points from (" + std::to_string(s[0].x) + ", " + std::to_string(s[0].y) + ")");
     for (auto op : {&correct, &complete}) {
       ShapeResult r;
       try {
-        r = op(cached_untrained_model(), s, {});
+        r = op(m, s, {});
       } catch (const InputError&) {
         continue;  // a clear refusal is fine too
       }
-      ASSERT_FALSE(r.points.empty());
-      for (const Point2& p : r.points) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
-      for (const Point2& p : r.sigma) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
-      ASSERT_TRUE(std::isfinite(r.confidence));
-      EXPECT_GE(r.confidence, 0.0);
-      EXPECT_LE(r.confidence, 1.0);
+      expect_sane(r, m);
+    }
+    for (bool y_down : {true, false}) {
+      ShapeOptions network_output;
+      network_output.decisive = false;
+      network_output.y_down = y_down;
+      try {
+        expect_sane(correct(m, s, network_output), m);
+      } catch (const InputError&) {
+      }
     }
   }
 }
 
-TEST(BadStrokes, LinesAndDotsAreNotForcedIntoShapes) {
+TEST(BadStrokes, OpenStrokesGiveFiniteResultsWithTheTrainedModelToo) {
+  const Model& m = testing_support::shipped_model("gan-cnmp.json");
+  for (const Stroke& s : odd_but_valid_strokes()) {
+    if (s.size() > 1000) continue;  // (the 100k-point stroke: slow, and tested above)
+    for (auto op : {&correct, &complete}) {
+      try {
+        expect_sane(op(m, s, {}), m);
+      } catch (const InputError&) {
+      }
+    }
+  }
+}
+
+TEST(BadStrokes, TheLatentOfOddButValidStrokesIsFinite) {
+  // latent() must not read a pose after the vector holding it is gone (a use-after-free in
+  // core/shape_ops.cpp: `const Pose& best = poser.fit(...).front();`).
+  const Model& m = cached_untrained_model();
+  for (const Stroke& s : odd_but_valid_strokes()) {
+    try {
+      const std::vector<float> r = latent(m, s);
+      ASSERT_EQ(r.size(), static_cast<std::size_t>(m.config.cnmp.hidden));
+      for (float x : r) ASSERT_TRUE(std::isfinite(x));
+    } catch (const InputError&) {
+    }
+  }
+}
+
+TEST(BadStrokes, ATwoPointStrokeIsALineFromWhereThePenStarted) {
+  const Stroke s = {{10, 20, 0}, {110, 20, 50}};
+  const ShapeResult r = correct(testing_support::shipped_model("gan-cnmp.json"), s);
+  EXPECT_EQ(r.shape, "line");
+  EXPECT_FALSE(r.closed);
+  ASSERT_EQ(r.points.size(), 2u);
+  EXPECT_NEAR(r.points[0].x, 10, 1e-6);
+  EXPECT_NEAR(r.points[0].y, 20, 1e-6);
+  EXPECT_NEAR(r.points[1].x, 110, 1e-6);
+  EXPECT_NEAR(r.points[1].y, 20, 1e-6);
+  EXPECT_EQ(r.angle_deg, 0);
+  // Drawn the other way, it points the other way.
+  const ShapeResult back = correct(testing_support::shipped_model("gan-cnmp.json"), {{110, 20, 0}, {10, 20, 50}});
+  EXPECT_EQ(back.shape, "line");
+  EXPECT_NEAR(std::fabs(back.angle_deg), 180, 1e-9);
+  EXPECT_NEAR(back.points[0].x, 110, 1e-6);
+}
+
+TEST(BadStrokes, AZeroLengthLineIsRefusedClearly) {
+  expect_error({{5, 5, 0}, {5, 5, 10}}, "zero size");
+  expect_error({{5, 5, NAN}, {5, 5, NAN}, {5, 5, NAN}, {5, 5, NAN}}, "zero size");
+  // ... also in a group of open strokes (a shaft and a barb, both dots).
+  try {
+    correct_group(cached_untrained_model(), {{{1, 1, 0}, {1, 1, 5}}, {{1, 1, 9}, {1, 1, 12}}});
+    ADD_FAILURE() << "a group of two dots was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero size"), std::string::npos) << e.what();
+  }
+}
+
+// Replaces "lines are not forced into shapes" (confidence 0): lines are a shape now, so a
+// straight stroke is an open mark, never a closed shape, even for an untrained model.
+TEST(BadStrokes, AStraightStrokeIsAnOpenMarkNotAClosedShape) {
   Stroke line;
   for (int i = 0; i < 50; ++i) line.push_back({10.0 + 4 * i, 20.0 + 0.1 * (i % 3), NAN});
-  EXPECT_EQ(correct(cached_untrained_model(), line).confidence, 0.0);
+  for (const Model* m : {&cached_untrained_model(), &testing_support::shipped_model("gan-cnmp.json")}) {
+    const ShapeResult r = correct(*m, line);
+    EXPECT_FALSE(r.closed) << r.shape;
+    EXPECT_EQ(r.shape, "line");
+  }
 }
 
 TEST(StrokeJson, ParsesBothFormsAndNamesWhatIsWrong) {

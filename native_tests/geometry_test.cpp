@@ -1,4 +1,5 @@
-// Resampling, the canonical frame and the paper's data.
+// Resampling, the model's frames (closed outlines and open marks), the human-like drawings and
+// the model-free classifier.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,23 +8,34 @@
 #include "classify.hpp"
 #include "model.hpp"
 #include "shapes.hpp"
+#include "test_support.hpp"
 
 namespace gancnmp {
 namespace {
 
-TEST(PaperData, FortyShapesOfTenSizesStartAtTheTopAndGoClockwise) {
-  const auto shapes = paper_shapes(100);
-  ASSERT_EQ(shapes.size(), 40u);
-  for (const PaperShape& s : shapes) {
-    ASSERT_EQ(s.points.size(), 100u);
-    EXPECT_NEAR(s.points.front().x, 0.0, 1e-12);
-    EXPECT_NEAR(s.points.front().y, s.size, 1e-12);            // top
-    EXPECT_NEAR(distance(s.points.front(), s.points.back()), 0, 1e-12);  // closed
-    EXPECT_LT(signed_area(s.points), 0.0);                      // clockwise (y up)
-    EXPECT_GT(s.points[5].x, 0.0);                              // heading right first
+using namespace testing_support;
+
+const ShapeSpec& builtin(const std::string& name) {
+  static const Vocabulary v = builtin_vocabulary();
+  return v.shapes.at(v.find(name));
+}
+
+TEST(PaperVocabulary, IsTheFourShapesOfThePaperUprightStartingAtTheTopAndGoingClockwise) {
+  const Vocabulary v = paper_vocabulary();
+  ASSERT_EQ(v.names(), "circle, square, triangle, diamond");
+  for (const ShapeSpec& s : v.shapes) {
+    SCOPED_TRACE(s.name);
+    EXPECT_TRUE(s.closed);
+    EXPECT_FALSE(s.turns);  // the paper's shapes are upright
+    const Polyline p = canonical_target(s, 0, 100);
+    ASSERT_EQ(p.size(), 100u);
+    EXPECT_NEAR(p.front().x, 0.0, 1e-9);  // timestep 0 is straight up from the centre:
+    EXPECT_NEAR(p.front().y, 0.5, 1e-6);  // the top of each of these four
+    EXPECT_EQ(p.front().x, p.back().x);   // closed
+    EXPECT_EQ(p.front().y, p.back().y);
+    EXPECT_LT(signed_area(p), 0.0);  // clockwise (y up)
+    EXPECT_GT(p[5].x, 0.0);          // heading right first
   }
-  EXPECT_NEAR(shapes[0].size, 0.1, 1e-12);
-  EXPECT_NEAR(shapes[9].size, 0.5, 1e-12);
 }
 
 TEST(Resampling, OpenResamplingIsUniformInArcLength) {
@@ -35,30 +47,35 @@ TEST(Resampling, OpenResamplingIsUniformInArcLength) {
   EXPECT_NEAR(r[4].y, 3.0, 1e-12);
 }
 
-TEST(Canonical, FrameRoundTripsAnyPoint) {
+TEST(Canonical, FrameRoundTripsAnyPointAtAnyTurn) {
   const Polyline box{{10, 20}, {50, 20}, {50, 100}, {10, 100}};
   for (bool y_down : {false, true}) {
-    const Frame f = bounding_frame(box, y_down);
-    for (Point2 p : {Point2{10, 20}, Point2{33.3, 77.7}, Point2{-5, 400}}) {
-      const Point2 q = from_model(f, to_model(f, p));
-      EXPECT_NEAR(q.x, p.x, 1e-9);
-      EXPECT_NEAR(q.y, p.y, 1e-9);
-    }
+    Frame f = bounding_frame(box, y_down);
     const Point2 corner = to_model(f, {50, y_down ? 20.0 : 100.0});
     EXPECT_NEAR(corner.x, 0.5, 1e-12);
     EXPECT_NEAR(corner.y, 0.5, 1e-12);
+    for (double turn : {0.0, 0.7, -2.1, 3.14159}) {
+      f.turn = turn;
+      for (Point2 p : {Point2{10, 20}, Point2{33.3, 77.7}, Point2{-5, 400}}) {
+        const Point2 q = from_model(f, to_model(f, p));
+        EXPECT_NEAR(q.x, p.x, 1e-9) << turn;
+        EXPECT_NEAR(q.y, p.y, 1e-9) << turn;
+      }
+    }
   }
 }
 
 // A square drawn anywhere, any size, from any start, either way, gives the same canonical loop.
 TEST(Canonical, StartPointDirectionPlaceAndSizeDoNotMatter) {
-  const Polyline reference = canonical_target(ShapeClass::square, 100);
+  const ShapeSpec& square = builtin("square");
+  const Polyline reference = canonical_target(square, 0, 100);
+  const Polyline outline = clean_outline(square, 0, 101);
   for (double start : {0.0, 0.13, 0.5, 0.77})
     for (bool reverse : {false, true}) {
       Polyline s;
       for (int i = 0; i <= 200; ++i) {
         const double k = std::fmod(start + (reverse ? -1.0 : 1.0) * i / 200.0 + 1.0, 1.0);
-        const Point2 p = point_on_loop(ideal_shape(ShapeClass::square, 1.0, 101), k);
+        const Point2 p = point_on_loop(outline, k);
         s.push_back({300 + 80 * p.x, 40 - 30 * p.y});  // screen: y down, wide
       }
       const CanonicalLoop c = canonicalise_closed(s, 100, /*y_down=*/true);
@@ -67,60 +84,128 @@ TEST(Canonical, StartPointDirectionPlaceAndSizeDoNotMatter) {
     }
 }
 
-Polyline turned_deg(const Polyline& p, double deg) {
-  const double a = deg * M_PI / 180;
-  Polyline out;
-  for (const Point2& q : p) out.push_back({std::cos(a) * q.x - std::sin(a) * q.y, std::sin(a) * q.x + std::cos(a) * q.y});
-  return out;
-}
-
-TEST(Canonical, ATiltedSquareIsTurnedUprightButADiamondAndACircleAreLeft) {
-  const Polyline square = ideal_shape(ShapeClass::square, 50.0, 201);
-  for (double tilt : {-12.0, -7.0, 4.0, 10.0}) {
-    EXPECT_NEAR(upright_tilt_deg(turned_deg(square, tilt)), -tilt, 1.0) << tilt;
-    // The model sees the upright square: its canonical points match the untilted square's.
-    const CanonicalLoop c = canonicalise_closed(turned_deg(square, tilt), 100, false);
-    const Polyline reference = canonical_target(ShapeClass::square, 100);
+// Replaces the old upright_tilt_deg: a turned stroke framed at its turn is the upright shape
+// (the pose search, pose_test.cpp, finds the turn).
+TEST(Canonical, ATurnedSquareFramedAtItsTurnIsTheUprightSquare) {
+  const ShapeSpec& square = builtin("square");
+  const Polyline reference = canonical_target(square, 0, 100);
+  const Polyline outline = clean_outline(square, 0, 201);
+  for (double turn : {-12.0, -7.0, 4.0, 10.0, 30.0, 63.0, 150.0}) {
+    const ClosedFramer framer(on_screen(outline, turn), /*y_down=*/true);
     double worst = 0;
+    const CanonicalLoop c = framer.at(turn, 100);
     for (int j = 0; j < 100; ++j) worst = std::max(worst, distance(c.points[j], reference[j]));
-    EXPECT_LT(worst, 0.03) << tilt;
+    EXPECT_LT(worst, 0.02) << turn;
+    // ... and framed upright, it is not.
+    const CanonicalLoop upright = framer.at(0, 100);
+    double off = 0;
+    for (int j = 0; j < 100; ++j) off = std::max(off, distance(upright.points[j], reference[j]));
+    EXPECT_GT(off, 0.05) << turn;
   }
-  EXPECT_EQ(upright_tilt_deg(square), 0);
-  EXPECT_EQ(upright_tilt_deg(ideal_shape(ShapeClass::diamond, 50.0, 201)), 0);  // turning shrinks it up to 45 deg
-  EXPECT_EQ(upright_tilt_deg(turned_deg(ideal_shape(ShapeClass::circle, 50.0, 201), 9)), 0);
-  EXPECT_EQ(upright_tilt_deg(turned_deg(square, 30)), 0);  // beyond kMaxTilt: meant so
 }
 
 TEST(Canonical, OvershootPastTheStartIsTrimmed) {
   Polyline s;
   for (int i = 0; i <= 230; ++i) {  // 15% past the start
-    const double a = 2 * M_PI * i / 200.0;
+    const double a = 2 * kPi * i / 200.0;
     s.push_back({std::sin(a), std::cos(a)});
   }
   const Polyline t = trim_overshoot(s);
-  EXPECT_NEAR(path_length(t), 2 * M_PI, 0.1);  // one full turn is left
+  EXPECT_NEAR(path_length(t), 2 * kPi, 0.1);  // one full turn is left
   EXPECT_LT(distance(t.front(), t.back()), 0.05);
 }
 
-TEST(HumanStrokes, AreNoisyButCloseToTheirTrueShape) {
-  Rng rng(9);
-  for (ShapeClass c : kAllShapes) {
-    const HumanStroke h = human_like_stroke(c, rng);
-    const double err = shape_error(positions(h.stroke), h.truth);
-    EXPECT_GT(err, 0.001);
-    EXPECT_LT(err, 0.1);
-    EXPECT_EQ(classify_outline(h.truth, true).shape, c) << shape_name(c);
+TEST(OpenFrame, TheAxisPointsTheWayThePenWent) {
+  struct Case {
+    Point2 from, to;
+    double axis_deg;  // counter-clockwise as seen on a screen (y down)
+  };
+  for (const Case& c : {Case{{0, 0}, {100, 0}, 0}, Case{{100, 0}, {0, 0}, 180}, Case{{0, 0}, {100, -100}, 45},
+                        Case{{0, 0}, {0, 100}, -90}, Case{{50, 50}, {-50, 150}, -135}}) {
+    Polyline line;
+    for (int i = 0; i <= 20; ++i) line.push_back({c.from.x + i * (c.to.x - c.from.x) / 20, c.from.y + i * (c.to.y - c.from.y) / 20});
+    const OpenFramer f(line, /*y_down=*/true);
+    EXPECT_NEAR(angle_gap(f.axis_deg(), c.axis_deg), 0, 1e-6) << c.axis_deg;
+    EXPECT_GE(f.closure_gap(), 1.0 - 1e-9);  // its ends are (at least) its box apart: open
+    // Framed along its axis, a straight line is the flat envelope from u = -0.5 to 0.5.
+    const CanonicalLoop loop = f.at(f.axis_deg(), 100);
+    ASSERT_EQ(loop.points.size(), 100u);
+    EXPECT_NEAR(loop.points.front().x, -0.5, 1e-9);
+    EXPECT_NEAR(loop.points[49].x, 0.5, 1e-9);
+    for (const Point2& p : loop.points) EXPECT_NEAR(p.y, 0.0, 1e-9);
+    EXPECT_EQ(loop.points.front().x, loop.points.back().x);
+    // The frame maps the ends back onto the drawing.
+    const Point2 tail = from_model(loop.frame, {-0.5, 0}), head = from_model(loop.frame, {0.5, 0});
+    EXPECT_NEAR(distance(tail, c.from), 0, 1e-6);
+    EXPECT_NEAR(distance(head, c.to), 0, 1e-6);
   }
 }
 
-TEST(Classifier, NamesEachIdealShape) {
-  for (ShapeClass c : kAllShapes) {
-    Polyline s = ideal_shape(c, 50, 120);
-    for (Point2& p : s) p.x += 200;
-    const OutlineFit f = classify_outline(s, /*y_down=*/false);
-    EXPECT_EQ(f.shape, c);
-    EXPECT_LT(f.distance, 0.01);
+TEST(HumanDrawings, AreNoisyButCloseToTheirTrueShapeForEveryShape) {
+  const Vocabulary v = builtin_vocabulary();
+  Rng rng(9);
+  for (int s = 0; s < static_cast<int>(v.shapes.size()); ++s) {
+    SCOPED_TRACE(v.shapes[s].name);
+    for (int i = 0; i < 4; ++i) {
+      const HumanDrawing h = human_like_drawing(v, s, rng);
+      EXPECT_EQ(h.shape, s);
+      ASSERT_FALSE(h.strokes.empty());
+      const Stroke joined = h.joined();
+      ASSERT_GE(joined.size(), 8u);
+      for (const Stroke& st : h.strokes)
+        for (std::size_t k = 1; k < st.size(); ++k) ASSERT_GE(st[k].t, st[k - 1].t);  // times in order
+      const double err = shape_error(positions(joined), h.truth);
+      EXPECT_GT(err, 0.001);
+      EXPECT_LT(err, 0.1);
+      const ShapeSpec& spec = v.shapes[s];
+      if (spec.closed) {
+        EXPECT_LT(distance(h.truth.front(), h.truth.back()), 1e-9);
+      }
+    }
   }
+}
+
+TEST(HumanDrawings, AtAGivenTurnAreTurnedByIt) {
+  const Vocabulary v = builtin_vocabulary();
+  const int line = v.find("line");
+  Rng rng(4);
+  for (double turn : {0.0, 40.0, 135.0, -100.0}) {
+    HumanStrokeOptions o;
+    o.turn_probability = -1;
+    o.turn_deg = turn;
+    const HumanDrawing h = human_like_drawing(v, line, rng, o);
+    EXPECT_EQ(h.turn_deg, turn);
+    // The truth runs from tail to head along the turn (y down on screen).
+    const Point2 a = h.truth.front(), b = h.truth.back();
+    EXPECT_NEAR(angle_gap(std::atan2(-(b.y - a.y), b.x - a.x) * 180 / kPi, turn), 0, 1e-6);
+  }
+}
+
+// (Stretched a little: an upright rhombus of aspect 1 is also a square turned 45 degrees, and
+// classify_outline, unlike the pose search, has no prior for upright.)
+TEST(Classifier, NamesEachCleanOutlineOfEveryShape) {
+  const Vocabulary v = builtin_vocabulary();
+  for (int s = 0; s < static_cast<int>(v.shapes.size()); ++s)
+    for (int k = 0; k < static_cast<int>(v.shapes[s].outlines.size()); ++k) {
+      Polyline p = clean_outline(v.shapes[s], k, 120);
+      for (Point2& q : p) q = {200 + 60 * q.x, 50 * q.y};
+      const OutlineFit f = classify_outline(v, p, /*y_down=*/false);
+      EXPECT_EQ(f.name, v.shapes[s].name) << "outline " << k;
+      EXPECT_LT(f.distance, 0.01) << v.shapes[s].name << " outline " << k;
+      EXPECT_GT(f.second, f.distance) << v.shapes[s].name << " outline " << k;
+    }
+}
+
+TEST(Classifier, NamesTheTrueShapeOfHumanDrawings) {
+  const Vocabulary v = builtin_vocabulary();
+  Rng rng(9);
+  for (int s = 0; s < static_cast<int>(v.shapes.size()); ++s)
+    for (int i = 0; i < 3; ++i) {
+      HumanStrokeOptions o;
+      o.turn_probability = 0;  // upright: a square turned 45 degrees is a diamond
+      const HumanDrawing h = human_like_drawing(v, s, rng, o);
+      EXPECT_EQ(classify_outline(v, h.truth, /*y_down=*/true).name, v.shapes[s].name);
+    }
 }
 
 }  // namespace

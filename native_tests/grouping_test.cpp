@@ -3,6 +3,7 @@
 
 #include "errors.hpp"
 #include "grouping.hpp"
+#include "shapes.hpp"
 
 namespace gancnmp {
 namespace {
@@ -57,6 +58,75 @@ TEST(Grouping, AHouseIsThreeShapesAndATwoVDiamondIsOne) {
   const auto g = group_strokes({l1, l2, l3, far});
   ASSERT_EQ(g.size(), 2u);
   EXPECT_EQ(g[0].size(), 3u);
+}
+
+// Whether each stroke of a drawn style after the first starts or ends where an earlier one
+// starts or ends (in the outline's units): what the grouping rule looks for.
+bool end_to_end(const DrawnStyle& style) {
+  for (std::size_t i = 1; i < style.strokes.size(); ++i) {
+    bool meets = false;
+    for (std::size_t j = 0; j < i; ++j)
+      for (const Point2& a : {style.strokes[i].front(), style.strokes[i].back()})
+        for (const Point2& b : {style.strokes[j].front(), style.strokes[j].back()}) meets = meets || distance(a, b) < 0.05;
+    if (!meets) return false;
+  }
+  return true;
+}
+
+// How many of n human-like drawings in one drawn style of several strokes are grouped as one
+// shape (and, each with a second one far away and later, as two).
+int grouped_whole(const Vocabulary& builtin, int shape, const DrawnStyle& style, int n, std::uint64_t seed) {
+  Vocabulary one = builtin;
+  one.shapes[shape].drawn = {style};
+  Rng rng(seed);
+  int whole = 0;
+  for (int i = 0; i < n; ++i) {
+    HumanStrokeOptions o;
+    o.roughness = rng.uniform(0.5, 1.0);
+    const HumanDrawing h = human_like_drawing(one, shape, rng, o);
+    EXPECT_EQ(h.strokes.size(), style.strokes.size());
+    whole += group_strokes(h.strokes).size() == 1;
+    std::vector<Stroke> two = h.strokes;
+    for (Stroke st : human_like_drawing(one, shape, rng, o).strokes) {
+      for (StrokePoint& p : st) p.x += 5000, p.t += 1e5;
+      two.push_back(st);
+    }
+    EXPECT_GE(group_strokes(two).size(), 2u);
+  }
+  return whole;
+}
+
+// Human-like drawings in each drawn style whose strokes meet end to end (a heart as two
+// halves, an arrow as a shaft and two barbs) are grouped as one shape; two far apart as two.
+TEST(Grouping, EveryDrawnStyleOfStrokesMeetingEndToEndIsOneShape) {
+  const Vocabulary builtin = builtin_vocabulary();
+  int styles = 0;
+  for (int s = 0; s < static_cast<int>(builtin.shapes.size()); ++s)
+    for (const DrawnStyle& style : builtin.shapes[s].drawn) {
+      if (style.strokes.size() < 2 || !end_to_end(style)) continue;
+      ++styles;
+      // Measured: 10/10 for each.
+      EXPECT_GE(grouped_whole(builtin, s, style, 10, 10 + styles), 9)
+          << builtin.shapes[s].name << " in " << style.strokes.size() << " strokes";
+    }
+  EXPECT_GE(styles, 2);  // the heart's two halves, the arrow's shaft and barbs
+}
+
+// A core bug (enable when fixed): an arrow drawn as a shaft and a head in one stroke (barb,
+// tip, barb: the vocabulary's own arrow style) is split in two, because continues_group only
+// looks at where the new stroke starts and ends, and the head's ends, its barbs, are 26% (small
+// head) or 48% (large head) of the arrow's length from the tip. Measured: 8-10/10 and 0/10
+// grouped. correct_drawing then corrects the shaft and the head each on its own.
+TEST(Grouping, DISABLED_AnArrowDrawnAsAShaftAndAOneStrokeHeadIsOneShape) {
+  const Vocabulary builtin = builtin_vocabulary();
+  const int arrow = builtin.find("arrow");
+  int styles = 0;
+  for (const DrawnStyle& style : builtin.shapes[arrow].drawn) {
+    if (style.strokes.size() < 2 || end_to_end(style)) continue;
+    ++styles;
+    EXPECT_GE(grouped_whole(builtin, arrow, style, 10, 50 + styles), 9) << "a head of " << style.strokes[1].size() << " points";
+  }
+  EXPECT_GE(styles, 1);
 }
 
 TEST(Grouping, ALongPauseStartsANewShape) {

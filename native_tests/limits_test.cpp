@@ -151,6 +151,36 @@ TEST(Limits, ModelFileCannotClaimMoreWeightsThanItHolds) {
   expect_refused([&] { model_from_json(text); }, "architecture.hidden: 2048 needs more weights than a file of");
 }
 
+// Not (yet) in the README's table: what a model file's vocabulary may hold (vocabulary.hpp).
+TEST(Limits, ShapesInAVocabularyAndPointsInAnOutline) {
+  EXPECT_EQ(kMaxVocabulary, 64u);
+  EXPECT_EQ(kMaxOutlinePoints, 4096u);
+  const Vocabulary builtin = builtin_vocabulary();
+  const ShapeSpec square = builtin.shapes[builtin.find("square")];
+  const auto file_with = [&](std::size_t shapes, std::size_t outline_points) {
+    Model m = cached_untrained_model();
+    m.vocabulary.shapes.clear();
+    for (std::size_t i = 0; i < shapes; ++i) {
+      ShapeSpec s = square;
+      s.name = "square " + std::to_string(i);
+      s.drawn.clear();
+      if (i == 0) s.outlines[0] = resample_closed(s.outlines[0], static_cast<int>(outline_points));
+      m.vocabulary.shapes.push_back(s);
+    }
+    return model_to_json(m);  // (written without checks: the limits are the reader's)
+  };
+  const LoadedModel ok = model_from_json(file_with(kMaxVocabulary, kMaxOutlinePoints));
+  EXPECT_EQ(ok.model.vocabulary.shapes.size(), kMaxVocabulary);
+  EXPECT_EQ(ok.model.vocabulary.shapes[0].outlines[0].size(), kMaxOutlinePoints);
+  expect_refused([&] { model_from_json(file_with(kMaxVocabulary + 1, 5)); }, "vocabulary: has more than 64 shapes");
+  expect_refused([&] { model_from_json(file_with(2, kMaxOutlinePoints + 1)); },
+                 "vocabulary[0].outlines[0]: has more than 4096 points");
+  // validate_vocabulary (for vocabularies built in code) says the same.
+  Vocabulary v = builtin;
+  v.shapes[0].outlines[0] = resample_closed(v.shapes[0].outlines[0], static_cast<int>(kMaxOutlinePoints) + 1);
+  expect_refused([&] { validate_vocabulary(v); }, "has more than 4096 points");
+}
+
 // ---- the CLI ----
 
 struct TempDir {

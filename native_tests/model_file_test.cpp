@@ -1,6 +1,8 @@
-// Model files: an exact round trip, and every kind of broken file refused with a clear message.
+// Model files: an exact round trip (weights, settings and the vocabulary), every kind of
+// broken file refused with a clear message, and version 1 files read with the paper's shapes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +10,7 @@
 #include "errors.hpp"
 #include "model_file.hpp"
 #include "shape_ops.hpp"
+#include "test_support.hpp"
 
 namespace gancnmp {
 namespace {
@@ -93,6 +96,202 @@ TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
   for (const std::string& text : {std::string(""), std::string("{"), std::string("[1,2]"), std::string("null"),
                                   good.substr(0, good.size() / 2), std::string("\xff\xfe garbage")}) {
     EXPECT_THROW(model_from_json(text), ModelFileError) << text.substr(0, 20);
+  }
+}
+
+// ---- the vocabulary in the file (format version 2) ----
+
+// Every field of two vocabularies, exactly (doubles bit for bit).
+void expect_same_vocabulary(const Vocabulary& a, const Vocabulary& b) {
+  ASSERT_EQ(a.shapes.size(), b.shapes.size());
+  for (std::size_t i = 0; i < a.shapes.size(); ++i) {
+    const ShapeSpec &x = a.shapes[i], &y = b.shapes[i];
+    SCOPED_TRACE(x.name);
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.closed, y.closed);
+    EXPECT_EQ(x.symmetry, y.symmetry);
+    EXPECT_EQ(x.turns, y.turns);
+    EXPECT_EQ(x.snap_deg, y.snap_deg);
+    const auto same_line = [](const Polyline& p, const Polyline& q) {
+      if (p.size() != q.size()) return false;
+      for (std::size_t j = 0; j < p.size(); ++j)
+        if (p[j].x != q[j].x || p[j].y != q[j].y) return false;
+      return true;
+    };
+    ASSERT_EQ(x.outlines.size(), y.outlines.size());
+    for (std::size_t k = 0; k < x.outlines.size(); ++k) EXPECT_TRUE(same_line(x.outlines[k], y.outlines[k])) << "outline " << k;
+    ASSERT_EQ(x.drawn.size(), y.drawn.size());
+    for (std::size_t k = 0; k < x.drawn.size(); ++k) {
+      EXPECT_EQ(x.drawn[k].outline, y.drawn[k].outline);
+      EXPECT_EQ(x.drawn[k].clean, y.drawn[k].clean);
+      ASSERT_EQ(x.drawn[k].strokes.size(), y.drawn[k].strokes.size());
+      for (std::size_t j = 0; j < x.drawn[k].strokes.size(); ++j)
+        EXPECT_TRUE(same_line(x.drawn[k].strokes[j], y.drawn[k].strokes[j])) << "drawn " << k << " stroke " << j;
+    }
+  }
+}
+
+// Not the built-in one: every field away from its default, coordinates that are not short
+// decimals, a shape that does not turn, an open one with a head and several drawn styles.
+Vocabulary unusual_vocabulary() {
+  Vocabulary v;
+  ShapeSpec pent;
+  pent.name = "pentagon (tilted)";
+  pent.outlines.resize(1);
+  for (int k = 0; k <= 5; ++k) {
+    const double a = 0.1 + 2 * testing_support::kPi * (k % 5) / 5;
+    pent.outlines[0].push_back({std::cos(a) / 3, std::sin(a) * 0.7});
+  }
+  pent.symmetry = 5;
+  pent.turns = false;
+  pent.snap_deg = 72.5;
+  pent.drawn = {{0, {pent.outlines[0]}}, {0, {{{0.1, 0.2}, {0.3, -0.4}}, {{0.3, -0.4}, {-1e-7, 1.0 / 3}, {0.1, 0.2}}}}};
+  DrawnStyle pentagram{0, {{}}};
+  for (int k = 0; k <= 5; ++k) pentagram.strokes[0].push_back(pent.outlines[0][(2 * k) % 5]);
+  pentagram.clean = true;  // given back as drawn so
+  pent.drawn.push_back(pentagram);
+  v.shapes.push_back(pent);
+  ShapeSpec tick;
+  tick.name = "tick";
+  tick.closed = false;
+  tick.outlines = {{{-1, 0.2}, {-0.4, -0.5}, {1, 0.6}}, {{-1, 0}, {1, 0.123456789012345}}};
+  tick.symmetry = 1;
+  tick.snap_deg = 15;
+  tick.drawn = {{1, {{{-1, 0}, {1, 0.123456789012345}}}}};
+  v.shapes.push_back(tick);
+  return v;
+}
+
+Model with_vocabulary(Model m, const Vocabulary& v) {
+  m.vocabulary = v;
+  prepare(m);
+  return m;
+}
+
+TEST(ModelFileVocabulary, AVersion2FileRoundTripsItsVocabularyExactly) {
+  const Model tiny = tiny_trained_model("cnmp");
+  for (const Vocabulary& v : {builtin_vocabulary(), paper_vocabulary(), unusual_vocabulary()}) {
+    SCOPED_TRACE(v.names());
+    const Model m = with_vocabulary(tiny, v);
+    const std::string file = model_to_json(m);
+    EXPECT_EQ(json::parse(file)["version"], 2);
+    const LoadedModel back = model_from_json(file);
+    expect_same_vocabulary(back.model.vocabulary, v);
+    EXPECT_EQ(model_to_json(back.model), file);
+    // What the loaded model derives from it is there too.
+    ASSERT_EQ(back.model.templates.size(), v.shapes.size());
+    for (std::size_t s = 0; s < v.shapes.size(); ++s) EXPECT_EQ(back.model.templates[s].size(), v.shapes[s].outlines.size());
+  }
+}
+
+TEST(ModelFileVocabulary, ATrainedModelKeepsTheVocabularyItWasTrainedOn) {
+  const Model m = tiny_trained_model("gan");
+  expect_same_vocabulary(m.vocabulary, builtin_vocabulary());
+  expect_same_vocabulary(model_from_json(model_to_json(m)).model.vocabulary, builtin_vocabulary());
+}
+
+TEST(ModelFileVocabulary, ABrokenVocabularyIsRefusedWithAMessageNamingTheProblem) {
+  const std::string good = model_to_json(with_vocabulary(tiny_trained_model("cnmp"), unusual_vocabulary()));
+  const std::vector<BrokenCase> cases = {
+      {"no vocabulary", [](json& j) { j.erase("vocabulary"); }, "top level: missing \"vocabulary\""},
+      {"not an array", [](json& j) { j["vocabulary"] = json::object(); }, "vocabulary: must be an array of shapes"},
+      {"no shapes", [](json& j) { j["vocabulary"] = json::array(); }, "there are none"},
+      {"a shape that is not an object", [](json& j) { j["vocabulary"][1] = 5; }, "vocabulary[1]: must be an object"},
+      {"an unknown shape kind", [](json& j) { j["vocabulary"][1]["kind"] = "squiggle"; },
+       "vocabulary[1].kind: unknown shape kind"},
+      {"a kind that is not a string", [](json& j) { j["vocabulary"][0]["kind"] = true; }, "unknown shape kind"},
+      {"a missing name", [](json& j) { j["vocabulary"][0].erase("name"); }, "vocabulary[0]: missing \"name\""},
+      {"a missing kind", [](json& j) { j["vocabulary"][1].erase("kind"); }, "vocabulary[1]: missing \"kind\""},
+      {"missing outlines", [](json& j) { j["vocabulary"][0].erase("outlines"); }, "vocabulary[0]: missing \"outlines\""},
+      {"a missing symmetry", [](json& j) { j["vocabulary"][0].erase("symmetry"); }, "vocabulary[0]: missing \"symmetry\""},
+      {"missing turns", [](json& j) { j["vocabulary"][1].erase("turns"); }, "vocabulary[1]: missing \"turns\""},
+      {"a missing snap_deg", [](json& j) { j["vocabulary"][1].erase("snap_deg"); }, "vocabulary[1]: missing \"snap_deg\""},
+      {"a name that is not a string", [](json& j) { j["vocabulary"][0]["name"] = 3; }, "vocabulary[0].name: must be a string"},
+      {"an empty name", [](json& j) { j["vocabulary"][0]["name"] = ""; }, "needs a name"},
+      {"a duplicate name", [](json& j) { j["vocabulary"][1]["name"] = j["vocabulary"][0]["name"]; }, "the name is used twice"},
+      {"a shape without a clean outline", [](json& j) { j["vocabulary"][1]["outlines"] = json::array(); },
+       "shape 1 (tick): has no clean outline"},
+      {"outlines that are not an array", [](json& j) { j["vocabulary"][1]["outlines"] = 1; }, "must be an array of outlines"},
+      {"an empty outline", [](json& j) { j["vocabulary"][0]["outlines"][0] = json::array(); },
+       "vocabulary[0].outlines[0]: must be a non-empty array"},
+      {"a closed outline of 2 distinct points", [](json& j) { j["vocabulary"][0]["outlines"][0] = {{0, 0}, {1, 1}}; },
+       "outline 0: needs at least 3 distinct points"},
+      {"a closed outline of zero size", [](json& j) { j["vocabulary"][0]["outlines"][0] = {{1, 1}, {1, 1}, {1, 1}}; },
+       "outline 0: needs at least 3 distinct points"},
+      {"a flat closed outline", [](json& j) { j["vocabulary"][0]["outlines"][0] = {{0, 0}, {1, 0}, {3, 0}}; },
+       "encloses no area"},
+      {"an open outline of zero size", [](json& j) { j["vocabulary"][1]["outlines"][1] = {{2, 2}, {2, 2}}; },
+       "shape 1 (tick): outline 1: needs at least 2 distinct points"},
+      {"NaN in an outline (JSON null)", [](json& j) { j["vocabulary"][0]["outlines"][0][2][1] = NAN; },
+       "vocabulary[0].outlines[0][2]: must be a point [x, y]"},
+      {"NaN in an outline (a string)", [](json& j) { j["vocabulary"][1]["outlines"][0][1][0] = "NaN"; },
+       "vocabulary[1].outlines[0][1]: must be a point [x, y]"},
+      {"a huge coordinate", [](json& j) { j["vocabulary"][1]["outlines"][0][1][0] = 1e300; }, "not a finite number within +-1e6"},
+      {"a point of three numbers", [](json& j) { j["vocabulary"][1]["outlines"][0][0] = {1, 2, 3}; }, "must be a point [x, y]"},
+      {"symmetry 0", [](json& j) { j["vocabulary"][0]["symmetry"] = 0; }, "vocabulary[0].symmetry: must be in [1, 12]"},
+      {"a fractional symmetry", [](json& j) { j["vocabulary"][0]["symmetry"] = 2.5; }, "symmetry: must be an integer"},
+      {"turns not a boolean", [](json& j) { j["vocabulary"][0]["turns"] = "yes"; }, "vocabulary[0].turns: must be true or false"},
+      {"snap_deg 0", [](json& j) { j["vocabulary"][1]["snap_deg"] = 0; }, "vocabulary[1].snap_deg: must be a finite number"},
+      {"snap_deg not a number", [](json& j) { j["vocabulary"][1]["snap_deg"] = "45"; }, "snap_deg: must be a number"},
+      {"drawn not an array", [](json& j) { j["vocabulary"][0]["drawn"] = 1; }, "vocabulary[0].drawn: must be an array"},
+      {"a drawn style of a missing outline", [](json& j) { j["vocabulary"][1]["drawn"][0]["outline"] = 2; },
+       "drawn style 0: names an outline that does not exist"},
+      {"a drawn style without strokes", [](json& j) { j["vocabulary"][0]["drawn"][1]["strokes"] = json::array(); },
+       "drawn style 1: needs 1 to 16 strokes"},
+      {"clean not a boolean", [](json& j) { j["vocabulary"][0]["drawn"][2]["clean"] = 1; },
+       "vocabulary[0].drawn[2].clean: must be true or false"},
+      {"a clean style of an open mark", [](json& j) { j["vocabulary"][1]["drawn"][0]["clean"] = true; },
+       "a clean style is one stroke of a closed shape"},
+      {"a clean style of two strokes", [](json& j) { j["vocabulary"][0]["drawn"][1]["clean"] = true; },
+       "a clean style is one stroke of a closed shape"},
+      {"a drawn stroke of one point", [](json& j) { j["vocabulary"][0]["drawn"][1]["strokes"][0] = {{0, 0}, {0, 0}}; },
+       "drawn style 1: stroke 0: needs at least 2 distinct points"},
+  };
+  for (const BrokenCase& c : cases) {
+    json j = json::parse(good);
+    c.breakit(j);
+    try {
+      model_from_json(j.dump());
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const ModelFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message_part), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+  // An overflowing number in the text itself (JSON has no NaN or infinity).
+  std::string text = good;
+  const std::string snap = "\"snap_deg\":15";
+  ASSERT_NE(text.find(snap), std::string::npos);
+  text.replace(text.find(snap), snap.size(), "\"snap_deg\":1e999");
+  EXPECT_THROW(model_from_json(text), ModelFileError);
+}
+
+TEST(ModelFileVocabulary, AVersion1FileLoadsWithThePapersFourShapes) {
+  json j = json::parse(model_to_json(tiny_trained_model("gan")));
+  j["version"] = 1;
+  j.erase("vocabulary");  // version 1 files had none
+  const Model m = model_from_json(j.dump()).model;
+  expect_same_vocabulary(m.vocabulary, paper_vocabulary());
+  EXPECT_EQ(m.vocabulary.names(), "circle, square, triangle, diamond");
+  // Written back, it is a version 2 file that stores them.
+  const json again = json::parse(model_to_json(m));
+  EXPECT_EQ(again["version"], 2);
+  expect_same_vocabulary(model_from_json(again.dump()).model.vocabulary, paper_vocabulary());
+}
+
+TEST(ModelFileVocabulary, TheShippedModelsLoadWithTheirVocabularies) {
+  // gan-cnmp.json: version 2, trained on the built-in shapes. cnmp.json: still version 1 (to
+  // be replaced), read with the paper's four; once it is version 2 it must hold the nine too.
+  const Model& gan = testing_support::shipped_model("gan-cnmp.json");
+  EXPECT_EQ(json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json"))["version"], 2);
+  for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "heart", "line", "arrow"})
+    EXPECT_GE(gan.vocabulary.find(name), 0) << name;
+  const json cnmp_file = json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/cnmp.json"));
+  const Model& cnmp = testing_support::shipped_model("cnmp.json");
+  if (cnmp_file["version"] == 1) {
+    expect_same_vocabulary(cnmp.vocabulary, paper_vocabulary());
+  } else {
+    for (const char* name : {"circle", "square", "triangle", "diamond", "line", "arrow"})
+      EXPECT_GE(cnmp.vocabulary.find(name), 0) << name;
   }
 }
 

@@ -23,17 +23,29 @@ void require(bool ok, const std::string& what) {
 
 bool finite(Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-// What every result handed to a user must satisfy.
+// What every result handed to a user must satisfy. Closed shapes: M points (or the path of a
+// clean drawn style, a star as a pentagram), the last one the first; open marks (lines,
+// arrows): their clean path, at least two points.
 void check_result(const ShapeResult& r, const Model& m, const char* op) {
   const std::string w(op);
-  require(r.points.size() == static_cast<std::size_t>(m.config.timesteps), w + ": wrong number of points");
+  const int shape = m.vocabulary.find(r.shape);
+  require(shape >= 0, w + ": a shape name the vocabulary does not hold");
+  require(r.closed == m.vocabulary.shapes[shape].closed, w + ": closed does not match the shape's kind");
+  if (r.closed) {
+    const bool completion = w.rfind("complete", 0) == 0;  // (never a drawn style's path)
+    require(completion ? r.points.size() == static_cast<std::size_t>(m.config.timesteps) : r.points.size() >= 4,
+            w + ": wrong number of points");
+    require(r.points.front().x == r.points.back().x && r.points.front().y == r.points.back().y, w + ": not closed");
+  } else {
+    require(r.points.size() >= 2, w + ": an open mark of fewer than 2 points");
+  }
   require(r.sigma.size() == r.points.size(), w + ": sigma and points differ in size");
   for (const Point2& p : r.points) require(finite(p), w + ": non-finite point");
   for (const Point2& s : r.sigma) require(finite(s) && s.x >= 0 && s.y >= 0, w + ": non-finite or negative sigma");
   require(std::isfinite(r.confidence) && r.confidence >= 0 && r.confidence <= 1, w + ": confidence not in [0, 1]");
+  require(std::isfinite(r.angle_deg) && r.angle_deg > -180 && r.angle_deg <= 180, w + ": angle_deg not in (-180, 180]");
   require(std::isfinite(r.fraction) && r.fraction >= 0 && r.fraction <= 1, w + ": fraction not in [0, 1]");
   require(!std::isnan(r.fit_error) && r.fit_error >= 0, w + ": fit_error NaN or negative");
-  require(!r.shape.empty(), w + ": no shape name");
   (void)result_to_json(r);
 }
 
@@ -135,17 +147,36 @@ void model_file(const std::uint8_t* data, std::size_t size) {
     return;
   }
   const Model& m = loaded.model;
-  for (const auto& tpl : m.templates) require(tpl.size() == static_cast<std::size_t>(m.config.timesteps), "templates");
-  // A model that loads must be usable: a circle gives a result or a clear error.
-  Stroke circle;
+  // What loads is a valid vocabulary with a template per outline.
+  try {
+    validate_vocabulary(m.vocabulary);
+  } catch (const Error& e) {
+    require(false, std::string("a model loaded with an invalid vocabulary: ") + e.what());
+  }
+  require(m.templates.size() == m.vocabulary.shapes.size(), "a template list per shape");
+  for (std::size_t s = 0; s < m.templates.size(); ++s) {
+    require(m.templates[s].size() == m.vocabulary.shapes[s].outlines.size(), "a template per outline");
+    for (const Polyline& tpl : m.templates[s]) {
+      require(tpl.size() == static_cast<std::size_t>(m.config.timesteps), "templates of M points");
+      for (const Point2& p : tpl) require(finite(p), "a non-finite template");
+    }
+  }
+  // A model that loads must be usable: a circle and a line give a result or a clear error.
+  Stroke circle, line;
   for (int i = 0; i <= 40; ++i) circle.push_back({50 + 40 * std::sin(i * 0.157), 50 - 40 * std::cos(i * 0.157), NAN});
+  for (int i = 0; i <= 20; ++i) line.push_back({10.0 + 5 * i, 20.0 - 2 * i, NAN});
   refusal_ok([&] { check_result(correct(m, circle), m, "correct (loaded model)"); });
+  refusal_ok([&] { check_result(correct(m, line), m, "correct a line (loaded model)"); });
   circle.resize(28);
   refusal_ok([&] { check_result(complete(m, circle), m, "complete (loaded model)"); });
-  // And it writes back to a file that loads again.
+  // And it writes back to a file that loads again, the same.
   refusal_ok([&] {
-    const LoadedModel again = model_from_json(model_to_json(m, loaded.checkpoint ? &*loaded.checkpoint : nullptr));
+    const std::string text = model_to_json(m, loaded.checkpoint ? &*loaded.checkpoint : nullptr);
+    const LoadedModel again = model_from_json(text);
     require(again.model.cnmp.params == m.cnmp.params, "round trip changed the weights");
+    require(again.model.vocabulary.names() == m.vocabulary.names(), "round trip changed the vocabulary");
+    require(model_to_json(again.model, again.checkpoint ? &*again.checkpoint : nullptr) == text,
+            "a second round trip changed the file");
   });
 }
 
