@@ -323,10 +323,25 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
             p.loop.reversed, r);
     if (!style.empty()) {  // its corners as the path joins them, the sigma of the nearest timestep
       const int M = static_cast<int>(mu.size());
-      r.points.clear(), r.sigma.clear();
-      for (const Point2& q : style) {
-        r.points.push_back(from_model(f, q));
-        const Point2 sg = c.sigma[static_cast<std::size_t>(std::lround(clock_time(q) * (M - 1)))];
+      // From the corner nearest where the pen started, the way round the stroke went.
+      Polyline corners(style.begin(), style.end() - 1);
+      for (Point2& q : corners) q = from_model(f, q);
+      const Point2 start{stroke.front().x, stroke.front().y};
+      std::size_t first = 0;
+      for (std::size_t i = 1; i < corners.size(); ++i)
+        if (distance(corners[i], start) < distance(corners[first], start)) first = i;
+      std::rotate(corners.begin(), corners.begin() + static_cast<long>(first), corners.end());
+      const Point2 along = point_on_loop(resample_closed(line, 200), 0.2);
+      Polyline back{corners.front()};
+      back.insert(back.end(), corners.rbegin(), corners.rend() - 1);
+      if (distance(point_on_loop(resample_closed(back, 200), 0.2), along) <
+          distance(point_on_loop(resample_closed(corners, 200), 0.2), along))
+        corners = back;
+      corners.push_back(corners.front());
+      r.points = corners;
+      r.sigma.clear();
+      for (const Point2& q : r.points) {
+        const Point2 sg = c.sigma[static_cast<std::size_t>(std::lround(clock_time(to_model(f, q)) * (M - 1)))];
         r.sigma.push_back({2 * f.hx * sg.x, 2 * f.hy * sg.y});
       }
     }

@@ -128,18 +128,20 @@ describe('shipped model', { skip: noModel }, () => {
   });
 
   // The number of points of an open mark's clean path: a line's two ends; an arrow's tail,
-  // tip, barb, tip, barb.
-  const PATH_POINTS = { line: 2, arrow: 5 };
+  // tip, barb, tip, barb. A star drawn as a pentagram comes back as one: its five points and
+  // the first again; other closed shapes have the model's M points.
+  const pathPoints = (shape) => ({ line: [2], arrow: [5], star: [M, 6] })[shape] || [M];
 
   function checkResult(r, stroke) {
     assert.equal(typeof r.closed, 'boolean');
     assert.equal(r.closed, !OPEN_SHAPES.includes(r.shape), `${r.shape}: closed ${r.closed}`);
-    const n = r.closed ? M : PATH_POINTS[r.shape];
-    assert.equal(r.points.length, n, `${r.shape}: ${r.points.length} points`);
+    const allowed = pathPoints(r.shape);
+    const n = r.points.length;
+    assert.ok(allowed.includes(n), `${r.shape}: ${n} points`);
     assert.equal(r.sigma.length, n);
     for (const p of r.points) assert.ok(Number.isFinite(p[0]) && Number.isFinite(p[1]));
     for (const s of r.sigma) assert.ok(s[0] > 0 && s[1] > 0);
-    if (r.closed) assert.deepEqual(r.points[0], r.points[M - 1]);
+    if (r.closed) assert.deepEqual(r.points[0], r.points[n - 1]);
     else assert.notDeepEqual(r.points[0], r.points[n - 1], 'an open mark is not a loop');
     assert.ok(r.confidence >= 0 && r.confidence <= 1, `confidence ${r.confidence}`);
     assert.ok(BUILTIN.includes(r.shape), r.shape);
