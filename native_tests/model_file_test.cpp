@@ -279,8 +279,8 @@ TEST(ModelFileVocabulary, AVersion1FileLoadsWithThePapersFourShapes) {
 }
 
 TEST(ModelFileVocabulary, TheShippedModelsLoadWithTheirVocabularies) {
-  // gan-cnmp.json: version 2, trained on the built-in shapes. cnmp.json: still version 1 (to
-  // be replaced), read with the paper's four; once it is version 2 it must hold the nine too.
+  // gan-cnmp.json: version 2, trained on the built-in shapes. cnmp.json: the same since 56dcb10
+  // (before, a version 1 file, read with the paper's four: still accepted).
   const Model& gan = testing_support::shipped_model("gan-cnmp.json");
   EXPECT_EQ(json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json"))["version"], 2);
   for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "heart", "line", "arrow"})
@@ -290,7 +290,7 @@ TEST(ModelFileVocabulary, TheShippedModelsLoadWithTheirVocabularies) {
   if (cnmp_file["version"] == 1) {
     expect_same_vocabulary(cnmp.vocabulary, paper_vocabulary());
   } else {
-    for (const char* name : {"circle", "square", "triangle", "diamond", "line", "arrow"})
+    for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "heart", "line", "arrow"})
       EXPECT_GE(cnmp.vocabulary.find(name), 0) << name;
   }
 }

@@ -55,6 +55,8 @@ class CleanOutlineTurned : public ::testing::TestWithParam<PoseCase> {};
 
 TEST_P(CleanOutlineTurned, IsFoundAsThatShapeAtItsTurn) {
   const PoseCase& c = GetParam();
+  if (c.outline >= static_cast<int>(vocabulary().shapes.at(vocabulary().find(c.shape)).outlines.size()))
+    GTEST_SKIP() << c.shape << " has no outline " << c.outline;
   const StrokePoser poser(drawn(c.shape, c.outline, c.turn_deg, c.aspect), /*y_down=*/true);
   const std::vector<Pose> poses = poser.fit(vocabulary(), targets(), M);
   ASSERT_EQ(poses.size(), [] {
@@ -82,8 +84,9 @@ INSTANTIATE_TEST_SUITE_P(
                       PoseCase{"square", 0, 200, 90},
                       PoseCase{"triangle", 0, 0, 360}, PoseCase{"triangle", 0, 30, 360}, PoseCase{"triangle", 0, 75, 360},
                       PoseCase{"triangle", 0, 135, 360}, PoseCase{"triangle", 0, 180, 360},
-                      PoseCase{"diamond", 0, 0, 90}, PoseCase{"diamond", 0, -8, 90, 1.4}, PoseCase{"diamond", 0, -4, 90, 1.4},
-                      PoseCase{"diamond", 0, 4, 90, 0.7}, PoseCase{"diamond", 0, 8, 90, 0.7},
+                      PoseCase{"diamond", 0, 0, 90}, PoseCase{"diamond", 0, -8, 90}, PoseCase{"diamond", 0, -4, 90},
+                      PoseCase{"diamond", 0, 4, 90}, PoseCase{"diamond", 0, 8, 90}, PoseCase{"diamond", 0, -8, 90, 1.4},
+                      PoseCase{"diamond", 0, 4, 90, 0.7},
                       PoseCase{"hexagon", 0, 0, 60}, PoseCase{"hexagon", 0, 30, 60}, PoseCase{"hexagon", 0, 75, 60},
                       PoseCase{"hexagon", 0, 135, 60}, PoseCase{"hexagon", 0, 200, 60},
                       PoseCase{"star", 0, 0, 72}, PoseCase{"star", 0, 30, 72}, PoseCase{"star", 0, 75, 72},
@@ -93,7 +96,8 @@ INSTANTIATE_TEST_SUITE_P(
                       PoseCase{"line", 0, 0, 180}, PoseCase{"line", 0, 30, 180}, PoseCase{"line", 0, 75, 180},
                       PoseCase{"line", 0, 135, 180}, PoseCase{"line", 0, 200, 180},
                       PoseCase{"arrow", 0, 0, 360}, PoseCase{"arrow", 0, 30, 360}, PoseCase{"arrow", 0, 75, 360},
-                      PoseCase{"arrow", 0, 135, 360}, PoseCase{"arrow", 0, 200, 360}),
+                      PoseCase{"arrow", 0, 135, 360}, PoseCase{"arrow", 0, 200, 360}, PoseCase{"arrow", 1, 30, 360},
+                      PoseCase{"arrow", 1, 200, 360}),
     case_name);
 
 TEST(PoseSearch, ASquareTurned45DegreesIsAnUprightDiamondAsPeopleMeanIt) {
@@ -135,21 +139,15 @@ TEST(PoseSearch, AnOpenStrokeIsNoClosedShapeAndAClosedOneNoOpenMark) {
 // A core bug (enable when fixed): the coarse search keeps one turn per outline, from a 15
 // degree grid. A sharp triangle's distance has a basin narrower than the grid around its true
 // turn, and one nearly as deep 120 degrees away, so a clean isosceles triangle at 200 degrees
-// is posed at 77.5 (distance 0.03 instead of ~0): the corrected triangle points the wrong way.
-// And a clean rhombus tilted by 4-8 degrees (what a hand does) is named a square at 50
-// degrees: the upright diamond is only refined to the nearest 6-degree step of its grid, and
-// the turn prior is too small to make up for it.
-TEST(PoseSearch, DISABLED_ASharpTriangleBetweenTheGridTurnsAndATiltedRhombusAreFound) {
+// is posed at 77.5 (distance 0.03 instead of ~0; at 202: 80, at 205: 327.5): the corrected
+// triangle points another way than the one drawn. (A clean rhombus tilted by 4-8 degrees was
+// named a square at about 50 with the core of 4433cf8; fixed since, in the table above.)
+TEST(PoseSearch, DISABLED_ASharpTriangleBetweenTheGridTurnsIsFoundAtItsTurn) {
   for (double turn : {200.0, 202.0, 205.0, 320.0}) {
     const StrokePoser poser(drawn("triangle", 0, turn), true);
     const Pose best = poser.fit(vocabulary(), targets(), M).front();
     EXPECT_EQ(vocabulary().shapes[best.shape].name, "triangle");
     EXPECT_NEAR(angle_gap(best.turn_deg, turn), 0, 3) << "at " << turn << " found at " << best.turn_deg;
-  }
-  for (double turn : {-8.0, -4.0, 4.0, 8.0}) {
-    const StrokePoser poser(drawn("diamond", 0, turn), true);
-    const Pose best = poser.fit(vocabulary(), targets(), M).front();
-    EXPECT_EQ(vocabulary().shapes[best.shape].name, "diamond") << "at " << turn << " found at " << best.turn_deg;
   }
 }
 

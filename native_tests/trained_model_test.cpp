@@ -5,9 +5,12 @@
 //
 // The models' quality on real drawings is still being tuned: these tests check robust
 // properties of generated drawings (core/shapes.hpp) with margins below what the shipped
-// models do (the rates are printed; see the comments for what was measured).
-// cnmp.json is still a version 1 model (the paper's four upright shapes): tests that need a
-// shape it does not know, or a turn, skip it.
+// models do (the rates are printed; the comments say what was measured with the models of
+// 56dcb10, both trained on the nine built-in shapes). A decisive result (its shape, turn,
+// points and confidence) comes from the pose search and the vocabulary's clean outlines, not
+// from the network, so both models give the same ones; ItsNetworkBeatsAnUntrainedOne and the
+// decisive test look at the network's own output. A model whose vocabulary lacks a shape (a
+// version 1 file: the paper's four, upright) skips the tests that need it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,11 +75,11 @@ HumanDrawing drawing_at(const Vocabulary& v, int shape, double turn_deg, double 
   return human_like_drawing(v, shape, rng, o);
 }
 
-// Measured with the shipped gan-cnmp.json (60000 steps) on these 40 drawings per shape
-// (roughness 0.5-1, the turns above): circle, triangle, hexagon, star, heart, line 40/40;
-// square 40, arrow 39; diamond 28-29 (drawn as a gem it is never named a diamond: see
-// CorrectsAGemDrawnInStrokesWithFacetsAsADiamond). cnmp.json (version 1): 40/40 each.
-double minimum_rate(const std::string& shape) { return shape == "diamond" ? 0.6 : 0.85; }
+// Measured on these 40 drawings per shape (roughness 0.5-1, the turns above), both models:
+// circle, square, triangle, hexagon, heart, line 40/40; diamond, star 39; arrow 36 (4 lines:
+// arrows with narrow heads). (With the models and core of 4433cf8: diamond 26-28, drawn as a
+// gem never a diamond.)
+constexpr double kMinimumRate = 0.85;
 
 TEST_P(ShippedModel, CorrectsHumanLikeDrawingsOfEveryShapeAsThatShapeWhereTheyWereDrawn) {
   const Model& m = model();
@@ -101,8 +104,7 @@ TEST_P(ShippedModel, CorrectsHumanLikeDrawingsOfEveryShapeAsThatShapeWhereTheyWe
       out_errors.push_back(shape_error(r.points, h.truth));
       raw_errors.push_back(shape_error(positions(stroke), h.truth));
       closer += out_errors.back() < raw_errors.back();
-      // Where it was drawn, about its size (see DISABLED_CorrectsEveryShapeAtTheSizeItWasDrawn
-      // for how far from it gan-cnmp.json's stars and triangles are).
+      // Where it was drawn, about its size (CorrectsEveryShapeAtTheSizeItWasDrawn: closer).
       const Box a = box_of(r.points), b = box_of(h.truth);
       EXPECT_NEAR(a.size() / b.size(), 1.0, 0.45);
       EXPECT_LT(distance(a.centre(), b.centre()), 0.2 * b.size());
@@ -113,23 +115,19 @@ TEST_P(ShippedModel, CorrectsHumanLikeDrawingsOfEveryShapeAsThatShapeWhereTheyWe
     std::printf("[ rates    ] %s %-9s named right %2d/%d, closer to the truth %2d/%d, median error %.4f (stroke %.4f);%s\n",
                 GetParam(), spec.name.c_str(), right, n, closer, right, out_errors.empty() ? NAN : median(out_errors),
                 raw_errors.empty() ? NAN : median(raw_errors), names.c_str());
-    EXPECT_GE(right, minimum_rate(spec.name) * n) << names;
-    // Near the true shape. (Not "closer to it than the stroke", as it was with the paper's four
-    // shapes: gan-cnmp.json's clean forms of the triangle and the star are themselves 1.5-2% off
-    // their outlines, so those results are farther from the truth than the strokes: measured
-    // triangle 2/40, star 0/40 closer, the others about half.)
+    EXPECT_GE(right, kMinimumRate * n) << names;
+    // Near the true shape. (Not "closer to it than the stroke for 85%", as the old test had it
+    // for the paper's four shapes: measured 4/36 arrows (their heads are drawn narrower or wider
+    // than the clean one), 15/39 stars, 18/40 lines, 28-36 for the others.)
     if (!out_errors.empty()) EXPECT_LT(median(out_errors), 0.05);
   }
 }
 
-// A core bug (enable when fixed): a decisive result is the network's output for the clean
-// outline (its template) put into the stroke's box, and refit by 5% at most; a template that
-// does not fill the model frame's box gives results smaller than drawn. gan-cnmp.json's star
-// template spans 70% of it, so every corrected star is 63-80% of the size drawn (median 0.73);
-// triangles 0.71-0.99, median 0.84 (the right-angled outline's corners are also cut: see
-// BuiltinVocabulary.DISABLED_EveryClosedTargetGoesRoundItsCentreAndReachesItsBox). Measured
-// medians for the other shapes: 0.94-1.03.
-TEST_P(ShippedModel, DISABLED_CorrectsEveryShapeAtTheSizeItWasDrawn) {
+// Measured medians: 0.96-1.02 for every shape (both models). Failed while a decisive result was
+// the network's output for the clean outline (its template) put into the stroke's box:
+// gan-cnmp.json's star template spanned 70% of the box, and corrected stars came out at 0.63-0.80
+// of the size drawn (triangles 0.71-0.99); fixed by f7f4807 (the clean outline itself).
+TEST_P(ShippedModel, CorrectsEveryShapeAtTheSizeItWasDrawn) {
   const Model& m = model();
   const Vocabulary& v = m.vocabulary;
   for (int s = 0; s < static_cast<int>(v.shapes.size()); ++s) {
@@ -169,8 +167,9 @@ TEST_P(ShippedModel, CompletesTheRestOfAPartialStroke) {
     }
   }
   std::printf("[ rates    ] %s completion named right %d/%d\n", GetParam(), right, total);
-  // Measured: gan-cnmp.json 61/81 (75%), cnmp.json 48/48. Auto-complete is not yet tuned for
-  // the nine shapes (60% of a circle is also most of a heart).
+  // Measured: gan-cnmp.json 60/81 (74%), cnmp.json 63/81 (78%); with the paper's four shapes
+  // (the old cnmp.json) 48/48. Auto-complete is not yet tuned for the nine shapes (60% of a
+  // circle is also most of a heart).
   EXPECT_GE(right, total * 60 / 100);
 }
 
@@ -190,7 +189,8 @@ TEST_P(ShippedModel, ItsNetworkBeatsAnUntrainedOne) {
     err_trained += shape_error(trained.points, h.truth);
     err_untrained += shape_error(correct(untrained, h.joined(), network_output).points, h.truth);
   }
-  std::printf("[ network  ] %s: mean error %.4f, untrained %.4f\n", GetParam(), err_trained / 20, err_untrained / 20);
+  std::printf("[ network  ] %s (%s, %lld steps): mean error %.4f, untrained %.4f\n", GetParam(), model().training.mode.c_str(),
+              model().training.steps, err_trained / 20, err_untrained / 20);
   EXPECT_LT(err_trained, 0.5 * err_untrained);
 }
 
@@ -205,7 +205,8 @@ TEST_P(ShippedModel, GivesTheTurnOfASquareUpToItsSymmetry) {
     expect_sane(r, model());
     near += r.shape == "square" && std::fabs(angle_gap(r.angle_deg, 30, 90)) < 10;
   }
-  EXPECT_GE(near, n - 2);  // measured: 12/12
+  std::printf("[ turns    ] %s squares at 30 degrees: %d/%d within 10 (mod 90)\n", GetParam(), near, n);
+  EXPECT_GE(near, n - 2);  // measured: 11/12
 }
 
 TEST_P(ShippedModel, GivesAbout180ForATrianglePointingDown) {
@@ -224,7 +225,8 @@ TEST_P(ShippedModel, GivesAbout180ForATrianglePointingDown) {
     expect_sane(r, model());
     near += r.shape == "triangle" && std::fabs(angle_gap(r.angle_deg, 180)) < 12;
   }
-  EXPECT_GE(near, n - 2);  // measured: 12/12
+  std::printf("[ turns    ] %s triangles pointing down: %d/%d within 12 of 180\n", GetParam(), near, n);
+  EXPECT_GE(near, n - 2);  // measured: 11/12
 }
 
 // The direction a stroke was drawn in, from its first point to its last, counter-clockwise as
@@ -262,8 +264,9 @@ TEST_P(ShippedModel, LinesAndArrowsInEitherDirectionPointTheWayTheyWereDrawn) {
       EXPECT_NEAR(angle_gap(ar.angle_deg, turn), 0, 10) << "arrow at " << turn;
     }
   }
+  std::printf("[ turns    ] %s lines %d/%d, arrows %d/%d\n", GetParam(), lines_right, n, arrows_right, n);
   EXPECT_GE(lines_right, n - 1);   // measured: 8/8
-  EXPECT_GE(arrows_right, n - 2);  // measured: 8/8
+  EXPECT_GE(arrows_right, n - 2);  // measured: 7/8
 }
 
 TEST_P(ShippedModel, ANearlyHorizontalLineSnapsExactlyHorizontal) {
@@ -347,8 +350,8 @@ void expect_left_alone(const char* model_name, const Model& m, const std::vector
   }
 }
 
-// Measured (gan-cnmp.json / cnmp.json): spirals 0.04 / 0.04 and below, scribbles 0.06 / 0,
-// zigzags 0.2-0.47 / 0; a square 0.99.
+// Measured (both models): spirals 0.05 and below, zigzags 0.06, scribbles 0.05 and below; a
+// square 0.99.
 TEST_P(ShippedModel, LeavesSpiralsZigzagsAndScribblesAlone) {
   const Model& m = model();
   expect_left_alone(GetParam(), m, {{"spiral of 1.25 turns", spiral(1.25, 10)}, {"spiral of 1.5 turns", spiral(1.5, 10)},
@@ -360,13 +363,13 @@ TEST_P(ShippedModel, LeavesSpiralsZigzagsAndScribblesAlone) {
   EXPECT_GT(correct(m, human_like_drawing(m.vocabulary, 1, rng).joined()).confidence, 0.5);
 }
 
-// Core bugs (enable when fixed; measured confidences gan-cnmp.json / cnmp.json):
-//  - a spiral of two or more turns is a confident circle (0.98 / 0.98 for 2 turns from radius
-//    30 to 70; 0.57 / 0.56 for 3 turns from 10): the closed frame keeps only the outermost
-//    crossing of each ray (so that a gem's facets are ignored), the inner turns vanish, and
-//    neither the fit nor the closure gap sees them;
-//  - a zigzag of low, close teeth is a confident line (0.92 for teeth 30 wide and 10 high, 0.73
-//    for 40 high: slopes of 53 degrees), as is a long stretched scribble (0.58, 0.63): an open
+// Core bugs (enable when fixed; measured confidences, both models):
+//  - a spiral of two or more turns is a confident circle (0.99 for 2 turns from radius 30 to
+//    70; 0.57 for 3 turns from 10): the closed frame keeps only the outermost crossing of each
+//    ray (so that a gem's facets are ignored), the inner turns vanish, and neither the fit nor
+//    the closure gap sees them;
+//  - a zigzag of low, close teeth is a confident line (0.99 for teeth 30 wide and 10 high, 0.84
+//    for 40 high: slopes of 53 degrees), as is a long stretched scribble (0.59, 0.58): an open
 //    mark's fit is measured on its upper and lower envelopes, which a zigzag's teeth hug.
 TEST_P(ShippedModel, DISABLED_LeavesSpiralsOfSeveralTurnsAndLowZigzagsAlone) {
   expect_left_alone(GetParam(), model(), {{"spiral of 2 turns", spiral(2, 30)}, {"spiral of 3 turns", spiral(3, 10)},
@@ -395,27 +398,19 @@ TEST_P(ShippedModel, CorrectsADiamondDrawnAsTwoVsAsOneDiamond) {
   }
 }
 
-// A core bug (enable when fixed): two V's making a square rhombus, exactly upright (the old
-// test, 100 x 100), are named a square turned 45 degrees by gan-cnmp.json, against the rule
-// that a right-angled rhombus drawn upright is a diamond (pose.hpp): the pose search finds the
-// diamond first, but choose() lets the network's agreement with its templates (differences of
-// 0.01 and more) outweigh the turn prior (0.004).
-TEST_P(ShippedModel, DISABLED_CorrectsASquareRhombusDrawnAsTwoVsAsADiamond) {
+// The old test's two V's, 100 x 100: a right-angled rhombus drawn upright is a diamond, not a
+// square turned 45 degrees. (Failed with the core of 4433cf8: choose() let the network's
+// agreement with its templates outweigh the turn prior; the pose search alone decides since
+// f7f4807.)
+TEST_P(ShippedModel, CorrectsASquareRhombusDrawnAsTwoVsAsADiamond) {
   const ShapeResult r = correct_group(model(), two_vs(100, 100));
   EXPECT_EQ(r.shape, "diamond");
   EXPECT_GT(r.confidence, 0.5);
 }
 
-// How people draw "a diamond" (Quick, Draw!, and the vocabulary's own third drawn style): a
-// flat top, two shoulders, a point at the bottom, and facet lines inside; here in three outline
-// strokes and a facet (y down). Fails with gan-cnmp.json: named an arrow. The shape is chosen
-// by the model-free distance to each clean outline (pose.hpp) and the network only arbitrates
-// between poses within 0.012 of the best, so a gem, nearer other outlines than the rhombus, is
-// never a diamond, whatever the network learned from the gem-shaped training drawings
-// (human-like drawings of the vocabulary's own gem style, diamond style 2: 0 of 20 named a
-// diamond, even drawn perfectly; they become hearts, hexagons, circles, squares). A core bug:
-// enable when fixed.
-TEST_P(ShippedModel, DISABLED_CorrectsAGemDrawnInStrokesWithFacetsAsADiamond) {
+// How people draw "a diamond" (Quick, Draw!): a flat top, two shoulders, a point at the
+// bottom, and facet lines inside; here in three outline strokes and a facet (y down).
+std::vector<Stroke> gem_with_a_facet() {
   const auto line = [](std::vector<Point2> corners) {
     Stroke s;
     for (std::size_t k = 0; k + 1 < corners.size(); ++k)
@@ -427,10 +422,30 @@ TEST_P(ShippedModel, DISABLED_CorrectsAGemDrawnInStrokesWithFacetsAsADiamond) {
     s.push_back({corners.back().x, corners.back().y, NAN});
     return s;
   };
-  const std::vector<Stroke> gem = {line({{-30, 0}, {30, 0}}), line({{30, 0}, {50, 25}, {0, 100}}),
-                                   line({{0, 100}, {-50, 25}, {-30, 0}}), line({{-50, 25}, {50, 25}})};
-  const ShapeResult r = correct_group(model(), gem);
+  return {line({{-30, 0}, {30, 0}}), line({{30, 0}, {50, 25}, {0, 100}}), line({{0, 100}, {-50, 25}, {-30, 0}}),
+          line({{-50, 25}, {50, 25}})};
+}
+
+// As the page and `gancnmp group` see it: the outline closes after three strokes, so the facet
+// is a shape of its own (left as it is, or a line), and the outline a diamond.
+TEST_P(ShippedModel, CorrectsAGemDrawnInStrokesWithFacetsAsADiamond) {
+  const std::vector<DrawingShape> shapes = correct_drawing(model(), gem_with_a_facet());
+  ASSERT_FALSE(shapes.empty());
+  ASSERT_EQ(shapes[0].strokes, (std::vector<int>{0, 1, 2}));
+  ASSERT_TRUE(shapes[0].result.has_value()) << shapes[0].error;
+  EXPECT_EQ(shapes[0].result->shape, "diamond");
+  EXPECT_GT(shapes[0].result->confidence, 0.5);
+}
+
+// A core bug, or a promise to drop (enable when settled): all four strokes corrected as one
+// group (correct_group, as the old test did) give an arrow of confidence 0. join_strokes
+// chains the facet on after the outline has closed, so the joined stroke ends at the facet's
+// far end, 0.8 of the size from where it began: an open stroke, no closed shape, although the
+// README says a gem's facets are ignored (they are, inside one stroke whose ends meet).
+TEST_P(ShippedModel, DISABLED_CorrectsAGemAndItsFacetAsOneGroupAsADiamond) {
+  const ShapeResult r = correct_group(model(), gem_with_a_facet());
   EXPECT_EQ(r.shape, "diamond");
+  EXPECT_GT(r.confidence, 0.5);
 }
 
 // The superellipse |x|^e + |y|^e = 1 as a stroke (e = 2 a circle, larger: a rounder square).

@@ -67,10 +67,13 @@ TEST(BuiltinVocabulary, EveryCanonicalTargetIsFiniteClosedAndInTheModelFrame) {
 
 // A closed target is sampled by angle round the centre of the outline's box: every timestep
 // should meet the outline away from the centre, and the target should reach its box on every
-// side (no corner cut off). Fails for the right-angled triangle (outline 1): its hypotenuse
-// runs through the centre of its box, so ~44 of 100 timesteps sit at the centre and its two
-// acute corners fall between rays (a corrected right-angled triangle loses them). A core bug:
-// enable when fixed.
+// side (no corner cut off). Core bugs (enable when fixed):
+//  - the right-angled triangle (outline 1): its hypotenuse runs through the centre of its box,
+//    so ~44 of 100 timesteps sit at the centre (radius 0.0007) and its two acute corners fall
+//    between rays (the target reaches 0.447 and 0.462 of 0.5): a corrected right-angled
+//    triangle loses them;
+//  - the heart: its point, straight down, falls between two rays (M - 1 = 99 rays: none at 90,
+//    180 or 270 degrees), so it reaches 0.46 of 0.5 (a diamond's corners, 0.489-0.497).
 TEST(BuiltinVocabulary, DISABLED_EveryClosedTargetGoesRoundItsCentreAndReachesItsBox) {
   const Vocabulary v = builtin_vocabulary();
   const Targets targets = canonical_targets(v, 100);

@@ -32,9 +32,8 @@ void check_result(const ShapeResult& r, const Model& m, const char* op) {
   require(shape >= 0, w + ": a shape name the vocabulary does not hold");
   require(r.closed == m.vocabulary.shapes[shape].closed, w + ": closed does not match the shape's kind");
   if (r.closed) {
-    const bool completion = w.rfind("complete", 0) == 0;  // (never a drawn style's path)
-    require(completion ? r.points.size() == static_cast<std::size_t>(m.config.timesteps) : r.points.size() >= 4,
-            w + ": wrong number of points");
+    // (complete() hands a stroke that looks like the start of an open mark to correct().)
+    require(r.points.size() >= 4, w + ": fewer than 4 points");
     require(r.points.front().x == r.points.back().x && r.points.front().y == r.points.back().y, w + ": not closed");
   } else {
     require(r.points.size() >= 2, w + ": an open mark of fewer than 2 points");
