@@ -118,7 +118,7 @@ TEST_P(ShippedModel, CorrectsHumanLikeDrawingsOfEveryShapeAsThatShapeWhereTheyWe
     EXPECT_GE(right, kMinimumRate * n) << names;
     // Near the true shape. (Not "closer to it than the stroke for 85%", as the old test had it
     // for the paper's four shapes: measured 4/36 arrows (their heads are drawn narrower or wider
-    // than the clean one), 15/39 stars, 18/40 lines, 28-36 for the others.)
+    // than the clean one), 16/39 stars, 18/40 lines, 28-36 for the others.)
     if (!out_errors.empty()) EXPECT_LT(median(out_errors), 0.05);
   }
 }
