@@ -14,6 +14,7 @@ add_library(gancnmp_core STATIC
   grouping.cpp
   stroke_json.cpp
   classify.cpp
+  teach.cpp
 )
 target_include_directories(gancnmp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gancnmp_core PUBLIC eigen_headers nlohmann_headers)

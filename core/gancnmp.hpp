@@ -14,6 +14,7 @@
 //   grouping.hpp    shapes drawn in several strokes
 //   classify.hpp    model-free measures (nearest ideal shape, shape error)
 //   stroke_json.hpp the JSON Lines stroke format of the tools
+//   teach.hpp       a shape of one's own taught from a few drawings; forgetting it
 #pragma once
 
 #include "canonical.hpp"
@@ -23,9 +24,11 @@
 #include "grouping.hpp"
 #include "model.hpp"
 #include "model_file.hpp"
+#include "open_fit.hpp"
 #include "pose.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"
 #include "stroke_json.hpp"
+#include "teach.hpp"
 #include "training.hpp"
 #include "vocabulary.hpp"

@@ -73,6 +73,7 @@ json vocabulary_json(const Vocabulary& v) {
                    {"turns", s.turns},
                    {"snap_deg", s.snap_deg},
                    {"drawn", drawn}});
+    if (s.taught) out.back()["taught"] = true;  // absent: built in (files written before teaching existed)
   }
   return out;
 }
@@ -186,6 +187,10 @@ Vocabulary read_vocabulary(const json& v) {
     if (!turns.is_boolean()) fail(w + ".turns", "must be true or false");
     s.turns = turns.get<bool>();
     s.snap_deg = number(v[i], w, "snap_deg", 1e-3, 360);
+    if (v[i].contains("taught")) {
+      if (!v[i]["taught"].is_boolean()) fail(w + ".taught", "must be true or false");
+      s.taught = v[i]["taught"].get<bool>();
+    }
     if (v[i].contains("drawn")) {
       const json& drawn = v[i]["drawn"];
       if (!drawn.is_array() || drawn.size() > 64) fail(w + ".drawn", "must be an array of at most 64 styles");

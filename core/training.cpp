@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "canonical.hpp"
+#include "errors.hpp"
 #include "pose.hpp"
 #include "shapes.hpp"
 #include "losses.hpp"
@@ -73,6 +74,33 @@ Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training, const 
       pool_obs_.push_back(canonical_observation(vocabulary_, targets_, positions(h.joined()), o.y_down, s, h.outline, M));
       pool_target_.push_back(&targets_[s][h.outline]);
     }
+}
+
+Trainer::Trainer(const Model& start, const TrainingInfo& training, std::vector<PoolDrawing> pool)
+    : config_(start.config),
+      training_(training),
+      G_(start.cnmp),
+      D_(2 * start.config.half_window + 1),
+      rng_(training.seed),
+      vocabulary_(start.vocabulary) {
+  validate_vocabulary(vocabulary_);
+  if (pool.empty()) throw Error("fine-tuning needs at least one drawing");
+  if (start.discriminator) {
+    D_ = *start.discriminator;
+  } else {
+    Rng init_rng(training.seed * 7919 + 1);
+    D_.init(init_rng);
+  }
+  state_.generator.lr = training.lr;
+  state_.discriminator.lr = training.d_lr;
+  targets_ = canonical_targets(vocabulary_, config_.timesteps);
+  for (PoolDrawing& d : pool) {
+    if (d.shape < 0 || d.shape >= static_cast<int>(targets_.size()) || d.outline < 0 ||
+        d.outline >= static_cast<int>(targets_[d.shape].size()) || static_cast<int>(d.obs.size()) != config_.timesteps)
+      throw Error("fine-tuning: a pool drawing names no outline of the vocabulary or has the wrong length");
+    pool_obs_.push_back(std::move(d.obs));
+    pool_target_.push_back(&targets_[d.shape][d.outline]);
+  }
 }
 
 double Trainer::current_lr() const {

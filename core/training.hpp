@@ -33,10 +33,21 @@ struct OptimizerState {
   long long step = 0;
 };
 
+// One drawing of a training pool: its canonical observation (M points, as
+// canonical_observation gives it) and the shape and outline of the vocabulary it was meant to be.
+struct PoolDrawing {
+  Polyline obs;
+  int shape = 0, outline = 0;
+};
+
 class Trainer {
  public:
   // training.mode, steps, batch, seed, lr, lr_final, gan_weight, partial_prob, pool_per_class
   Trainer(const ModelConfig& config, const TrainingInfo& training, const Vocabulary& vocabulary = builtin_vocabulary());
+  // Fine-tuning (teach.hpp): from a trained model's weights (and its discriminator, in gan mode;
+  // a fresh one if it has none) on a given pool of drawings of the model's vocabulary, with
+  // Adam started afresh and the learning rate decayed from training.lr over training.steps.
+  Trainer(const Model& start, const TrainingInfo& training, std::vector<PoolDrawing> pool);
 
   StepLosses step();
   long long step_count() const { return state_.step; }

@@ -46,6 +46,9 @@ struct ShapeSpec {
   // (90: upright or sideways; 45 for lines and arrows, as diagram tools do).
   double snap_deg = 90;
   std::vector<DrawnStyle> drawn;  // empty: each outline drawn in one stroke
+  // Taught by a person from a few drawings (teach.hpp; its drawn styles are those drawings):
+  // it may be taught more or forgotten. Built-in shapes are not.
+  bool taught = false;
 };
 
 constexpr double kUprightTolerance = 10;

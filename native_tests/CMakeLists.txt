@@ -13,6 +13,7 @@ add_executable(gancnmp_tests
   trained_model_test.cpp
   limits_test.cpp
   train_resume_test.cpp
+  teach_test.cpp
   fuzz_regression_test.cpp
   fuzz/targets.cpp
 )

@@ -10,6 +10,7 @@ add_executable(gancnmp
   cmd_realeval.cpp
   cmd_measure.cpp
   cmd_report.cpp
+  cmd_teach.cpp
 )
 target_link_libraries(gancnmp PRIVATE gancnmp_core)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)

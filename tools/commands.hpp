@@ -19,6 +19,8 @@ int cmd_measure(const Argv& args);   // cmd_measure.cpp: every measure of docs/R
 int cmd_report(const Argv& args);    // cmd_report.cpp: measure files -> docs/results tables and figures
 int cmd_scaling(const Argv& args);   // cmd_scaling.cpp: cost vs observations, targets, batch
 int cmd_realeval(const Argv& args);  // cmd_realeval.cpp: the product's bars on all real drawings
+int cmd_teach(const Argv& args);     // cmd_teach.cpp: a shape of one's own from a few drawings
+int cmd_forget(const Argv& args);    // cmd_teach.cpp: a taught shape taken out again
 
 
 }  // namespace gancnmp::cli

@@ -13,6 +13,8 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  train     train a GAN-CNMP or plain CNMP model, with progress, CSV log, checkpoints\n"
+    "  teach     teach a model a shape of your own from a few drawings of it\n"
+    "  forget    take a taught shape out of a model\n"
     "  correct   auto-correct strokes: JSON Lines on stdin -> JSON Lines on stdout\n"
     "  complete  auto-complete partial strokes (same formats)\n"
     "  group     split whole drawings into shapes and correct each one\n"
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
   const Argv rest(argv + 2, argv + argc);
   try {
     if (cmd == "train") return cmd_train(rest);
+    if (cmd == "teach") return cmd_teach(rest);
+    if (cmd == "forget") return cmd_forget(rest);
     if (cmd == "correct") return cmd_correct(rest);
     if (cmd == "complete") return cmd_complete(rest);
     if (cmd == "group") return cmd_group(rest);
