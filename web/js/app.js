@@ -18,6 +18,10 @@ import { Renderer, shapePicture } from './render.js';
 import { attachPointer, attachToolbar, attachKeys, SHORTCUTS } from './input.js';
 import * as store from './storage.js';
 import { blend, blendOpen, concatStrokes, pathLength, bbox } from './geometry.js';
+import { View } from './view.js';
+import { SelectTool, Eraser } from './tools.js';
+import { PALETTE, WIDTHS, DEFAULT_WIDTH, handles as selectionHandles } from './edit.js';
+import { toExcalidraw, EXCALIDRAW_MIME } from './excalidraw.js';
 
 const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
 const GHOST_INTERVAL_MS = 60; // completion is cheap, but 60 ms is as fast as the eye needs
@@ -27,7 +31,10 @@ const GHOST_MAX_FRACTION = 0.97; // a stroke this complete needs no ghost
 
 const $ = (id) => document.getElementById(id);
 
-const settings = { snap: 'auto', threshold: 0.5, strength: 1, sigma: false, model: 'gan-cnmp' };
+// color: null is the theme's ink; width: the pen's, for new strokes.
+const settings = { snap: 'auto', threshold: 0.5, strength: 1, sigma: false, model: 'gan-cnmp', color: null, width: DEFAULT_WIDTH };
+const isPaletteColor = (c) => PALETTE.some((p) => p.color === c);
+const isPenWidth = (w) => WIDTHS.some((p) => p.width === w);
 {
   const saved = store.readJSON(store.SETTINGS_KEY).value;
   if (saved && typeof saved === 'object') {
@@ -36,15 +43,26 @@ const settings = { snap: 'auto', threshold: 0.5, strength: 1, sigma: false, mode
     if (Number.isFinite(saved.strength)) settings.strength = Math.min(1, Math.max(0, saved.strength));
     if (typeof saved.sigma === 'boolean') settings.sigma = saved.sigma;
     if (saved.model in MODELS) settings.model = saved.model;
+    if (isPaletteColor(saved.color)) settings.color = saved.color;
+    if (isPenWidth(saved.width)) settings.width = saved.width;
   }
 }
 
 const drawing = new Drawing();
 const canvas = $('canvas');
-const renderer = new Renderer(canvas);
+const view = new View();
+const renderer = new Renderer(canvas, view);
 let engine = null;
+const TOOLS = ['pen', 'select', 'eraser'];
+const select = new SelectTool(drawing, { scale: () => view.scale });
+const eraser = new Eraser(drawing, { scale: () => view.scale });
+// A new stroke's style: only what differs from the defaults is stored.
+const penStyle = () => ({ ...(settings.color ? { color: settings.color } : {}), ...(settings.width !== DEFAULT_WIDTH ? { width: settings.width } : {}) });
+// A shape made of strokes takes the style of its first stroke.
+const styleOf = (it) => ({ ...(it && it.color ? { color: it.color } : {}), ...(it && Number.isFinite(it.width) ? { width: it.width } : {}) });
 
 const ui = {
+  tool: 'pen',      // 'pen' | 'select' | 'eraser'
   current: null,    // points of the stroke being drawn
   group: null,      // { ids: [item ids], timer } open strokes that may still become one shape
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
@@ -76,6 +94,9 @@ const app = {
       canUndo: drawing.canUndo(),
       canRedo: drawing.canRedo(),
       settings: { ...settings },
+      tool: ui.tool,
+      selection: select.items.map((it) => it.id),
+      view: { scale: view.scale, x: view.x, y: view.y },
     };
   },
 };
@@ -185,6 +206,7 @@ function correctIds(ids, t0) {
     angleDeg: r.angleDeg,
     via: strokes.length > 1 ? 'group' : 'correct',
     source: strokes,
+    ...styleOf(items[0]),
   };
   drawing.replace(items.map((it) => it.id), [shape], 'correction');
   ui.faint = { id: shape.id, strokes };
@@ -251,7 +273,7 @@ function acceptGhost() {
     ui.holdArmed = false;
     if (ui.group) settleGroup(performance.now());
     rawId = drawing.newId();
-    drawing.add({ id: rawId, kind: 'raw', points: stroke });
+    drawing.add({ id: rawId, kind: 'raw', points: stroke, ...penStyle() });
   } else {
     const it = g.forId != null ? drawing.get(g.forId) : null;
     if (!it || it.kind !== 'raw') {
@@ -273,6 +295,7 @@ function acceptGhost() {
     angleDeg: g.angleDeg,
     via: 'complete',
     source: [stroke],
+    ...(g.forId != null ? styleOf(drawing.get(rawId)) : penStyle()),
   };
   drawing.replace([rawId], [shape], 'completion');
   ui.ghost = null;
@@ -288,7 +311,7 @@ function strokeEnded(points, { heldStill, upTime }) {
   ui.current = null;
   ui.holdArmed = false;
   ui.ghost = null; // the live ghost is recomputed below for strokes that stay open
-  const item = { id: drawing.newId(), kind: 'raw', points };
+  const item = { id: drawing.newId(), kind: 'raw', points, ...penStyle() };
   if (isDot(points)) {
     settleGroup(upTime);
     drawing.add(item);
@@ -325,8 +348,41 @@ function strokeEnded(points, { heldStill, upTime }) {
   armGroupTimer();
 }
 
+// The select and eraser tools: a gesture is one edit, committed (one undo step) at its end.
+const toolGesture = {
+  begin(p, { shiftKey }) {
+    clearTransient();
+    closePopovers();
+    if (ui.tool === 'select') select.press(p, { shift: shiftKey });
+    else eraser.press(p);
+    renderer.request();
+    return true;
+  },
+  move(points, { shiftKey }) {
+    const p = points[points.length - 1];
+    if (ui.tool === 'select') select.drag(p, { shift: shiftKey });
+    else eraser.drag(p);
+    renderer.request();
+  },
+  end(points, { shiftKey }) {
+    const p = points[points.length - 1];
+    const label = ui.tool === 'select' ? select.release(p, { shift: shiftKey }) : eraser.release(p);
+    if (label) flash(`${label[0].toUpperCase()}${label.slice(1)} — Ctrl+Z undoes`);
+    renderer.request();
+  },
+  cancel() {
+    select.cancel();
+    eraser.cancel();
+    renderer.request();
+  },
+};
+
 const pointer = attachPointer(canvas, {
-  begin(p) {
+  begin(p, info) {
+    if (ui.tool !== 'pen') {
+      cancelGroup();
+      return toolGesture.begin(p, info);
+    }
     if (ui.group) clearTimeout(ui.group.timer); // the pause is over; decide at pen-up
     clearTransient();
     closePopovers();
@@ -335,12 +391,14 @@ const pointer = attachPointer(canvas, {
     renderer.request();
     return true;
   },
-  move(points) {
+  move(points, info) {
+    if (ui.tool !== 'pen') return toolGesture.move(points, info);
     ui.current = points;
     scheduleGhost();
     renderer.request();
   },
   end(points, info) {
+    if (ui.tool !== 'pen') return toolGesture.end(points, info);
     try {
       strokeEnded(points, info);
     } catch (e) {
@@ -352,6 +410,7 @@ const pointer = attachPointer(canvas, {
     renderer.request();
   },
   cancel() {
+    if (ui.tool !== 'pen') return toolGesture.cancel();
     ui.current = null;
     ui.ghost = null;
     ui.holdArmed = false;
@@ -363,7 +422,7 @@ const pointer = attachPointer(canvas, {
     ui.holdArmed = armed;
     renderer.request();
   },
-});
+}, view);
 
 // ---------------------------------------------------------------- actions
 
@@ -384,7 +443,7 @@ function revert() {
   const shape = f && drawing.get(f.id);
   if (!shape) return flash('Nothing to revert');
   cancelGroup();
-  const raws = (shape.source || f.strokes).map((points) => ({ id: drawing.newId(), kind: 'raw', points }));
+  const raws = (shape.source || f.strokes).map((points) => ({ id: drawing.newId(), kind: 'raw', points, ...styleOf(shape) }));
   drawing.replace([shape.id], raws, 'revert');
   ui.faint = null;
   flash('Reverted to the stroke as drawn');
@@ -395,6 +454,48 @@ function clearAll() {
   clearTransient();
   drawing.clear();
   flash('Cleared — Ctrl+Z brings it back');
+}
+
+function setTool(name) {
+  if (!TOOLS.includes(name) || pointer.drawing) return;
+  if (name !== 'select') select.clear();
+  if (name !== 'pen') {
+    settleGroup(performance.now());
+    clearTransient();
+  }
+  ui.tool = name;
+  canvas.dataset.tool = name;
+  syncControls();
+  renderer.request();
+}
+function selectAll() {
+  setTool('select');
+  select.selectAll();
+  renderer.request();
+}
+// Keyboard edits of the selection; each returns whether it did something (else the key is
+// left to the browser).
+function editSelection(fn) {
+  if (pointer.drawing || !select.items.length) return false;
+  clearTransient();
+  const label = fn();
+  if (label) flash(`${label[0].toUpperCase()}${label.slice(1)} — Ctrl+Z undoes`);
+  renderer.request();
+  return !!label;
+}
+const nudge = (dx, dy) => editSelection(() => select.nudge(dx, dy));
+const deleteSelection = () => editSelection(() => select.remove());
+const duplicate = () => editSelection(() => select.duplicate());
+function deleteKey() {
+  if (!deleteSelection()) clearAll();
+}
+function escape() {
+  select.clear();
+  closePopovers();
+  renderer.request();
+}
+function zoomBy(factor) {
+  view.zoomAt(factor, [renderer.width / 2, renderer.height / 2]);
 }
 
 function saveSettings() {
@@ -410,6 +511,12 @@ function setSetting(name, value) {
     settings[name] = Math.min(1, Math.max(0, Number(value)));
   } else if (name === 'sigma') {
     settings.sigma = !!value;
+  } else if (name === 'color' || name === 'width') {
+    // The pen's style for new strokes, and the selection's.
+    const v = name === 'color' ? (value === 'ink' || !value ? null : value) : Number(value);
+    if (name === 'color' ? v !== null && !isPaletteColor(v) : !isPenWidth(v)) return;
+    settings[name] = v;
+    if (select.items.length) editSelection(() => select.restyle({ [name]: v }));
   } else if (name === 'model') {
     setModel(value);
     return;
@@ -471,6 +578,12 @@ function exportSVG() {
   const svg = store.toSVG(drawing.items, renderer.colors, { width: renderer.width, height: renderer.height, showSigma: settings.sigma });
   store.download(`drawing-${store.stamp()}.svg`, svg, 'image/svg+xml');
   flash('Exported SVG');
+}
+function exportExcalidraw() {
+  closePopovers();
+  const data = toExcalidraw(drawing.items);
+  store.download(`drawing-${store.stamp()}.excalidraw`, JSON.stringify(data, null, 1), EXCALIDRAW_MIME);
+  flash('Exported .excalidraw');
 }
 function importJSON() {
   $('import-file').click();
@@ -554,7 +667,12 @@ function showVocabulary() {
 const actions = {
   undo, redo, revert, clear: clearAll,
   accept: () => acceptGhost(),
-  exportJSON, exportPNG, exportSVG, importJSON,
+  exportJSON, exportPNG, exportSVG, exportExcalidraw, importJSON,
+  tool: setTool, selectAll, duplicate, nudge, deleteKey, deleteSelection,
+  color: (v) => setSetting('color', v),
+  width: (v) => setSetting('width', v),
+  resetView: () => view.reset(),
+  zoom: (f) => zoomBy(Number(f)),
   setting: setSetting,
   snap: (v) => setSetting('snap', v),
   toggleSigma: () => setSetting('sigma', !settings.sigma),
@@ -562,7 +680,7 @@ const actions = {
   toggle: (id) => togglePopover(id),
   help: () => togglePopover('help-pop'),
   dismiss: () => hideMessage(),
-  escape: () => closePopovers(),
+  escape,
 };
 attachToolbar(document.body, actions);
 attachKeys(actions);
@@ -575,6 +693,9 @@ function syncControls() {
   $('strength-out').textContent = settings.strength.toFixed(2);
   $('threshold').value = settings.threshold;
   $('threshold-out').textContent = settings.threshold.toFixed(2);
+  document.querySelectorAll('[data-action="tool"]').forEach((b) => b.setAttribute('aria-pressed', String(b.dataset.value === ui.tool)));
+  document.querySelectorAll('[data-action="color"]').forEach((b) => b.setAttribute('aria-pressed', String((b.dataset.value === 'ink' ? null : b.dataset.value) === settings.color)));
+  document.querySelectorAll('[data-action="width"]').forEach((b) => b.setAttribute('aria-pressed', String(Number(b.dataset.value) === settings.width)));
   $('model-status').textContent = app.modelName
     ? `${MODELS[app.modelName].label}${app.modelInfo && app.modelInfo.mode ? ` (${app.modelInfo.mode})` : ''}`
     : app.engineError ? 'no engine' : 'no model';
@@ -586,7 +707,7 @@ function place(chip, pts) {
     chip.hidden = true;
     return;
   }
-  const b = bbox(pts);
+  const b = bbox(pts.map((p) => view.toScreen(p)));
   chip.hidden = false;
   const w = chip.offsetWidth, h = chip.offsetHeight;
   const x = Math.min(Math.max(4, b.maxX + 8), renderer.width - w - 4);
@@ -606,9 +727,27 @@ function afterFrame() {
   place($('revert'), !ui.current && faintShape ? faintShape.points : null);
   place($('accept'), ui.ghost && !ui.current ? ui.ghost.points : null);
   $('accept-tool').disabled = !ui.ghost;
+  $('zoom').textContent = `${Math.round(view.scale * 100)}%`;
+}
+
+// The selection's box follows the items while they are dragged (the preview), and the
+// items dragged or erased are left out of the cached layer (hidden) while the gesture lasts.
+function selectionScene() {
+  if (ui.tool !== 'select') return { handles: null, preview: null, hidden: null, band: null };
+  const preview = select.preview;
+  const items = select.items.map((it) => (preview && preview.get(it.id)) || it);
+  return {
+    handles: items.length ? selectionHandles(items, view.scale) : null,
+    preview,
+    hidden: select.hidden,
+    band: select.band,
+  };
 }
 
 renderer.scene = () => ({
+  ...selectionScene(),
+  ...(ui.tool === 'eraser' && eraser.erased ? { hidden: eraser.erased } : {}),
+  pen: { color: settings.color, width: settings.width },
   items: drawing.items,
   showSigma: settings.sigma,
   faint: ui.faint && drawing.get(ui.faint.id) ? ui.faint.strokes : null,
@@ -646,6 +785,8 @@ document.addEventListener('visibilitychange', () => document.visibilityState ===
 
 // ---------------------------------------------------------------- start
 
+view.onChange(() => renderer.request());
+canvas.dataset.tool = ui.tool;
 new ResizeObserver(() => renderer.resize()).observe(canvas);
 window.addEventListener('resize', () => renderer.resize()); // devicePixelRatio changes (zoom)
 matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => renderer.themeChanged());
@@ -674,5 +815,5 @@ app.ready = (async () => {
 })();
 
 // Exposed for tests and the console; the UI does not use these.
-Object.assign(app, { drawing, settings, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting });
+Object.assign(app, { drawing, settings, view, select, renderer, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting, setTool });
 Object.defineProperty(app, 'engine', { get: () => engine }); // tests simulate a crashed module through it

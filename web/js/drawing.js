@@ -17,7 +17,11 @@
 //   sigma?: [[sx, sy], ...] | null  one per point: the model's uncertainty
 //   source?: [stroke, ...]          the strokes as drawn, kept so that a shape can be reverted
 //   via?: 'correct' | 'group' | 'complete'
+//   color?: '#rrggbb'               its ink (absent: the theme's ink, light or dark)
+//   width?: number                  its pen width in CSS px (absent: 2.5)
 // }
+// A raw stroke drawn with a pen keeps the pen's pressure (0..1) as a fourth value of each
+// point, [x, y, t, pressure]; a raw stroke turned by the select tool has an angleDeg too.
 import { isFinitePoint } from './geometry.js';
 
 // The shapes are the model's data (its vocabulary), so a drawing may name any shape; a name is
@@ -76,6 +80,18 @@ export class Drawing {
     this.commit(label, kept);
   }
 
+  // Puts the changed items (a Map id -> item) in place of the ones with their ids.
+  update(changed, label) {
+    if (!changed.size) return;
+    this.commit(label, this.items.map((it) => changed.get(it.id) || it));
+  }
+
+  remove(ids, label = 'delete') {
+    const drop = new Set(ids);
+    const kept = this.items.filter((it) => !drop.has(it.id));
+    if (kept.length !== this.items.length) this.commit(label, kept);
+  }
+
   clear() {
     if (this.items.length) this.commit('clear', []);
   }
@@ -123,6 +139,8 @@ export function serialise(items, extra = {}) {
 }
 
 const MAX_POINTS = 100000;
+const MAX_WIDTH = 64;
+const isColor = (v) => typeof v === 'string' && /^#[0-9a-f]{6}$/i.test(v);
 
 function checkPoints(pts, what) {
   if (!Array.isArray(pts) || pts.length === 0) throw new Error(`${what}: "points" must be a non-empty list`);
@@ -146,7 +164,10 @@ export function validateDrawing(obj) {
     if (!it || typeof it !== 'object') throw new Error(`${what} is not an object`);
     if (it.kind !== 'raw' && it.kind !== 'shape') throw new Error(`${what}: "kind" must be "raw" or "shape"`);
     checkPoints(it.points, what);
-    const out = { id: i + 1, kind: it.kind, points: it.points.map((p) => p.slice(0, 3).map(Number)) };
+    const out = { id: i + 1, kind: it.kind, points: it.points.map((p) => p.slice(0, it.kind === 'raw' ? 4 : 3).map(Number)) };
+    if (isColor(it.color)) out.color = it.color.toLowerCase();
+    if (Number.isFinite(it.width) && it.width > 0 && it.width <= MAX_WIDTH) out.width = it.width;
+    if (it.kind === 'raw' && Number.isFinite(it.angleDeg)) out.angleDeg = it.angleDeg;
     if (it.kind === 'shape') {
       if (!isShapeName(it.shape)) throw new Error(`${what}: "shape" must be a shape's name, not ${JSON.stringify(it.shape)}`);
       out.shape = it.shape;

@@ -1,5 +1,9 @@
 // Draws the scene on the canvas. Committed items are drawn into an off-screen layer that is
 // redrawn only when they change, so a frame while drawing costs one blit plus the overlays.
+// The layer is drawn through the view (pan, zoom) with only the items in sight; a pan shifts
+// the layer's pixels and draws just the strips that came into sight, so a large drawing pans
+// at the cost of a blit.
+import { itemBounds, widthOf, frameCorners, fromLocal } from './edit.js';
 
 export const STYLE = { rawWidth: 2.5, shapeWidth: 2.5 };
 
@@ -100,19 +104,63 @@ function fillBand(ctx, pts, sigma, color, closed = true) {
   ctx.fill('nonzero');
 }
 
-export function drawItems(ctx, items, colors, { showSigma = false } = {}) {
+// A pen's pressure (0..1, 0.5 for a firm press) scales the ink from 0.3 to 1.7 times the pen
+// width; widths are rounded to tenths so that a stroke is a few runs of one width each.
+export const pressureFactor = (p) => Math.round((0.3 + 1.4 * Math.min(1, Math.max(0, p))) * 10) / 10;
+export const hasPressure = (it) => it.kind === 'raw' && it.points.length > 1 && it.points.every((p) => Number.isFinite(p[3]));
+
+// A pressure stroke as runs of segments of one width: [{ points, width }].
+export function pressureRuns(pts, width) {
+  const runs = [];
+  for (let i = 1; i < pts.length; i++) {
+    const w = width * pressureFactor((pts[i - 1][3] + pts[i][3]) / 2);
+    const last = runs[runs.length - 1];
+    if (last && last.width === w) last.points.push(pts[i]);
+    else runs.push({ points: [pts[i - 1], pts[i]], width: w });
+  }
+  return runs;
+}
+
+// Each item's ink as Path2D objects (world coordinates), made once: items never change, and
+// the cached layer is redrawn (pan strips, zoom) from these without retracing points.
+const pathCache = new WeakMap();
+function itemPaths(it) {
+  let list = pathCache.get(it);
+  if (list) return list;
+  const trace = (pts, smooth, closed) => {
+    const path = new Path2D();
+    tracePath(path, pts, smooth);
+    if (closed) path.closePath();
+    return path;
+  };
+  if (hasPressure(it)) list = pressureRuns(it.points, widthOf(it)).map((r) => ({ path: trace(r.points, false, false), width: r.width }));
+  else list = [{ path: trace(it.points, it.kind === 'raw', isClosedItem(it)), width: widthOf(it) }];
+  pathCache.set(it, list);
+  return list;
+}
+
+// Whether an item's ink can reach into rect (world { minX, minY, maxX, maxY }).
+function meets(it, rect) {
+  if (!rect) return true;
+  const b = itemBounds(it), w = 2 * widthOf(it) + 2;
+  return b.maxX + w >= rect.minX && b.minX - w <= rect.maxX && b.maxY + w >= rect.minY && b.minY - w <= rect.maxY;
+}
+
+// hidden: ids not drawn (being dragged, or erased); rect: only what meets it is drawn.
+export function drawItems(ctx, items, colors, { showSigma = false, hidden = null, rect = null } = {}) {
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
+  const shown = items.filter((it) => !(hidden && hidden.has(it.id)) && meets(it, rect));
   if (showSigma) {
-    for (const it of items) if (it.kind === 'shape' && it.sigma) fillBand(ctx, it.points, it.sigma, colors.sigma, isClosedItem(it));
+    for (const it of shown) if (it.kind === 'shape' && it.sigma) fillBand(ctx, it.points, it.sigma, colors.sigma, isClosedItem(it));
   }
-  for (const it of items) {
-    strokePath(ctx, it.points, {
-      color: colors.ink,
-      width: it.kind === 'shape' ? STYLE.shapeWidth : STYLE.rawWidth,
-      smooth: it.kind === 'raw',
-      closed: isClosedItem(it),
-    });
+  ctx.setLineDash([]);
+  for (const it of shown) {
+    ctx.strokeStyle = it.color || colors.ink;
+    for (const r of itemPaths(it)) {
+      ctx.lineWidth = r.width;
+      ctx.stroke(r.path);
+    }
   }
 }
 
@@ -147,17 +195,21 @@ export function shapePicture(shape, size = 28, doc = document) {
   return svg;
 }
 
+const ZOOM_SETTLE_MS = 180; // a zoom gesture is taken as over after this long without a step
+
 export class Renderer {
-  constructor(canvas) {
+  constructor(canvas, view) {
     this.canvas = canvas;
+    this.view = view;
     this.ctx = canvas.getContext('2d', { alpha: false, desynchronized: true }) || canvas.getContext('2d');
+    // Two layers: a pan draws the one into the other, shifted.
     this.layer = document.createElement('canvas');
-    this.layerCtx = this.layer.getContext('2d');
+    this.spare = document.createElement('canvas');
     this.colors = readColors();
     this.width = 0;
     this.height = 0;
     this.dpr = 1;
-    this.layerKey = null;
+    this.layerState = null; // what the layer shows: { items, hidden, sigma, scale, x, y }
     this.frameRequested = false;
     this.scene = null; // set by the app: () => scene
     this.afterFrame = null;
@@ -169,18 +221,21 @@ export class Renderer {
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(rect.width * dpr)), h = Math.max(1, Math.round(rect.height * dpr));
     if (w === this.canvas.width && h === this.canvas.height && dpr === this.dpr) return;
-    this.canvas.width = this.layer.width = w;
-    this.canvas.height = this.layer.height = h;
+    this.canvas.width = this.layer.width = this.spare.width = w;
+    this.canvas.height = this.layer.height = this.spare.height = h;
     this.width = rect.width;
     this.height = rect.height;
     this.dpr = dpr;
-    this.layerKey = null;
+    this.view.dpr = dpr;
+    // Both layers get their pixels now, not at the first pan (a stall of a frame or more).
+    for (const c of [this.layer, this.spare]) c.getContext('2d').fillRect(0, 0, 1, 1);
+    this.layerState = null;
     this.request();
   }
 
   themeChanged() {
     this.colors = readColors();
-    this.layerKey = null;
+    this.layerState = null;
     this.request();
   }
 
@@ -194,17 +249,58 @@ export class Renderer {
     });
   }
 
-  drawLayer(items, showSigma) {
-    const key = items;
-    if (this.layerKey === key && this.layerSigma === showSigma) return;
-    const ctx = this.layerCtx;
+  // Draws the items meeting the device-pixel rectangle (x, y, w, h) of the layer into it.
+  paintLayer(s, x, y, w, h) {
+    const ctx = this.layer.getContext('2d');
+    const v = this.view, d = this.dpr;
+    ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.beginPath();
+    ctx.rect(x, y, w, h);
+    ctx.clip();
     ctx.fillStyle = this.colors.bg;
-    ctx.fillRect(0, 0, this.layer.width, this.layer.height);
-    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
-    drawItems(ctx, items, this.colors, { showSigma });
-    this.layerKey = key;
-    this.layerSigma = showSigma;
+    ctx.fillRect(x, y, w, h);
+    ctx.setTransform(d * v.scale, 0, 0, d * v.scale, d * v.x, d * v.y);
+    const [minX, minY] = v.toWorld([x / d, y / d]);
+    const [maxX, maxY] = v.toWorld([(x + w) / d, (y + h) / d]);
+    drawItems(ctx, s.items, this.colors, { showSigma: s.showSigma, hidden: s.hidden, rect: { minX, minY, maxX, maxY } });
+    ctx.restore();
+  }
+
+  // Brings the layer up to date with the scene and the view; returns false while a zoom
+  // gesture goes on, when the layer as it is (scaled) stands in for it (see draw).
+  drawLayer(s) {
+    const v = this.view, L = this.layerState;
+    const W = this.layer.width, H = this.layer.height;
+    const sameItems = L && L.items === s.items && L.hidden === s.hidden && L.sigma === s.showSigma;
+    const wait = ZOOM_SETTLE_MS - (performance.now() - v.zoomedAt);
+    if (sameItems && L.scale !== v.scale && wait > 0) {
+      // Redrawing every item at each step of a zoom would cost a large drawing its frame rate:
+      // the old picture is scaled until the zoom rests, then drawn anew.
+      clearTimeout(this.settleTimer);
+      this.settleTimer = setTimeout(() => this.request(), wait + 5);
+      return false;
+    }
+    const same = sameItems && L.scale === v.scale;
+    if (same && L.x === v.x && L.y === v.y) return true;
+    const dx = same ? (v.x - L.x) * this.dpr : 0, dy = same ? (v.y - L.y) * this.dpr : 0;
+    const whole = (a) => Math.abs(a - Math.round(a)) < 1e-6;
+    if (same && whole(dx) && whole(dy) && Math.abs(dx) < W / 2 && Math.abs(dy) < H / 2) {
+      // A pan: shift what is drawn, then draw the strips that came into sight.
+      const ix = Math.round(dx), iy = Math.round(dy);
+      const sctx = this.spare.getContext('2d');
+      sctx.setTransform(1, 0, 0, 1, 0, 0);
+      sctx.drawImage(this.layer, ix, iy);
+      [this.layer, this.spare] = [this.spare, this.layer];
+      if (ix > 0) this.paintLayer(s, 0, 0, ix, H);
+      if (ix < 0) this.paintLayer(s, W + ix, 0, -ix, H);
+      if (iy > 0) this.paintLayer(s, 0, 0, W, iy);
+      if (iy < 0) this.paintLayer(s, 0, H + iy, W, -iy);
+    } else {
+      this.paintLayer(s, 0, 0, W, H);
+    }
+    this.layerState = { items: s.items, hidden: s.hidden, sigma: s.showSigma, scale: v.scale, x: v.x, y: v.y };
+    return true;
   }
 
   draw() {
@@ -212,12 +308,23 @@ export class Renderer {
     const s = this.scene();
     const ctx = this.ctx;
     const c = this.colors;
-    this.drawLayer(s.items, s.showSigma);
+    const v = this.view, d = this.dpr;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.layer, 0, 0);
-    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    if (this.drawLayer(s)) ctx.drawImage(this.layer, 0, 0);
+    else {
+      // Layer pixel p shows world w = (p / d - L.x) / L.scale, now on screen at d (w s + x).
+      const L = this.layerState, k = v.scale / L.scale;
+      ctx.fillStyle = c.bg;
+      ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+      ctx.setTransform(k, 0, 0, k, d * (v.x - L.x * k), d * (v.y - L.y * k));
+      ctx.drawImage(this.layer, 0, 0);
+    }
+    // Overlays in world coordinates.
+    ctx.setTransform(d * v.scale, 0, 0, d * v.scale, d * v.x, d * v.y);
     ctx.lineCap = 'round';
     ctx.lineJoin = 'round';
+    // Items being moved, resized or turned, in place of their committed selves.
+    if (s.preview) drawItems(ctx, [...s.preview.values()], c, { showSigma: s.showSigma });
     // The stroke as drawn, under the shape that replaced it, until the next action.
     if (s.faint) for (const st of s.faint) strokePath(ctx, st, { color: c.faint, width: STYLE.rawWidth, smooth: true });
     // The strokes of a shape in progress are highlighted until the group is corrected.
@@ -228,15 +335,65 @@ export class Renderer {
       strokePath(ctx, s.ghost.points, { color: c.ghost, width: 2, dash: [6, 6], closed });
     }
     if (s.current && s.current.length) {
-      strokePath(ctx, s.current, { color: s.groupLive ? c.group : c.ink, width: STYLE.rawWidth, smooth: true });
+      const pen = s.pen || {};
+      const live = { kind: 'raw', points: s.current, color: pen.color, width: pen.width };
+      if (hasPressure(live)) {
+        for (const r of pressureRuns(s.current, widthOf(live))) strokePath(ctx, r.points, { color: pen.color || c.ink, width: r.width });
+      } else {
+        strokePath(ctx, s.current, { color: s.groupLive ? c.group : pen.color || c.ink, width: widthOf(live), smooth: true });
+      }
       if (s.holdArmed) {
         const p = s.current[s.current.length - 1];
         ctx.beginPath();
-        ctx.arc(p[0], p[1], 9, 0, Math.PI * 2);
+        ctx.arc(p[0], p[1], 9 / v.scale, 0, Math.PI * 2);
         ctx.strokeStyle = c.hold;
-        ctx.lineWidth = 2;
+        ctx.lineWidth = 2 / v.scale;
         ctx.stroke();
       }
     }
+    // Overlays in screen coordinates: the selection's box and handles, the rubber band.
+    ctx.setTransform(d, 0, 0, d, 0, 0);
+    if (s.handles) drawHandles(ctx, s.handles, v, c);
+    if (s.band) {
+      const [a, b] = s.band.map((p) => v.toScreen(p));
+      ctx.fillStyle = c.sigma;
+      ctx.fillRect(Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
+      ctx.strokeStyle = c.accent;
+      ctx.lineWidth = 1;
+      ctx.strokeRect(Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
+    }
+  }
+}
+
+// The selection box (a polygon: a turned item's box is turned), the corner squares, the
+// rotate knob on its stalk and a line's or arrow's end knobs; fixed sizes on screen.
+function drawHandles(ctx, h, view, c) {
+  const S = (p) => view.toScreen(p);
+  const box = frameCorners(h.frame).map(S);
+  ctx.strokeStyle = c.accent;
+  ctx.lineWidth = 1;
+  ctx.setLineDash([]);
+  ctx.beginPath();
+  box.forEach((p, i) => (i ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1])));
+  ctx.closePath();
+  ctx.stroke();
+  const top = S(fromLocal(h.frame, [0, -h.frame.hh]));
+  const rot = S(h.rotate);
+  ctx.beginPath();
+  ctx.moveTo(top[0], top[1]);
+  ctx.lineTo(rot[0], rot[1]);
+  ctx.stroke();
+  ctx.fillStyle = c.bg;
+  const knob = (p, r) => {
+    ctx.beginPath();
+    ctx.arc(p[0], p[1], r, 0, Math.PI * 2);
+    ctx.fill();
+    ctx.stroke();
+  };
+  knob(rot, 5);
+  for (const p of h.ends.map(S)) knob(p, 6);
+  for (const p of h.corners.map(S)) {
+    ctx.fillRect(p[0] - 4.5, p[1] - 4.5, 9, 9);
+    ctx.strokeRect(p[0] - 4.5, p[1] - 4.5, 9, 9);
   }
 }

@@ -2,7 +2,8 @@
 // drawing directly: callers pass items in and get validated items back.
 import { serialise, validateDrawing } from './drawing.js';
 import { bbox } from './geometry.js';
-import { drawItems, sigmaBand, openBandWidth, isClosedItem } from './render.js';
+import { drawItems, sigmaBand, openBandWidth, isClosedItem, hasPressure, pressureFactor } from './render.js';
+import { DEFAULT_WIDTH, widthOf } from './edit.js';
 
 export const SCENE_KEY = 'gancnmp.scene.v1';
 export const SETTINGS_KEY = 'gancnmp.settings.v1';
@@ -122,11 +123,15 @@ export function toSVG(items, colors, { width, height, showSigma = false } = {}) 
       }
     }
   }
-  lines.push(`<g fill="none" stroke="${colors.ink}" stroke-width="2.5" stroke-linecap="round" stroke-linejoin="round">`);
+  lines.push(`<g fill="none" stroke="${colors.ink}" stroke-width="${DEFAULT_WIDTH}" stroke-linecap="round" stroke-linejoin="round">`);
   for (const it of items) {
     const closed = isClosedItem(it);
     const attrs = it.kind === 'shape' ? ` data-shape="${escapeAttr(it.shape)}" data-closed="${closed}"` : '';
-    lines.push(`<path class="${it.kind}"${attrs} d="${d(it.points, closed)}"/>`);
+    // An item's own colour and width, where it has them; a pen stroke at its mean pressure.
+    let width = widthOf(it);
+    if (hasPressure(it)) width *= it.points.reduce((a, p) => a + pressureFactor(p[3]), 0) / it.points.length;
+    const style = (it.color ? ` stroke="${escapeAttr(it.color)}"` : '') + (width !== DEFAULT_WIDTH ? ` stroke-width="${fmt(width)}"` : '');
+    lines.push(`<path class="${it.kind}"${attrs} d="${d(it.points, closed)}"${style}/>`);
   }
   lines.push('</g>');
   lines.push('</svg>');
