@@ -24,7 +24,6 @@
 #include "grouping.hpp"
 #include "model.hpp"
 #include "model_file.hpp"
-#include "open_fit.hpp"
 #include "pose.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"
