@@ -3,7 +3,7 @@
 // items (see drawing.js), never mutating one: an edit returns new items, so the undo history
 // stays a list of old item lists. Coordinates are the canvas's (world) CSS pixels, y down;
 // angles are degrees counter-clockwise as seen, like the engine's angleDeg.
-import { distanceToPolyline } from './geometry.js';
+import { bbox, distanceToPolyline } from './geometry.js';
 
 // The style choices: the theme's ink (null: dark on light, light on dark) and six colours
 // chosen to keep at least 3.4:1 contrast on both the light and the dark canvas; three widths.
@@ -45,17 +45,7 @@ const frameCache = new WeakMap();
 
 export function itemBounds(it) {
   let b = boundsCache.get(it);
-  if (!b) {
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-    for (const p of it.points) {
-      if (p[0] < minX) minX = p[0];
-      if (p[0] > maxX) maxX = p[0];
-      if (p[1] < minY) minY = p[1];
-      if (p[1] > maxY) maxY = p[1];
-    }
-    b = { minX, minY, maxX, maxY };
-    boundsCache.set(it, b);
-  }
+  if (!b) boundsCache.set(it, (b = bbox(it.points)));
   return b;
 }
 

@@ -283,6 +283,16 @@ export class Renderer {
     }
     const same = sameItems && L.scale === v.scale;
     if (same && L.x === v.x && L.y === v.y) return true;
+    if (L && !sameItems && L.sigma === s.showSigma && L.scale === v.scale && L.x === v.x && L.y === v.y) {
+      // An edit (a stroke, a correction, a move, an erased item): only where items changed is
+      // drawn anew, so that an edit costs a large drawing no more than a small one.
+      const r = this.changedRect(L, s);
+      if (r) {
+        if (r.w > 0 && r.h > 0) this.paintLayer(s, r.x, r.y, r.w, r.h);
+        this.layerState = { ...L, items: s.items, hidden: s.hidden };
+        return true;
+      }
+    }
     const dx = same ? (v.x - L.x) * this.dpr : 0, dy = same ? (v.y - L.y) * this.dpr : 0;
     const whole = (a) => Math.abs(a - Math.round(a)) < 1e-6;
     if (same && whole(dx) && whole(dy) && Math.abs(dx) < W / 2 && Math.abs(dy) < H / 2) {
@@ -301,6 +311,35 @@ export class Renderer {
     }
     this.layerState = { items: s.items, hidden: s.hidden, sigma: s.showSigma, scale: v.scale, x: v.x, y: v.y };
     return true;
+  }
+
+  // The device-pixel rectangle of the layer that the change from state L to scene s touches:
+  // items added or removed (an edited item is both: a new object), hidden or shown again.
+  // null when that is most of the layer (then it is all drawn anew).
+  changedRect(L, s) {
+    const changed = [];
+    if (L.items !== s.items) {
+      const before = new Set(L.items), after = new Set(s.items);
+      for (const it of L.items) if (!after.has(it)) changed.push(it);
+      for (const it of s.items) if (!before.has(it)) changed.push(it);
+    }
+    if (L.hidden !== s.hidden) {
+      const a = L.hidden || new Set(), b = s.hidden || new Set();
+      const flipped = new Set([...a].filter((id) => !b.has(id)).concat([...b].filter((id) => !a.has(id))));
+      for (const it of [...L.items, ...s.items]) if (flipped.has(it.id)) changed.push(it);
+    }
+    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    for (const it of changed) {
+      const b = itemBounds(it), w = 2 * widthOf(it) + 2; // as far as meets() reaches
+      minX = Math.min(minX, b.minX - w), minY = Math.min(minY, b.minY - w);
+      maxX = Math.max(maxX, b.maxX + w), maxY = Math.max(maxY, b.maxY + w);
+    }
+    const W = this.layer.width, H = this.layer.height;
+    if (!changed.length) return { x: 0, y: 0, w: 0, h: 0 };
+    const [x0, y0] = this.view.toScreen([minX, minY]).map((q) => Math.max(0, Math.floor(q * this.dpr) - 1));
+    const [x1, y1] = this.view.toScreen([maxX, maxY]).map((q) => Math.ceil(q * this.dpr) + 1);
+    const r = { x: x0, y: y0, w: Math.min(W, x1) - x0, h: Math.min(H, y1) - y0 };
+    return r.w * r.h > 0.6 * W * H ? null : r;
   }
 
   draw() {

@@ -426,8 +426,91 @@ test('a 2,000-stroke drawing pans with no frame over 50 ms', async () => {
   assert.deepEqual([v.x, v.y], [odd ? dx : 0, odd ? dy : 0], 'panned by the drags');
   assert.ok(best.frames >= 20, `${best.frames} frames`);
   assert.ok(best.max <= 50, `a frame of ${best.max.toFixed(1)} ms in the best of ${runs.length} pans (median ${best.median.toFixed(1)} ms)`);
+  // An edit in the large drawing redraws only where it changed: pen-up to the shape on screen.
+  await drawStroke(page, sloppy('square', 500, 350, 160, { rand, wobble: 0.015 }));
+  const last = (await settled(page)).at(-1);
+  assert.equal(last.shape, 'square');
+  console.log(`# 2000 strokes: pen-up to shape on screen ${(await page.evaluate(() => window.app.lastLatencyMs)).toFixed(1)} ms`);
   assert.deepEqual(await page.evaluate(() => window.app.state.items[1234].points), before, 'the drawing\'s coordinates are as they were');
   await shot(page, 'big-panned');
+  noPageErrors(page);
+  await page.close();
+});
+
+// A pen through Chromium's own input pipeline (CDP Input.dispatchMouseEvent with pointerType
+// 'pen' and a force): Pointer Events with pointerType 'pen' and that pressure.
+async function penStroke(page, pts, force) {
+  const cdp = await page.context().newCDPSession(page);
+  const [ox, oy] = await canvasOrigin(page);
+  const ev = (type, p, i, extra = {}) => cdp.send('Input.dispatchMouseEvent', {
+    type, x: ox + p[0], y: oy + p[1], button: 'left', buttons: type === 'mouseReleased' ? 0 : 1, clickCount: 1,
+    pointerType: 'pen', force: force(i / (pts.length - 1)), ...extra,
+  });
+  await ev('mousePressed', pts[0], 0);
+  for (let i = 1; i < pts.length; i++) await ev('mouseMoved', pts[i], i);
+  await ev('mouseReleased', pts[pts.length - 1], pts.length - 1);
+  await cdp.detach();
+}
+
+test("a pen's pressure varies the ink width of a raw stroke, kept through a reload", async () => {
+  const page = await openApp(browser, server.url);
+  await page.keyboard.press('o'); // snap off: the stroke stays as drawn
+  await page.click('[data-action="width"][data-value="5"]');
+  const pts = Array.from({ length: 60 }, (_, i) => [200 + i * 10, 300 + 2 * Math.sin(i / 4)]);
+  await penStroke(page, pts, (u) => 0.05 + 0.95 * u);
+  const [it] = await settled(page);
+  assert.equal(it.kind, 'raw');
+  const pressures = it.points.map((p) => p[3]);
+  assert.ok(pressures.every(Number.isFinite), 'every point has a pressure');
+  assert.ok(pressures[0] < 0.2 && pressures[pressures.length - 1] > 0.9, `from ${pressures[0]} to ${pressures[pressures.length - 1]}`);
+  // Ink rows across the stroke near its light start and near its firm end.
+  const thickness = (x) => page.evaluate(([x]) => {
+    const c = document.getElementById('canvas');
+    const d = c.width / c.getBoundingClientRect().width;
+    const img = c.getContext('2d').getImageData(Math.round(x * d), Math.round(280 * d), 1, Math.round(40 * d)).data;
+    let n = 0;
+    for (let i = 0; i < img.length; i += 4) if (img[i] + img[i + 1] + img[i + 2] < 3 * 128) n++;
+    return n / d;
+  }, [x]);
+  await page.waitForTimeout(50);
+  const thin = await thickness(230), thick = await thickness(760);
+  assert.ok(thick > 2.5 * thin && thick > 6, `ink ${thin.toFixed(1)} px wide at the light start, ${thick.toFixed(1)} px at the firm end`);
+  await page.waitForFunction(() => (localStorage.getItem('gancnmp.scene.v1') || '').includes('"raw"'));
+  await page.reload();
+  await page.evaluate(() => window.app.ready);
+  assert.deepEqual((await items(page))[0].points, it.points, 'the pressure survives a reload');
+  noPageErrors(page);
+  await page.close();
+});
+
+test('two fingers pinch and pan about their midpoint (the first finger draws nothing); one finger draws', async () => {
+  const page = await openApp(browser, server.url);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+  const [ox, oy] = await canvasOrigin(page);
+  const touch = (type, pts) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: pts.map(([x, y], id) => ({ x: ox + x, y: oy + y, id })) });
+  await touch('touchStart', [[400, 300]]);
+  await touch('touchMove', [[402, 301]]);
+  await touch('touchStart', [[402, 301], [500, 300]]);
+  for (let k = 1; k <= 10; k++) await touch('touchMove', [[402 - 5 * k, 301 + 3 * k], [500 + 5 * k, 300 + 3 * k]]);
+  await touch('touchEnd', []);
+  await page.waitForTimeout(100);
+  const v = (await state(page)).view;
+  close(v.scale, 198 / 98, 0.05, 'the fingers twice as far apart: zoomed twice');
+  // The fingers' midpoint began on (451, 300.5) of the canvas at 100% and ended 30 px lower on
+  // screen: that point of the drawing went with it.
+  const mid = [451, 330.5];
+  close((mid[0] - v.x) / v.scale, 451, 2, 'x of the drawing under the fingers');
+  close((mid[1] - v.y) / v.scale, 300.5, 2, 'y of the drawing under the fingers');
+  assert.deepEqual(await items(page), [], 'the first finger\'s stroke was dropped');
+  await page.keyboard.press('0');
+  const stroke = sloppy('circle', 450, 320, 180, { rand });
+  await touch('touchStart', [stroke[0]]);
+  for (const p of stroke.slice(1)) await touch('touchMove', [p]);
+  await touch('touchEnd', []);
+  const list = await settled(page);
+  assert.deepEqual(list.map((i) => [i.kind, i.shape]), [['shape', 'circle']], 'one finger draws');
+  await cdp.detach();
   noPageErrors(page);
   await page.close();
 });
