@@ -22,7 +22,7 @@ constexpr int kStylePoints = 64;
 constexpr double kClosedGap = 0.2;
 // Drawings farther than this from their mean (root mean square, in units of the radius) are
 // too unlike each other to be one shape.
-constexpr double kMaxSpread = 0.6;
+constexpr double kMaxSpread = 0.8;
 // Douglas-Peucker tolerance, of the mean outline's size.
 constexpr double kSimplify = 0.01;
 // The fine-tuning pool: drawings of the taught shape made by the generator, drawings of each

@@ -11,6 +11,7 @@ add_executable(gancnmp
   cmd_measure.cpp
   cmd_report.cpp
   cmd_teach.cpp
+  cmd_fewshot.cpp
 )
 target_link_libraries(gancnmp PRIVATE gancnmp_core)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)

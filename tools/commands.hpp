@@ -21,6 +21,7 @@ int cmd_scaling(const Argv& args);   // cmd_scaling.cpp: cost vs observations, t
 int cmd_realeval(const Argv& args);  // cmd_realeval.cpp: the product's bars on all real drawings
 int cmd_teach(const Argv& args);     // cmd_teach.cpp: a shape of one's own from a few drawings
 int cmd_forget(const Argv& args);    // cmd_teach.cpp: a taught shape taken out again
+int cmd_fewshot(const Argv& args);   // cmd_fewshot.cpp: teaching measured on real gestures, beside $1
 
 
 }  // namespace gancnmp::cli

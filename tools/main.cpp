@@ -25,7 +25,8 @@ const char* kUsage =
     "  measure   every measure of docs/RESULTS.md for one model (JSON)\n"
     "  report    measure files and training logs -> Markdown tables and SVG figures\n"
     "  scaling   how inference and training cost grow with observations, targets, batch\n"
-    "  realeval  the product's bars on all real drawings (Quick, Draw!, unistroke gestures)\n";
+    "  realeval  the product's bars on all real drawings (Quick, Draw!, unistroke gestures)\n"
+    "  fewshot   gestures taught from 1, 3, 5, 10 drawings of one person, beside the $1 recogniser\n";
 
 }  // namespace
 
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (cmd == "report") return cmd_report(rest);
     if (cmd == "scaling") return cmd_scaling(rest);
     if (cmd == "realeval") return cmd_realeval(rest);
+    if (cmd == "fewshot") return cmd_fewshot(rest);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -28,6 +28,7 @@ struct RealSet {
   Expect expect = Expect::shape;
   std::string shape;  // Expect::shape: the name the result should have
   std::vector<Drawing> drawings;
+  std::vector<std::string> subjects;  // unistroke: who drew each drawing ("user01"...); Quick, Draw!: none
 };
 
 namespace real_sets_detail {
@@ -61,7 +62,7 @@ const std::vector<Spec> kUnistroke = {{"arrow", S, "arrow"},
                                       {"x", L, ""},
                                       {"zigzag", L, ""}};
 
-inline RealSet make_set(const char* collection, const Spec& s) { return {collection, s.label, s.expect, s.shape, {}}; }
+inline RealSet make_set(const char* collection, const Spec& s) { return {collection, s.label, s.expect, s.shape, {}, {}}; }
 
 }  // namespace real_sets_detail
 
@@ -108,6 +109,7 @@ inline std::vector<RealSet> read_real_sets(const std::string& quickdraw_dir, con
     while (it != sets.end() && it->label != label) ++it;
     if (it == sets.end()) throw std::runtime_error(where + ": unknown label '" + label + "'");
     it->drawings.push_back({st});
+    it->subjects.push_back(j.contains("subject") && j["subject"].is_string() ? j["subject"].get<std::string>() : "");
   }
   for (auto it = sets.begin() + static_cast<long>(first); it != sets.end(); ++it)
     if (it->drawings.empty()) throw std::runtime_error("no '" + it->label + "' gestures in " + unistroke_file);
