@@ -199,6 +199,14 @@ Frame turned_frame(Point2 centre, double y_sign, double turn, Point2 b, double h
   f.hx = hx, f.hy = hy, f.y_sign = y_sign, f.turn = turn;
   return f;
 }
+
+// Points kept y up relative to `centre` (as the framers keep a stroke) in a model frame.
+Polyline in_frame(const Polyline& relative, Point2 centre, double y_sign, const Frame& frame) {
+  Polyline out(relative.size());
+  for (std::size_t i = 0; i < relative.size(); ++i)
+    out[i] = to_model(frame, {centre.x + relative[i].x, centre.y + y_sign * relative[i].y});
+  return out;
+}
 }  // namespace
 
 ClosedFramer::ClosedFramer(const Polyline& line, bool y_down) {
@@ -240,14 +248,9 @@ CanonicalLoop ClosedFramer::at(double turn_deg, int M, bool coarse) const {
   return out;
 }
 
-Polyline ClosedFramer::points_in(const Frame& frame) const {
-  Polyline out(loop_.size());
-  for (std::size_t i = 0; i < loop_.size(); ++i) {
-    const Point2 user{centre_.x + loop_[i].x, centre_.y + y_sign_ * loop_[i].y};
-    out[i] = to_model(frame, user);
-  }
-  return out;
-}
+Polyline ClosedFramer::points_in(const Frame& frame) const { return in_frame(loop_, centre_, y_sign_, frame); }
+
+Polyline OpenFramer::points_in(const Frame& frame) const { return in_frame(path_, centre_, y_sign_, frame); }
 
 OpenFramer::OpenFramer(const Polyline& line, bool y_down) {
   y_sign_ = y_down ? -1 : 1;

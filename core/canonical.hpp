@@ -94,6 +94,8 @@ class OpenFramer {
   // ended, in degrees counter-clockwise as seen.
   double axis_deg() const { return axis_deg_; }
   double closure_gap() const { return closure_gap_; }
+  // The stroke itself (its 200 points along its length) in the frame of at(turn_deg).
+  Polyline points_in(const Frame& frame) const;
 
  private:
   Polyline path_;  // y up, relative to centre_

@@ -24,6 +24,7 @@
 #include "grouping.hpp"
 #include "model.hpp"
 #include "model_file.hpp"
+#include "open_fit.hpp"
 #include "pose.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"

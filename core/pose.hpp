@@ -41,6 +41,8 @@ class StrokePoser {
   CanonicalLoop frame(const ShapeSpec& shape, double turn_deg, int M) const;
   // A closed stroke's own points in a frame (ClosedFramer::points_in).
   Polyline closed_points_in(const Frame& frame) const { return closed_.points_in(frame); }
+  // An open stroke's own points in a frame (OpenFramer::points_in).
+  Polyline open_points_in(const Frame& frame) const { return open_.points_in(frame); }
   // The same pose at the turn snapped to the nearest multiple of the shape's snap_deg when
   // within kSnapTolerance of it (the loop, distance and score recomputed).
   Pose snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const;

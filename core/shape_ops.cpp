@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "canonical.hpp"
 #include "errors.hpp"
+#include "open_fit.hpp"
 #include "pose.hpp"
 
 namespace gancnmp {
@@ -65,6 +67,8 @@ void to_user(const Polyline& mu, const Polyline& sigma, Place place, double sx, 
 }
 
 // An angle in degrees into (-180, 180].
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
 double normal_deg(double deg) {
   deg = std::fmod(deg, 360.0);
   if (deg > 180) deg -= 360;
@@ -125,10 +129,11 @@ double confidence_from_fit(double fit_error, double closure_gap, bool closed_sha
   // the scale went from 0.13 to 0.14 with them.
   const double fit = std::exp(-std::pow(fit_error / 0.14, 2));
   // An open stroke (its ends far apart) is no closed shape: a zigzag, a letter; a closed one
-  // is no line or arrow. Open marks' fit is their worst stretch (0.5 at 7% of the length):
-  // keeps 92% of real lines, leaves 90% of braces and check marks as drawn.
+  // is no line or arrow. Open marks' fit is their bent outline's worst stretch (0.5 at 5% of
+  // the length): keeps 99% of real lines and most arrows, leaves braces, brackets, zigzags,
+  // carets, V's and check marks as drawn.
   if (!closed_shape) {
-    const double open_fit = std::exp(-std::pow(fit_error / 0.084, 2));
+    const double open_fit = std::exp(-std::pow(fit_error / 0.06, 2));
     return closure_gap < 0.45 ? open_fit * std::exp(-std::pow((0.45 - closure_gap) / 0.15, 2)) : open_fit;
   }
   const double open = closure_gap > 0.35 ? std::exp(-std::pow((closure_gap - 0.35) / 0.15, 2)) : 1.0;
@@ -217,19 +222,89 @@ double pointwise_distance(const Polyline& a, const Polyline& b) {
   return d / static_cast<double>(a.size());
 }
 
-// An open mark's clean path (its outline, from the reference pose's [-1, 1] into the model
-// frame's [-0.5, 0.5]) placed on the drawing, with the network's sigma at the nearest step of
+// An open mark's outline (from the reference pose's [-1, 1] into the model frame's
+// [-0.5, 0.5]) bent onto the stroke framed as `pose` frames it (open_fit.hpp).
+struct OpenChoice {
+  Pose pose;
+  OpenFit fit;
+  double error = 0;  // the fit's distance and asymmetry; 1 (the mark's length) when a mirror pair changed sides
+};
+
+constexpr double kMinSpread = 0.25;
+OpenChoice bend_open(const ShapeSpec& spec, const Pose& pose, const StrokePoser& poser) {
+  Polyline placed;
+  for (const Point2& p : spec.outlines[pose.outline]) placed.push_back({0.5 * p.x, 0.5 * p.y});
+  OpenChoice c{pose, fit_open_outline(placed, poser.open_points_in(pose.loop.frame)), 0};
+  // A lopsided head is still an arrow, but a check mark is not one with a barb folded onto its
+  // short arm and the other laid along its long one: asymmetry counts a quarter as much as
+  // distance, and a pair of barbs less than kMinSpread apart not at all (on the real gestures,
+  // arrows that fit spread 0.58 and more in 9 of 10, check marks that fit 0.17 and less).
+  c.error = c.fit.spread >= kMinSpread ? std::sqrt(c.fit.error * c.fit.error + c.fit.asymmetry * c.fit.asymmetry / 16) : 1.0;
+  return c;
+}
+
+// The open mark to give for a stroke whose best pose is `best`: of the decided shape, the
+// outline and the way round (an arrow's head at either end) that bend best onto the stroke;
+// another open shape only when it fits clearly better (kClearlyBetter times the error): a
+// line is an arrow with a vanishing head, and must stay a line.
+constexpr double kClearlyBetter = 0.7;
+OpenChoice best_open(const Model& model, const StrokePoser& poser, const std::vector<Pose>& poses, const Pose& best) {
+  const int M = model.config.timesteps;
+  OpenChoice chosen = bend_open(model.vocabulary.shapes[best.shape], best, poser);
+  for (const Pose& q : poses) {
+    const ShapeSpec& spec = model.vocabulary.shapes[q.shape];
+    if (spec.closed) continue;
+    for (const double turn : spec.symmetry == 1 ? std::vector<double>{q.turn_deg, q.turn_deg + 180}
+                                                : std::vector<double>{q.turn_deg}) {
+      Pose p = q;
+      p.turn_deg = turn;
+      p.loop = poser.frame(spec, turn, M);
+      OpenChoice c = bend_open(spec, p, poser);
+      const bool same_shape = q.shape == best.shape;
+      if (c.error < (same_shape ? 1.0 : kClearlyBetter) * chosen.error) chosen = std::move(c);
+    }
+  }
+  return chosen;
+}
+
+// An open mark's clean path (the bent outline made symmetric), its axis snapped as the
+// shape's turns snap, placed on the drawing, with the network's sigma at the nearest step of
 // its upper envelope.
-void open_to_user(const ShapeSpec& spec, int outline, const Polyline& sigma, const Frame& f, ShapeResult& r) {
+void open_to_user(const ShapeSpec& spec, const OpenChoice& c, const Polyline& sigma, ShapeResult& r) {
   const int M = static_cast<int>(sigma.size()), H = M / 2;
+  const Frame& f = c.pose.loop.frame;
+  // The model frame is the drawing turned by f.turn and scaled uniformly (2 hx user units to
+  // one), y up as seen: an angle in it plus f.turn is the angle as seen.
+  const Point2 from = c.fit.axis_from, to = c.fit.axis_to;
+  const double axis_len = std::max(distance(from, to), 1e-12);
+  const Point2 along{(to.x - from.x) / axis_len, (to.y - from.y) / axis_len};
+  const double angle = f.turn / kDegree + std::atan2(along.y, along.x) / kDegree;
+  const double nearest = spec.snap_deg > 0 ? spec.snap_deg * std::round(angle / spec.snap_deg) : angle;
+  const double final_deg = std::fabs(angle - nearest) <= kSnapTolerance ? nearest : angle;
+  // Rebuilt about the axis's middle along the final direction as seen; exact on the axes, so
+  // that a line snapped horizontal has both ends at exactly the same height.
+  const double quarter = final_deg / 90;
+  Point2 dir{std::cos(final_deg * kDegree), std::sin(final_deg * kDegree)};
+  if (quarter == std::round(quarter)) {
+    const int q = ((static_cast<int>(std::lround(quarter)) % 4) + 4) % 4;
+    dir = Point2{q == 0 ? 1.0 : q == 2 ? -1.0 : 0.0, q == 1 ? 1.0 : q == 3 ? -1.0 : 0.0};
+  }
+  const Point2 mid{0.5 * (from.x + to.x), 0.5 * (from.y + to.y)};
+  const Point2 centre = from_model(f, mid);
+  const double scale = 2 * f.hx;
   r.points.clear();
   r.sigma.clear();
-  for (const Point2& p : spec.outlines[outline]) {
-    const Point2 uv{0.5 * p.x, 0.5 * p.y};
-    r.points.push_back(from_model(f, uv));
-    const int k = std::clamp(static_cast<int>(std::lround((uv.x + 0.5) * (H - 1))), 0, H - 1);
+  for (const Point2& p : c.fit.clean) {
+    const double a = (p.x - mid.x) * along.x + (p.y - mid.y) * along.y;
+    double b = -(p.x - mid.x) * along.y + (p.y - mid.y) * along.x;
+    if (std::fabs(b) < 1e-9 * axis_len) b = 0;  // on the axis
+    const Point2 seen{scale * (a * dir.x - b * dir.y), scale * (a * dir.y + b * dir.x)};
+    r.points.push_back({centre.x + seen.x, centre.y + f.y_sign * seen.y});
+    const int k = std::clamp(static_cast<int>(std::lround((p.x + 0.5) * (H - 1))), 0, H - 1);
     r.sigma.push_back({2 * f.hx * sigma[k].x, 2 * f.hy * sigma[k].y});
   }
+  r.angle_deg = normal_deg(final_deg);
+  r.fit_error = c.error;
 }
 
 // The largest mean distance between two loops over any stretch of 7 timesteps (wrapping).
@@ -303,6 +378,14 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   const StrokePoser poser(line, o.y_down);
   const std::vector<Pose> poses = poser.fit(model.vocabulary, model.targets, model.config.timesteps);
   Choice c = choose(model, poser, poses);
+  std::optional<OpenChoice> open;
+  if (o.decisive && !model.vocabulary.shapes[c.pose.shape].closed) {
+    open = best_open(model, poser, poses, c.pose);
+    if (open->pose.shape != c.pose.shape || open->pose.turn_deg != c.pose.turn_deg) {  // the network's sigma there
+      c.pose = open->pose;
+      decode(model, model_times(model.config.timesteps), c.pose.loop.points, c.mu, c.sigma);
+    }
+  }
   const Pose& p = c.pose;
   const ShapeSpec& spec = model.vocabulary.shapes[p.shape];
   // The network's output for a stroke between two shapes is a blend of them (a rounded
@@ -346,16 +429,18 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
       }
     }
   } else if (o.decisive) {
-    open_to_user(spec, p.outline, c.sigma, p.loop.frame, r);
+    open_to_user(spec, *open, c.sigma, r);
   } else {
     to_user(mu, c.sigma, [&](Point2 q) { return from_model(p.loop.frame, q); }, 2 * p.loop.frame.hx,
             2 * p.loop.frame.hy, 0, false, r);
   }
   // Closed outlines are judged by their mean distance to the result; open marks by their worst
   // stretch (a line with one kink, a check mark's short arm, a brace's point are no line).
-  r.fit_error = spec.closed ? std::max(windowed_curve_distance(p.loop.points, mu, kFitWindow),
-                                       windowed_curve_distance(mu, p.loop.points, kFitWindow))
-                            : worst_stretch(p.loop.points, mu);
+  if (spec.closed)
+    r.fit_error = std::max(windowed_curve_distance(p.loop.points, mu, kFitWindow),
+                           windowed_curve_distance(mu, p.loop.points, kFitWindow));
+  else if (!o.decisive)
+    r.fit_error = worst_stretch(p.loop.points, mu);
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
                      : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);

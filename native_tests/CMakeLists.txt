@@ -7,6 +7,7 @@ add_executable(gancnmp_tests
   geometry_test.cpp
   vocabulary_test.cpp
   pose_test.cpp
+  open_fit_test.cpp
   model_file_test.cpp
   bad_input_test.cpp
   grouping_test.cpp

@@ -93,7 +93,8 @@ inline std::vector<float> stroke_latent(const Model& model, const Stroke& stroke
 
 // The clean shape `shape` of a vocabulary at a stroke's place, size and turn: its best-fitting
 // clean outline in its canonical frame, at the turn that fits the stroke best (not snapped),
-// mapped back into the stroke's frame (after overshoot and hooks are trimmed).
+// mapped back into the stroke's frame (after overshoot and hooks are trimmed); an open mark's
+// outline bent onto the stroke as auto-correct bends it (an arrow's head where it was drawn).
 inline Polyline ideal_at_stroke(const Vocabulary& vocabulary, const Polyline& stroke, int shape, bool y_down) {
   const Targets targets = canonical_targets(vocabulary, 100);
   const StrokePoser poser(stroke, y_down);
@@ -104,8 +105,12 @@ inline Polyline ideal_at_stroke(const Vocabulary& vocabulary, const Polyline& st
       Polyline out;
       if (spec.closed)
         for (const Point2& q : canonical_target(spec, p.outline, 400)) out.push_back(from_model(p.loop.frame, q));
-      else
-        for (const Point2& q : clean_outline(spec, p.outline, 400)) out.push_back(from_model(p.loop.frame, {q.x / 2, q.y / 2}));
+      else {  // bent onto the stroke and made symmetric, as auto-correct does (open_fit.hpp), not snapped
+        Polyline placed;
+        for (const Point2& q : spec.outlines[p.outline]) placed.push_back({q.x / 2, q.y / 2});
+        for (const Point2& q : resample_open(fit_open_outline(placed, poser.open_points_in(p.loop.frame)).clean, 400))
+          out.push_back(from_model(p.loop.frame, q));
+      }
       return out;
     }
   return {};

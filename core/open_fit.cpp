@@ -1,0 +1,205 @@
+#include "open_fit.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace gancnmp {
+
+namespace {
+// The stroke and the path are compared at kSamples points each; the error is the worst mean
+// over kWindow neighbouring samples (about a tenth of either: a missing barb, a hook, a
+// brace's point show there, one stray sample does not).
+constexpr int kSamples = 64, kWindow = 7, kSamplesPerSegment = 8, kIterations = 8;
+// Each vertex is also held where it was with this weight (against the unit weight of all the
+// stroke's and all the path's matches): it keeps a vertex no match reaches in place.
+constexpr double kHold = 0.02;
+
+struct Nearest {
+  Point2 point;
+  int segment = 0;
+  double s = 0;  // along the segment, 0..1
+};
+
+Nearest nearest_on(const Polyline& line, Point2 p) {
+  Nearest best;
+  double best_d2 = INFINITY;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Point2 a = line[i], b = line[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const double s = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    const Point2 q{a.x + s * dx, a.y + s * dy};
+    const double d2 = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
+    if (d2 < best_d2) best_d2 = d2, best = {q, static_cast<int>(i), s};
+  }
+  return best;
+}
+
+double worst_window(const std::vector<double>& d) {
+  const int n = static_cast<int>(d.size()), w = std::min(kWindow, n);
+  double sum = 0, worst = 0;
+  for (int i = 0; i < n; ++i) {
+    sum += d[i];
+    if (i >= w) sum -= d[i - w];
+    if (i >= w - 1) worst = std::max(worst, sum / w);
+  }
+  return worst;
+}
+
+Point2 lerp(Point2 a, Point2 b, double s) { return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)}; }
+
+// The path through the vertices in the outline's order.
+Polyline path_of(const Polyline& vertices, const std::vector<int>& order) {
+  Polyline p;
+  for (int k : order) p.push_back(vertices[k]);
+  return p;
+}
+
+// Where a stroke turns sharply (more than kCornerDeg over kCornerReach samples either side, the
+// sharpest of its neighbourhood) and its two ends: where an outline's vertices were drawn.
+constexpr double kCornerDeg = 45;
+constexpr int kCornerReach = 2;
+Polyline corners_of(const Polyline& stroke) {
+  const int n = static_cast<int>(stroke.size());
+  std::vector<double> turn(n, 0);
+  for (int i = kCornerReach; i + kCornerReach < n; ++i) {
+    const Point2 a = stroke[i - kCornerReach], b = stroke[i], c = stroke[i + kCornerReach];
+    const double t1 = std::atan2(b.y - a.y, b.x - a.x), t2 = std::atan2(c.y - b.y, c.x - b.x);
+    turn[i] = std::fabs(std::remainder(t2 - t1, 2 * 3.14159265358979323846)) * 180 / 3.14159265358979323846;
+  }
+  Polyline out{stroke.front(), stroke.back()};
+  for (int i = kCornerReach; i + kCornerReach < n; ++i) {
+    if (turn[i] < kCornerDeg) continue;
+    bool sharpest = true;
+    for (int k = std::max(0, i - 3); k <= std::min(n - 1, i + 3); ++k)
+      if (turn[k] > turn[i] || (turn[k] == turn[i] && k < i)) sharpest = false;
+    if (sharpest) out.push_back(stroke[i]);
+  }
+  return out;
+}
+
+// Each vertex starts at the nearest corner of the stroke (nearest pairs first, each corner
+// once, none farther than kCornerSnap): a least-squares fit from the outline as placed
+// can settle on a barb laid along the shaft, one started where the barb was drawn does not.
+constexpr double kCornerSnap = 0.3;
+void start_at_corners(Polyline& vertices, const Polyline& corners) {
+  std::vector<char> vertex_done(vertices.size(), 0), corner_done(corners.size(), 0);
+  for (std::size_t round = 0; round < vertices.size(); ++round) {
+    double best = kCornerSnap;
+    int bv = -1, bc = -1;
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+      for (std::size_t c = 0; c < corners.size(); ++c)
+        if (!vertex_done[v] && !corner_done[c] && distance(vertices[v], corners[c]) < best)
+          best = distance(vertices[v], corners[c]), bv = static_cast<int>(v), bc = static_cast<int>(c);
+    if (bv < 0) return;
+    vertices[bv] = corners[bc], vertex_done[bv] = 1, corner_done[bc] = 1;
+  }
+}
+
+// Both ways: the stroke's distance to the path, the path's distance to the stroke.
+double fit_error(const Polyline& path, const Polyline& stroke) {
+  std::vector<double> to_path, to_stroke;
+  for (const Point2& q : stroke) to_path.push_back(distance(q, nearest_on(path, q).point));
+  for (const Point2& q : resample_open(path, kSamples)) to_stroke.push_back(distance(q, nearest_on(stroke, q).point));
+  return std::max(worst_window(to_path), worst_window(to_stroke));
+}
+}  // namespace
+
+std::vector<int> mirror_pairs(const Polyline& vertices) {
+  const double size = std::max(extent(vertices), 1e-12);
+  std::vector<int> mirror(vertices.size(), -1);
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    for (std::size_t m = 0; m < vertices.size(); ++m)
+      if (distance(vertices[m], {vertices[k].x, -vertices[k].y}) < 1e-6 * size) mirror[k] = static_cast<int>(m);
+    if (mirror[k] < 0) return std::vector<int>(vertices.size(), -1);
+  }
+  return mirror;
+}
+
+OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke) {
+  const Polyline stroke = resample_open(raw_stroke, kSamples);
+  // The distinct vertices (an arrow's tip appears twice in its outline: one vertex).
+  Polyline vertices;
+  std::vector<int> order;
+  for (const Point2& p : outline) {
+    int k = 0;
+    while (k < static_cast<int>(vertices.size()) && distance(vertices[k], p) > 1e-9) ++k;
+    if (k == static_cast<int>(vertices.size())) vertices.push_back(p);
+    order.push_back(k);
+  }
+  const int n = static_cast<int>(vertices.size());
+  const std::vector<int> mirror = mirror_pairs(vertices);  // before the vertices move
+
+  OpenFit fit;
+  if (n <= kMaxBentVertices && outline.size() >= 2) {
+    start_at_corners(vertices, corners_of(stroke));
+    for (int it = 0; it < kIterations; ++it) {
+      const Polyline path = path_of(vertices, order);
+      // Each match says: the point at s along segment (a, b) should be at `target`.
+      Eigen::MatrixXd A = kHold * Eigen::MatrixXd::Identity(n, n);
+      Eigen::MatrixXd rhs(n, 2);
+      for (int k = 0; k < n; ++k) rhs(k, 0) = kHold * vertices[k].x, rhs(k, 1) = kHold * vertices[k].y;
+      auto add = [&](int segment, double s, Point2 target, double w) {
+        const int a = order[segment], b = order[segment + 1];
+        const double ca = 1 - s, cb = s;
+        A(a, a) += w * ca * ca, A(b, b) += w * cb * cb, A(a, b) += w * ca * cb, A(b, a) += w * ca * cb;
+        rhs(a, 0) += w * ca * target.x, rhs(a, 1) += w * ca * target.y;
+        rhs(b, 0) += w * cb * target.x, rhs(b, 1) += w * cb * target.y;
+      };
+      for (const Point2& q : stroke) {
+        const Nearest m = nearest_on(path, q);
+        add(m.segment, m.s, q, 1.0 / stroke.size());
+      }
+      const int segments = static_cast<int>(path.size()) - 1;
+      for (int e = 0; e < segments; ++e)
+        for (int i = 0; i < kSamplesPerSegment; ++i) {
+          const double s = (i + 0.5) / kSamplesPerSegment;
+          add(e, s, nearest_on(stroke, lerp(path[e], path[e + 1], s)).point, 1.0 / (segments * kSamplesPerSegment));
+        }
+      const Eigen::MatrixXd X = A.ldlt().solve(rhs);
+      if (!X.allFinite()) break;
+      for (int k = 0; k < n; ++k) vertices[k] = {X(k, 0), X(k, 1)};
+    }
+  }
+  fit.bent = path_of(vertices, order);
+  fit.error = fit_error(fit.bent, stroke);
+
+  // Symmetric as the outline: its axis runs through the vertices that are their own mirror
+  // image (an arrow's tail and tip); each other vertex and its partner are averaged across it.
+  Polyline clean = vertices;
+  std::vector<int> on_axis;
+  for (int k = 0; k < n; ++k)
+    if (mirror[k] == k) on_axis.push_back(k);
+  if (on_axis.size() >= 2) {
+    const Point2 a = vertices[on_axis.front()], b = vertices[on_axis.back()];
+    const double len = distance(a, b);
+    if (len > 0) {
+      const Point2 dir{(b.x - a.x) / len, (b.y - a.y) / len};
+      auto reflect = [&](Point2 p) {
+        const double along = (p.x - a.x) * dir.x + (p.y - a.y) * dir.y;
+        const Point2 foot{a.x + along * dir.x, a.y + along * dir.y};
+        return Point2{2 * foot.x - p.x, 2 * foot.y - p.y};
+      };
+      for (int k = 0; k < n; ++k) {
+        if (mirror[k] == k) {
+          const Point2 r = reflect(vertices[k]);
+          clean[k] = lerp(vertices[k], r, 0.5);  // onto the axis
+        } else if (mirror[k] > k) {
+          const Point2 p = vertices[k], q = vertices[mirror[k]];
+          const double side_p = (p.x - a.x) * dir.y - (p.y - a.y) * dir.x, side_q = (q.x - a.x) * dir.y - (q.y - a.y) * dir.x;
+          const double mean_side = 0.5 * (std::fabs(side_p) + std::fabs(side_q));
+          fit.spread = side_p * side_q < 0 ? std::min(fit.spread, std::min(std::fabs(side_p), std::fabs(side_q)) / mean_side) : 0.0;
+          const Point2 mean = lerp(vertices[k], reflect(vertices[mirror[k]]), 0.5);
+          clean[k] = mean, clean[mirror[k]] = reflect(mean);
+        }
+      }
+    }
+  }
+  fit.clean = path_of(clean, order);
+  for (int k = 0; k < n; ++k) fit.asymmetry = std::max(fit.asymmetry, distance(clean[k], vertices[k]));
+  fit.axis_from = on_axis.size() >= 2 ? clean[on_axis.front()] : fit.clean.front();
+  fit.axis_to = on_axis.size() >= 2 ? clean[on_axis.back()] : fit.clean.back();
+  return fit;
+}
+
+}  // namespace gancnmp
