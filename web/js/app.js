@@ -19,8 +19,8 @@ import { attachPointer, attachToolbar, attachKeys, SHORTCUTS } from './input.js'
 import * as store from './storage.js';
 import { blend, blendOpen, concatStrokes, pathLength, bbox } from './geometry.js';
 import { View } from './view.js';
-import { SelectTool, Eraser } from './tools.js';
-import { PALETTE, WIDTHS, DEFAULT_WIDTH, handles as selectionHandles } from './edit.js';
+import { SelectTool, Eraser, CLICK_TOL_PX, ERASER_PX } from './tools.js';
+import { PALETTE, WIDTHS, DEFAULT_WIDTH, handles as selectionHandles, handleAt, hitTest } from './edit.js';
 import { toExcalidraw, EXCALIDRAW_MIME } from './excalidraw.js';
 
 const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
@@ -63,6 +63,7 @@ const styleOf = (it) => ({ ...(it && it.color ? { color: it.color } : {}), ...(i
 
 const ui = {
   tool: 'pen',      // 'pen' | 'select' | 'eraser'
+  pointer: null,    // where the pointer is (world), for the eraser's ring
   current: null,    // points of the stroke being drawn
   group: null,      // { ids: [item ids], timer } open strokes that may still become one shape
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
@@ -348,6 +349,15 @@ function strokeEnded(points, { heldStill, upTime }) {
   armGroupTimer();
 }
 
+const CURSORS = { corner: ['nwse-resize', 'nesw-resize'], rotate: 'grab', end: 'crosshair', inside: 'move' };
+function cursorFor(p) {
+  const sel = select.items;
+  const grab = sel.length ? handleAt(selectionHandles(sel, view.scale), p, view.scale) : null;
+  if (grab && grab.type === 'corner') return CURSORS.corner[grab.index % 2];
+  if (grab) return CURSORS[grab.type];
+  return hitTest(drawing.items, p, CLICK_TOL_PX / view.scale) ? 'pointer' : '';
+}
+
 // The select and eraser tools: a gesture is one edit, committed (one undo step) at its end.
 const toolGesture = {
   begin(p, { shiftKey }) {
@@ -360,6 +370,7 @@ const toolGesture = {
   },
   move(points, { shiftKey }) {
     const p = points[points.length - 1];
+    ui.pointer = p;
     if (ui.tool === 'select') select.drag(p, { shift: shiftKey });
     else eraser.drag(p);
     renderer.request();
@@ -417,6 +428,13 @@ const pointer = attachPointer(canvas, {
     if (ui.group) armGroupTimer();
     renderer.request();
   },
+  // The cursor says what a press would grab; the eraser shows its reach.
+  hover(p) {
+    ui.pointer = p;
+    if (ui.tool === 'select' && p) canvas.style.cursor = cursorFor(p);
+    else if (canvas.style.cursor) canvas.style.cursor = '';
+    if (ui.tool === 'eraser') renderer.request();
+  },
   holdChanged(armed) {
     if (settings.snap !== 'hold') return;
     ui.holdArmed = armed;
@@ -465,6 +483,7 @@ function setTool(name) {
   }
   ui.tool = name;
   canvas.dataset.tool = name;
+  canvas.style.cursor = '';
   syncControls();
   renderer.request();
 }
@@ -748,6 +767,7 @@ renderer.scene = () => ({
   ...selectionScene(),
   ...(ui.tool === 'eraser' && eraser.erased ? { hidden: eraser.erased } : {}),
   pen: { color: settings.color, width: settings.width },
+  eraser: ui.tool === 'eraser' && ui.pointer ? { at: ui.pointer, r: ERASER_PX / view.scale } : null,
   items: drawing.items,
   showSigma: settings.sigma,
   faint: ui.faint && drawing.get(ui.faint.id) ? ui.faint.strokes : null,

@@ -55,20 +55,26 @@ export function itemBounds(it) {
 export function itemFrame(it) {
   let f = frameCache.get(it);
   if (!f) {
-    const angle = Number.isFinite(it.angleDeg) ? it.angleDeg : 0;
-    let minU = Infinity, minV = Infinity, maxU = -Infinity, maxV = -Infinity;
-    for (const p of it.points) {
-      const [u, v] = turn(p, -angle);
-      if (u < minU) minU = u;
-      if (u > maxU) maxU = u;
-      if (v < minV) minV = v;
-      if (v > maxV) maxV = v;
-    }
-    const [cx, cy] = turn([(minU + maxU) / 2, (minV + maxV) / 2], angle);
-    f = { cx, cy, hw: (maxU - minU) / 2, hh: (maxV - minV) / 2, angle };
+    f = frameAt(it, Number.isFinite(it.angleDeg) ? it.angleDeg : 0);
+    // A circle has no turn of its own (the engine's is any): its box stays upright until a
+    // resize has made it an ellipse, whose axes its angleDeg then follows.
+    if (f.angle && it.shape === 'circle' && Math.abs(f.hw - f.hh) < 0.02 * Math.max(f.hw, f.hh)) f = frameAt(it, 0);
     frameCache.set(it, f);
   }
   return f;
+}
+
+function frameAt(it, angle) {
+  let minU = Infinity, minV = Infinity, maxU = -Infinity, maxV = -Infinity;
+  for (const p of it.points) {
+    const [u, v] = turn(p, -angle);
+    if (u < minU) minU = u;
+    if (u > maxU) maxU = u;
+    if (v < minV) minV = v;
+    if (v > maxV) maxV = v;
+  }
+  const [cx, cy] = turn([(minU + maxU) / 2, (minV + maxV) / 2], angle);
+  return { cx, cy, hw: (maxU - minU) / 2, hh: (maxV - minV) / 2, angle };
 }
 
 // The frame of a selection: one item's own frame, or the upright box around several.
@@ -214,12 +220,14 @@ export function rotateItem(it, centre, deg) {
 }
 
 // Scaled by sx, sy along the axes of frame f, about the point `anchor` (local to f).
+// The item's angleDeg becomes its own frame's turn, so that its frame afterwards is the box it
+// was stretched along.
 export function scaleInFrame(it, f, sx, sy, anchor = [0, 0]) {
   const fn = (p) => {
     const q = toLocal(f, p);
     return fromLocal(f, [anchor[0] + (q[0] - anchor[0]) * sx, anchor[1] + (q[1] - anchor[1]) * sy]);
   };
-  return mapItem(it, fn, {}, false);
+  return mapItem(it, fn, { angleDeg: itemFrame(it).angle }, false);
 }
 
 // Whether two turns share their axes (a multiple of 90 degrees apart).

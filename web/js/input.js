@@ -11,7 +11,8 @@ const MIN_STEP = 0.75;          // CSS px; closer samples add nothing but noise
 // pointer, the wheel pans. Points given to the handlers are world coordinates (view.toWorld);
 // a pen's points carry its pressure as a fourth value.
 // handlers: { begin(point, { pointerType, shiftKey }) -> bool, move(points, { shiftKey }),
-//             end(points, { heldStill, upTime, shiftKey }), cancel(), holdChanged(armed) }
+//             end(points, { heldStill, upTime, shiftKey }), cancel(), holdChanged(armed),
+//             hover(point): the pointer moving with no button down }
 export function attachPointer(canvas, handlers, view) {
   let active = null; // { id, type, points, t0, anchor, last, holdTimer, held }
   let penSeen = false;
@@ -126,6 +127,10 @@ export function attachPointer(canvas, handlers, view) {
       pan.last = sp;
       return;
     }
+    if (!active && !pan && e.pointerType !== 'touch') {
+      handlers.hover && handlers.hover(view.toWorld(screen(e)));
+      return;
+    }
     if (!active || e.pointerId !== active.id) return;
     e.preventDefault();
     // Coalesced events carry the samples the browser merged into this frame: without them
@@ -158,6 +163,7 @@ export function attachPointer(canvas, handlers, view) {
     finish();
     handlers.cancel();
   });
+  canvas.addEventListener('pointerleave', () => handlers.hover && handlers.hover(null));
   // Long-press menus and selection would fight with drawing on touch screens.
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
 

@@ -390,6 +390,13 @@ export class Renderer {
         ctx.stroke();
       }
     }
+    if (s.eraser) {
+      ctx.beginPath();
+      ctx.arc(s.eraser.at[0], s.eraser.at[1], s.eraser.r, 0, Math.PI * 2);
+      ctx.strokeStyle = c.faint;
+      ctx.lineWidth = 1.5 / v.scale;
+      ctx.stroke();
+    }
     // Overlays in screen coordinates: the selection's box and handles, the rubber band.
     ctx.setTransform(d, 0, 0, d, 0, 0);
     if (s.handles) drawHandles(ctx, s.handles, v, c);

@@ -91,6 +91,14 @@ test('resize: a circle becomes an ellipse; in a selection a turned item keeps it
   const [e] = E.resizeItems([c], E.itemFrame(c), 2, 0.5, [0, 0]);
   for (const p of e.points) assert.ok(near((p[0] / 100) ** 2 + (p[1] / 25) ** 2, 1, 1e-9));
   assert.equal(e.shape, 'circle');
+  // The engine gives a circle some turn: its box is upright all the same, and once stretched
+  // its angleDeg is the turn of the axes it was stretched along.
+  const spun = { ...circle(2, 0, 0, 50), angleDeg: 27.5 };
+  assert.equal(E.itemFrame(spun).angle, 0);
+  const [e2] = E.resizeItems([spun], E.itemFrame(spun), 2, 1, [0, 0]);
+  assert.deepEqual([e2.angleDeg, E.itemFrame(e2).hw, E.itemFrame(e2).hh].map(Math.round), [0, 100, 50]);
+  const r2 = E.rotateItem(e2, [0, 0], 30);
+  assert.deepEqual([r2.angleDeg, E.itemFrame(r2).hw, E.itemFrame(r2).hh].map(Math.round), [30, 100, 50], 'a turned ellipse keeps its axes');
   // Two items, one turned 45 degrees: the selection (upright) is stretched 2x across.
   const items = [square(1, 0, 0, 20, 45), square(2, 100, 0, 20)];
   const f = E.selectionFrame(items);
