@@ -1,5 +1,6 @@
 #include "adapters.hpp"
 
+#include <cmath>
 #include <exception>
 #include <string>
 #include <utility>
@@ -171,6 +172,7 @@ val WasmModel::vocabulary() const {
       o.set("outline", outline);
       o.set("symmetry", s.symmetry);
       o.set("turns", s.turns);
+      o.set("taught", s.taught);
       shapes.set(i, o);
     }
     return shapes;
@@ -200,6 +202,60 @@ val WasmModel::observations(const val& flat, bool y_down) {
     o.set("turnDeg", p.turn_deg);
     o.set("obs", val(emscripten::typed_memory_view(obs_.size(), obs_.data())));
     return o;
+  });
+}
+
+val WasmModel::teach(const std::string& name, const val& flat, const val& counts, const val& strokes_per_drawing,
+                     double seed, double steps, const val& progress, bool y_down) {
+  return guarded([&] {
+    const Model& current = model();
+    const std::vector<Stroke> strokes = strokes_from_js(flat, counts);
+    const std::vector<int> per = emscripten::convertJSArrayToNumberVector<int>(strokes_per_drawing);
+    std::vector<Drawing> drawings;
+    std::size_t next = 0;
+    for (int n : per) {
+      if (n < 0 || next + static_cast<std::size_t>(n) > strokes.size())
+        throw InputError("the drawings' stroke counts do not match the strokes");
+      drawings.emplace_back(strokes.begin() + static_cast<long>(next), strokes.begin() + static_cast<long>(next + n));
+      next += static_cast<std::size_t>(n);
+    }
+    if (next != strokes.size()) throw InputError("the drawings' stroke counts do not match the strokes");
+    if (!(seed >= 0 && seed <= 9007199254740991.0) || seed != std::floor(seed))
+      throw InputError("seed must be a whole number from 0 to 2^53 - 1");
+    if (!(steps >= 0 && steps <= 1e6) || steps != std::floor(steps))
+      throw InputError("steps must be a whole number from 0 to 1000000");
+    TeachOptions o;
+    o.seed = static_cast<std::uint64_t>(seed);
+    o.steps = static_cast<long long>(steps);
+    o.y_down = y_down;
+    if (progress.typeOf().as<std::string>() == "function")
+      o.progress = [&](const TeachProgress& p) {
+        return progress(static_cast<double>(p.step), static_cast<double>(p.steps), p.losses.rec).as<bool>();
+      };
+    Model taught = gancnmp::teach(current, name, drawings, o);
+    model_ = std::move(taught);
+    const ShapeSpec& s = model_.vocabulary.shapes[model_.vocabulary.find(name)];
+    val r = val::object();
+    r.set("name", s.name);
+    r.set("closed", s.closed);
+    r.set("symmetry", s.symmetry);
+    r.set("drawings", static_cast<int>(s.drawn.size()));
+    return r;
+  });
+}
+
+val WasmModel::forget(const std::string& name) {
+  return guarded([&] {
+    model_ = gancnmp::forget(model(), name);
+    return val::null();
+  });
+}
+
+val WasmModel::to_json() const {
+  return guarded([&] {
+    val r = val::object();
+    r.set("json", model_to_json(model()));
+    return r;
   });
 }
 

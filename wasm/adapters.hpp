@@ -50,7 +50,7 @@ class WasmModel {
   emscripten::val latent(const emscripten::val& flat, bool y_down);
   // The shapes the loaded model knows, in its order (a version 1 file: the paper's four):
   // [{name, closed, outline: [[x, y], ...] (its first clean outline, y up, reference pose),
-  //   symmetry, turns}, ...] or {error}.
+  //   symmetry, turns, taught}, ...] or {error}.
   emscripten::val vocabulary() const;
 
   // Diagnostics for benchmarks and cross-checks (web/bench/): the two halves of correct().
@@ -63,6 +63,20 @@ class WasmModel {
   //                 {mu: Float64Array view [x0, y0, ...], sigma: ...} in the model frame.
   emscripten::val observations(const emscripten::val& flat, bool y_down);
   emscripten::val decode(const emscripten::val& obs_flat);
+
+  // Teaching (core/teach.hpp): the loaded model learns the shape `name` from drawings, all
+  // their points in one flat array, `counts` points per stroke and `strokes_per_drawing`
+  // strokes per drawing, and becomes the taught model. `progress`: a JS function (step, steps,
+  // rec) called every 50 fine-tuning steps and after the last, returning true to go on (false
+  // cancels), or undefined. Returns {name, closed, symmetry, drawings} or {error} (and the
+  // model is unchanged).
+  emscripten::val teach(const std::string& name, const emscripten::val& flat, const emscripten::val& counts,
+                        const emscripten::val& strokes_per_drawing, double seed, double steps,
+                        const emscripten::val& progress, bool y_down);
+  // The model without its taught shape `name`: null or {error}.
+  emscripten::val forget(const std::string& name);
+  // The loaded model as a model file (JSON text, taught shapes and all): {json} or {error}.
+  emscripten::val to_json() const;
 
  private:
   const Model& model() const;  // throws Error if no model is loaded

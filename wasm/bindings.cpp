@@ -19,7 +19,10 @@ EMSCRIPTEN_BINDINGS(gancnmp) {
       .function("latent", &WasmModel::latent)
       .function("vocabulary", &WasmModel::vocabulary)
       .function("observations", &WasmModel::observations)  // diagnostics (web/bench/)
-      .function("decode", &WasmModel::decode);
+      .function("decode", &WasmModel::decode)
+      .function("teach", &WasmModel::teach)
+      .function("forget", &WasmModel::forget)
+      .function("toJson", &WasmModel::to_json);
 
   function("continuesGroup", &gancnmp::wasm::continues_group);
   function("groupIsClosed", &gancnmp::wasm::group_is_closed);

@@ -14,8 +14,11 @@
 //   //   screen, in (-180, 180]; a line's or arrow's direction from east.
 //   model.complete(stroke); model.correctGroup([stroke, ...]); model.completeGroup([...]);
 //   model.latent(stroke) -> Float32Array;  model.info -> the file's architecture/training
-//   model.vocabulary() -> [{ name, closed, outline: [[x, y], ...], symmetry, turns }, ...]:
+//   model.vocabulary() -> [{ name, closed, outline: [[x, y], ...], symmetry, turns, taught }, ...]:
 //     the shapes of the loaded model (its first clean outline, y up, about [-1, 1]^2)
+//   model.teach(name, drawings, { seed, steps, onProgress }) -> { name, closed, symmetry, drawings }:
+//     the model learns a shape of one's own (drawings: [[stroke, ...], ...], one array of strokes
+//     each); model.forget(name); model.toJSON() -> the model file's text, taught shapes and all
 //   model.observations(stroke) / model.decode(obs): diagnostics, the halves of correct()
 //   engine.continuesGroup(groupStrokes, stroke) -> bool;  engine.groupIsClosed(strokes) -> bool
 //   model.dispose()
@@ -135,7 +138,7 @@ function modelInfo(text) {
   return Object.freeze(info);
 }
 
-// The vocabulary as plain frozen data (it never changes for a loaded model).
+// The vocabulary as plain frozen data (it changes only by teach() and forget()).
 function frozenVocabulary(list) {
   return Object.freeze(list.map((s) => Object.freeze({
     name: s.name,
@@ -143,6 +146,7 @@ function frozenVocabulary(list) {
     outline: Object.freeze(s.outline.map((p) => Object.freeze([p[0], p[1]]))),
     symmetry: s.symmetry,
     turns: s.turns,
+    taught: s.taught,
   })));
 }
 
@@ -192,7 +196,7 @@ class Model {
 
   // The shapes this model knows, in the file's order: [{ name, closed, outline: [[x, y], ...],
   // symmetry, turns }] (outline: the first clean form, y up, reference pose, about [-1, 1]^2;
-  // closed ones are loops, open ones paths from tail to head along +x). Frozen; read once.
+  // closed ones are loops, open ones paths from tail to head along +x). Frozen; read again after teach() or forget().
   vocabulary() {
     const native = this.#handle();
     if (!this.#vocabulary) this.#vocabulary = frozenVocabulary(unwrap(native.vocabulary()));
@@ -221,6 +225,46 @@ class Model {
     const o = obs instanceof Float64Array ? obs : Float64Array.from(obs);
     const r = unwrap(this.#handle().decode(o));
     return { mu: r.mu.slice(), sigma: r.sigma.slice() };
+  }
+
+  // Teaching (core/teach.hpp): this model learns a shape of one's own from a few drawings of
+  // it (1 to 32; 3 to 10 is best), then corrects, completes and rejects it like the others; a
+  // name taught before is taught more. drawings: [[stroke, ...], ...], each drawing an array of
+  // its strokes. opts: { seed (default 1), steps (fine-tuning, default 3000), yDown,
+  // onProgress({ step, steps, rec }) }; onProgress returning false cancels (teach throws, the
+  // model is unchanged). Runs to the end before it returns: call it in a Web Worker.
+  // Returns { name, closed, symmetry, drawings } (drawings: how many it was taught from).
+  teach(name, drawings, opts = {}) {
+    if (typeof name !== 'string') throw new Error('a shape needs a name (a string)');
+    if (!Array.isArray(drawings)) throw new Error('drawings must be an array of drawings, each an array of strokes');
+    const strokes = [];
+    const perDrawing = new Int32Array(drawings.length);
+    drawings.forEach((d, i) => {
+      if (!Array.isArray(d)) throw new Error(`drawing ${i + 1} must be an array of strokes`);
+      perDrawing[i] = d.length;
+      strokes.push(...d);
+    });
+    const g = packGroup(strokes, 'drawings');
+    const seed = opts.seed === undefined ? 1 : opts.seed;
+    const steps = opts.steps === undefined ? 3000 : opts.steps;
+    const cb = typeof opts.onProgress === 'function'
+      ? (step, total, rec) => opts.onProgress({ step, steps: total, rec }) !== false
+      : undefined;
+    const r = unwrap(this.#handle().teach(name, g.flat, g.counts, perDrawing, seed, steps, cb, yDown(opts)));
+    this.#vocabulary = null;
+    return { name: r.name, closed: r.closed, symmetry: r.symmetry, drawings: r.drawings };
+  }
+
+  // Takes the taught shape `name` out of this model (a built-in shape cannot be forgotten).
+  forget(name) {
+    if (typeof name !== 'string') throw new Error('a shape needs a name (a string)');
+    unwrap(this.#handle().forget(name));
+    this.#vocabulary = null;
+  }
+
+  // The model as a model file (JSON text): what loadModel reads back, taught shapes and all.
+  toJSON() {
+    return unwrap(this.#handle().toJson()).json;
   }
 
   get disposed() {
