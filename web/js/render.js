@@ -196,6 +196,8 @@ export function shapePicture(shape, size = 28, doc = document) {
 }
 
 const ZOOM_SETTLE_MS = 180; // a zoom gesture is taken as over after this long without a step
+const BANDS = 32;           // a repaint of the whole layer is done in this many bands...
+const BAND_BUDGET_MS = 10;  // ...as many a frame as fit in this time (at least one)
 
 export class Renderer {
   constructor(canvas, view) {
@@ -250,8 +252,8 @@ export class Renderer {
   }
 
   // Draws the items meeting the device-pixel rectangle (x, y, w, h) of the layer into it.
-  paintLayer(s, x, y, w, h) {
-    const ctx = this.layer.getContext('2d');
+  paintLayer(s, x, y, w, h, target = this.layer) {
+    const ctx = target.getContext('2d');
     const v = this.view, d = this.dpr;
     ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -267,10 +269,13 @@ export class Renderer {
     ctx.restore();
   }
 
-  // Brings the layer up to date with the scene and the view; returns false while a zoom
-  // gesture goes on, when the layer as it is (scaled) stands in for it (see draw).
+  // Brings the layer up to date with the scene and the view. Returns true when it is; false
+  // while a zoom gesture goes on, when the layer as it is (scaled) stands in for it; or the
+  // height of the new picture's top part painted so far into the spare layer (see draw).
   drawLayer(s) {
     const v = this.view, L = this.layerState;
+    const job = this.job;
+    this.job = null; // whatever is done below, a repaint in progress goes on only if it says so
     const W = this.layer.width, H = this.layer.height;
     const sameItems = L && L.items === s.items && L.hidden === s.hidden && L.sigma === s.showSigma;
     const wait = ZOOM_SETTLE_MS - (performance.now() - v.zoomedAt);
@@ -306,6 +311,27 @@ export class Renderer {
       if (ix < 0) this.paintLayer(s, W + ix, 0, -ix, H);
       if (iy > 0) this.paintLayer(s, 0, 0, W, iy);
       if (iy < 0) this.paintLayer(s, 0, H + iy, W, -iy);
+    } else if (L) {
+      // All of it anew (a zoom has rested, a large change): a large drawing takes longer than a
+      // frame, so the new picture is painted into the spare layer band by band, a few each
+      // frame, over the old picture (scaled), and takes its place when it is complete.
+      const key = { items: s.items, hidden: s.hidden, sigma: s.showSigma, scale: v.scale, x: v.x, y: v.y };
+      const same = job && Object.keys(key).every((k) => job.key[k] === key[k]);
+      this.job = same ? job : { key, next: 0 };
+      const band = Math.ceil(H / BANDS), t0 = performance.now();
+      while (this.job.next < BANDS && (this.job.next === 0 || performance.now() - t0 < BAND_BUDGET_MS)) {
+        this.paintLayer(s, 0, this.job.next * band, W, band, this.spare);
+        // The canvas defers its drawing until its pixels are needed: reading one makes the
+        // band's real cost fall here, where the budget can see it.
+        this.spare.getContext('2d').getImageData(0, this.job.next * band, 1, 1);
+        this.job.next++;
+      }
+      if (this.job.next < BANDS) {
+        this.request();
+        return Math.min(H, this.job.next * band);
+      }
+      this.job = null;
+      [this.layer, this.spare] = [this.spare, this.layer];
     } else {
       this.paintLayer(s, 0, 0, W, H);
     }
@@ -349,7 +375,8 @@ export class Renderer {
     const c = this.colors;
     const v = this.view, d = this.dpr;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    if (this.drawLayer(s)) ctx.drawImage(this.layer, 0, 0);
+    const done = this.drawLayer(s);
+    if (done === true) ctx.drawImage(this.layer, 0, 0);
     else {
       // Layer pixel p shows world w = (p / d - L.x) / L.scale, now on screen at d (w s + x).
       const L = this.layerState, k = v.scale / L.scale;
@@ -357,6 +384,10 @@ export class Renderer {
       ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
       ctx.setTransform(k, 0, 0, k, d * (v.x - L.x * k), d * (v.y - L.y * k));
       ctx.drawImage(this.layer, 0, 0);
+      if (done) {
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.drawImage(this.spare, 0, 0, this.spare.width, done, 0, 0, this.spare.width, done);
+      }
     }
     // Overlays in world coordinates.
     ctx.setTransform(d * v.scale, 0, 0, d * v.scale, d * v.x, d * v.y);
