@@ -74,6 +74,7 @@ json vocabulary_json(const Vocabulary& v) {
                    {"snap_deg", s.snap_deg},
                    {"drawn", drawn}});
     if (s.taught) out.back()["taught"] = true;  // absent: built in (files written before teaching existed)
+    if (s.prior != 0) out.back()["prior"] = s.prior;  // absent: 0 (files written before priors existed)
   }
   return out;
 }
@@ -187,6 +188,7 @@ Vocabulary read_vocabulary(const json& v) {
     if (!turns.is_boolean()) fail(w + ".turns", "must be true or false");
     s.turns = turns.get<bool>();
     s.snap_deg = number(v[i], w, "snap_deg", 1e-3, 360);
+    if (v[i].contains("prior")) s.prior = number(v[i], w, "prior", -kMaxShapePrior, kMaxShapePrior);
     if (v[i].contains("taught")) {
       if (!v[i]["taught"].is_boolean()) fail(w + ".taught", "must be true or false");
       s.taught = v[i]["taught"].get<bool>();

@@ -18,7 +18,11 @@ constexpr int kMatchWindow = 3;
 // Priors, in the units of the distance (model frame; a good fit is 0.01-0.03, another shape
 // 0.05 and more): a full half-period away from upright costs kTurnPrior; an open stroke
 // (ends more than kOpenGap of its size apart) is no closed shape, a closed one no open mark.
-constexpr double kTurnPrior = 0.004;
+// kTurnPrior is larger than any shape's own prior in the built-in vocabulary (a square's
+// -0.008), so that a right-angled rhombus drawn upright stays a diamond, not a square at 45
+// degrees (0.004 before the shapes had priors; 0.012 costs real shapes turned by a random
+// angle 2 points of the right class, and gains 0.7 points upright).
+constexpr double kTurnPrior = 0.012;
 constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
@@ -60,7 +64,11 @@ double turn_prior(const ShapeSpec& shape, double turn_deg) {
 }
 
 double closure_prior(const ShapeSpec& shape, double gap) {
-  return shape.closed ? kGapPrior * std::max(0.0, gap - kOpenGap) : kGapPrior * std::max(0.0, kClosedGap - gap);
+  return (shape.closed ? kGapPrior * std::max(0.0, gap - kOpenGap) : kGapPrior * std::max(0.0, kClosedGap - gap));
+}
+
+double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap) {
+  return turn_prior(shape, turn_deg) + closure_prior(shape, closure_gap) + shape.prior;
 }
 
 StrokePoser::StrokePoser(const Polyline& line, bool y_down)
@@ -78,7 +86,7 @@ Pose StrokePoser::pose_at(const ShapeSpec& shape, int index, int outline, const 
   const std::size_t stride = coarse && shape.closed ? coarse_stride(M) : 1;
   p.loop = shape.closed ? closed_.at(turn_deg, static_cast<int>((M - 1) / stride) + 1, coarse) : open_.at(turn_deg, M);
   p.distance = mean_pointwise(p.loop.points, target, stride);
-  p.score = p.distance + turn_prior(shape, turn_deg) + closure_prior(shape, p.loop.closure_gap);
+  p.score = p.distance + pose_prior(shape, turn_deg, p.loop.closure_gap);
   return p;
 }
 
@@ -124,7 +132,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       for (double t : turns) {
         const CanonicalLoop& loop = coarse_loop(shape, t);
         const double d = mean_pointwise(loop.points, target, shape.closed ? stride : 1);
-        const double score = d + turn_prior(shape, t) + closure_prior(shape, loop.closure_gap);
+        const double score = d + pose_prior(shape, t, loop.closure_gap);
         if (score < b.score) b.shape = s, b.outline = k, b.turn_deg = t, b.distance = d, b.score = score, best_loop = &loop;
       }
       b.loop = *best_loop;  // (coarse; fit() refines the best ones, snapped() reframes)

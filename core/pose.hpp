@@ -55,8 +55,9 @@ class StrokePoser {
   OpenFramer open_;
 };
 
-// The score's priors, exposed for tests.
+// The score's priors, exposed for tests; pose_prior is their sum with the shape's own prior.
 double turn_prior(const ShapeSpec& shape, double turn_deg);
 double closure_prior(const ShapeSpec& shape, double closure_gap);
+double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap);
 
 }  // namespace gancnmp

@@ -63,13 +63,14 @@ Polyline heart_curve(double from, double to, int n = 96) {
 Polyline reversed(Polyline p) { return Polyline(p.rbegin(), p.rend()); }
 
 ShapeSpec closed_shape(std::string name, std::vector<Polyline> outlines, int symmetry, bool turns,
-                       std::vector<DrawnStyle> drawn = {}) {
+                       std::vector<DrawnStyle> drawn = {}, double prior = 0) {
   ShapeSpec s;
   s.name = std::move(name);
   s.outlines = std::move(outlines);
   s.symmetry = symmetry;
   s.turns = turns;
   s.drawn = std::move(drawn);
+  s.prior = prior;
   return s;
 }
 }  // namespace
@@ -120,6 +121,7 @@ void validate_vocabulary(const Vocabulary& v) {
       check_line(s.outlines[k], s.closed, where + ": outline " + std::to_string(k));
     if (s.symmetry < 1 || s.symmetry > 12) bad(where, "symmetry must be 1 to 12");
     if (!(s.snap_deg > 0 && s.snap_deg <= 360)) bad(where, "snap_deg must be in (0, 360]");
+    if (!(std::fabs(s.prior) <= kMaxShapePrior)) bad(where, "prior must be within +-0.1");
     for (std::size_t k = 0; k < s.drawn.size(); ++k) {
       const DrawnStyle& d = s.drawn[k];
       const std::string w = where + ": drawn style " + std::to_string(k);
@@ -141,10 +143,18 @@ Vocabulary builtin_vocabulary() {
   // round, squares a little narrower at the top or bottom, diamonds as kites and gems.
   v.shapes.push_back(closed_shape("circle", {superellipse(2)}, 4, true,
                                   {{0, {superellipse(2)}}, {0, {superellipse(2.35)}}, {0, {superellipse(2.7)}}}));
+  // Priors (pose.hpp), from the real drawings of ../shared/data (a margin kept on both sides):
+  // real rectangles with corners cut round sit up to 0.005 nearer a circle than a rectangle,
+  // real circles never less than 0.021 nearer a circle (square -0.008: rectangles read as
+  // circles 12% -> 2%, no circle lost); sloppy stars sit far from any clean outline (star
+  // -0.012: stars 73% -> 85% of the unistroke ones, no other shape lost; -0.016 starts to
+  // take triangles). The upright prior (pose.cpp) outweighs the square's: a rhombus with right
+  // angles drawn upright is still a diamond.
   v.shapes.push_back(closed_shape("square", {square}, 4, true,
                                   {{0, {square}},
                                    {0, {loop_of({{-0.93, 1}, {0.93, 1}, {1, -1}, {-1, -1}})}},
-                                   {0, {loop_of({{-1, 1}, {1, 1}, {0.93, -1}, {-0.93, -1}})}}}));
+                                   {0, {loop_of({{-1, 1}, {1, 1}, {0.93, -1}, {-0.93, -1}})}}},
+                                  -0.008));
   v.shapes.push_back(closed_shape("triangle", {isosceles, right_angled}, 1, true));
   // Diamonds as people draw them: a rhombus, a kite (the side corners higher), a gem (a flat
   // top above wide shoulders, often with facets inside, which the outline ignores).
@@ -152,7 +162,8 @@ Vocabulary builtin_vocabulary() {
   const Polyline gem = loop_of({{-0.5, 1}, {0.5, 1}, {1, 0.4}, {0, -1}, {-1, 0.4}});
   v.shapes.push_back(closed_shape("diamond", {rhombus, kite, gem}, 1, false));
   v.shapes.push_back(closed_shape("hexagon", {regular(6, 0)}, 2, true));
-  v.shapes.push_back(closed_shape("star", {star_outline()}, 5, true, {{0, {pentagram()}, true}, {0, {star_outline()}}}));
+  v.shapes.push_back(closed_shape("star", {star_outline()}, 5, true, {{0, {pentagram()}, true}, {0, {star_outline()}}},
+                                  -0.012));
   // A heart from the notch round both lobes, or as two strokes from the notch to the point.
   v.shapes.push_back(closed_shape("heart", {heart_curve(0, 2 * kPi)}, 1, true,
                                   {{0, {heart_curve(0, 2 * kPi)}},

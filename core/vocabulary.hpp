@@ -45,6 +45,11 @@ struct ShapeSpec {
   // A result turned within kSnapTolerance degrees of a multiple of this is turned onto it
   // (90: upright or sideways; 45 for lines and arrows, as diagram tools do).
   double snap_deg = 90;
+  // How readily a stroke is taken for this shape: added to its pose score (pose.hpp; the units
+  // of a model-frame distance, where a good fit is 0.01-0.03). Negative for shapes people draw
+  // farther from their clean outline than others: a rectangle's corners cut round reads as
+  // a circle, a star's points drawn short as a pentagon-like blob.
+  double prior = 0;
   std::vector<DrawnStyle> drawn;  // empty: each outline drawn in one stroke
   // Taught by a person from a few drawings (teach.hpp; its drawn styles are those drawings):
   // it may be taught more or forgotten. Built-in shapes are not.
@@ -53,6 +58,7 @@ struct ShapeSpec {
 
 constexpr double kUprightTolerance = 10;
 constexpr double kSnapTolerance = 8;
+constexpr double kMaxShapePrior = 0.1;  // |prior| in a model file
 constexpr std::size_t kMaxVocabulary = 64;
 constexpr std::size_t kMaxOutlinePoints = 4096;
 

@@ -112,6 +112,7 @@ void expect_same_vocabulary(const Vocabulary& a, const Vocabulary& b) {
     EXPECT_EQ(x.symmetry, y.symmetry);
     EXPECT_EQ(x.turns, y.turns);
     EXPECT_EQ(x.snap_deg, y.snap_deg);
+    EXPECT_EQ(x.prior, y.prior);
     const auto same_line = [](const Polyline& p, const Polyline& q) {
       if (p.size() != q.size()) return false;
       for (std::size_t j = 0; j < p.size(); ++j)
@@ -233,6 +234,7 @@ TEST(ModelFileVocabulary, ABrokenVocabularyIsRefusedWithAMessageNamingTheProblem
       {"turns not a boolean", [](json& j) { j["vocabulary"][0]["turns"] = "yes"; }, "vocabulary[0].turns: must be true or false"},
       {"snap_deg 0", [](json& j) { j["vocabulary"][1]["snap_deg"] = 0; }, "vocabulary[1].snap_deg: must be a finite number"},
       {"snap_deg not a number", [](json& j) { j["vocabulary"][1]["snap_deg"] = "45"; }, "snap_deg: must be a number"},
+      {"a prior out of range", [](json& j) { j["vocabulary"][1]["prior"] = 3; }, "vocabulary[1].prior: must be a finite number in"},
       {"drawn not an array", [](json& j) { j["vocabulary"][0]["drawn"] = 1; }, "vocabulary[0].drawn: must be an array"},
       {"a drawn style of a missing outline", [](json& j) { j["vocabulary"][1]["drawn"][0]["outline"] = 2; },
        "drawn style 0: names an outline that does not exist"},
@@ -283,15 +285,14 @@ TEST(ModelFileVocabulary, TheShippedModelsLoadWithTheirVocabularies) {
   // (before, a version 1 file, read with the paper's four: still accepted).
   const Model& gan = testing_support::shipped_model("gan-cnmp.json");
   EXPECT_EQ(json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json"))["version"], 2);
-  for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "heart", "line", "arrow"})
-    EXPECT_GE(gan.vocabulary.find(name), 0) << name;
+  // Exactly the built-in vocabulary (a change to it, such as a prior, must reach the shipped files).
+  expect_same_vocabulary(gan.vocabulary, builtin_vocabulary());
   const json cnmp_file = json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/cnmp.json"));
   const Model& cnmp = testing_support::shipped_model("cnmp.json");
   if (cnmp_file["version"] == 1) {
     expect_same_vocabulary(cnmp.vocabulary, paper_vocabulary());
   } else {
-    for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "heart", "line", "arrow"})
-      EXPECT_GE(cnmp.vocabulary.find(name), 0) << name;
+    expect_same_vocabulary(cnmp.vocabulary, builtin_vocabulary());
   }
 }
 

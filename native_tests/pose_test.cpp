@@ -187,7 +187,7 @@ TEST(PoseSearch, SnappedTurnsNearAMultipleOfSnapDegOntoItAndLeavesTwentyDegreesA
     const CanonicalLoop framed = poser.frame(spec, snapped.turn_deg, M);
     ASSERT_EQ(framed.points.size(), snapped.loop.points.size());
     for (std::size_t j = 0; j < framed.points.size(); ++j) ASSERT_EQ(distance(framed.points[j], snapped.loop.points[j]), 0);
-    EXPECT_GE(snapped.score, snapped.distance);
+    EXPECT_GE(snapped.score - spec.prior, snapped.distance);  // the other priors are costs
     if (c.snaps) EXPECT_GT(snapped.distance, 0.0);  // (the stroke is a few degrees off the snapped turn)
   }
 }

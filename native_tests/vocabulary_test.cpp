@@ -127,6 +127,8 @@ TEST(Vocabulary, AnInvalidOneIsRefusedWithAMessageNamingTheProblem) {
       {"symmetry 13", [&](Vocabulary& v) { shape(v, "square").symmetry = 13; }, "symmetry must be 1 to 12"},
       {"snap_deg 0", [&](Vocabulary& v) { shape(v, "line").snap_deg = 0; }, "snap_deg must be in (0, 360]"},
       {"snap_deg NaN", [&](Vocabulary& v) { shape(v, "line").snap_deg = NAN; }, "snap_deg"},
+      {"a huge prior", [&](Vocabulary& v) { shape(v, "star").prior = 0.5; }, "(star): prior must be within +-0.1"},
+      {"a NaN prior", [&](Vocabulary& v) { shape(v, "star").prior = NAN; }, "prior must be within"},
       {"a drawn style of a missing outline", [&](Vocabulary& v) { shape(v, "circle").drawn.at(0).outline = 7; },
        "(circle): drawn style 0: names an outline that does not exist"},
       {"a drawn style without strokes", [&](Vocabulary& v) { shape(v, "circle").drawn.at(1).strokes.clear(); },
