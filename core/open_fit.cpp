@@ -1,6 +1,5 @@
 #include "open_fit.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -44,6 +43,33 @@ double worst_window(const std::vector<double>& d) {
     if (i >= w - 1) worst = std::max(worst, sum / w);
   }
   return worst;
+}
+
+// Solves A X = B for a small symmetric positive definite A (n x n, row-major) and two
+// right-hand sides (Cholesky). Written out rather than Eigen's LDLT: a few lines here, and
+// the WASM module stays small. False when A is not positive definite.
+bool solve_spd(std::vector<double> A, std::vector<Point2>& B) {
+  const int n = static_cast<int>(B.size());
+  for (int j = 0; j < n; ++j) {
+    double d = A[j * n + j];
+    for (int k = 0; k < j; ++k) d -= A[j * n + k] * A[j * n + k];
+    if (!(d > 0)) return false;
+    A[j * n + j] = std::sqrt(d);
+    for (int i = j + 1; i < n; ++i) {
+      double v = A[i * n + j];
+      for (int k = 0; k < j; ++k) v -= A[i * n + k] * A[j * n + k];
+      A[i * n + j] = v / A[j * n + j];
+    }
+  }
+  for (int i = 0; i < n; ++i) {  // L y = b
+    for (int k = 0; k < i; ++k) B[i].x -= A[i * n + k] * B[k].x, B[i].y -= A[i * n + k] * B[k].y;
+    B[i].x /= A[i * n + i], B[i].y /= A[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+    for (int k = i + 1; k < n; ++k) B[i].x -= A[k * n + i] * B[k].x, B[i].y -= A[k * n + i] * B[k].y;
+    B[i].x /= A[i * n + i], B[i].y /= A[i * n + i];
+  }
+  return true;
 }
 
 Point2 lerp(Point2 a, Point2 b, double s) { return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)}; }
@@ -136,15 +162,15 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke) {
     for (int it = 0; it < kIterations; ++it) {
       const Polyline path = path_of(vertices, order);
       // Each match says: the point at s along segment (a, b) should be at `target`.
-      Eigen::MatrixXd A = kHold * Eigen::MatrixXd::Identity(n, n);
-      Eigen::MatrixXd rhs(n, 2);
-      for (int k = 0; k < n; ++k) rhs(k, 0) = kHold * vertices[k].x, rhs(k, 1) = kHold * vertices[k].y;
+      std::vector<double> A(static_cast<std::size_t>(n) * n, 0.0);
+      std::vector<Point2> rhs(n);
+      for (int k = 0; k < n; ++k) A[k * n + k] = kHold, rhs[k] = {kHold * vertices[k].x, kHold * vertices[k].y};
       auto add = [&](int segment, double s, Point2 target, double w) {
         const int a = order[segment], b = order[segment + 1];
         const double ca = 1 - s, cb = s;
-        A(a, a) += w * ca * ca, A(b, b) += w * cb * cb, A(a, b) += w * ca * cb, A(b, a) += w * ca * cb;
-        rhs(a, 0) += w * ca * target.x, rhs(a, 1) += w * ca * target.y;
-        rhs(b, 0) += w * cb * target.x, rhs(b, 1) += w * cb * target.y;
+        A[a * n + a] += w * ca * ca, A[b * n + b] += w * cb * cb, A[a * n + b] += w * ca * cb, A[b * n + a] += w * ca * cb;
+        rhs[a].x += w * ca * target.x, rhs[a].y += w * ca * target.y;
+        rhs[b].x += w * cb * target.x, rhs[b].y += w * cb * target.y;
       };
       for (const Point2& q : stroke) {
         const Nearest m = nearest_on(path, q);
@@ -156,9 +182,9 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke) {
           const double s = (i + 0.5) / kSamplesPerSegment;
           add(e, s, nearest_on(stroke, lerp(path[e], path[e + 1], s)).point, 1.0 / (segments * kSamplesPerSegment));
         }
-      const Eigen::MatrixXd X = A.ldlt().solve(rhs);
-      if (!X.allFinite()) break;
-      for (int k = 0; k < n; ++k) vertices[k] = {X(k, 0), X(k, 1)};
+      if (!solve_spd(std::move(A), rhs)) break;
+      if (!std::all_of(rhs.begin(), rhs.end(), [](Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); })) break;
+      vertices = rhs;
     }
   }
   fit.bent = path_of(vertices, order);
