@@ -660,6 +660,30 @@ $('shortcuts').append(
   }),
 );
 
+// The style buttons, from the one list of colours and widths.
+{
+  const cap = (w) => w[0].toUpperCase() + w.slice(1);
+  $('palette').append(...PALETTE.map((p) => {
+    const b = document.createElement('button');
+    Object.assign(b.dataset, { action: 'color', value: p.color || 'ink' });
+    b.className = 'swatch';
+    b.title = p.color ? cap(p.name) : 'Ink (follows light and dark mode)';
+    b.setAttribute('aria-label', cap(p.name));
+    b.style.setProperty('--swatch', p.color || 'var(--ink)');
+    return b;
+  }));
+  $('widths').append(...WIDTHS.map((w) => {
+    const b = document.createElement('button');
+    Object.assign(b.dataset, { action: 'width', value: String(w.width) });
+    b.className = 'width';
+    b.title = `${cap(w.name)} pen`;
+    b.setAttribute('aria-label', cap(w.name));
+    b.style.setProperty('--w', `${w.width}px`);
+    b.append(document.createElement('i'));
+    return b;
+  }));
+}
+
 // The help lists the shapes the loaded model knows (its vocabulary), each with a small picture
 // drawn from its clean outline.
 function showVocabulary() {

@@ -383,7 +383,10 @@ export class Renderer {
       ctx.fillStyle = c.bg;
       ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
       ctx.setTransform(k, 0, 0, k, d * (v.x - L.x * k), d * (v.y - L.y * k));
+      // Unfiltered: a stand-in for a few frames, and filtering a whole layer costs frames.
+      ctx.imageSmoothingEnabled = false;
       ctx.drawImage(this.layer, 0, 0);
+      ctx.imageSmoothingEnabled = true;
       if (done) {
         ctx.setTransform(1, 0, 0, 1, 0, 0);
         ctx.drawImage(this.spare, 0, 0, this.spare.width, done, 0, 0, this.spare.width, done);

@@ -405,9 +405,12 @@ test('a 2,000-stroke drawing pans and zooms with no frame over 50 ms', async (t)
         };
         R.__timed = true;
       }
+      // One loop per run: a loop of the run before stops at its next frame.
+      const run = (window.__run = (window.__run || 0) + 1);
       const tick = (t) => {
+        if (run !== window.__run || !window.__rec) return;
         window.__frames.push(t);
-        if (window.__rec) requestAnimationFrame(tick);
+        requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);
     });
