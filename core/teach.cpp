@@ -6,6 +6,7 @@
 #include "canonical.hpp"
 #include "errors.hpp"
 #include "grouping.hpp"
+#include "open_fit.hpp"
 #include "pose.hpp"
 #include "shapes.hpp"
 
@@ -310,11 +311,21 @@ ShapeSpec make_shape(const std::string& name, const std::vector<Prepared>& drawi
     standardise(mean);
     ref = mean;
   }
+  // Each drawing against the mean of the others (a drawing unlike the rest weighs on the full
+  // mean, and so hides).
   double worst = 0;
   int worst_i = 0;
-  for (int i = 0; i < count; ++i) {
-    al[i] = align(norm[i].points, ref, closed);
-    if (al[i].cost > worst) worst = al[i].cost, worst_i = i;
+  for (int i = 0; i < count; ++i) al[i] = align(norm[i].points, ref, closed);
+  for (int i = 0; i < count && count > 1; ++i) {
+    Polyline others(ref.size(), Point2{0, 0});
+    for (int j = 0; j < count; ++j) {
+      if (j == i) continue;
+      const Polyline a = aligned(norm[j].points, al[j]);
+      for (std::size_t k = 0; k < others.size(); ++k) others[k].x += a[k].x, others[k].y += a[k].y;
+    }
+    standardise(others);
+    const double cost = align(norm[i].points, others, closed).cost;
+    if (cost > worst) worst = cost, worst_i = i;
   }
   if (std::sqrt(worst) > kMaxSpread)
     throw InputError("the drawings are too unlike each other to be one shape (drawing " + std::to_string(worst_i + 1) +
@@ -331,7 +342,11 @@ ShapeSpec make_shape(const std::string& name, const std::vector<Prepared>& drawi
   // Closed: the drawings' average turn (each drawing is its aligned self turned back by its own turn).
   double s = 0, c = 0;
   for (const Alignment& a : al) s += std::sin(-a.turn), c += std::cos(-a.turn);
-  const Polyline outline = clean_path(ref, closed);
+  Polyline outline = clean_path(ref, closed);
+  // An open mark is kept as the person drew it, not bent onto each stroke as a line's or an
+  // arrow's few vertices are (open_fit.hpp bends at most kMaxBentVertices): bent, a brace or a
+  // bracket folds onto any straight line and takes it from the line.
+  if (!closed) outline = resample_open(outline, kMaxBentVertices + 16);
   const Pose2 pose = reference_pose(outline, closed, count > 0 ? std::atan2(s, c) : 0);
   Polyline clean;
   for (const Point2& q : outline) clean.push_back(pose(q));
