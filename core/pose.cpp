@@ -59,6 +59,7 @@ Targets canonical_targets(const Vocabulary& vocabulary, int M) {
 }
 
 double turn_prior(const ShapeSpec& shape, double turn_deg) {
+  if (!shape.closed) return 0.0;  // lines and arrows go every way in a diagram
   const double p = period_of(shape);
   return kTurnPrior * std::fabs(wrap(turn_deg, p)) / (0.5 * p);
 }

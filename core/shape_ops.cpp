@@ -245,25 +245,28 @@ OpenChoice bend_open(const ShapeSpec& spec, const Pose& pose, const StrokePoser&
 
 // The open mark to give for a stroke whose best pose is `best`: of the decided shape, the
 // outline and the way round (an arrow's head at either end) that bend best onto the stroke;
-// another open shape only when it fits clearly better (kClearlyBetter times the error): a
-// line is an arrow with a vanishing head, and must stay a line.
-constexpr double kClearlyBetter = 0.7;
+// another open shape only when the decided one fits less than well (kGoodOpenFit) and the
+// other clearly better (kClearlyBetter times the error): a line is an arrow with a vanishing
+// head, and must stay a line.
+constexpr double kClearlyBetter = 0.7, kGoodOpenFit = 0.02;
 OpenChoice best_open(const Model& model, const StrokePoser& poser, const std::vector<Pose>& poses, const Pose& best) {
   const int M = model.config.timesteps;
-  OpenChoice chosen = bend_open(model.vocabulary.shapes[best.shape], best, poser);
-  for (const Pose& q : poses) {
-    const ShapeSpec& spec = model.vocabulary.shapes[q.shape];
-    if (spec.closed) continue;
-    for (const double turn : spec.symmetry == 1 ? std::vector<double>{q.turn_deg, q.turn_deg + 180}
-                                                : std::vector<double>{q.turn_deg}) {
-      Pose p = q;
-      p.turn_deg = turn;
-      p.loop = poser.frame(spec, turn, M);
-      OpenChoice c = bend_open(spec, p, poser);
-      const bool same_shape = q.shape == best.shape;
-      if (c.error < (same_shape ? 1.0 : kClearlyBetter) * chosen.error) chosen = std::move(c);
+  OpenChoice chosen;
+  chosen.error = INFINITY;
+  for (const bool same_shape : {true, false})  // the decided shape first
+    for (const Pose& q : poses) {
+      const ShapeSpec& spec = model.vocabulary.shapes[q.shape];
+      if (spec.closed || (q.shape == best.shape) != same_shape) continue;
+      for (const double turn : spec.symmetry == 1 ? std::vector<double>{q.turn_deg, q.turn_deg + 180}
+                                                  : std::vector<double>{q.turn_deg}) {
+        Pose p = q;
+        p.turn_deg = turn;
+        p.loop = poser.frame(spec, turn, M);
+        OpenChoice c = bend_open(spec, p, poser);
+        if (same_shape ? c.error < chosen.error : chosen.error > kGoodOpenFit && c.error < kClearlyBetter * chosen.error)
+          chosen = std::move(c);
+      }
     }
-  }
   return chosen;
 }
 
@@ -381,7 +384,8 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   std::optional<OpenChoice> open;
   if (o.decisive && !model.vocabulary.shapes[c.pose.shape].closed) {
     open = best_open(model, poser, poses, c.pose);
-    if (open->pose.shape != c.pose.shape || open->pose.turn_deg != c.pose.turn_deg) {  // the network's sigma there
+    // The network's sigma for the mark found, unless it is the decided one (turned a little).
+    if (open->pose.shape != c.pose.shape || std::fabs(normal_deg(open->pose.turn_deg - c.pose.turn_deg)) > 90) {
       c.pose = open->pose;
       decode(model, model_times(model.config.timesteps), c.pose.loop.points, c.mu, c.sigma);
     }
