@@ -75,6 +75,7 @@ json vocabulary_json(const Vocabulary& v) {
                    {"drawn", drawn}});
     if (s.taught) out.back()["taught"] = true;  // absent: built in (files written before teaching existed)
     if (s.prior != 0) out.back()["prior"] = s.prior;  // absent: 0 (files written before priors existed)
+    if (s.bends) out.back()["bends"] = true;          // absent: false (likewise)
   }
   return out;
 }
@@ -189,6 +190,10 @@ Vocabulary read_vocabulary(const json& v) {
     s.turns = turns.get<bool>();
     s.snap_deg = number(v[i], w, "snap_deg", 1e-3, 360);
     if (v[i].contains("prior")) s.prior = number(v[i], w, "prior", -kMaxShapePrior, kMaxShapePrior);
+    if (v[i].contains("bends")) {
+      if (!v[i]["bends"].is_boolean()) fail(w + ".bends", "must be true or false");
+      s.bends = v[i]["bends"].get<bool>();
+    }
     if (v[i].contains("taught")) {
       if (!v[i]["taught"].is_boolean()) fail(w + ".taught", "must be true or false");
       s.taught = v[i]["taught"].get<bool>();

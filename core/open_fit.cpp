@@ -142,7 +142,7 @@ std::vector<int> mirror_pairs(const Polyline& vertices) {
   return mirror;
 }
 
-OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke) {
+OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bool bend) {
   const Polyline stroke = resample_open(raw_stroke, kSamples);
   // The distinct vertices (an arrow's tip appears twice in its outline: one vertex).
   Polyline vertices;
@@ -157,7 +157,7 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke) {
   const std::vector<int> mirror = mirror_pairs(vertices);  // before the vertices move
 
   OpenFit fit;
-  if (n <= kMaxBentVertices && outline.size() >= 2) {
+  if (bend && n <= kMaxBentVertices && outline.size() >= 2) {
     start_at_corners(vertices, corners_of(stroke));
     for (int it = 0; it < kIterations; ++it) {
       const Polyline path = path_of(vertices, order);

@@ -29,7 +29,8 @@ struct OpenFit {
 // `outline` and `stroke` in the same frame (the model frame of the stroke's pose, where the
 // outline is placed as the pose puts it); `outline` must be the shape's vertices, as many as
 // kMaxBentVertices distinct ones (more: the outline is kept as placed, error measured only).
-OpenFit fit_open_outline(const Polyline& outline, const Polyline& stroke);
+// `bend` false: the outline is kept as placed (a shape whose vocabulary entry does not bend).
+OpenFit fit_open_outline(const Polyline& outline, const Polyline& stroke, bool bend = true);
 constexpr int kMaxBentVertices = 32;
 
 // The symmetric vertex pairs of an outline mirrored about the x axis (its reference pose):

@@ -222,6 +222,20 @@ double pointwise_distance(const Polyline& a, const Polyline& b) {
   return d / static_cast<double>(a.size());
 }
 
+// The largest mean distance between two loops over any stretch of 7 timesteps (wrapping).
+double worst_stretch(const Polyline& a, const Polyline& b) {
+  const int n = static_cast<int>(a.size()) - 1, w = 3;
+  std::vector<double> d(n);
+  for (int j = 0; j < n; ++j) d[j] = distance(a[j], b[j]);
+  double worst = 0;
+  for (int j = 0; j < n; ++j) {
+    double sum = 0;
+    for (int k = -w; k <= w; ++k) sum += d[((j + k) % n + n) % n];
+    worst = std::max(worst, sum / (2 * w + 1));
+  }
+  return worst;
+}
+
 // An open mark's outline (from the reference pose's [-1, 1] into the model frame's
 // [-0.5, 0.5]) bent onto the stroke framed as `pose` frames it (open_fit.hpp).
 struct OpenChoice {
@@ -231,10 +245,20 @@ struct OpenChoice {
 };
 
 constexpr double kMinSpread = 0.25;
-OpenChoice bend_open(const ShapeSpec& spec, const Pose& pose, const StrokePoser& poser) {
+// A mark that does not bend is judged by its envelope's worst stretch (timesteps, as the
+// network sees it), on the bent fit's scale: confidence 0.5 at 7% of the length, as before
+// marks bent.
+constexpr double kEnvelopeToBent = 0.06 / 0.084;
+
+OpenChoice bend_open(const Model& model, const Pose& pose, const StrokePoser& poser) {
+  const ShapeSpec& spec = model.vocabulary.shapes[pose.shape];
   Polyline placed;
   for (const Point2& p : spec.outlines[pose.outline]) placed.push_back({0.5 * p.x, 0.5 * p.y});
-  OpenChoice c{pose, fit_open_outline(placed, poser.open_points_in(pose.loop.frame)), 0};
+  OpenChoice c{pose, fit_open_outline(placed, poser.open_points_in(pose.loop.frame), spec.bends), 0};
+  if (!spec.bends) {
+    c.error = kEnvelopeToBent * worst_stretch(pose.loop.points, model.targets[pose.shape][pose.outline]);
+    return c;
+  }
   // A lopsided head is still an arrow, but a check mark is not one with a barb folded onto its
   // short arm and the other laid along its long one: asymmetry counts a quarter as much as
   // distance, and a pair of barbs less than kMinSpread apart not at all (on the real gestures,
@@ -262,7 +286,7 @@ OpenChoice best_open(const Model& model, const StrokePoser& poser, const std::ve
         Pose p = q;
         p.turn_deg = turn;
         p.loop = poser.frame(spec, turn, M);
-        OpenChoice c = bend_open(spec, p, poser);
+        OpenChoice c = bend_open(model, p, poser);
         if (same_shape ? c.error < chosen.error : chosen.error > kGoodOpenFit && c.error < kClearlyBetter * chosen.error)
           chosen = std::move(c);
       }
@@ -310,19 +334,6 @@ void open_to_user(const ShapeSpec& spec, const OpenChoice& c, const Polyline& si
   r.fit_error = c.error;
 }
 
-// The largest mean distance between two loops over any stretch of 7 timesteps (wrapping).
-double worst_stretch(const Polyline& a, const Polyline& b) {
-  const int n = static_cast<int>(a.size()) - 1, w = 3;
-  std::vector<double> d(n);
-  for (int j = 0; j < n; ++j) d[j] = distance(a[j], b[j]);
-  double worst = 0;
-  for (int j = 0; j < n; ++j) {
-    double sum = 0;
-    for (int k = -w; k <= w; ++k) sum += d[((j + k) % n + n) % n];
-    worst = std::max(worst, sum / (2 * w + 1));
-  }
-  return worst;
-}
 
 // A clean drawn style of the decided outline that the stroke follows more closely than the
 // outline itself (a star drawn as a pentagram keeps its inner lines), in the model frame `f`;

@@ -175,6 +175,7 @@ Vocabulary builtin_vocabulary() {
   line.outlines = {{{-1, 0}, {1, 0}}};
   line.symmetry = 2;
   line.snap_deg = 45;
+  line.bends = true;
   v.shapes.push_back(line);
   // An arrow: a shaft, then a head at its end, in one stroke (the head open or closed) or as
   // a shaft and a head of one or two strokes. Heads come small or large (real arrows' barbs
@@ -184,6 +185,7 @@ Vocabulary builtin_vocabulary() {
   arrow.closed = false;
   arrow.symmetry = 1;
   arrow.snap_deg = 45;
+  arrow.bends = true;
   const Point2 tail{-1, 0}, tip{1, 0};
   for (const Point2 barb : {Point2{0.55, 0.25}, Point2{0.15, 0.45}}) {
     const Point2 b1{barb.x, barb.y}, b2{barb.x, -barb.y};

@@ -50,6 +50,11 @@ struct ShapeSpec {
   // farther from their clean outline than others: a rectangle's corners cut round reads as
   // a circle, a star's points drawn short as a pentagon-like blob.
   double prior = 0;
+  // An open mark whose outline bends onto the drawing (open_fit.hpp: each vertex where the
+  // stroke puts it, the result made symmetric): a line's ends, an arrow's head. Otherwise the
+  // outline is placed whole and judged by its envelope (taught marks: a bendable few-vertex
+  // path would fit any stroke of as many turns).
+  bool bends = false;
   std::vector<DrawnStyle> drawn;  // empty: each outline drawn in one stroke
   // Taught by a person from a few drawings (teach.hpp; its drawn styles are those drawings):
   // it may be taught more or forgotten. Built-in shapes are not.

@@ -113,6 +113,7 @@ void expect_same_vocabulary(const Vocabulary& a, const Vocabulary& b) {
     EXPECT_EQ(x.turns, y.turns);
     EXPECT_EQ(x.snap_deg, y.snap_deg);
     EXPECT_EQ(x.prior, y.prior);
+    EXPECT_EQ(x.bends, y.bends);
     const auto same_line = [](const Polyline& p, const Polyline& q) {
       if (p.size() != q.size()) return false;
       for (std::size_t j = 0; j < p.size(); ++j)
@@ -235,6 +236,7 @@ TEST(ModelFileVocabulary, ABrokenVocabularyIsRefusedWithAMessageNamingTheProblem
       {"snap_deg 0", [](json& j) { j["vocabulary"][1]["snap_deg"] = 0; }, "vocabulary[1].snap_deg: must be a finite number"},
       {"snap_deg not a number", [](json& j) { j["vocabulary"][1]["snap_deg"] = "45"; }, "snap_deg: must be a number"},
       {"a prior out of range", [](json& j) { j["vocabulary"][1]["prior"] = 3; }, "vocabulary[1].prior: must be a finite number in"},
+      {"bends not a boolean", [](json& j) { j["vocabulary"][1]["bends"] = 1; }, "vocabulary[1].bends: must be true or false"},
       {"drawn not an array", [](json& j) { j["vocabulary"][0]["drawn"] = 1; }, "vocabulary[0].drawn: must be an array"},
       {"a drawn style of a missing outline", [](json& j) { j["vocabulary"][1]["drawn"][0]["outline"] = 2; },
        "drawn style 0: names an outline that does not exist"},
