@@ -343,9 +343,10 @@ ShapeSpec make_shape(const std::string& name, const std::vector<Prepared>& drawi
   double s = 0, c = 0;
   for (const Alignment& a : al) s += std::sin(-a.turn), c += std::cos(-a.turn);
   Polyline outline = clean_path(ref, closed);
-  // An open mark is kept as the person drew it, not bent onto each stroke as a line's or an
-  // arrow's few vertices are (open_fit.hpp bends at most kMaxBentVertices): bent, a brace or a
-  // bracket folds onto any straight line and takes it from the line.
+  // An open mark is kept whole as the person drew it: its `bends` stays false (vocabulary.hpp),
+  // and it is finely resampled, more points than open_fit.hpp ever bends (kMaxBentVertices):
+  // bent onto a stroke, a taught brace or bracket folds onto any straight line and takes it
+  // from the line (measured with bent taught marks: built-in shapes 79.3% -> 64%).
   if (!closed) outline = resample_open(outline, kMaxBentVertices + 16);
   const Pose2 pose = reference_pose(outline, closed, count > 0 ? std::atan2(s, c) : 0);
   Polyline clean;
