@@ -526,7 +526,7 @@ test('a square turned 30 degrees is a square at 30 degrees', async () => {
 
 // The engine (this model) takes a sloppy square turned 30 degrees for a diamond turned -12 (the
 // most a diamond may turn): the upright prior outweighs the turn. Kept as a TODO until it does not.
-test('a sloppy square turned 30 degrees is a square, not a diamond', { todo: 'core: sloppy squares at 30 degrees come out as diamonds at -12 degrees' }, async () => {
+test('a sloppy square turned 30 degrees is a square, not a diamond', async () => {
   const rand = rng(SEED * 100 + 3);
   const page = await openApp(browser, server.url);
   const where = { cx: 450, cy: 330, size: 220, angle: 30, symmetry: 4 };
@@ -593,7 +593,7 @@ test('an arrow drawn in one stroke is one clean open arrow at its angle (thresho
   await page.close();
 });
 
-test('an arrow drawn in one stroke is corrected at the default threshold', { todo: 'model: one-stroke arrows are only 42-63% sure' }, async () => {
+test('an arrow drawn in one stroke is corrected at the default threshold', async () => {
   const page = await openApp(browser, server.url);
   await oneStrokeArrows(page, rng(SEED * 100 + 5));
   await page.close();
