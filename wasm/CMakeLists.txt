@@ -1,7 +1,8 @@
 # The WebAssembly module for the web page (Emscripten only; the top-level CMakeLists adds
 # this directory when EMSCRIPTEN is set). Output:
 #   build/wasm/gancnmp_wasm.js + gancnmp_wasm.wasm   ES module factory createGanCnmpModule
-#   web/wasm/{gancnmp_wasm.js, gancnmp_wasm.wasm, gancnmp.js}   copied after each build
+#   build/wasm/gancnmp_teach_wasm.js + .wasm          the same with teach/forget (a Web Worker's)
+#   web/wasm/{gancnmp_wasm.*, gancnmp_teach_wasm.*, gancnmp.js}   copied after each build
 # Build: cmake --preset wasm && cmake --build build/wasm     (needs NODE_PATH, see below)
 
 option(GANCNMP_WASM_SIMD "Use WASM SIMD (Eigen's SSE2 path over Emscripten's SSE emulation)" ON)
@@ -48,9 +49,10 @@ target_compile_options(gancnmp_core PUBLIC ${_gancnmp_eh})
 target_compile_options(gancnmp_core PRIVATE
   "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/compat/libcxx_float_to_chars.hpp")
 
-add_executable(gancnmp_wasm adapters.cpp bindings.cpp)
-target_link_libraries(gancnmp_wasm PRIVATE gancnmp_core)
-
+# Two modules from the same adapters: the page's (gancnmp_wasm: correct, complete, groups)
+# and the teaching one (gancnmp_teach_wasm: the same plus teach/forget, for the Teach panel's
+# Web Worker). Training is most of a module's size; the page's module stays under 400 KB
+# without it.
 # --- strtod through fast_float: musl's strtod is most of loadModel's time in WASM (~220 of
 # ~250 ms for the shipped model's 84k weights; fast_float: ~8 ms, same values). See
 # compat/fast_strtod.cpp. Needs Debian's libfast-float-dev (header only); off without it.
@@ -64,53 +66,64 @@ if(GANCNMP_WASM_FAST_STRTOD AND GANCNMP_FAST_FLOAT_DIR)
   if(NOT EXISTS ${_gancnmp_ff_shim}/fast_float)
     file(CREATE_LINK ${GANCNMP_FAST_FLOAT_DIR}/fast_float ${_gancnmp_ff_shim}/fast_float SYMBOLIC)
   endif()
-  target_sources(gancnmp_wasm PRIVATE compat/fast_strtod.cpp)
   set_source_files_properties(compat/fast_strtod.cpp PROPERTIES INCLUDE_DIRECTORIES ${_gancnmp_ff_shim})
-  target_link_options(gancnmp_wasm PRIVATE -Wl,--wrap=strtod -Wl,--wrap=strtof)
   message(STATUS "gancnmp wasm: strtod/strtof via fast_float (${GANCNMP_FAST_FLOAT_DIR})")
 elseif(GANCNMP_WASM_FAST_STRTOD)
   message(STATUS "gancnmp wasm: no fast_float headers (apt-get install libfast-float-dev): "
                  "musl strtod, model loading ~220 ms slower")
 endif()
-target_compile_options(gancnmp_wasm PRIVATE -Wall -Wextra)
-set_target_properties(gancnmp_wasm PROPERTIES
-  SUFFIX ".js"
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_options(gancnmp_wasm PRIVATE
-  ${_gancnmp_eh}
-  --bind
-  -O3
-  "SHELL:-s MODULARIZE=1"
-  "SHELL:-s EXPORT_ES6=1"
-  "SHELL:-s EXPORT_NAME=createGanCnmpModule"
-  "SHELL:-s ALLOW_MEMORY_GROWTH=1"
-  "SHELL:-s ENVIRONMENT=web,worker"   # node works too when given opts.wasmBinary (tests do)
-  "SHELL:-s FILESYSTEM=0"             # the core does no file I/O; models come in as text
-  "SHELL:-s INCOMING_MODULE_JS_API=[wasmBinary,locateFile,instantiateWasm,print,printErr,onAbort]"
-)
-if(GANCNMP_WASM_SIMD)
-  target_link_options(gancnmp_wasm PRIVATE -msimd128)
-endif()
 
-# Copy the module and the JS wrapper next to the page. web/wasm/ is a build output.
-# (OFF for side builds, e.g. measuring other flags, that must not replace the page's copy.)
+# Option (OFF for side builds, e.g. measuring other flags, that must not replace the page's copy).
 option(GANCNMP_WASM_COPY_TO_WEB "Copy the built module and gancnmp.js into web/wasm/" ON)
 set(GANCNMP_WEB_WASM_DIR ${PROJECT_SOURCE_DIR}/web/wasm)
-# gancnmp.js is also put beside the build output, so that build/wasm/ is a complete
-# module directory on its own (the node tests and benchmark import it from there).
-add_custom_command(TARGET gancnmp_wasm POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${CMAKE_BINARY_DIR}
-  COMMENT "Copying gancnmp.js beside the module")
-if(GANCNMP_WASM_COPY_TO_WEB)
-  add_custom_command(TARGET gancnmp_wasm POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${GANCNMP_WEB_WASM_DIR}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different
-            ${CMAKE_BINARY_DIR}/gancnmp_wasm.js ${CMAKE_BINARY_DIR}/gancnmp_wasm.wasm
-            ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${GANCNMP_WEB_WASM_DIR}
-    COMMENT "Copying the WASM module and gancnmp.js to web/wasm/")
-endif()
-# Re-run the copy when only the wrapper changed.
-set_property(TARGET gancnmp_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js)
+
+function(gancnmp_wasm_module name)
+  add_executable(${name} adapters.cpp bindings.cpp)
+  target_link_libraries(${name} PRIVATE gancnmp_core)
+  if(GANCNMP_WASM_FAST_STRTOD AND GANCNMP_FAST_FLOAT_DIR)
+    target_sources(${name} PRIVATE compat/fast_strtod.cpp)
+    target_link_options(${name} PRIVATE -Wl,--wrap=strtod -Wl,--wrap=strtof)
+  endif()
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  set_target_properties(${name} PROPERTIES
+    SUFFIX ".js"
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_options(${name} PRIVATE
+    ${_gancnmp_eh}
+    --bind
+    -O3
+    "SHELL:-s MODULARIZE=1"
+    "SHELL:-s EXPORT_ES6=1"
+    "SHELL:-s EXPORT_NAME=createGanCnmpModule"
+    "SHELL:-s ALLOW_MEMORY_GROWTH=1"
+    "SHELL:-s ENVIRONMENT=web,worker"   # node works too when given opts.wasmBinary (tests do)
+    "SHELL:-s FILESYSTEM=0"             # the core does no file I/O; models come in as text
+    "SHELL:-s INCOMING_MODULE_JS_API=[wasmBinary,locateFile,instantiateWasm,print,printErr,onAbort]"
+  )
+  if(GANCNMP_WASM_SIMD)
+    target_link_options(${name} PRIVATE -msimd128)
+  endif()
+  # Copy the module and the JS wrapper next to the page (web/wasm/ is a build output), and
+  # gancnmp.js beside the build output too, so that build/wasm/ is a complete module
+  # directory on its own (the node tests and benchmark import it from there).
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${CMAKE_BINARY_DIR}
+    COMMENT "Copying gancnmp.js beside ${name}")
+  if(GANCNMP_WASM_COPY_TO_WEB)
+    add_custom_command(TARGET ${name} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${GANCNMP_WEB_WASM_DIR}
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different
+              ${CMAKE_BINARY_DIR}/${name}.js ${CMAKE_BINARY_DIR}/${name}.wasm
+              ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js ${GANCNMP_WEB_WASM_DIR}
+      COMMENT "Copying ${name} and gancnmp.js to web/wasm/")
+  endif()
+  # Re-run the copy when only the wrapper changed.
+  set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gancnmp.js)
+endfunction()
+
+gancnmp_wasm_module(gancnmp_wasm)
+gancnmp_wasm_module(gancnmp_teach_wasm)
+target_compile_definitions(gancnmp_teach_wasm PRIVATE GANCNMP_WASM_TEACH)
 
 # Node tests and benchmark of this build:  cmake --build build/wasm --target wasm_tests
 find_program(GANCNMP_NODE node)
@@ -118,14 +131,14 @@ if(GANCNMP_NODE)
   add_custom_target(wasm_tests
     COMMAND ${CMAKE_COMMAND} -E env GANCNMP_WASM_DIR=${CMAKE_BINARY_DIR}
             ${GANCNMP_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/
-    DEPENDS gancnmp_wasm
+    DEPENDS gancnmp_wasm gancnmp_teach_wasm
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     USES_TERMINAL
     COMMENT "node --test wasm/tests/ against ${CMAKE_BINARY_DIR}")
   add_custom_target(wasm_bench
     COMMAND ${CMAKE_COMMAND} -E env GANCNMP_WASM_DIR=${CMAKE_BINARY_DIR}
             ${GANCNMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/correct_latency.mjs
-    DEPENDS gancnmp_wasm
+    DEPENDS gancnmp_wasm gancnmp_teach_wasm
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     USES_TERMINAL
     COMMENT "correct() latency of ${CMAKE_BINARY_DIR}")

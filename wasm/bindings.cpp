@@ -8,7 +8,7 @@ EMSCRIPTEN_BINDINGS(gancnmp) {
   using namespace emscripten;
   using gancnmp::wasm::WasmModel;
 
-  class_<WasmModel>("WasmModel")
+  const auto& model = class_<WasmModel>("WasmModel")
       .constructor<>()
       .function("load", &WasmModel::load)
       .function("loaded", &WasmModel::loaded)
@@ -19,10 +19,14 @@ EMSCRIPTEN_BINDINGS(gancnmp) {
       .function("latent", &WasmModel::latent)
       .function("vocabulary", &WasmModel::vocabulary)
       .function("observations", &WasmModel::observations)  // diagnostics (web/bench/)
-      .function("decode", &WasmModel::decode)
-      .function("teach", &WasmModel::teach)
-      .function("forget", &WasmModel::forget)
-      .function("toJson", &WasmModel::to_json);
+      .function("decode", &WasmModel::decode);
+#ifdef GANCNMP_WASM_TEACH
+  // Only in the teaching module (gancnmp_teach_wasm, for a Web Worker): training and writing
+  // model files are most of a module's size, and the page's module stays small without them.
+  model.function("teach", &WasmModel::teach).function("forget", &WasmModel::forget).function("toJson", &WasmModel::to_json);
+#else
+  (void)model;
+#endif
 
   function("continuesGroup", &gancnmp::wasm::continues_group);
   function("groupIsClosed", &gancnmp::wasm::group_is_closed);

@@ -18,7 +18,10 @@
 //     the shapes of the loaded model (its first clean outline, y up, about [-1, 1]^2)
 //   model.teach(name, drawings, { seed, steps, onProgress }) -> { name, closed, symmetry, drawings }:
 //     the model learns a shape of one's own (drawings: [[stroke, ...], ...], one array of strokes
-//     each); model.forget(name); model.toJSON() -> the model file's text, taught shapes and all
+//     each); model.forget(name): only in an engine made by createEngine({ teaching: true }),
+//     which loads the teaching module gancnmp_teach_wasm (training is most of a module's size:
+//     the page's own module is without it; teach in a Web Worker)
+//   model.toJSON() -> the model file's text, taught shapes and all (the teaching module too)
 //   model.observations(stroke) / model.decode(obs): diagnostics, the halves of correct()
 //   engine.continuesGroup(groupStrokes, stroke) -> bool;  engine.groupIsClosed(strokes) -> bool
 //   model.dispose()
@@ -169,6 +172,11 @@ class Model {
     return this.#native;
   }
 
+  #teaching() {
+    if (typeof this.#handle().teach !== 'function')
+      throw new Error('this engine cannot teach: create it with createEngine({ teaching: true }) (the teaching module)');
+  }
+
   correct(stroke, opts) {
     const s = packStroke(stroke);
     return shapeResult(this.#handle().correct(s, yDown(opts)));
@@ -235,6 +243,7 @@ class Model {
   // model is unchanged). Runs to the end before it returns: call it in a Web Worker.
   // Returns { name, closed, symmetry, drawings } (drawings: how many it was taught from).
   teach(name, drawings, opts = {}) {
+    this.#teaching();
     if (typeof name !== 'string') throw new Error('a shape needs a name (a string)');
     if (!Array.isArray(drawings)) throw new Error('drawings must be an array of drawings, each an array of strokes');
     const strokes = [];
@@ -257,6 +266,7 @@ class Model {
 
   // Takes the taught shape `name` out of this model (a built-in shape cannot be forgotten).
   forget(name) {
+    this.#teaching();
     if (typeof name !== 'string') throw new Error('a shape needs a name (a string)');
     unwrap(this.#handle().forget(name));
     this.#vocabulary = null;
@@ -264,6 +274,7 @@ class Model {
 
   // The model as a model file (JSON text): what loadModel reads back, taught shapes and all.
   toJSON() {
+    this.#teaching();
     return unwrap(this.#handle().toJson()).json;
   }
 
@@ -346,8 +357,9 @@ class Engine {
 
 // Loads and instantiates the WASM module. Rejects with Error(message) if it cannot (missing
 // or corrupt .wasm, no WebAssembly SIMD in this browser, ...).
+//   opts.teaching:   load the teaching module (gancnmp_teach_wasm: model.teach and forget)
 //   opts.wasmBinary: the .wasm bytes (ArrayBuffer / Uint8Array); in node, without it, the
-//                    gancnmp_wasm.wasm beside this file is read with fs
+//                    module's .wasm beside this file is read with fs
 //   opts.locateFile: (name, prefix) => URL of a module file, if not next to this one
 export async function createEngine(opts = {}) {
   if (typeof WebAssembly !== 'object') throw new Error('WebAssembly is not supported here');
@@ -363,9 +375,10 @@ export async function createEngine(opts = {}) {
     // node: the module is built for the web (fetch), so read the .wasm beside this file.
     if (!args.wasmBinary && !args.locateFile && typeof process === 'object' && process.versions?.node) {
       const { readFile } = await import('node:fs/promises');
-      args.wasmBinary = await readFile(new URL('./gancnmp_wasm.wasm', import.meta.url));
+      args.wasmBinary = await readFile(new URL(opts.teaching ? './gancnmp_teach_wasm.wasm' : './gancnmp_wasm.wasm', import.meta.url));
     }
-    mod = await createGanCnmpModule(args);
+    const create = opts.teaching ? (await import('./gancnmp_teach_wasm.js')).default : createGanCnmpModule;
+    mod = await create(args);
   } catch (e) {
     throw new Error(`the GAN-CNMP WebAssembly module could not be loaded: ${describe(e)}`);
   }

@@ -19,13 +19,15 @@ export const BUILTIN = ['circle', 'square', 'triangle', 'diamond', 'hexagon', 's
 export const OPEN_SHAPES = ['line', 'arrow'];
 
 export function wasmBuilt() {
-  return ['gancnmp.js', 'gancnmp_wasm.js', 'gancnmp_wasm.wasm'].every((f) => fs.existsSync(path.join(WASM_DIR, f)));
+  return ['gancnmp.js', 'gancnmp_wasm.js', 'gancnmp_wasm.wasm', 'gancnmp_teach_wasm.js', 'gancnmp_teach_wasm.wasm'].every((f) =>
+    fs.existsSync(path.join(WASM_DIR, f)));
 }
 
-export async function loadEngine() {
+// The page's engine, or with { teaching: true } the teaching one (gancnmp_teach_wasm).
+export async function loadEngine({ teaching = false } = {}) {
   const { createEngine } = await import(pathToFileURL(path.join(WASM_DIR, 'gancnmp.js')).href);
-  const wasmBinary = fs.readFileSync(path.join(WASM_DIR, 'gancnmp_wasm.wasm'));
-  return { createEngine, engine: await createEngine({ wasmBinary }) };
+  const wasmBinary = fs.readFileSync(path.join(WASM_DIR, teaching ? 'gancnmp_teach_wasm.wasm' : 'gancnmp_wasm.wasm'));
+  return { createEngine, engine: await createEngine({ wasmBinary, teaching }) };
 }
 
 export const readModel = () => fs.readFileSync(MODEL_FILE, 'utf8');

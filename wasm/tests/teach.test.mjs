@@ -16,7 +16,20 @@ const noModel = fs.existsSync(MODEL_FILE) ? false : `model file ${MODEL_FILE} do
 
 let engine;
 before(async () => {
-  ({ engine } = await loadEngine());
+  ({ engine } = await loadEngine({ teaching: true }));
+});
+
+test("the page's module cannot teach, says so, and stays under 400 KB without training", { skip: noModel }, async () => {
+  const { engine: pageEngine } = await loadEngine();
+  const model = pageEngine.loadModel(readModel());
+  assert.throws(() => model.teach('check', drawings(5, 1)), /create it with createEngine\(\{ teaching: true \}\)/);
+  assert.throws(() => model.forget('check'), /cannot teach/);
+  assert.equal(model.correct(checkMark(99)).shape.length > 0, true);  // and it still corrects
+  model.dispose();
+  const size = (f) => fs.statSync(`${WASM_DIR}/${f}`).size;
+  const page = size('gancnmp_wasm.wasm') + size('gancnmp_wasm.js');  // the budget (wasm/README.md)
+  assert.ok(page < 400 * 1024, `the page's module: ${page} bytes of .wasm + .js`);
+  assert.ok(size('gancnmp_teach_wasm.wasm') > size('gancnmp_wasm.wasm'), 'the teaching module holds more');
 });
 
 // A check mark as a person draws it (y down): a short stroke down, a long one up, with wobble,
