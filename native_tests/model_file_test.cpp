@@ -101,8 +101,10 @@ TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
 
 // ---- the vocabulary in the file (format version 2) ----
 
-// Every field of two vocabularies, exactly (doubles bit for bit).
-void expect_same_vocabulary(const Vocabulary& a, const Vocabulary& b) {
+// Every field of two vocabularies, exactly (doubles bit for bit), or with the outlines' points
+// within `tolerance` (a vocabulary computed by another build: trigonometry differs in the last
+// bits between the release and the sanitizer builds).
+void expect_same_vocabulary(const Vocabulary& a, const Vocabulary& b, double tolerance = 0) {
   ASSERT_EQ(a.shapes.size(), b.shapes.size());
   for (std::size_t i = 0; i < a.shapes.size(); ++i) {
     const ShapeSpec &x = a.shapes[i], &y = b.shapes[i];
@@ -114,10 +116,10 @@ void expect_same_vocabulary(const Vocabulary& a, const Vocabulary& b) {
     EXPECT_EQ(x.snap_deg, y.snap_deg);
     EXPECT_EQ(x.prior, y.prior);
     EXPECT_EQ(x.bends, y.bends);
-    const auto same_line = [](const Polyline& p, const Polyline& q) {
+    const auto same_line = [tolerance](const Polyline& p, const Polyline& q) {
       if (p.size() != q.size()) return false;
       for (std::size_t j = 0; j < p.size(); ++j)
-        if (p[j].x != q[j].x || p[j].y != q[j].y) return false;
+        if (!(std::fabs(p[j].x - q[j].x) <= tolerance && std::fabs(p[j].y - q[j].y) <= tolerance)) return false;
       return true;
     };
     ASSERT_EQ(x.outlines.size(), y.outlines.size());
@@ -288,13 +290,13 @@ TEST(ModelFileVocabulary, TheShippedModelsLoadWithTheirVocabularies) {
   const Model& gan = testing_support::shipped_model("gan-cnmp.json");
   EXPECT_EQ(json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json"))["version"], 2);
   // Exactly the built-in vocabulary (a change to it, such as a prior, must reach the shipped files).
-  expect_same_vocabulary(gan.vocabulary, builtin_vocabulary());
+  expect_same_vocabulary(gan.vocabulary, builtin_vocabulary(), 1e-9);
   const json cnmp_file = json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/cnmp.json"));
   const Model& cnmp = testing_support::shipped_model("cnmp.json");
   if (cnmp_file["version"] == 1) {
     expect_same_vocabulary(cnmp.vocabulary, paper_vocabulary());
   } else {
-    expect_same_vocabulary(cnmp.vocabulary, builtin_vocabulary());
+    expect_same_vocabulary(cnmp.vocabulary, builtin_vocabulary(), 1e-9);
   }
 }
 
