@@ -65,6 +65,20 @@ struct BrokenCase {
   const char* message_part;
 };
 
+// Each case breaks a copy of the good file; loading it must throw a message holding message_part.
+void expect_each_refused(const std::string& good, const std::vector<BrokenCase>& cases) {
+  for (const BrokenCase& c : cases) {
+    json j = json::parse(good);
+    c.breakit(j);
+    try {
+      model_from_json(j.dump());
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const ModelFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message_part), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+}
+
 TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
   const std::string good = model_to_json(tiny_trained_model("gan"));
   const std::vector<BrokenCase> cases = {
@@ -83,16 +97,7 @@ TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
       {"discriminator missing", [](json& j) { j["weights"].erase("discriminator"); }, "discriminator"},
       {"layer shape lies", [](json& j) { j["weights"]["cnmp"]["encoder"][0]["in"] = 4; }, "shape must be 3 x 128"},
   };
-  for (const BrokenCase& c : cases) {
-    json j = json::parse(good);
-    c.breakit(j);
-    try {
-      model_from_json(j.dump());
-      ADD_FAILURE() << c.name << ": accepted";
-    } catch (const ModelFileError& e) {
-      EXPECT_NE(std::string(e.what()).find(c.message_part), std::string::npos) << c.name << ": " << e.what();
-    }
-  }
+  expect_each_refused(good, cases);
   for (const std::string& text : {std::string(""), std::string("{"), std::string("[1,2]"), std::string("null"),
                                   good.substr(0, good.size() / 2), std::string("\xff\xfe garbage")}) {
     EXPECT_THROW(model_from_json(text), ModelFileError) << text.substr(0, 20);
@@ -253,16 +258,7 @@ TEST(ModelFileVocabulary, ABrokenVocabularyIsRefusedWithAMessageNamingTheProblem
       {"a drawn stroke of one point", [](json& j) { j["vocabulary"][0]["drawn"][1]["strokes"][0] = {{0, 0}, {0, 0}}; },
        "drawn style 1: stroke 0: needs at least 2 distinct points"},
   };
-  for (const BrokenCase& c : cases) {
-    json j = json::parse(good);
-    c.breakit(j);
-    try {
-      model_from_json(j.dump());
-      ADD_FAILURE() << c.name << ": accepted";
-    } catch (const ModelFileError& e) {
-      EXPECT_NE(std::string(e.what()).find(c.message_part), std::string::npos) << c.name << ": " << e.what();
-    }
-  }
+  expect_each_refused(good, cases);
   // An overflowing number in the text itself (JSON has no NaN or infinity).
   std::string text = good;
   const std::string snap = "\"snap_deg\":15";

@@ -105,10 +105,12 @@ inline Polyline ideal_at_stroke(const Vocabulary& vocabulary, const Polyline& st
       Polyline out;
       if (spec.closed)
         for (const Point2& q : canonical_target(spec, p.outline, 400)) out.push_back(from_model(p.loop.frame, q));
-      else {  // bent onto the stroke and made symmetric, as auto-correct does (open_fit.hpp), not snapped
+      else {  // bent onto the stroke (if the shape bends) and made symmetric, as auto-correct
+              // does (open_fit.hpp), not snapped
         Polyline placed;
         for (const Point2& q : spec.outlines[p.outline]) placed.push_back({q.x / 2, q.y / 2});
-        for (const Point2& q : resample_open(fit_open_outline(placed, poser.open_points_in(p.loop.frame)).clean, 400))
+        const Polyline stroke_in_frame = poser.open_points_in(p.loop.frame);
+        for (const Point2& q : resample_open(fit_open_outline(placed, stroke_in_frame, spec.bends).clean, 400))
           out.push_back(from_model(p.loop.frame, q));
       }
       return out;
