@@ -188,7 +188,7 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
     }
   }
   fit.bent = path_of(vertices, order);
-  fit.error = fit_error(fit.bent, stroke);
+  if (bend) fit.error = fit_error(fit.bent, stroke);  // unbent, a mark is judged by its envelope
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror
   // image (an arrow's tail and tip); each other vertex and its partner are averaged across it.

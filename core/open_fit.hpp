@@ -29,7 +29,8 @@ struct OpenFit {
 // `outline` and `stroke` in the same frame (the model frame of the stroke's pose, where the
 // outline is placed as the pose puts it); `outline` must be the shape's vertices, as many as
 // kMaxBentVertices distinct ones (more: the outline is kept as placed, error measured only).
-// `bend` false: the outline is kept as placed (a shape whose vocabulary entry does not bend).
+// `bend` false: the outline is kept as placed (a shape whose vocabulary entry does not bend),
+// and `error` is left 0 (such a mark is judged by its envelope, shape_ops.cpp).
 OpenFit fit_open_outline(const Polyline& outline, const Polyline& stroke, bool bend = true);
 constexpr int kMaxBentVertices = 32;
 
