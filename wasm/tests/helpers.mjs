@@ -4,6 +4,10 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+// The deterministic PRNG and the check mark come from the JS tests' one stroke module.
+import { rng, checkMark } from '../../web/tests/strokes.mjs';
+
+export { rng, checkMark };
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 // The wasm build directory (gancnmp.js + gancnmp_wasm.js + gancnmp_wasm.wasm).
@@ -31,18 +35,6 @@ export async function loadEngine({ teaching = false } = {}) {
 }
 
 export const readModel = () => fs.readFileSync(MODEL_FILE, 'utf8');
-
-// Small deterministic PRNG (mulberry32), so every run draws the same strokes.
-export function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 // The outline of a unit shape (y up, apex/top first, clockwise) as corner points, or null
 // for the circle. The new ones follow the core's clean forms (core/vocabulary.cpp): a hexagon

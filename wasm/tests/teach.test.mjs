@@ -7,7 +7,7 @@ import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { MODEL_FILE, WASM_DIR, loadEngine, readModel, rng, wasmBuilt } from './helpers.mjs';
+import { MODEL_FILE, WASM_DIR, checkMark, loadEngine, readModel, wasmBuilt } from './helpers.mjs';
 
 if (!wasmBuilt()) {
   throw new Error(`the WASM build is missing in ${WASM_DIR}: run cmake --preset wasm && cmake --build build/wasm`);
@@ -32,22 +32,6 @@ test("the page's module cannot teach, says so, and stays under 400 KB without tr
   assert.ok(size('gancnmp_teach_wasm.wasm') > size('gancnmp_wasm.wasm'), 'the teaching module holds more');
 });
 
-// A check mark as a person draws it (y down): a short stroke down, a long one up, with wobble,
-// at a random place and size.
-function checkMark(seed) {
-  const r = rng(seed);
-  const cx = 200 + 200 * r(), cy = 200 + 200 * r(), size = 40 + 60 * r();
-  const corners = [[-1, 0.1], [-0.45, -0.5], [1, 0.9]];
-  const out = [];
-  for (let i = 0; i < 60; ++i) {
-    const s = (2 * i) / 59;
-    const k = Math.min(Math.floor(s), 1), f = s - k;
-    const x = corners[k][0] + f * (corners[k + 1][0] - corners[k][0]) + 0.02 * (r() - 0.5);
-    const y = corners[k][1] + f * (corners[k + 1][1] - corners[k][1]) + 0.02 * (r() - 0.5);
-    out.push([cx + size * x, cy - size * y, 10 * i]);
-  }
-  return out;
-}
 const drawings = (n, seed) => Array.from({ length: n }, (_, i) => [checkMark(seed + i)]);
 
 test('a check mark taught from five drawings is named as one, survives toJSON, and is forgotten', { skip: noModel }, () => {

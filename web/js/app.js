@@ -22,6 +22,7 @@ import { View } from './view.js';
 import { SelectTool, Eraser, CLICK_TOL_PX, ERASER_PX } from './tools.js';
 import { PALETTE, WIDTHS, DEFAULT_WIDTH, handles as selectionHandles, handleAt, hitTest } from './edit.js';
 import { toExcalidraw, EXCALIDRAW_MIME } from './excalidraw.js';
+import { TeachPanel } from './teach_panel.js';
 
 const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
 const GHOST_INTERVAL_MS = 60; // completion is cheap, but 60 ms is as fast as the eye needs
@@ -555,7 +556,7 @@ async function setModel(name) {
   $('model').disabled = true;
   flash(`Loading ${MODELS[name].label}…`);
   try {
-    const info = await engine.loadModel(name);
+    const info = await teach.loadInto(engine, name); // the person's taught shapes, if any were kept
     app.modelName = name;
     app.modelInfo = info;
     showVocabulary();
@@ -721,6 +722,7 @@ const actions = {
   toggleSigma: () => setSetting('sigma', !settings.sigma),
   toggleModel: () => setModel(settings.model === 'gan-cnmp' ? 'cnmp' : 'gan-cnmp'),
   toggle: (id) => togglePopover(id),
+  teach: () => teach.toggle(),
   help: () => togglePopover('help-pop'),
   dismiss: () => hideMessage(),
   escape,
@@ -827,6 +829,24 @@ document.addEventListener('visibilitychange', () => document.visibilityState ===
   if (error === 'storage unavailable') showMessage('Browser storage is unavailable: the drawing will not survive a reload. Use Export → JSON to keep it.', 'storage');
 }
 
+// ---------------------------------------------------------------- teaching a shape
+
+// The Teach panel (teach_panel.js) learns shapes in a Web Worker and hands the page's engine
+// the taught model; the page then lists the new shape and corrects it like the others.
+const teach = new TeachPanel({
+  engine: () => engine,
+  selection: () => select.items,
+  drawing: () => pointer.drawing, // a stroke or a drag in progress
+  modelLoaded: (info) => {
+    app.modelInfo = info;
+    showVocabulary();
+    syncControls();
+    if (!statusTimer) $('status').textContent = idleStatus();
+  },
+  flash,
+  warn: (text) => showMessage(text, 'warn'),
+});
+
 // ---------------------------------------------------------------- start
 
 view.onChange(() => renderer.request());
@@ -859,5 +879,5 @@ app.ready = (async () => {
 })();
 
 // Exposed for tests and the console; the UI does not use these.
-Object.assign(app, { drawing, settings, view, select, renderer, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting, setTool });
+Object.assign(app, { drawing, settings, view, select, renderer, teach, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting, setTool });
 Object.defineProperty(app, 'engine', { get: () => engine }); // tests simulate a crashed module through it

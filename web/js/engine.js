@@ -45,8 +45,9 @@ function normalise(r, what) {
   };
 }
 
-// The shapes of a model as plain data: [{ name, closed, outline: [[x, y], ...], symmetry, turns }].
-// outline: the shape's clean form, y up, about [-1, 1]^2 (for the help's pictures).
+// The shapes of a model as plain data: [{ name, closed, outline: [[x, y], ...], symmetry, turns,
+// taught }]. outline: the shape's clean form, y up, about [-1, 1]^2 (for the help's pictures);
+// taught: a shape of the person's own (the Teach panel), not a built-in one.
 function vocabularyOf(model) {
   if (!model || typeof model.vocabulary !== 'function') return [];
   const list = model.vocabulary();
@@ -59,6 +60,7 @@ function vocabularyOf(model) {
       outline: toPairs(s.outline).filter((p) => Number.isFinite(p[0]) && Number.isFinite(p[1])),
       symmetry: Number.isFinite(s.symmetry) ? s.symmetry : 1,
       turns: s.turns !== false,
+      taught: s.taught === true,
     }));
 }
 
@@ -69,6 +71,7 @@ export class Engine {
     this.wasm = wasm;
     this.model = null;
     this.modelName = null;
+    this.modelText = null; // the loaded model file's text
     this.shapes = [];
   }
 
@@ -105,22 +108,38 @@ export class Engine {
     } catch (e) {
       throw new Error(`model ${spec.label} (${spec.file}) could not be fetched: ${e.message}`);
     }
+    return this.loadModelText(name, text, { what: `model ${spec.label} (${spec.file})` });
+  }
+
+  // Loads a model file's text (a taught model from the browser's storage, an imported file) as
+  // the model `name`; the previous model stays active if this fails. `check(shapes)` may refuse
+  // a valid file by returning a message (then nothing changes either).
+  loadModelText(name, text, { what = 'the model file', check } = {}) {
+    if (!(name in MODELS)) throw new Error(`unknown model "${name}"`);
     let model;
     try {
       model = this.wasm.loadModel(text);
     } catch (e) {
-      throw new Error(`model ${spec.label} (${spec.file}) is not valid: ${e.message}`);
+      throw new Error(`${what} is not valid: ${e.message}`);
+    }
+    let shapes;
+    try {
+      shapes = vocabularyOf(model);
+    } catch {
+      shapes = []; // an engine without vocabulary() still corrects; the help just lists nothing
+    }
+    const refusal = check ? check(shapes) : null;
+    if (refusal) {
+      model.dispose();
+      throw new Error(refusal);
     }
     if (this.model) {
       try { this.model.dispose(); } catch { /* an old model failing to free is not the user's problem */ }
     }
     this.model = model;
     this.modelName = name;
-    try {
-      this.shapes = vocabularyOf(model);
-    } catch {
-      this.shapes = []; // an engine without vocabulary() still corrects; the help just lists nothing
-    }
+    this.modelText = text; // the Teach panel's worker starts from it
+    this.shapes = shapes;
     return this.info();
   }
 
