@@ -8,6 +8,7 @@
 //   window.bench.latency(opts) interleaved rounds of every timed call; returns samples stats
 //   window.bench.all()         all of the above (for use by hand from the console)
 import { createEngine } from '../wasm/gancnmp.js';
+import { rng, sloppy } from '../tests/strokes.mjs';
 
 const MODEL_URL = '../models/gan-cnmp.json';
 const TFJS_WASM_DIR = '../node_modules/@tensorflow/tfjs-backend-wasm/dist/';
@@ -23,50 +24,16 @@ export function stats(samples) {
 
 // ---------------------------------------------------------------- strokes
 
-function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-const VERTS = {
-  square: [[-1, -1], [1, -1], [1, 1], [-1, 1]],
-  diamond: [[0, -1], [1, 0], [0, 1], [-1, 0]],
-  triangle: [[0, -Math.sqrt(3) / 2], [1, Math.sqrt(3) / 2], [-1, Math.sqrt(3) / 2]],
-};
-
-function unitAt(kind, u) {
-  u = ((u % 1) + 1) % 1;
-  if (kind === 'circle') return [Math.cos(2 * Math.PI * u), Math.sin(2 * Math.PI * u)];
-  const v = VERTS[kind];
-  const seg = v.map((p, i) => Math.hypot(v[(i + 1) % v.length][0] - p[0], v[(i + 1) % v.length][1] - p[1]));
-  let t = u * seg.reduce((a, b) => a + b, 0);
-  let i = 0;
-  while (t > seg[i] && i < v.length - 1) t -= seg[i++];
-  const a = v[i], b = v[(i + 1) % v.length], f = Math.min(1, t / seg[i]);
-  return [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f];
-}
-
-// A hand-drawn-looking closed stroke of n points, screen coordinates (y down), t in ms:
-// wobbly, jittery, any start, either direction, a little overshoot.
+// A hand-drawn-looking closed stroke of n points from the tests' one stroke generator
+// (web/tests/strokes.mjs: wobbly, jittery, any start, either direction, a little overshoot), at
+// a random place and size, as the Float64Array [x, y, t, ...] correct() takes (t: 8 ms apart).
 export function makeStroke(kind, seed, n = 100) {
   const rand = rng(seed);
-  const start = rand(), dir = rand() < 0.5 ? 1 : -1, size = 120 + 160 * rand();
-  const cx = 300 + 200 * rand(), cy = 250 + 100 * rand(), ph = [rand() * 6.28, rand() * 6.28];
+  const size = 120 + 160 * rand(), cx = 300 + 200 * rand(), cy = 250 + 100 * rand();
   const out = new Float64Array(3 * n);
-  for (let k = 0; k < n; ++k) {
-    const s = 1.04 * (k / (n - 1));
-    const p = unitAt(kind, start + dir * s);
-    const r = 1 + 0.025 * (Math.sin(4 * Math.PI * s + ph[0]) + 0.5 * Math.sin(10 * Math.PI * s + ph[1]));
-    out[3 * k] = cx + (p[0] * size) / 2 * r + (rand() - 0.5) * 1.5;
-    out[3 * k + 1] = cy + (p[1] * size) / 2 * r + (rand() - 0.5) * 1.5;
-    out[3 * k + 2] = 8 * k;
-  }
+  sloppy(kind, cx, cy, size, { rand, dir: rand() < 0.5 ? 1 : -1, n: n - 1 }).forEach((p, k) => {
+    out.set([p[0], p[1], 8 * k], 3 * k);
+  });
   return out;
 }
 

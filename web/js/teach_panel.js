@@ -128,7 +128,8 @@ export class TeachPanel {
     this.el.panel.hidden = false;
     this.#resizePad();
     this.refresh();
-    if (!this.el.name.value) this.el.name.focus({ preventScroll: true });
+    // No focus taken: the page's canvas keeps the keyboard shortcuts (a pen-down on it does
+    // not move the focus away from an input).
   }
 
   close() {
@@ -304,8 +305,8 @@ export class TeachPanel {
     // loadMs: the page's engine loading it (one task on this thread, after the teaching).
     this.lastTeach = { name, teachMs: answer.teachMs, totalMs, steps: job.steps, startedAt: t0, doneAt: answer.receivedAt, loadMs: this.lastLoadMs };
     if (saved === null) return;
-    this.clearDrawings();
     this.el.name.value = '';
+    this.clearDrawings();
     const secs = (totalMs / 1000).toFixed(1);
     this.#say(`Learned '${name}' from ${answer.result.drawings} drawing${answer.result.drawings === 1 ? '' : 's'} in ${secs} s: draw it on the page and it snaps.${saved}`, 'ok');
   }
@@ -523,6 +524,7 @@ export class TeachPanel {
       this.storageError = null;
     } catch (e) {
       this.storageError = e.message;
+      this.#say(`${e.message[0].toUpperCase()}${e.message.slice(1)}: shapes taught now last until the page is closed (export them to keep them).`, 'error');
     }
     if (text !== null) {
       try {

@@ -1,38 +1,19 @@
 // End-to-end tests of the page in Debian's Chromium (playwright-core, no browser download).
 //   cd web && npm install && npm test        (needs web/wasm/ and web/models/ from the build)
-import { test, before, after, afterEach } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import {
-  OUT, openPages, dims, startServer, launch, openApp, rng, ideal, sloppy, pieces, drawStroke, settled, bboxOf, inkNear, canvasOrigin,
+  OUT, browserSuite, dims, rng, ideal, sloppy, pieces, drawStroke, settled, bboxOf, inkNear, canvasOrigin,
   distToPolyline,
 } from './helpers.mjs';
 
-let server, browser;
+const suite = browserSuite({ needs: ['wasm/gancnmp.js'] });
 // A fixed seed by default, so that CI is repeatable; TEST_SEED=n explores other strokes.
 const SEED = Number(process.env.TEST_SEED || 1);
 console.log(`# random seed ${SEED} (repeat with TEST_SEED=${SEED})`);
 const rand = rng(SEED);
-
-before(async () => {
-  server = await startServer();
-  if (!process.env.GANCNMP_WEB_OVERRIDE) {
-    const r = await fetch(new URL('wasm/gancnmp.js', server.url));
-    assert.equal(r.status, 200, 'web/wasm/gancnmp.js is missing: build the wasm target first (it copies the engine into web/wasm/)');
-  }
-  browser = await launch(server.url);
-});
-
-// A failed test leaves its page open; close it so that it cannot disturb the next one.
-afterEach(async () => {
-  for (const page of [...openPages]) await page.close();
-});
-
-after(async () => {
-  if (browser) await browser.close();
-  if (server) server.stop();
-});
 
 const shapes = (items) => items.filter((i) => i.kind === 'shape');
 const raws = (items) => items.filter((i) => i.kind === 'raw');
@@ -71,7 +52,7 @@ async function checkShape(page, item, kind, { cx, cy, size }, ctx, { hollow = tr
 
 for (const kind of ['square', 'circle', 'triangle', 'diamond']) {
   test(`a sloppy ${kind} becomes a clean ${kind} at the right place and size, in either direction`, async () => {
-    const page = await openApp(browser, server.url);
+    const page = await suite.open();
     for (const dir of [1, -1]) {
       const where = await placement(page);
       const start = rand();
@@ -93,7 +74,7 @@ for (const kind of ['square', 'circle', 'triangle', 'diamond']) {
 }
 
 test('undo takes back the correction, then the stroke; redo brings both back', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await drawStroke(page, sloppy('square', 400, 300, 220, { rand }));
   let items = await settled(page);
   assert.deepEqual(items.map((i) => i.kind), ['shape']);
@@ -121,7 +102,7 @@ test('undo takes back the correction, then the stroke; redo brings both back', a
 });
 
 test('one click (or R) reverts a correction to the stroke as drawn', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const stroke = sloppy('circle', 350, 300, 200, { rand });
   await drawStroke(page, stroke);
   await settled(page);
@@ -147,7 +128,7 @@ test('one click (or R) reverts a correction to the stroke as drawn', async () =>
 });
 
 test('the model can be switched between GAN-CNMP and CNMP', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   assert.equal(await page.evaluate(() => window.app.modelName), 'gan-cnmp');
   await page.selectOption('#model', 'cnmp');
   await page.waitForFunction(() => window.app.modelName === 'cnmp');
@@ -165,7 +146,7 @@ test('the model can be switched between GAN-CNMP and CNMP', async () => {
 });
 
 test('export JSON, import it back; a bad file is refused and the drawing kept', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await drawStroke(page, sloppy('square', 300, 280, 200, { rand }));
   await settled(page);
   await drawStroke(page, [[600, 200], [640, 230], [700, 260], [760, 240]]); // an open scribble
@@ -209,7 +190,7 @@ test('export JSON, import it back; a bad file is refused and the drawing kept', 
 });
 
 test('the drawing survives a reload', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await drawStroke(page, sloppy('diamond', 420, 300, 220, { rand }));
   const items = await settled(page);
   await page.waitForFunction(() => (localStorage.getItem('gancnmp.scene.v1') || '').includes('"diamond"'));
@@ -224,7 +205,7 @@ test('the drawing survives a reload', async () => {
 });
 
 test('a crash of the WASM module mid-session shows a message, keeps the drawing, and a reload restores it', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await drawStroke(page, sloppy('square', 300, 300, 160, { rand }));
   assert.equal(shapes(await settled(page)).length, 1);
   // What an aborted module does: every later call into it throws.
@@ -246,7 +227,7 @@ test('a crash of the WASM module mid-session shows a message, keeps the drawing,
 });
 
 test('a full localStorage shows a message and drawing goes on', async () => {
-  const page = await openApp(browser, server.url, {
+  const page = await suite.open({
     setup: (p) => p.addInitScript(() => {
       Storage.prototype.setItem = function () {
         throw new DOMException('full', 'QuotaExceededError');
@@ -263,7 +244,7 @@ test('a full localStorage shows a message and drawing goes on', async () => {
 });
 
 test('a broken model file shows an error in the page, and raw drawing still works', async () => {
-  const page = await openApp(browser, server.url, {
+  const page = await suite.open({
     expectReady: false,
     setup: (p) => p.route('**/models/gan-cnmp.json', (r) => r.fulfill({ status: 200, contentType: 'application/json', body: '\u0000garbage{{' })),
   });
@@ -285,7 +266,7 @@ test('a broken model file shows an error in the page, and raw drawing still work
 });
 
 test('a missing engine shows an error in the page, and raw drawing still works', async () => {
-  const page = await openApp(browser, server.url, {
+  const page = await suite.open({
     expectReady: false,
     setup: (p) => p.route('**/wasm/gancnmp.js', (r) => r.fulfill({ status: 404, body: 'nope' })),
   });
@@ -299,7 +280,7 @@ test('a missing engine shows an error in the page, and raw drawing still works',
 });
 
 test('a diamond drawn as two V strokes becomes one diamond; undo splits it again', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const cx = 450, cy = 320, size = 240;
   const start = 0.75; // the diamond's left vertex; the perimeter runs clockwise from the top
   await drawStroke(page, sloppy('diamond', cx, cy, size, { rand, start, from: 0, to: 0.5, n: 60 }));
@@ -317,7 +298,7 @@ test('a diamond drawn as two V strokes becomes one diamond; undo splits it again
 });
 
 test('a house (roof, body, door) gives three separate shapes', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const body = { cx: 450, cy: 420, size: 240 };
   const roof = { cx: 450, cy: 300 - (Math.sqrt(3) / 4) * 260, size: 260 }; // base on the body's top edge
   const door = { cx: 450, cy: 500, size: 80 }; // standing on the body's bottom edge
@@ -338,7 +319,7 @@ test('a house (roof, body, door) gives three separate shapes', async () => {
 });
 
 test('hold-to-snap corrects only strokes that rest before the pen lifts', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await page.click('[data-action="snap"][data-value="hold"]');
   await drawStroke(page, sloppy('square', 300, 300, 200, { rand }));
   await page.waitForTimeout(900);
@@ -357,7 +338,7 @@ test('hold-to-snap corrects only strokes that rest before the pen lifts', async 
 });
 
 test('below the confidence threshold a stroke stays as drawn', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await page.click('[data-action="toggle"][data-value="tune-pop"]');
   await page.locator('#threshold').fill('1');
   assert.equal(await page.evaluate(() => window.app.settings.threshold), 1);
@@ -372,7 +353,7 @@ test('below the confidence threshold a stroke stays as drawn', async () => {
 });
 
 test('strength 0 keeps the geometry of the stroke, strength 0.5 lies in between', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await page.evaluate(() => window.app.setSetting('strength', 0));
   const stroke = sloppy('circle', 400, 300, 220, { rand, wobble: 0.06 });
   await drawStroke(page, stroke);
@@ -402,7 +383,7 @@ test('strength 0 keeps the geometry of the stroke, strength 0.5 lies in between'
 });
 
 test('Tab accepts the dashed completion of a partial stroke', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   // Its own generator, so that this stroke does not depend on which tests ran before it.
   const part = sloppy('circle', 420, 320, 220, { rand: rng(SEED), start: 0.1, from: 0, to: 0.7, n: 90 });
   await drawStroke(page, part, { release: false });
@@ -494,7 +475,7 @@ async function checkOpenMark(page, item, kind, stroke, ctx) {
 
 test('a heart and a star, turned, come out as that shape at that turn', async () => {
   const rand = rng(SEED * 100 + 1);
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   for (const [kind, angle, symmetry, as] of [['heart', 25, 1, 'heart'], ['heart', -20, 1, 'heart'], ['pentagram', 20, 5, 'star'], ['star', -15, 5, 'star']]) {
     const where = { cx: 450, cy: 330, size: 240, angle, symmetry, as };
     const ctx = `${kind} at ${angle} seed ${SEED}`;
@@ -511,7 +492,7 @@ test('a heart and a star, turned, come out as that shape at that turn', async ()
 
 test('a square turned 30 degrees is a square at 30 degrees', async () => {
   const rand = rng(SEED * 100 + 2);
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   for (const angle of [30, -30]) {
     const where = { cx: 450, cy: 330, size: 220, angle, symmetry: 4 };
     // Drawn a little more carefully than the upright squares above: see the next test.
@@ -528,7 +509,7 @@ test('a square turned 30 degrees is a square at 30 degrees', async () => {
 // most a diamond may turn): the upright prior outweighs the turn. Kept as a TODO until it does not.
 test('a sloppy square turned 30 degrees is a square, not a diamond', async () => {
   const rand = rng(SEED * 100 + 3);
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const where = { cx: 450, cy: 330, size: 220, angle: 30, symmetry: 4 };
   await drawStroke(page, sloppy('square', where.cx, where.cy, where.size, { rand, angle: 30 }));
   const items = await settled(page);
@@ -538,7 +519,7 @@ test('a sloppy square turned 30 degrees is a square, not a diamond', async () =>
 
 test('a line: the ghost while drawing is the clean line, and on pen-up (after the pause) it is corrected as an open line', async () => {
   const rand = rng(SEED * 100 + 4);
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const where = { cx: 450, cy: 330, size: 360, angle: 30, symmetry: 2 };
   const stroke = sloppy('line', where.cx, where.cy, where.size, { rand, angle: 30, n: 80 });
   await drawStroke(page, stroke, { release: false });
@@ -586,7 +567,7 @@ async function oneStrokeArrows(page, rand, threshold = 0.5) {
 }
 
 test('an arrow drawn in one stroke is one clean open arrow at its angle (threshold 0.35)', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await page.evaluate(() => window.app.setSetting('threshold', 0.35));
   await oneStrokeArrows(page, rng(SEED * 100 + 5), 0.35);
   noPageErrors(page);
@@ -594,14 +575,14 @@ test('an arrow drawn in one stroke is one clean open arrow at its angle (thresho
 });
 
 test('an arrow drawn in one stroke is corrected at the default threshold', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await oneStrokeArrows(page, rng(SEED * 100 + 5));
   await page.close();
 });
 
 test('an arrow drawn as a shaft and two barbs is one arrow, corrected once', async () => {
   const rand = rng(SEED * 100 + 6);
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const angle = 120;
   const where = { cx: 450, cy: 330, size: 340, angle };
   // The arrow's pieces: the shaft (tail to tip), tip to one barb, back, tip to the other barb.
@@ -630,7 +611,7 @@ test('an arrow drawn as a shaft and two barbs is one arrow, corrected once', asy
 
 test('a handwritten word stays exactly as written', async () => {
   const rand = rng(SEED * 100 + 7);
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const word = sloppy('word', 450, 330, 460, { rand, n: 300, wobble: 0.02 });
   await drawStroke(page, word);
   await page.waitForTimeout(900); // past the pause that waits for a continuation
@@ -646,7 +627,7 @@ test('a handwritten word stays exactly as written', async () => {
 
 test('open shapes stay open through export (SVG, JSON), import and reload', async () => {
   const rand = rng(SEED * 100 + 8);
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const line = sloppy('line', 300, 250, 300, { rand, angle: 30, n: 80 });
   await drawStroke(page, line);
   await page.waitForTimeout(900);
@@ -680,7 +661,7 @@ test('open shapes stay open through export (SVG, JSON), import and reload', asyn
 });
 
 test('the help lists the model\'s shapes with a picture of each (nine for GAN-CNMP, four for the old CNMP file)', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const vocabulary = await page.evaluate(() => window.app.engine.vocabulary().map((s) => s.name));
   assert.deepEqual(vocabulary, ['circle', 'square', 'triangle', 'diamond', 'hexagon', 'star', 'heart', 'line', 'arrow']);
   await page.keyboard.press('?');

@@ -2,31 +2,20 @@
 // (move, resize, rotate, an end of a line, delete, duplicate, nudge), the eraser, style,
 // pan and zoom, the exports of all that, and a 2,000-stroke drawing panned. Real pointer and
 // keyboard input only; handle positions are computed here from the items the page reports.
-import { test, before, after, afterEach } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { OUT, openPages, startServer, launch, openApp, rng, sloppy, drawStroke, settled, bboxOf, inkNear, canvasOrigin } from './helpers.mjs';
+import { OUT, browserSuite, rng, sloppy, drawStroke, settled, bboxOf, inkNear, canvasOrigin } from './helpers.mjs';
 import { handles, itemFrame } from '../js/edit.js';
 import { checkExcalidraw } from './excalidraw_schema.mjs';
 
-let server, browser;
+const suite = browserSuite();
 const SEED = Number(process.env.TEST_SEED || 1);
 const rand = rng(SEED * 1000 + 12);
 
-before(async () => {
-  server = await startServer();
-  browser = await launch(server.url);
-  fs.mkdirSync(OUT, { recursive: true });
-});
-afterEach(async () => {
-  for (const page of [...openPages]) await page.close();
-});
-after(async () => {
-  if (browser) await browser.close();
-  if (server) server.stop();
-});
+before(() => fs.mkdirSync(OUT, { recursive: true }));
 
 const items = (page) => page.evaluate(() => window.app.state.items);
 const state = (page) => page.evaluate(() => window.app.state);
@@ -64,7 +53,7 @@ const onInk = (it) => it.points[Math.floor(it.points.length / 8)];
 const offset = (pts, dx, dy) => pts.map((p) => [p[0] + dx, p[1] + dy]);
 
 test('the bar: a snapped square dragged with the select tool moves by the drag, Delete removes it, Ctrl+Z brings it back, the eraser across it removes it, Ctrl+Z brings it back', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const sq = await snappedSquare(page);
   const b0 = bboxOf(sq.points);
   await shot(page, '1-snapped');
@@ -110,7 +99,7 @@ test('the bar: a snapped square dragged with the select tool moves by the drag, 
 });
 
 test('resize by a corner with and without Shift, rotate by the knob (Shift snaps to 15 degrees); undo and redo of each', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const sq = await snappedSquare(page, 420, 340, 180);
   await page.keyboard.press('v');
   await click(page, onInk(sq));
@@ -171,7 +160,7 @@ test('resize by a corner with and without Shift, rotate by the knob (Shift snaps
 });
 
 test('shift-click adds, a rubber band selects, Ctrl+A and Esc; arrows nudge, Ctrl+D duplicates, Backspace deletes; undo and redo of each', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const sq = await snappedSquare(page, 250, 300, 160);
   await drawStroke(page, sloppy('circle', 650, 300, 160, { rand }));
   const [, ci] = await settled(page);
@@ -215,7 +204,7 @@ test('shift-click adds, a rubber band selects, Ctrl+A and Esc; arrows nudge, Ctr
 });
 
 test("a line's end handle moves that end; the select, pen and eraser tools show in the toolbar with their keys", async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await drawStroke(page, sloppy('line', 400, 300, 300, { rand, angle: 20, n: 80 }));
   await page.waitForTimeout(900);
   const [ln] = await settled(page);
@@ -244,7 +233,7 @@ test("a line's end handle moves that end; the select, pen and eraser tools show 
 });
 
 test('colour and width: new strokes and the selection take them; SVG, JSON, .excalidraw and a reload keep them', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await page.click('[data-action="color"][data-value="#e03131"]');
   await page.click('[data-action="width"][data-value="5"]');
   const sq = await snappedSquare(page, 300, 300, 180);
@@ -299,7 +288,7 @@ test('colour and width: new strokes and the selection take them; SVG, JSON, .exc
 });
 
 test('zoom (Ctrl+wheel, about the pointer) and pan (Space+drag, middle button) keep the drawing\'s coordinates; strokes drawn zoomed in are stored in canvas coordinates', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const sq = await snappedSquare(page, 300, 300, 160);
   const [ox, oy] = await canvasOrigin(page);
   await page.mouse.move(ox + 300, oy + 300);
@@ -364,7 +353,7 @@ function judge(t, what, runs) {
 }
 
 test('a 2,000-stroke drawing pans and zooms with no frame over 50 ms', async (t) => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const kinds = ['circle', 'square', 'triangle', 'heart', 'star', 'line', 'word'];
   const r = rng(SEED * 1000 + 2000);
   const strokes = Array.from({ length: 2000 }, (_, i) => {
@@ -494,7 +483,7 @@ async function penStroke(page, pts, force) {
 }
 
 test("a pen's pressure varies the ink width of a raw stroke, kept through a reload", async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   await page.keyboard.press('o'); // snap off: the stroke stays as drawn
   await page.click('[data-action="width"][data-value="5"]');
   const pts = Array.from({ length: 60 }, (_, i) => [200 + i * 10, 300 + 2 * Math.sin(i / 4)]);
@@ -525,7 +514,7 @@ test("a pen's pressure varies the ink width of a raw stroke, kept through a relo
 });
 
 test('two fingers pinch and pan about their midpoint (the first finger draws nothing); one finger draws', async () => {
-  const page = await openApp(browser, server.url);
+  const page = await suite.open();
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
   const [ox, oy] = await canvasOrigin(page);

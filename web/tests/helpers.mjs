@@ -4,6 +4,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 
 export const WEB = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -69,6 +71,37 @@ export async function launch(baseURL) {
       fs.rmSync(userDataDir, { recursive: true, force: true });
     },
   };
+}
+
+// The server and the browser of a test file, started before its tests and stopped after them;
+// a page a failed test left open is closed after each test, so that it cannot disturb the
+// next. `needs`: files (paths under web/) the tests cannot run without, checked first with a
+// message saying to build them. suite.open(opts) is openApp on this browser and server.
+export function browserSuite({ needs = [] } = {}) {
+  const suite = {
+    server: null,
+    browser: null,
+    get url() { return suite.server.url; },
+    open: (opts) => openApp(suite.browser, suite.server.url, opts),
+  };
+  before(async () => {
+    suite.server = await startServer();
+    if (!OVERRIDE) {
+      for (const f of needs) {
+        const r = await fetch(new URL(f, suite.server.url));
+        assert.equal(r.status, 200, `web/${f} is missing: build the wasm target first (it copies the engine into web/wasm/)`);
+      }
+    }
+    suite.browser = await launch(suite.server.url);
+  });
+  afterEach(async () => {
+    for (const page of [...openPages]) await page.close();
+  });
+  after(async () => {
+    if (suite.browser) await suite.browser.close();
+    if (suite.server) suite.server.stop();
+  });
+  return suite;
 }
 
 // A page in a fresh context whose engine and model are loaded (or not, if expectReady=false).
