@@ -9,8 +9,8 @@
 // 2-core machine stalls it, as it stalls the frame-time test of editing.test.mjs). Then the
 // taught model is exported, broken and foreign files are refused on import and change nothing,
 // the shape is forgotten and imported back. The refusals (name, built-in name, too few
-// drawings, a single point), Cancel and drawings taken from the page's selection are checked
-// without any teaching to wait for.
+// drawings, a single point), Cancel, drawings taken from the page's selection and a teaching
+// module that cannot be loaded are checked without any teaching to wait for.
 //   cd web && node --test tests/teach.test.mjs      (needs web/wasm/ with the teaching module)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -261,6 +261,17 @@ test('the panel refuses a missing or built-in name, too few drawings and a singl
   await page.click('[data-teach="selection"]');
   assert.match(await panelMessage(page), /Added 3 drawings from the page/);
   assert.equal(await page.locator('#teach-drawings li').count(), 3);
+
+  // The teaching module cannot be loaded (a broken deployment): said in the panel, and the
+  // page goes on with what it had.
+  await page.context().route('**/gancnmp_teach_wasm.wasm', (route) => route.abort());
+  await page.fill('#teach-name', 'tick');
+  await page.click('#teach-learn');
+  await page.waitForFunction(() => /Could not learn/.test(document.getElementById('teach-message').textContent), null, { timeout: 30000 });
+  assert.match(await panelMessage(page), /Could not learn 'tick': .*could not be loaded.*Nothing was changed/);
+  assert.deepEqual(await page.evaluate(() => window.app.engine.vocabulary().map((s) => s.name)), shapesBefore);
+  await page.keyboard.press('p');
+  assert.equal(await drawOnPage(page, 1), 1, 'the page still corrects');
   assert.deepEqual(page.errors, []);
   await page.close();
 });
