@@ -75,7 +75,8 @@ export class TeachPanel {
     this.stroke = null;     // the stroke being drawn on the pad
     this.pauseTimer = null;
     this.worker = null;
-    this.job = null;        // { id, kind, model, name, resolve, reject, losses, started }
+    this.job = null;        // the worker's job: { id, kind, name, resolve, reject, losses, steps }
+    this.busy = false;      // a teaching, forgetting or import is under way (see #exclusive)
     this.nextId = 1;
     this.storageError = null;
     // For tests and the console: the last teaching's time in the worker and on the whole.
@@ -126,6 +127,7 @@ export class TeachPanel {
 
   open() {
     this.el.panel.hidden = false;
+    document.getElementById('teach-btn')?.setAttribute('aria-expanded', 'true');
     this.#resizePad();
     this.refresh();
     // No focus taken: the page's canvas keeps the keyboard shortcuts (a pen-down on it does
@@ -133,6 +135,7 @@ export class TeachPanel {
   }
 
   close() {
+    document.getElementById('teach-btn')?.setAttribute('aria-expanded', 'false');
     this.el.panel.hidden = true; // a teaching in progress goes on; its progress is shown on reopening
   }
 
@@ -272,8 +275,33 @@ export class TeachPanel {
     return null;
   }
 
-  async learn() {
-    if (this.job) return;
+  // One change of the model at a time: a teaching, a forgetting or an import runs to its end
+  // (the new model loaded on the page and stored) before the next may begin.
+  async #exclusive(fn) {
+    if (this.busy) return;
+    this.busy = true;
+    this.#syncButtons();
+    try {
+      await fn();
+    } finally {
+      this.busy = false;
+      this.#syncButtons();
+    }
+  }
+
+  learn() {
+    return this.#exclusive(() => this.#learn());
+  }
+
+  forget(name) {
+    return this.#exclusive(() => this.#forget(name));
+  }
+
+  importModel(file) {
+    return this.#exclusive(() => this.#importModel(file));
+  }
+
+  async #learn() {
     if (this.current && this.current.length && !this.stroke) this.#commitDrawing();
     const name = this.el.name.value.trim();
     const why = this.refusal(name);
@@ -322,8 +350,7 @@ export class TeachPanel {
     this.#say(`Teaching '${job.name}' was cancelled: nothing was changed.`, 'info');
   }
 
-  async forget(name) {
-    if (this.job) return;
+  async #forget(name) {
     const engine = this.host.engine();
     if (!engine || !engine.ready) return;
     const model = engine.modelName;
@@ -481,8 +508,7 @@ export class TeachPanel {
 
   // A model file with taught shapes (exported here, or made by `gancnmp teach`) becomes the
   // page's model. Anything else is refused with the reason, and nothing changes.
-  async importModel(file) {
-    if (this.job) return;
+  async #importModel(file) {
     const engine = this.host.engine();
     const refuse = (why) => this.#say(`Could not import ${file.name}: ${why}. Nothing was changed.`, 'error');
     if (!engine || !engine.ready) return refuse('the engine is not loaded');
@@ -546,7 +572,7 @@ export class TeachPanel {
   // ------------------------------------------------------------ state of the controls
 
   #syncButtons() {
-    const busy = !!this.job;
+    const busy = this.busy;
     const engine = this.host.engine();
     const taught = engine && engine.ready && engine.vocabulary().some((s) => s.taught);
     this.el.learn.disabled = busy;
