@@ -13,6 +13,8 @@ add_library(gancnmp_core STATIC
   model_file.cpp
   shape_ops.cpp
   grouping.cpp
+  json_reader.cpp
+  json_writer.cpp
   stroke_json.cpp
   classify.cpp
   teach.cpp

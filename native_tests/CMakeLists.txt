@@ -10,6 +10,7 @@ add_executable(gancnmp_tests
   open_fit_test.cpp
   model_file_test.cpp
   bad_input_test.cpp
+  json_lines_test.cpp
   grouping_test.cpp
   trained_model_test.cpp
   limits_test.cpp

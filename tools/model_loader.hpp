@@ -2,6 +2,7 @@
 #pragma once
 
 #include <istream>
+#include <streambuf>
 #include <string>
 
 #include "atomic_file.hpp"
@@ -18,14 +19,16 @@ inline Model load_model_file(const std::string& path) {
 inline bool read_line_limited(std::istream& in, std::string& line, std::size_t max_bytes, bool& too_long) {
   line.clear();
   too_long = false;
-  int c;
+  // From the stream's buffer directly: istream::get() per character cost more than parsing.
+  std::streambuf* buf = in.rdbuf();
   bool any = false;
-  while ((c = in.get()) != EOF) {
+  for (int c; (c = buf->sbumpc()) != std::char_traits<char>::eof();) {
     any = true;
     if (c == '\n') return true;
     if (line.size() < max_bytes) line.push_back(static_cast<char>(c));
     else too_long = true;
   }
+  in.setstate(std::ios::eofbit);
   return any;
 }
 
