@@ -52,12 +52,13 @@ template <class S> void cnmp_forward(const Cnmp<S>& net, const CnmpBatch<S>& bat
 
   // Decoder layer 1: d1 = ReLU(r W1[0:H] + t W1[H] + b1), the r part once per drawing.
   const auto L1 = dense_view(net.params, net.decoder[0]);
-  const Mat<S> shared = (cache.r * L1.W.topRows(H)).rowwise() + L1.b.transpose();  // [B, H]
-  const auto w_t = L1.W.row(H);                                                     // [1, H]
+  cache.shared.noalias() = cache.r * L1.W.topRows(H);  // [B, H]
+  cache.shared.rowwise() += L1.b.transpose();
+  const auto w_t = L1.W.row(H);  // [1, H]
   cache.d1.resize(B * T, H);
   for (int b = 0; b < B; ++b)
     cache.d1.middleRows(b * T, T).noalias() =
-        (batch.query_t.middleRows(b * T, T) * w_t).rowwise() + shared.row(b);
+        (batch.query_t.middleRows(b * T, T) * w_t).rowwise() + cache.shared.row(b);
   relu_forward(cache.d1);
 
   mlp_forward(net.params, net.decoder_rest, cache.d1, cache.dec, /*relu_on_last=*/false);
@@ -67,7 +68,7 @@ template <class S> void cnmp_forward(const Cnmp<S>& net, const CnmpBatch<S>& bat
 }
 
 template <class S>
-void cnmp_backward(Cnmp<S>& net, const CnmpBatch<S>& batch, const CnmpCache<S>& cache, const Mat<S>& d_mu,
+void cnmp_backward(Cnmp<S>& net, const CnmpBatch<S>& batch, CnmpCache<S>& cache, const Mat<S>& d_mu,
                    const Mat<S>& d_sigma) {
   const int B = batch.drawings();
   const int T = batch.queries_per_drawing;
@@ -75,33 +76,35 @@ void cnmp_backward(Cnmp<S>& net, const CnmpBatch<S>& batch, const CnmpCache<S>& 
   const Mat<S>& out = cache.dec.acts.back();
 
   // d out: mu passes through; sigma = softplus(s) + floor, so dL/ds = dL/dsigma * sigmoid(s).
-  Mat<S> d_out(out.rows(), 4);
+  Mat<S>& d_out = cache.d_out;
+  d_out.resize(out.rows(), 4);
   d_out.leftCols(2) = d_mu;
   d_out.rightCols(2) = d_sigma.cwiseProduct(out.rightCols(2).unaryExpr([](S x) { return sigmoid(x); }));
 
-  Mat<S> d_d1;
+  Mat<S>& d_d1 = cache.d_d1;
   mlp_backward(net.params, net.grads, net.decoder_rest, cache.d1, cache.dec, d_out, &d_d1, /*relu_on_last=*/false);
   relu_backward(d_d1, cache.d1);  // now dL/dz1 [B*T, H]
 
   // Decoder layer 1 (split form): dW1[0:H] += r^T dShared, dW1[H] += t^T dz1, db1 += sum dShared.
-  Mat<S> d_shared = Mat<S>::Zero(B, H);
+  Mat<S>& d_shared = cache.d_shared;
+  d_shared.resize(B, H);
   for (int b = 0; b < B; ++b) d_shared.row(b) = d_d1.middleRows(b * T, T).colwise().sum();
   const auto L1 = dense_view(std::as_const(net.params), net.decoder[0]);
   auto G1 = dense_view(net.grads, net.decoder[0]);
   G1.W.topRows(H).noalias() += cache.r.transpose() * d_shared;
   G1.W.row(H).noalias() += batch.query_t.transpose() * d_d1;
   G1.b += d_shared.colwise().sum().transpose();
-  const Mat<S> d_r = d_shared * L1.W.topRows(H).transpose();  // [B, H]
+  cache.d_r.noalias() = d_shared * L1.W.topRows(H).transpose();  // [B, H]
 
   // Encoder layer 3 on the means, then spread dL/dh_mean back over each drawing's rows.
-  Mat<S> d_hmean;
-  dense_backward(&d_hmean, dense_view(net.grads, net.encoder[2]), d_r, cache.h_mean,
+  dense_backward(&cache.d_hmean, dense_view(net.grads, net.encoder[2]), cache.d_r, cache.h_mean,
                  dense_view(std::as_const(net.params), net.encoder[2]));
-  Mat<S> d_h2(batch.obs.rows(), H);
+  Mat<S>& d_h2 = cache.d_h2;
+  d_h2.resize(batch.obs.rows(), H);
   int row = 0;
   for (int b = 0; b < B; ++b) {
     const int n = batch.obs_count[b];
-    d_h2.middleRows(row, n) = (d_hmean.row(b) / static_cast<S>(n)).replicate(n, 1);
+    d_h2.middleRows(row, n) = (cache.d_hmean.row(b) / static_cast<S>(n)).replicate(n, 1);
     row += n;
   }
   mlp_backward(net.params, net.grads, net.encoder_hidden, batch.obs, cache.enc, d_h2, static_cast<Mat<S>*>(nullptr),
@@ -114,9 +117,9 @@ template void cnmp_encode(const Cnmp<float>&, const CnmpBatch<float>&, CnmpCache
 template void cnmp_encode(const Cnmp<double>&, const CnmpBatch<double>&, CnmpCache<double>&);
 template void cnmp_forward(const Cnmp<float>&, const CnmpBatch<float>&, CnmpCache<float>&);
 template void cnmp_forward(const Cnmp<double>&, const CnmpBatch<double>&, CnmpCache<double>&);
-template void cnmp_backward(Cnmp<float>&, const CnmpBatch<float>&, const CnmpCache<float>&, const Mat<float>&,
+template void cnmp_backward(Cnmp<float>&, const CnmpBatch<float>&, CnmpCache<float>&, const Mat<float>&,
                             const Mat<float>&);
-template void cnmp_backward(Cnmp<double>&, const CnmpBatch<double>&, const CnmpCache<double>&, const Mat<double>&,
+template void cnmp_backward(Cnmp<double>&, const CnmpBatch<double>&, CnmpCache<double>&, const Mat<double>&,
                             const Mat<double>&);
 
 }  // namespace gancnmp

@@ -60,15 +60,19 @@ template <class S> struct CnmpCache {
   MlpCache<S> dec;  // the remaining decoder layers: d2, d3, out [B*T, 4]
   Mat<S> mu;        // [B*T, 2]
   Mat<S> sigma;     // [B*T, 2]
+  // Buffers of the forward and backward passes, kept so that a training step allocates nothing.
+  Mat<S> shared;                            // [B, H] the r part of the decoder's first layer
+  Mat<S> d_out, d_d1, d_shared, d_r, d_hmean, d_h2;  // gradients, as named in cnmp_backward
 };
 
 // Latent r [B, H] only (the encoder half).
 template <class S> void cnmp_encode(const Cnmp<S>& net, const CnmpBatch<S>& batch, CnmpCache<S>& cache);
 // Full forward: fills cache.mu and cache.sigma.
 template <class S> void cnmp_forward(const Cnmp<S>& net, const CnmpBatch<S>& batch, CnmpCache<S>& cache);
-// Adds dL/dparams to net.grads, given dL/dmu and dL/dsigma [B*T, 2].
+// Adds dL/dparams to net.grads, given dL/dmu and dL/dsigma [B*T, 2] (cache: the forward
+// pass's, also holding the backward pass's buffers).
 template <class S>
-void cnmp_backward(Cnmp<S>& net, const CnmpBatch<S>& batch, const CnmpCache<S>& cache, const Mat<S>& d_mu,
+void cnmp_backward(Cnmp<S>& net, const CnmpBatch<S>& batch, CnmpCache<S>& cache, const Mat<S>& d_mu,
                    const Mat<S>& d_sigma);
 
 extern template struct Cnmp<float>;

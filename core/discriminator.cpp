@@ -26,19 +26,19 @@ void discriminator_forward(const Discriminator<S>& d, const Mat<S>& windows, Dis
 }
 
 template <class S>
-void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, const DiscriminatorCache<S>& cache,
+void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache,
                             const Mat<S>& d_logits, Mat<S>* d_windows) {
-  Mat<S> d_out = d_logits;
-  mlp_backward(d.params, d.grads, d.layers, windows, cache.mlp, d_out, d_windows, /*relu_on_last=*/false);
+  cache.d_logits = d_logits;
+  mlp_backward(d.params, d.grads, d.layers, windows, cache.mlp, cache.d_logits, d_windows, /*relu_on_last=*/false);
 }
 
 template struct Discriminator<float>;
 template struct Discriminator<double>;
 template void discriminator_forward(const Discriminator<float>&, const Mat<float>&, DiscriminatorCache<float>&);
 template void discriminator_forward(const Discriminator<double>&, const Mat<double>&, DiscriminatorCache<double>&);
-template void discriminator_backward(Discriminator<float>&, const Mat<float>&, const DiscriminatorCache<float>&,
+template void discriminator_backward(Discriminator<float>&, const Mat<float>&, DiscriminatorCache<float>&,
                                      const Mat<float>&, Mat<float>*);
-template void discriminator_backward(Discriminator<double>&, const Mat<double>&, const DiscriminatorCache<double>&,
+template void discriminator_backward(Discriminator<double>&, const Mat<double>&, DiscriminatorCache<double>&,
                                      const Mat<double>&, Mat<double>*);
 
 }  // namespace gancnmp

@@ -24,6 +24,7 @@ template <class S> struct Discriminator {
 
 template <class S> struct DiscriminatorCache {
   MlpCache<S> mlp;  // last activation is the logits [N, 1]
+  Mat<S> d_logits;  // the backward pass's copy of dL/dlogits (it is overwritten on the way)
   const Mat<S>& logits() const { return mlp.acts.back(); }
 };
 
@@ -32,7 +33,7 @@ template <class S>
 void discriminator_forward(const Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache);
 // Adds dL/dparams to d.grads; writes dL/dwindows into d_windows if given.
 template <class S>
-void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, const DiscriminatorCache<S>& cache,
+void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache,
                             const Mat<S>& d_logits, Mat<S>* d_windows);
 
 extern template struct Discriminator<float>;

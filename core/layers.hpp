@@ -53,10 +53,16 @@ inline std::size_t layout_dense_stack(const std::vector<int>& widths, std::vecto
   return offset;
 }
 
+// A product whose inner dimension is short (the encoder's 3 inputs, the discriminator's
+// layers, the gradient through a 4-unit output) is cheaper summed directly than through
+// Eigen's blocked GEMM, whose packing of both operands costs more than the arithmetic there.
+constexpr Eigen::Index kDirectProductDepth = 32;
+
 // Y [N x out] = X [N x in] * W + 1 b^T
 template <class S, class DerivedX>
 void dense_forward(Mat<S>& Y, const Eigen::MatrixBase<DerivedX>& X, const ConstDenseRef<S>& p) {
-  Y.noalias() = X * p.W;
+  if (p.W.rows() <= kDirectProductDepth) Y.noalias() = X.lazyProduct(p.W);
+  else Y.noalias() = X * p.W;
   Y.rowwise() += p.b.transpose();
 }
 
@@ -64,9 +70,12 @@ void dense_forward(Mat<S>& Y, const Eigen::MatrixBase<DerivedX>& X, const ConstD
 template <class S, class DerivedX>
 void dense_backward(Mat<S>* dX, DenseRef<S> grad, const Mat<S>& dY, const Eigen::MatrixBase<DerivedX>& X,
                     const ConstDenseRef<S>& p) {
-  grad.W.noalias() += X.transpose() * dY;
+  if (X.rows() <= kDirectProductDepth) grad.W.noalias() += X.transpose().lazyProduct(dY);
+  else grad.W.noalias() += X.transpose() * dY;
   grad.b += dY.colwise().sum().transpose();
-  if (dX) dX->noalias() = dY * p.W.transpose();
+  if (!dX) return;
+  if (p.W.cols() <= kDirectProductDepth) dX->noalias() = dY.lazyProduct(p.W.transpose());
+  else dX->noalias() = dY * p.W.transpose();
 }
 
 // ReLU in place: y = max(x, 0).
@@ -91,6 +100,9 @@ template <class S> S sigmoid(S x) {
 // acts[i] holds the output of layer i (after its ReLU, if any): the backward pass needs them.
 template <class S> struct MlpCache {
   std::vector<Mat<S>> acts;
+  // dL/d(acts[i]) for i < last, written by the backward pass: kept here so that training,
+  // once the sizes are set, allocates nothing per step.
+  std::vector<Mat<S>> d_acts;
 };
 
 template <class S>
@@ -104,22 +116,17 @@ void mlp_forward(const std::vector<S>& params, const std::vector<DenseLayout>& l
   }
 }
 
-// dOut is dL/d(last activation output); it is consumed (overwritten). dX receives dL/dX if given.
+// dOut is dL/d(last activation output); it is overwritten (used as the last layer's buffer).
+// dX receives dL/dX if given.
 template <class S>
 void mlp_backward(const std::vector<S>& params, std::vector<S>& grads, const std::vector<DenseLayout>& layers,
-                  const Mat<S>& X, const MlpCache<S>& cache, Mat<S>& dOut, Mat<S>* dX, bool relu_on_last) {
-  Mat<S> dY = std::move(dOut);
-  Mat<S> dIn;
+                  const Mat<S>& X, MlpCache<S>& cache, Mat<S>& dOut, Mat<S>* dX, bool relu_on_last) {
+  cache.d_acts.resize(layers.size());
   for (std::size_t k = layers.size(); k-- > 0;) {
+    Mat<S>& dY = k + 1 == layers.size() ? dOut : cache.d_acts[k];
     if (k + 1 < layers.size() || relu_on_last) relu_backward(dY, cache.acts[k]);
     const Mat<S>& in = k == 0 ? X : cache.acts[k - 1];
-    const bool need_dx = k > 0 || dX != nullptr;
-    dense_backward(need_dx ? &dIn : nullptr, dense_view(grads, layers[k]), dY, in, dense_view(params, layers[k]));
-    if (k == 0) {
-      if (dX) *dX = std::move(dIn);
-    } else {
-      dY.swap(dIn);
-    }
+    dense_backward(k > 0 ? &cache.d_acts[k - 1] : dX, dense_view(grads, layers[k]), dY, in, dense_view(params, layers[k]));
   }
 }
 

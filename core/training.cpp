@@ -4,6 +4,10 @@
 #include <cmath>
 #include <numeric>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "canonical.hpp"
 #include "errors.hpp"
 #include "pose.hpp"
@@ -12,30 +16,48 @@
 
 namespace gancnmp {
 
-Mat<float> to_windows(const Mat<float>& points, int T) {
+namespace {
+// A training step still allocates inside Eigen: a matrix product packs its left operand into a
+// buffer of up to ~200 KB, taken from the heap above Eigen's 128 KB stack limit and freed at
+// once. glibc hands such freed memory back to the kernel (trimming the heap, or unmapping
+// it) and takes it back with page faults on the next product: that was over half of a step's
+// time. Keeping freed memory in the process makes the next product's buffer a free-list hit.
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  static const bool once = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest (64-bit)
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    return true;
+  }();
+  (void)once;
+#endif
+}
+
+// Windows [B*T, 2] -> [B, 2T] into a kept buffer (as to_windows).
+void to_windows_into(const Mat<float>& points, int T, Mat<float>& w) {
   const int B = static_cast<int>(points.rows()) / T;
-  Mat<float> w(B, 2 * T);
+  w.resize(B, 2 * T);
   for (int b = 0; b < B; ++b)
     for (int j = 0; j < T; ++j) {
       w(b, 2 * j) = points(b * T + j, 0);
       w(b, 2 * j + 1) = points(b * T + j, 1);
     }
-  return w;
 }
-
-namespace {
-// dL/dpoints [B*T, 2] from dL/dwindows [B, 2T] (the inverse of to_windows).
-Mat<float> from_windows(const Mat<float>& d_windows, int T) {
-  const int B = static_cast<int>(d_windows.rows());
-  Mat<float> p(B * T, 2);
-  for (int b = 0; b < B; ++b)
+// Adds dL/dwindows [B, 2T] into dL/dpoints [B*T, 2] (the inverse of to_windows).
+void add_from_windows(const Mat<float>& d_windows, int T, Mat<float>& d_points) {
+  for (Eigen::Index b = 0; b < d_windows.rows(); ++b)
     for (int j = 0; j < T; ++j) {
-      p(b * T + j, 0) = d_windows(b, 2 * j);
-      p(b * T + j, 1) = d_windows(b, 2 * j + 1);
+      d_points(b * T + j, 0) += d_windows(b, 2 * j);
+      d_points(b * T + j, 1) += d_windows(b, 2 * j + 1);
     }
-  return p;
 }
 }  // namespace
+
+Mat<float> to_windows(const Mat<float>& points, int T) {
+  Mat<float> w;
+  to_windows_into(points, T, w);
+  return w;
+}
 
 Polyline canonical_observation(const Vocabulary& vocabulary, const Targets& targets, const Polyline& line, bool y_down,
                                int shape, int outline, int M) {
@@ -54,6 +76,7 @@ Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training, const 
       rng_(training.seed),
       vocabulary_(vocabulary) {
   validate_vocabulary(vocabulary_);
+  keep_freed_memory();
   Rng init_rng(training.seed * 7919 + 1);
   G_.init(init_rng);
   D_.init(init_rng);
@@ -84,6 +107,7 @@ Trainer::Trainer(const Model& start, const TrainingInfo& training, std::vector<P
       rng_(training.seed),
       vocabulary_(start.vocabulary) {
   validate_vocabulary(vocabulary_);
+  keep_freed_memory();
   if (pool.empty()) throw Error("fine-tuning needs at least one drawing");
   if (start.discriminator) {
     D_ = *start.discriminator;
@@ -116,7 +140,10 @@ void Trainer::sample_batch() {
   batch_.queries_per_drawing = T;
   batch_.query_t.resize(B * T, 1);
   target_.resize(B * T, 2);
-  std::vector<int> counts(B), drawings(B);
+  std::vector<int>& counts = scratch_counts_;
+  std::vector<int>& drawings = scratch_drawings_;
+  counts.resize(B);
+  drawings.resize(B);
   int total = 0;
   for (int b = 0; b < B; ++b) {
     drawings[b] = rng_.integer(0, static_cast<int>(pool_obs_.size()) - 1);
@@ -124,7 +151,8 @@ void Trainer::sample_batch() {
     total += counts[b];
   }
   batch_.obs.resize(total, 3);
-  std::vector<int> idx(M - 1);  // the last timestep repeats the first: draw from 0..M-2
+  std::vector<int>& idx = scratch_idx_;
+  idx.resize(M - 1);  // the last timestep repeats the first: draw from 0..M-2
   int row = 0;
   for (int b = 0; b < B; ++b) {
     const Polyline& obs = pool_obs_[drawings[b]];
@@ -168,34 +196,32 @@ StepLosses Trainer::step() {
   cnmp_forward(G_, batch_, gcache_);
 
   StepLosses losses;
-  Mat<float> d_mu, d_sigma;
-  losses.rec = gaussian_nll(target_, gcache_.mu, gcache_.sigma, &d_mu, &d_sigma);
+  Mat<float>& d_mu = d_mu_;
+  losses.rec = gaussian_nll(target_, gcache_.mu, gcache_.sigma, &d_mu, &d_sigma_);
 
   if (training_.mode == "gan") {
-    const Mat<float> fake = to_windows(gcache_.mu, T);
-    const Mat<float> real = to_windows(target_, T);
+    to_windows_into(gcache_.mu, T, fake_);
+    to_windows_into(target_, T, real_);
     // Discriminator step on L_D = BCE(D(fake), 0) + BCE(D(real), 1); fake is treated as constant.
     D_.zero_grad();
-    Mat<float> d_logits;
-    discriminator_forward(D_, fake, dcache_);
-    losses.d = bce_with_logits(dcache_.logits(), 0.0f, &d_logits);
-    discriminator_backward(D_, fake, dcache_, d_logits, static_cast<Mat<float>*>(nullptr));
-    discriminator_forward(D_, real, dcache_);
-    losses.d += bce_with_logits(dcache_.logits(), 1.0f, &d_logits);
-    discriminator_backward(D_, real, dcache_, d_logits, static_cast<Mat<float>*>(nullptr));
+    discriminator_forward(D_, fake_, dcache_);
+    losses.d = bce_with_logits(dcache_.logits(), 0.0f, &d_logits_);
+    discriminator_backward(D_, fake_, dcache_, d_logits_, static_cast<Mat<float>*>(nullptr));
+    discriminator_forward(D_, real_, dcache_);
+    losses.d += bce_with_logits(dcache_.logits(), 1.0f, &d_logits_);
+    discriminator_backward(D_, real_, dcache_, d_logits_, static_cast<Mat<float>*>(nullptr));
     state_.discriminator.step(D_.params, D_.grads);
 
     // Generator: L_G = BCE(D(fake), 1) through the updated D, into dL/dmu.
-    discriminator_forward(D_, fake, dcache_);
-    losses.g = bce_with_logits(dcache_.logits(), 1.0f, &d_logits);
-    d_logits *= static_cast<float>(training_.gan_weight);
-    Mat<float> d_windows;
-    discriminator_backward(D_, fake, dcache_, d_logits, &d_windows);
+    discriminator_forward(D_, fake_, dcache_);
+    losses.g = bce_with_logits(dcache_.logits(), 1.0f, &d_logits_);
+    d_logits_ *= static_cast<float>(training_.gan_weight);
+    discriminator_backward(D_, fake_, dcache_, d_logits_, &d_windows_);
     D_.zero_grad();  // those were the generator's gradients, not D's
-    d_mu += from_windows(d_windows, T);
+    add_from_windows(d_windows_, T, d_mu);
   }
   G_.zero_grad();
-  cnmp_backward(G_, batch_, gcache_, d_mu, d_sigma);
+  cnmp_backward(G_, batch_, gcache_, d_mu, d_sigma_);
   state_.generator.step(G_.params, G_.grads);
   ++state_.step;
   return losses;

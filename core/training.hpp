@@ -76,11 +76,17 @@ class Trainer {
   Vocabulary vocabulary_;
   Targets targets_;
 
-  // Reused buffers.
+  // Reused buffers: once their sizes are set, a step allocates nothing (freeing and taking
+  // back a few MB per step made glibc hand the memory to the kernel and fault it back in,
+  // more than half of a step's time).
   CnmpBatch<float> batch_;
   Mat<float> target_;  // [B*T, 2]
   CnmpCache<float> gcache_;
   DiscriminatorCache<float> dcache_;
+  Mat<float> d_mu_, d_sigma_;           // dL/dmu, dL/dsigma [B*T, 2]
+  Mat<float> fake_, real_;              // windows [B, 2T] of generated means and of targets
+  Mat<float> d_logits_, d_windows_;     // dL/dlogits [B, 1], dL/dwindows [B, 2T]
+  std::vector<int> scratch_counts_, scratch_drawings_, scratch_idx_;  // sample_batch's
 };
 
 // A drawing of `shape` (its outline `outline`) in that shape's canonical frame at its best turn,
