@@ -117,11 +117,13 @@ Point2 point_on_loop(const Polyline& loop, double s) {
 }
 
 namespace {
-double segment_distance(Point2 p, Point2 a, Point2 b) {
+// The squared distance from p to the segment ab.
+double segment_distance2(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
   const double u = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, {a.x + u * dx, a.y + u * dy});
+  const double ex = p.x - (a.x + u * dx), ey = p.y - (a.y + u * dy);
+  return ex * ex + ey * ey;
 }
 }  // namespace
 
@@ -158,9 +160,11 @@ double windowed_curve_distance(const Polyline& a, const Polyline& b, int window)
 
 double distance_to_polyline(Point2 p, const Polyline& line) {
   if (line.size() == 1) return distance(p, line[0]);
+  // Squared, one square root at the end: the same number (sqrt is monotonic and correctly
+  // rounded), without a square root per segment (this was a tenth of the CLI's time).
   double best = INFINITY;
-  for (std::size_t i = 1; i < line.size(); ++i) best = std::min(best, segment_distance(p, line[i - 1], line[i]));
-  return best;
+  for (std::size_t i = 1; i < line.size(); ++i) best = std::min(best, segment_distance2(p, line[i - 1], line[i]));
+  return std::sqrt(best);
 }
 
 double mean_distance_to_curve(const Polyline& a, const Polyline& b) {
