@@ -12,6 +12,15 @@ add_executable(gancnmp
   cmd_report.cpp
   cmd_teach.cpp
   cmd_fewshot.cpp
+  child_process.cpp
+  torch_reference.cpp
 )
 target_link_libraries(gancnmp PRIVATE gancnmp_core)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)
+
+# The PyTorch reference's bench script (gancnmp bench --torch), carried inside the binary so that
+# the bench runs from any build directory; edits to the script re-run this step.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/torch_reference_bench.py GANCNMP_TORCH_BENCH_PY)
+configure_file(torch_reference_bench.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/torch_reference_bench.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS torch_reference_bench.py)
+target_include_directories(gancnmp PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -127,15 +127,16 @@ if [ $BENCH = 1 ]; then
     echo "# Benchmarks"
     echo
     echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)."
-    echo "All numbers on one thread. Other work on the machine makes them noisy; rerun for a quiet-machine figure."
+    echo "All numbers on one thread. Other work on the machine makes them noisy; rerun for a quiet-machine figure"
+    echo "(the CPU-time figures beside the wall-clock ones are steadier)."
     echo
     echo "## Native vs the PyTorch reference (\`gancnmp bench --torch\`, same run)"
     echo
     echo '```'
     if [ -f "$TORCH" ] && /usr/bin/python3 -c 'import torch' 2>/dev/null; then
-      nice "$G" bench --torch "$TORCH" $([ $QUICK = 1 ] && echo "--steps 50 --runs 300") 2>&1 || echo "(bench failed)"
+      nice "$G" bench --torch "$TORCH" --model "$HEAD_GAN" $([ $QUICK = 1 ] && echo "--steps 50 --runs 300 --strokes 200") 2>&1 || echo "(bench failed or refused a ratio)"
     else
-      nice "$G" bench $([ $QUICK = 1 ] && echo "--steps 50 --runs 300") 2>&1
+      nice "$G" bench --model "$HEAD_GAN" $([ $QUICK = 1 ] && echo "--steps 50 --runs 300 --strokes 200") 2>&1
       echo "(PyTorch reference not run: needs /usr/bin/python3 with torch (apt-get install -y python3-torch) and $TORCH)"
     fi
     echo '```'
