@@ -45,7 +45,64 @@ Polyline bounding_corners(const std::vector<Stroke>& strokes) {
   return all;
 }
 
+// Andrew's monotone chain: the convex hull of `pts`, counter-clockwise (y up as stored), no
+// repeated end point. Fewer than three distinct points: those points.
+Polyline convex_hull(Polyline pts) {
+  std::sort(pts.begin(), pts.end(), [](Point2 a, Point2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  pts.erase(std::unique(pts.begin(), pts.end(), [](Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; }), pts.end());
+  if (pts.size() < 3) return pts;
+  auto cross = [](Point2 o, Point2 a, Point2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  Polyline hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {  // lower half
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {  // upper half
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+// How far p lies inside a counter-clockwise convex polygon: its distance to the nearest edge's
+// line, negative outside. A hull of fewer than three points has no inside.
+double depth_inside(const Polyline& hull, Point2 p) {
+  if (hull.size() < 3) return -INFINITY;
+  double depth = INFINITY;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Point2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    const double len = distance(a, b);
+    if (len <= 0) continue;
+    depth = std::min(depth, ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / len);
+  }
+  return depth;
+}
+
 }  // namespace
+
+std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {
+  check_group(strokes);
+  const double size = extent(bounding_corners(strokes));
+  std::vector<char> small(strokes.size());
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    small[i] = extent(bounding_corners({strokes[i]})) < kDecorationSize * size;
+  std::vector<int> outline;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    if (small[i]) continue;
+    Polyline others;
+    for (std::size_t j = 0; j < strokes.size(); ++j)
+      if (j != i && !small[j])
+        for (const StrokePoint& p : strokes[j]) others.push_back({p.x, p.y});
+    const Polyline hull = convex_hull(others);
+    std::size_t inside = 0;
+    for (const StrokePoint& p : strokes[i]) inside += depth_inside(hull, {p.x, p.y}) >= kInsideMargin * size;
+    if (static_cast<double>(inside) < kInsideShare * static_cast<double>(strokes[i].size()))
+      outline.push_back(static_cast<int>(i));
+  }
+  return outline;
+}
 
 Stroke join_strokes(const std::vector<Stroke>& strokes) {
   check_group(strokes);
@@ -147,6 +204,18 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
     // be one on their own.
     if (g.size() > 1 && (!whole.result || whole.result->confidence < kConfident)) {
       for (int i : g) out.push_back(correct_one({i}));
+    } else if (whole.result && !whole.result->strokes.empty()) {
+      // The shape stands for some of the group's strokes (its outline); the others (a gem's
+      // facets, a dot) are shapes or strokes of their own.
+      std::vector<char> in_shape(g.size(), 0);
+      for (int k : whole.result->strokes) in_shape[static_cast<std::size_t>(k)] = 1;
+      whole.strokes.clear();
+      for (std::size_t k = 0; k < g.size(); ++k)
+        if (in_shape[k]) whole.strokes.push_back(g[k]);
+      whole.result->strokes = whole.strokes;
+      out.push_back(std::move(whole));
+      for (std::size_t k = 0; k < g.size(); ++k)
+        if (!in_shape[k]) out.push_back(correct_one({g[k]}));
     } else {
       out.push_back(std::move(whole));
     }
@@ -155,7 +224,17 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
 }
 
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {
-  return correct(model, join_strokes(strokes), o);
+  ShapeResult whole = correct(model, join_strokes(strokes), o);
+  if (whole.confidence >= kConfident || strokes.size() < 2) return whole;
+  // Not a shape as a whole: maybe its outline is one, drawn with marks inside or beside it.
+  const std::vector<int> outline = outline_strokes(strokes);
+  if (outline.empty() || outline.size() == strokes.size()) return whole;
+  std::vector<Stroke> kept;
+  for (int i : outline) kept.push_back(strokes[static_cast<std::size_t>(i)]);
+  ShapeResult r = correct(model, join_strokes(kept), o);
+  if (r.confidence < kConfident) return whole;
+  r.strokes = outline;
+  return r;
 }
 
 ShapeResult complete_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {

@@ -29,6 +29,13 @@ struct GroupingRule {
 // Throws InputError for an empty group, too many strokes, or a bad stroke.
 Stroke join_strokes(const std::vector<Stroke>& strokes);
 
+// The strokes of a group that draw its outline (indices, in order): all but the marks that
+// decorate it, which people add to a shape they draw (a gem's facets, a face's eyes, a dot):
+// strokes smaller than kDecorationSize of the group's extent, and strokes with kInsideShare of
+// their points at least kInsideMargin of the extent inside the convex hull of the others.
+std::vector<int> outline_strokes(const std::vector<Stroke>& strokes);
+constexpr double kDecorationSize = 0.15, kInsideMargin = 0.04, kInsideShare = 0.75;
+
 bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule = {});
 bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule = {});
 
@@ -47,7 +54,9 @@ struct DrawingShape {
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes,
                                           const ShapeOptions& o = {}, const GroupingRule& rule = {});
 
-// Correct / complete a group of strokes as one shape.
+// Correct / complete a group of strokes as one shape. correct_group: when the whole group is
+// no confident shape but its outline strokes (outline_strokes) are one, that shape, with
+// ShapeResult::strokes naming them (the others stay as drawn).
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o = {});
 ShapeResult complete_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o = {});
 

@@ -260,10 +260,13 @@ OpenChoice bend_open(const Model& model, const Pose& pose, const StrokePoser& po
     return c;
   }
   // A lopsided head is still an arrow, but a check mark is not one with a barb folded onto its
-  // short arm and the other laid along its long one: asymmetry counts a quarter as much as
+  // short arm and the other laid along its long one: asymmetry counts a sixth as much as
   // distance, and a pair of barbs less than kMinSpread apart not at all (on the real gestures,
-  // arrows that fit spread 0.58 and more in 9 of 10, check marks that fit 0.17 and less).
-  c.error = c.fit.spread >= kMinSpread ? std::sqrt(c.fit.error * c.fit.error + c.fit.asymmetry * c.fit.asymmetry / 16) : 1.0;
+  // arrows that fit spread 0.58 and more in 9 of 10, check marks that fit 0.17 and less). Real
+  // heads are lopsided by up to a fifth of the arrow's length (one barb long and low, one short
+  // and steep): at a quarter, 13 of 60 real one-stroke arrows were left as drawn, at a sixth 8,
+  // while the marks to leave alone stayed within one drawing (a curly brace).
+  c.error = c.fit.spread >= kMinSpread ? std::sqrt(c.fit.error * c.fit.error + c.fit.asymmetry * c.fit.asymmetry / 36) : 1.0;
   return c;
 }
 

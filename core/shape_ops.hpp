@@ -36,6 +36,9 @@ struct ShapeResult {
   double fraction = 1;    // auto-complete: the part of the shape already drawn
   bool closed = true;     // the shape's kind: a closed outline or an open mark
   double fit_error = 0;   // mean distance of the stroke to the result, in units of the shape size
+  // A group's result that stands for some of its strokes only (correct_group: the outline of
+  // a shape drawn with marks inside it): their indices in the group. Empty: all of them.
+  std::vector<int> strokes;
 };
 
 // All points observed, all timesteps generated. Throws InputError for a bad stroke.

@@ -4,6 +4,7 @@
 #include "errors.hpp"
 #include "grouping.hpp"
 #include "shapes.hpp"
+#include "test_support.hpp"
 
 namespace gancnmp {
 namespace {
@@ -58,6 +59,59 @@ TEST(Grouping, AHouseIsThreeShapesAndATwoVDiamondIsOne) {
   const auto g = group_strokes({l1, l2, l3, far});
   ASSERT_EQ(g.size(), 2u);
   EXPECT_EQ(g[0].size(), 3u);
+}
+
+TEST(Outline, MarksInsideAShapeAndDotsAreNotItsOutline) {
+  // A gem: its outline as two V's, a facet line across it, a cross inside and a dot beside it.
+  const Stroke top = segment_stroke({{0, 50}, {50, 0}, {100, 50}}, 0);
+  const Stroke bottom = segment_stroke({{100, 50}, {50, 110}, {0, 50}}, 400);
+  const Stroke facet = segment_stroke({{10, 50}, {90, 50}}, 800);
+  const Stroke cross = segment_stroke({{40, 40}, {60, 70}}, 1200);
+  const Stroke dot = segment_stroke({{110, 110}, {112, 111}}, 1600);
+  EXPECT_EQ(outline_strokes({top, bottom, facet, cross, dot}), (std::vector<int>{0, 1}));
+  // A square's four sides are all outline (each lies on the hull of the other three), and so
+  // is a shape's one stroke.
+  const std::vector<Stroke> sides = {segment_stroke({{0, 0}, {100, 0}}, 0), segment_stroke({{100, 0}, {100, 100}}, 300),
+                                     segment_stroke({{100, 100}, {0, 100}}, 600), segment_stroke({{0, 100}, {0, 0}}, 900)};
+  EXPECT_EQ(outline_strokes(sides), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(outline_strokes({top}), (std::vector<int>{0}));
+}
+
+TEST(Outline, AShapeDrawnWithMarksInsideIsCorrectedByItsOutlineAlone) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  // A gem: two V's, then a facet across it from corner to corner, which the chain of joined
+  // strokes follows (it starts where the outline ended), leaving that chain's ends far apart.
+  const Stroke top = segment_stroke({{0, 50}, {50, 0}, {100, 50}}, 0);
+  const Stroke bottom = segment_stroke({{100, 50}, {50, 100}, {0, 50}}, 400);
+  const Stroke facet = segment_stroke({{8, 52}, {92, 52}}, 800);
+  const std::vector<Stroke> gem = {top, bottom, facet};
+  ShapeOptions o;
+  EXPECT_LT(correct(model, join_strokes(gem), o).confidence, kConfident);  // as one chain: no shape
+  const ShapeResult r = correct_group(model, gem, o);
+  EXPECT_EQ(r.shape, "diamond");
+  EXPECT_GE(r.confidence, kConfident);
+  EXPECT_EQ(r.strokes, (std::vector<int>{0, 1}));
+  // A drawing (grouped first: the V's close, the facet starts a group of its own): the
+  // diamond stands for its two V's, the facet for itself.
+  const std::vector<DrawingShape> d = correct_drawing(model, gem, o);
+  ASSERT_EQ(d.size(), 2u);
+  ASSERT_TRUE(d[0].result.has_value());
+  EXPECT_EQ(d[0].result->shape, "diamond");
+  EXPECT_EQ(d[0].strokes, (std::vector<int>{0, 1}));
+  EXPECT_EQ(d[1].strokes, (std::vector<int>{2}));
+  // A rule that puts all three in one group: the shape found for it stands for the V's only,
+  // and the facet is a shape of its own.
+  GroupingRule one_group;
+  one_group.join_distance = 2, one_group.closed_gap = 0;
+  const std::vector<DrawingShape> split = correct_drawing(model, gem, o, one_group);
+  ASSERT_EQ(split.size(), 2u);
+  ASSERT_TRUE(split[0].result.has_value());
+  EXPECT_EQ(split[0].result->shape, "diamond");
+  EXPECT_EQ(split[0].strokes, (std::vector<int>{0, 1}));
+  EXPECT_EQ(split[0].result->strokes, (std::vector<int>{0, 1}));
+  EXPECT_EQ(split[1].strokes, (std::vector<int>{2}));
+  // A group that is a shape as a whole stands for all its strokes.
+  EXPECT_TRUE(correct_group(model, {top, bottom}, o).strokes.empty());
 }
 
 // Whether each stroke of a drawn style after the first starts or ends where an earlier one

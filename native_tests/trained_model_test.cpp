@@ -437,15 +437,14 @@ TEST_P(ShippedModel, CorrectsAGemDrawnInStrokesWithFacetsAsADiamond) {
   EXPECT_GT(shapes[0].result->confidence, 0.5);
 }
 
-// A core bug, or a promise to drop (enable when settled): all four strokes corrected as one
-// group (correct_group, as the old test did) give an arrow of confidence 0. join_strokes
-// chains the facet on after the outline has closed, so the joined stroke ends at the facet's
-// far end, 0.8 of the size from where it began: an open stroke, no closed shape, although the
-// README says a gem's facets are ignored (they are, inside one stroke whose ends meet).
-TEST_P(ShippedModel, DISABLED_CorrectsAGemAndItsFacetAsOneGroupAsADiamond) {
+// All four strokes corrected as one group: join_strokes chains the facet on after the outline
+// has closed, so the joined stroke ends 0.8 of the size from where it began (no closed shape);
+// correct_group then corrects the outline alone (outline_strokes: the facet lies inside it).
+TEST_P(ShippedModel, CorrectsAGemAndItsFacetAsOneGroupAsADiamond) {
   const ShapeResult r = correct_group(model(), gem_with_a_facet());
   EXPECT_EQ(r.shape, "diamond");
   EXPECT_GT(r.confidence, 0.5);
+  EXPECT_EQ(r.strokes, (std::vector<int>{0, 1, 2}));
 }
 
 // The superellipse |x|^e + |y|^e = 1 as a stroke (e = 2 a circle, larger: a rounder square).

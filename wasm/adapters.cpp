@@ -118,6 +118,11 @@ val WasmModel::to_js(const ShapeResult& r) {
   o.set("fraction", r.fraction);
   o.set("closed", r.closed);
   o.set("fitError", r.fit_error);
+  if (!r.strokes.empty()) {  // a group's result for some of its strokes only (grouping.hpp)
+    val strokes = val::array();
+    for (int i : r.strokes) strokes.call<void>("push", i);
+    o.set("strokes", strokes);
+  }
   // Views last: nothing may allocate on the wasm heap (and grow memory, detaching the
   // views) between their creation and the wrapper's .slice().
   o.set("points", val(emscripten::typed_memory_view(points_.size(), points_.data())));

@@ -176,15 +176,20 @@ const isDot = (pts) => pts.length < 3 || pathLength(pts) < 4;
 // ---------------------------------------------------------------- correction
 
 function correctIds(ids, t0) {
-  const items = ids.map((id) => drawing.get(id)).filter((it) => it && it.kind === 'raw');
+  let items = ids.map((id) => drawing.get(id)).filter((it) => it && it.kind === 'raw');
   if (!items.length || !engineReady()) return false;
-  const strokes = items.map((it) => it.points);
+  let strokes = items.map((it) => it.points);
   let r;
   try {
     r = engine.correct(strokes);
   } catch (e) {
     flash(`Not corrected (${e.message}); kept as drawn`);
     return false;
+  }
+  // The shape may stand for the group's outline only: the marks inside it stay as drawn.
+  if (r.strokes) {
+    items = r.strokes.map((i) => items[i]).filter(Boolean);
+    strokes = items.map((it) => it.points);
   }
   const pct = Math.round(r.confidence * 100);
   if (!(r.confidence >= settings.threshold)) {

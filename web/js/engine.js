@@ -42,6 +42,9 @@ function normalise(r, what) {
     angleDeg: Number.isFinite(r.angleDeg) ? r.angleDeg : 0,
     fraction: Number.isFinite(r.fraction) ? r.fraction : 1,
     closed: r.closed !== false,
+    // A group's result that stands for some of its strokes only (a gem's outline, not its
+    // facets): their indices in the group; null for all of them.
+    strokes: r.strokes && r.strokes.length ? Array.from(r.strokes, Number) : null,
   };
 }
 
