@@ -164,6 +164,11 @@ std::string result_to_json(const ShapeResult& r) {
   append_json_string(out, r.shape);
   out += ",\"sigma\":";
   append_pairs(out, r.sigma);
+  if (!r.strokes.empty()) {  // a group's result for some of its strokes only (grouping.hpp)
+    out += ",\"strokes\":[";
+    for (std::size_t i = 0; i < r.strokes.size(); ++i) out += (i ? "," : "") + std::to_string(r.strokes[i]);
+    out += ']';
+  }
   out += '}';
   return out;
 }
