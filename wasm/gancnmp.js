@@ -6,7 +6,7 @@
 //   const model = engine.loadModel(jsonText);       // throws Error(message) on a bad file
 //   const r = model.correct([[x, y, t], ...]);      // or a Float64Array [x, y, t, x, y, t, ...]
 //   // r = { points: [[x, y], ...], sigma: [[sx, sy], ...], confidence, shape, angleDeg,
-//   //       fraction, closed, fitError }
+//   //       fraction, closed, fitError, strokes? }
 //   //   closed: the shape's kind. true: an outline of M points, the last repeating the first,
 //   //   from where the pen started; false (line, arrow): the clean open PATH (a line's two ends
 //   //   from where the pen started; an arrow's tail, tip, barb, tip, barb).
@@ -125,6 +125,9 @@ function shapeResult(r) {
     fraction: r.fraction,
     closed: r.closed,
     fitError: r.fitError,
+    // A group's result for some of its strokes only (the outline of a shape drawn with marks
+    // inside it): their indices in the group. Absent: all of them.
+    ...(r.strokes ? { strokes: Array.from(r.strokes) } : {}),
   };
 }
 

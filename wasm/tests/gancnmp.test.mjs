@@ -505,9 +505,18 @@ describe('native vs WASM', { skip: noNative }, () => {
     const shaft = [[100, 300, 0], [250, 290, 50], [400, 300, 100]];
     const barb1 = [[330, 260, 900], [365, 280, 950], [400, 300, 1000]];
     const barb2 = [[400, 300, 1500], [365, 320, 1550], [330, 340, 1600]];
-    const { answers } = runNative('correct', [{ strokes: [l1, l2] }, { strokes: [shaft, barb1, barb2] }]);
+    // A gem as two V's and a facet across it, which breaks the joined chain: its outline alone.
+    const top = [[0, 50, 0], [25, 25, 20], [50, 0, 40], [75, 25, 60], [100, 50, 80]];
+    const bottom = [[100, 50, 400], [75, 75, 420], [50, 100, 440], [25, 75, 460], [0, 50, 480]];
+    const facet = [[8, 52, 800], [50, 52, 820], [92, 52, 840]];
+    const { answers } = runNative('correct', [{ strokes: [l1, l2] }, { strokes: [shaft, barb1, barb2] }, { strokes: [top, bottom, facet] }]);
     compare(model.correctGroup([l1, l2]), answers[0], [...l1, ...l2], 'two Ls');
     compare(model.correctGroup([shaft, barb1, barb2]), answers[1], [...shaft, ...barb1, ...barb2], 'arrow in three strokes');
+    const gem = model.correctGroup([top, bottom, facet]);
+    compare(gem, answers[2], [...top, ...bottom, ...facet], 'gem with a facet');
+    assert.deepEqual(gem.strokes, [0, 1]);
+    assert.deepEqual(answers[2].strokes, [0, 1]);
+    assert.equal(model.correctGroup([l1, l2]).strokes, undefined);
   });
 
   test('the same error messages', () => {
