@@ -115,16 +115,18 @@ void JsonReader::begin_array() {
   first_in_container_ = true;
 }
 
-bool JsonReader::next_in_array() {
+bool JsonReader::next_element(char close) {
   const bool first = first_in_container_;
   first_in_container_ = false;
-  if (at(']')) {
+  if (at(close)) {
     ++pos_;
     return false;
   }
-  if (!first) expect(',', "',' or ']'");
+  if (!first) expect(',', close == ']' ? "',' or ']'" : "',' or '}'");
   return true;
 }
+
+bool JsonReader::next_in_array() { return next_element(']'); }
 
 void JsonReader::begin_object() {
   expect('{', "'{'");
@@ -132,13 +134,7 @@ void JsonReader::begin_object() {
 }
 
 bool JsonReader::next_in_object(std::string& name) {
-  const bool first = first_in_container_;
-  first_in_container_ = false;
-  if (at('}')) {
-    ++pos_;
-    return false;
-  }
-  if (!first) expect(',', "',' or '}'");
+  if (!next_element('}')) return false;
   name.clear();
   key(&name);
   return true;

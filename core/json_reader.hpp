@@ -46,6 +46,7 @@ class JsonReader {
   void expect(char c, const char* what);
   std::string found() const;  // "found 'x'" or "found the end", for messages
   void key(std::string* out);  // a key and its ':'; out may be null (skip)
+  bool next_element(char close);  // next_in_array / next_in_object without the key
   void literal(std::string_view word);
   std::string_view number_token();
   void string_body(std::string* out);  // after the opening quote; out may be null (skip)

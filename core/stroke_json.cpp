@@ -148,16 +148,16 @@ std::string result_to_json(const ShapeResult& r) {
   // Keys in the order nlohmann-json wrote them (sorted), so the lines read as before.
   std::string out;
   out.reserve(64 + 40 * (r.points.size() + r.sigma.size()));
-  out += "{\"angle_deg\":";
-  append_json_number(out, r.angle_deg);
+  const auto number = [&](const char* key, double v) {
+    out += key;
+    append_json_number(out, v);
+  };
+  number("{\"angle_deg\":", r.angle_deg);
   out += ",\"closed\":";
   out += r.closed ? "true" : "false";
-  out += ",\"confidence\":";
-  append_json_number(out, r.confidence);
-  out += ",\"fit_error\":";
-  append_json_number(out, r.fit_error);
-  out += ",\"fraction\":";
-  append_json_number(out, r.fraction);
+  number(",\"confidence\":", r.confidence);
+  number(",\"fit_error\":", r.fit_error);
+  number(",\"fraction\":", r.fraction);
   out += ",\"points\":";
   append_pairs(out, r.points);
   out += ",\"shape\":";
