@@ -17,6 +17,7 @@ add_library(gancnmp_core STATIC
   json_writer.cpp
   stroke_json.cpp
   classify.cpp
+  smoothness.cpp
   teach.cpp
 )
 target_include_directories(gancnmp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,6 +13,7 @@
 //   shape_ops.hpp   auto-correct, auto-complete, latent
 //   grouping.hpp    shapes drawn in several strokes
 //   classify.hpp    model-free measures (nearest ideal shape, shape error)
+//   smoothness.hpp  how clean an outline looks: turning, sharpest turn, straight sides
 //   stroke_json.hpp the JSON Lines stroke format of the tools
 //   teach.hpp       a shape of one's own taught from a few drawings; forgetting it
 #pragma once
@@ -28,6 +29,7 @@
 #include "pose.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"
+#include "smoothness.hpp"
 #include "stroke_json.hpp"
 #include "teach.hpp"
 #include "training.hpp"

@@ -8,6 +8,7 @@ add_executable(gancnmp_tests
   vocabulary_test.cpp
   pose_test.cpp
   open_fit_test.cpp
+  smoothness_test.cpp
   model_file_test.cpp
   bad_input_test.cpp
   json_lines_test.cpp

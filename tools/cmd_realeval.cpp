@@ -24,7 +24,7 @@ namespace {
 
 const char* kHelp =
     "usage: gancnmp realeval --model FILE [--quickdraw DIR] [--unistroke FILE] [--seed S] [--json FILE]\n"
-    "                        [--misses DIR]\n"
+    "                        [--misses DIR] [--network-output]\n"
     "  measures the product on every real drawing: Quick, Draw! DIR/*.ndjson (default\n"
     "  ../shared/data/quickdraw) and the unistroke gestures (default ../shared/data/unistroke/gestures.jsonl)\n"
     "  shapes (circle, square, triangle, diamond, hexagon, star, line; arrow, circle, rectangle = square,\n"
@@ -37,7 +37,16 @@ const char* kHelp =
     "  turned: each single-stroke shape turned by a random angle (--seed) about its box centre, corrected\n"
     "  and turned back: right name, closer to the true shape than the stroke, median shape error\n"
     "  (true shape: the ideal shape in the unturned stroke's box; '-' for shapes without one yet)\n"
-    "  --json FILE: every number; --misses DIR: DIR/<collection>-<label>.svg with the drawings missed\n";
+    "  clean: how clean the results of the right class look, per shape over both collections (medians;\n"
+    "  the outline resampled at 1% steps): the sharpest turn between neighbouring steps (a smooth circle\n"
+    "  3.6 degrees; a polygon its corner), the total turning over the true shape's, and for shapes whose\n"
+    "  outlines are rectangles the sides' largest bow from their chords (% of the size; the tenth of a\n"
+    "  side next to a corner left out). Bars: smooth shapes' sharpest turn <= 5, turning over <= 10,\n"
+    "  bow <= 0.5%. Then the network's own outlines: its output for each closed shape's clean outline\n"
+    "  (its template), decoded at M and 4M query times, in the model frame (off: mean distance to the\n"
+    "  outline)\n"
+    "  --json FILE: every number; --misses DIR: DIR/<collection>-<label>.svg with the drawings missed\n"
+    "  --network-output: the network's own output for each stroke, not the decisive result\n";
 
 using nlohmann::json;
 
@@ -111,10 +120,96 @@ void print_other_row(const std::string& title, const Stats& s) {
               pct(s.grouped.rate()).c_str(), pct(s.all().rate()).c_str(), named.c_str());
 }
 
+// Whether a shape is smooth (no corners): its clean outlines turn less than this at any 1% step
+// (a circle's 96-point outline 3.75 degrees; a hexagon's corners 60).
+constexpr double kSmoothOutlineDeg = 10;
+bool smooth_shape(const ShapeSpec& spec) {
+  if (!spec.closed) return false;
+  for (const Polyline& o : spec.outlines)
+    if (sharpest_step_turn_deg(o) >= kSmoothOutlineDeg) return false;
+  return true;
+}
+
+// The clean-shape measures of the shapes' sets, pooled per shape over the collections, in the
+// vocabulary's order; and over the smooth shapes and all shapes.
+struct CleanTotals {
+  std::vector<std::pair<std::string, Stats>> shapes;
+  Stats smooth, all;
+};
+CleanTotals clean_totals(const Vocabulary& vocabulary, const std::vector<RealSet>& sets, const std::vector<Stats>& stats) {
+  CleanTotals t;
+  for (const ShapeSpec& spec : vocabulary.shapes) {
+    Stats pooled;
+    bool any = false;
+    for (std::size_t i = 0; i < sets.size(); ++i)
+      if (sets[i].expect == Expect::shape && sets[i].shape == spec.name) pooled += stats[i], any = true;
+    if (!any) continue;
+    t.shapes.emplace_back(spec.name, pooled);
+    t.all += pooled;
+    if (smooth_shape(spec)) t.smooth += pooled;
+  }
+  return t;
+}
+
+void print_clean(const CleanTotals& t) {
+  std::printf("clean shapes (results of the right class, both collections; medians at 1%% steps)\n");
+  std::printf("%-20s %6s %10s %10s %8s\n", "shape", "n", "sharpest", "turn_over", "side_bow");
+  const auto row = [](const std::string& title, const Stats& s) {
+    std::printf("%-20s %6zu %10s %10s %8s\n", title.c_str(), s.sharpest_turn.size(), num(median(s.sharpest_turn), 1).c_str(),
+                num(median(s.excess_turning), 1).c_str(), s.side_bow.empty() ? "-" : pct(median(s.side_bow)).c_str());
+  };
+  for (const auto& [name, s] : t.shapes) row(name, s);
+  row("smooth shapes", t.smooth);
+  row("all shapes", t.all);
+  std::printf("\n");
+}
+
+// The network's own outline of each closed shape's clean outline (its template: the clean
+// outline observed at all M timesteps), in the model frame, decoded at `queries` query times
+// (the CNMP is continuous in t) and its ends met as decode() meets them: how clean the
+// GAN-CNMP itself draws, beside the decisive result (the vocabulary's outline). At M query
+// times this is the model's template (model.hpp).
+Polyline template_at(const Model& model, const Polyline& target, int queries) {
+  if (queries == model.config.timesteps) {
+    Polyline mu, sigma;
+    decode(model, model_times(static_cast<int>(target.size())), target, mu, sigma);
+    return mu;
+  }
+  Model dense = model;  // decode() queries at config.timesteps times
+  dense.config.timesteps = queries;
+  return template_at(dense, target, queries);
+}
+
+json templates_clean(const Model& model) {
+  json j = json::array();
+  std::printf("the network's own outlines (templates, model frame; M = %d)\n", model.config.timesteps);
+  std::printf("%-12s %-7s %10s %10s %8s %8s\n", "outline", "queries", "sharpest", "turn_over", "side_bow", "off");
+  for (std::size_t s = 0; s < model.vocabulary.shapes.size(); ++s) {
+    const ShapeSpec& spec = model.vocabulary.shapes[s];
+    if (!spec.closed) continue;
+    for (std::size_t k = 0; k < spec.outlines.size(); ++k) {
+      const Polyline& target = model.targets[s][k];
+      for (const int queries : {model.config.timesteps, 4 * model.config.timesteps}) {
+        const Polyline tpl = template_at(model, target, queries);
+        const double sharpest = sharpest_step_turn_deg(tpl), over = outline_turning_deg(tpl) - outline_turning_deg(target);
+        const double bow = is_rectangle(spec.outlines[k]) ? rectangle_side_bow(tpl) : NAN;
+        const double off = 0.5 * (mean_distance_to_curve(tpl, target) + mean_distance_to_curve(target, tpl));
+        const std::string name = spec.name + " " + std::to_string(k);
+        std::printf("%-12s %-7d %10s %10s %8s %8s\n", name.c_str(), queries, num(sharpest, 1).c_str(), num(over, 1).c_str(),
+                    pct(bow).c_str(), pct(off).c_str());
+        j.push_back({{"shape", spec.name}, {"outline", k}, {"queries", queries}, {"sharpest_step_turn_deg", sharpest},
+                     {"excess_turning_deg", over}, {"side_bow", std::isnan(bow) ? json() : json(bow)}, {"off", off}});
+      }
+    }
+  }
+  std::printf("\n");
+  return j;
+}
+
 }  // namespace
 
 int cmd_realeval(const Argv& argv) {
-  const Args a(argv, {"--model", "--quickdraw", "--unistroke", "--seed", "--json", "--misses"}, {});
+  const Args a(argv, {"--model", "--quickdraw", "--unistroke", "--seed", "--json", "--misses"}, {"--network-output"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -128,11 +223,13 @@ int cmd_realeval(const Argv& argv) {
   const std::string misses_dir = a.str("--misses");
   if (!misses_dir.empty()) std::filesystem::create_directories(misses_dir);
   const std::vector<RealSet> sets = read_real_sets(qd_dir, uni_file);
+  ShapeOptions options;
+  options.decisive = !a.has("--network-output");
 
   std::vector<Stats> stats;
   for (const RealSet& set : sets) {
     std::vector<Miss> missed;
-    stats.push_back(measure_real_set(model, set, rng, {}, [&](const Drawing& d, const std::optional<ShapeResult>& r,
+    stats.push_back(measure_real_set(model, set, rng, options, [&](const Drawing& d, const std::optional<ShapeResult>& r,
                                                               const std::string& why) {
       if (!why.empty() && !misses_dir.empty()) missed.push_back({d, r, why});
     }));
@@ -159,6 +256,10 @@ int cmd_realeval(const Argv& argv) {
     std::printf("\n");
   }
 
+  const CleanTotals clean = clean_totals(model.vocabulary, sets, stats);
+  print_clean(clean);
+  const json templates = templates_clean(model);
+
   const Stats& all_shapes = totals.shapes;
   std::printf("overall\n");
   std::printf("  shapes named rightly        %s of %d (single %s of %d, grouped %s of %d)\n",
@@ -174,9 +275,19 @@ int cmd_realeval(const Argv& argv) {
   std::printf("  turned: closer than stroke  %s of %d with a true shape, median shape error %s\n",
               pct(all_shapes.turned_closer.rate()).c_str(), all_shapes.turned_closer.n,
               num(median(all_shapes.turned_error)).c_str());
+  std::printf("  clean: smooth shapes' sharpest step turn %s deg, turning over the true shape %s deg, "
+              "rectangles' side bow %s (medians)\n",
+              num(median(clean.smooth.sharpest_turn), 1).c_str(), num(median(clean.all.excess_turning), 1).c_str(),
+              pct(median(clean.all.side_bow)).c_str());
   json report = real_eval_json(sets, stats, totals);
+  for (const auto& [name, st] : clean.shapes) report["clean"]["shapes"][name] = clean_json(st);
+  report["clean"]["smooth_shapes"] = clean_json(clean.smooth);
+  report["clean"]["all_shapes"] = clean_json(clean.all);
+  report["clean"]["templates"] = templates;
+  report["bars"]["clean"] = {{"smooth_sharpest_step_turn_deg", 5}, {"excess_turning_deg", 10}, {"side_bow", 0.005}};
   report["model"] = a.str("--model");
   report["seed"] = seed;
+  report["network_output"] = !options.decisive;
   if (a.has("--json")) write_file_atomic(a.str("--json"), report.dump(1));
   return 0;
 }

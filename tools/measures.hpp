@@ -1,5 +1,5 @@
-// Helpers shared by `gancnmp measure` and `gancnmp report`: statistics, the turning of a
-// polyline, the model-frame decode of a stroke, the ideal shape at a stroke's place and size.
+// Helpers shared by `gancnmp measure` and `gancnmp report`: statistics, the model-frame
+// decode of a stroke, the ideal shape at a stroke's place and size.
 #pragma once
 
 #include <algorithm>
@@ -37,34 +37,8 @@ inline double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1)))];
 }
 
-// Total absolute turning of a closed polyline (last point == first, or closed implicitly), in
-// degrees: 360 for any convex loop, more for wiggles, kinks and loops. closed = false: an open
-// polyline, without the turn from its end back to its start (0 for a straight line).
-inline double total_turning_deg(const Polyline& in, bool closed = true) {
-  Polyline p;
-  const double eps = 1e-9 * std::max(extent(in), 1e-12);
-  for (const Point2& q : in)
-    if (p.empty() || distance(p.back(), q) > eps) p.push_back(q);
-  if (closed && p.size() > 1 && distance(p.front(), p.back()) <= eps) p.pop_back();
-  const std::size_t n = p.size();
-  if (n < 3) return 0;
-  double total = 0;
-  for (std::size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
-    const Point2 a = p[(i + n - 1) % n], b = p[i], c = p[(i + 1) % n];
-    double d = std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x);
-    while (d > M_PI) d -= 2 * M_PI;
-    while (d < -M_PI) d += 2 * M_PI;
-    total += std::fabs(d);
-  }
-  return total * 180 / M_PI;
-}
-
-// The turning of an outline at a fixed scale: closed and resampled at 100 equal arc-length
-// steps (1% of its perimeter), so that bunched points and the sampling do not count, only
-// wiggles, kinks and loops at least that long.
-inline double outline_turning_deg(const Polyline& line) { return total_turning_deg(resample_closed(line, 101)); }
-// The same for an open polyline (a line, an arrow): 100 steps of 1% of its length.
-inline double open_turning_deg(const Polyline& line) { return total_turning_deg(resample_open(line, 101), false); }
+// The turning of an outline at a fixed scale (total_turning_deg, outline_turning_deg,
+// open_turning_deg): core/smoothness.hpp.
 
 // What the network sees and says for a whole stroke, in the model frame (before the result is
 // mapped back and its ends are made to meet): the canonical loop and the network's mean at all

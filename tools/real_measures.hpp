@@ -2,9 +2,10 @@
 // prints them) and `gancnmp measure` (which stores them for `gancnmp report`): shapes named
 // rightly, everything else left as drawn, and shapes drawn at any angle. Written against
 // correct / correct_group and ShapeResult's points, shape (a name), confidence and closed only,
-// so that it measures new shapes as the core learns them.
+// so that it measures new shapes as the core learns them; and how clean the results look.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -49,13 +50,19 @@ struct Stats {
   std::map<std::string, int> named;   // the others: what the confident results were called
   Tally turned_class, turned_closer;  // closer: only shapes with a true shape
   std::vector<double> turned_error;
+  // How clean the results look (smoothness.hpp), over the drawings given the right class:
+  // the sharpest turn between 1% steps, the turning over the true shape's, and (rectangles)
+  // the sides' largest bow from their chords, of the size.
+  std::vector<double> sharpest_turn, excess_turning, side_bow;
 
   Tally all() const { return Tally(single) += grouped; }
   Stats& operator+=(const Stats& o) {
     single += o.single, grouped += o.grouped, turned_class += o.turned_class, turned_closer += o.turned_closer;
     for (const auto& [k, v] : o.missed) missed[k] += v;
     for (const auto& [k, v] : o.named) named[k] += v;
-    turned_error.insert(turned_error.end(), o.turned_error.begin(), o.turned_error.end());
+    for (auto [to, from] : {std::pair{&turned_error, &o.turned_error}, std::pair{&sharpest_turn, &o.sharpest_turn},
+                            std::pair{&excess_turning, &o.excess_turning}, std::pair{&side_bow, &o.side_bow}})
+      to->insert(to->end(), from->begin(), from->end());
     return *this;
   }
 };
@@ -105,6 +112,21 @@ inline std::vector<std::string> misses(const std::optional<ShapeResult>& r, cons
   const Polyline drawn = positions(d.size() == 1 ? d[0] : join_strokes(d));
   if (turning(r->points, r->closed) > turning(drawn, r->closed) + kMaxExtraTurnDeg) why.push_back("wiggly");
   return why;
+}
+
+// How clean a result of the right class looks beside its true shape (smoothness.hpp): its
+// sharpest step turn, its turning over the true shape's (both at 1% steps, open results as
+// open lines), and for a shape whose outlines are all rectangles, its sides' bow.
+inline void measure_clean(const Vocabulary& vocabulary, const ShapeResult& r, const Drawing& d, Stats& st) {
+  const int index = vocabulary.find(r.shape);
+  if (index < 0) return;
+  const Polyline drawn = positions(d.size() == 1 ? d[0] : join_strokes(d));
+  const std::optional<Polyline> truth = true_shape(vocabulary, r.shape, drawn);
+  st.sharpest_turn.push_back(sharpest_step_turn_deg(r.points, r.closed));
+  if (truth && !truth->empty()) st.excess_turning.push_back(turning(r.points, r.closed) - turning(*truth, r.closed));
+  const std::vector<Polyline>& outlines = vocabulary.shapes[index].outlines;
+  if (r.closed && std::all_of(outlines.begin(), outlines.end(), [](const Polyline& o) { return is_rectangle(o); }))
+    st.side_bow.push_back(rectangle_side_bow(r.points));
 }
 
 inline Point2 turned(Point2 p, Point2 c, double deg) {
@@ -158,6 +180,7 @@ inline Stats measure_real_set(const Model& model, const RealSet& set, Rng& rng, 
       const std::vector<std::string> failed = misses(r, d, set.shape);
       column.add(failed.empty());
       for (const std::string& w : failed) ++st.missed[w], why += (why.empty() ? "" : ", ") + w;
+      if (r && r->shape == set.shape) measure_clean(model.vocabulary, *r, d, st);
       if (d.size() == 1) measure_turned(model, d[0], set.shape, rng.uniform(0, 360), st, o);
     } else {
       const bool left = !r || r->confidence < kMinConfidence;
@@ -205,6 +228,13 @@ inline RealTotals real_totals(const std::vector<RealSet>& sets, const std::vecto
   return t;
 }
 
+// The clean-shape measures' medians (measure_clean).
+inline nlohmann::json clean_json(const Stats& s) {
+  return {{"n", s.sharpest_turn.size()},
+          {"sharpest_step_turn_deg", median(s.sharpest_turn)},
+          {"excess_turning_deg", median(s.excess_turning)},
+          {"side_bow", {{"n", s.side_bow.size()}, {"median", median(s.side_bow)}}}};
+}
 inline nlohmann::json tally_json(const Tally& t) { return {{"n", t.n}, {"rate", t.rate()}}; }
 inline nlohmann::json stats_json(const Stats& s, Expect e) {
   nlohmann::json j{{"single", tally_json(s.single)}, {"grouped", tally_json(s.grouped)}, {"all", tally_json(s.all())}};
@@ -215,6 +245,7 @@ inline nlohmann::json stats_json(const Stats& s, Expect e) {
                    {"with_truth", s.turned_closer.n},
                    {"closer", s.turned_closer.rate()},
                    {"median_error", median(s.turned_error)}};
+    j["clean"] = clean_json(s);
   } else {
     j["corrected_as"] = s.named;
   }

@@ -1,0 +1,47 @@
+// How clean an outline looks: its turning, its sharpest turn and the straightness of a
+// rectangle's sides, each measured at a fixed scale (the outline resampled at 100 equal
+// arc-length steps, 1% of its length), so that only facets, wiggles and bows at least that long
+// count, not how densely the outline happens to be sampled. A smooth circle turns 3.6 degrees
+// at every step; a clean polygon turns only at its corners, by their exterior angle.
+#pragma once
+
+#include <vector>
+
+#include "geometry.hpp"
+
+namespace gancnmp {
+
+// The steps of these measures: 100 of 1% of the outline's length.
+constexpr int kSmoothnessSteps = 100;
+
+// Total absolute turning of a polyline as given, in degrees (repeated points skipped): 360 for
+// any convex loop, more for wiggles, kinks and loops. closed = false: an open polyline, without
+// the turn from its end back to its start (0 for a straight line).
+double total_turning_deg(const Polyline& line, bool closed = true);
+
+// The turn, in degrees (unsigned), at each point of the line resampled at 1% steps: 100 for a
+// closed outline, 99 (the inner points) for an open one.
+std::vector<double> step_turns_deg(const Polyline& line, bool closed = true);
+
+// Total turning at 1% steps (the sum of step_turns_deg).
+double outline_turning_deg(const Polyline& line);  // closed
+double open_turning_deg(const Polyline& line);     // open
+
+// The sharpest turn between neighbouring 1% steps: a faceted circle's facet angle, a
+// polygon's sharpest corner (all of it when the corner falls on a step, else shared by two).
+double sharpest_step_turn_deg(const Polyline& line, bool closed = true);
+
+// How far a four-cornered outline's sides are from straight, as a fraction of its size (the
+// longer side of its box turned with its sides, so that the measure does not change with the turn):
+// the largest distance of a side from its chord. Its corners are the points farthest out
+// along the diagonals of its bounding box turned as its sides are (exact for a rectangle of
+// any aspect and turn, and for one with bowed sides); a side runs from a corner to the next, and the
+// tenth of it next to each corner is left out (a corner cut round or chamfered, as a few
+// timesteps must cut it, is a corner, not a bowed side). 0 for a rectangle.
+double rectangle_side_bow(const Polyline& outline);
+
+// Whether a closed outline is a rectangle (four distinct corners at right angles, any aspect
+// and turn): the outlines whose sides rectangle_side_bow measures.
+bool is_rectangle(const Polyline& outline);
+
+}  // namespace gancnmp
