@@ -2,6 +2,7 @@
 //   L_rec = Gaussian negative log-likelihood, summed over x and y, averaged over rows
 //   L_D   = -log(1 - D(fake)) - log D(real)   (as two binary cross-entropies on logits)
 //   L_G   = -log D(fake)                       (the non-saturating generator loss)
+// and a curvature term (curvature_loss) measured as an addition to L_rec.
 // D = sigmoid(logit); computing log(sigmoid) from the logit keeps it finite for any logit.
 #pragma once
 
@@ -43,6 +44,34 @@ template <class S> S bce_with_logits(const Mat<S>& logits, typename NoDeduce<S>:
     if (d_logits) (*d_logits)(i) = (sigmoid(z) - label) / rows;
   }
   return value / rows;
+}
+
+// How a generated window bends against how its clean target bends: the second differences
+// d2 p_j = p_{j-1} - 2 p_j + p_{j+1} of each window of T consecutive rows (drawing-major, as
+// the target windows), inner steps only, compared in units of `scale`:
+//   L_curv = mean over windows and inner steps of sum over x, y of ((d2 mu_j - d2 y_j) / scale)^2
+// Zero for a window that bends as the target does: smooth where the shape is smooth, sharp at
+// its corners (a target's corner is in d2 y), unlike a plain penalty on d2 mu. Adds its
+// gradient to *d_mu (which must be sized as mu) when given. Not in the shipped training: at the
+// weights tried it took the wiggles out of the network's outlines but bowed their sides and
+// cost shape accuracy (docs/RESULTS.md, "Clean shapes").
+template <class S>
+S curvature_loss(const Mat<S>& y, const Mat<S>& mu, int T, typename NoDeduce<S>::type::Scalar scale, GradOut<S> d_mu) {
+  const Eigen::Index windows = mu.rows() / T, inner = T - 2;
+  if (inner <= 0 || windows == 0) return S(0);
+  const S n = static_cast<S>(windows * inner), inv2 = S(1) / (scale * scale);
+  S value = 0;
+  for (Eigen::Index w = 0; w < windows; ++w)
+    for (Eigen::Index j = w * T + 1; j < w * T + T - 1; ++j)
+      for (Eigen::Index c = 0; c < 2; ++c) {
+        const S e = (mu(j - 1, c) - 2 * mu(j, c) + mu(j + 1, c)) - (y(j - 1, c) - 2 * y(j, c) + y(j + 1, c));
+        value += e * e * inv2;
+        if (d_mu) {
+          const S g = 2 * e * inv2 / n;
+          (*d_mu)(j - 1, c) += g, (*d_mu)(j, c) -= 2 * g, (*d_mu)(j + 1, c) += g;
+        }
+      }
+  return value / n;
 }
 
 }  // namespace gancnmp

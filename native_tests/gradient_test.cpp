@@ -93,6 +93,32 @@ TEST(Gradients, GaussianNllMatchesFiniteDifferencesAndHandValue) {
                   std::vector<double>(d_sigma.data(), d_sigma.data() + d_sigma.size()), 1e-6, "sigma");
 }
 
+TEST(Gradients, CurvatureLossMatchesFiniteDifferencesAndHandValue) {
+  // One window of 3 rows: its one inner step. mu bends by (0, 1) - 2 (1, 0) + (2, 1) = (0, 2),
+  // the target not at all (a straight line): ((0 - 0)^2 + (2 - 0)^2) / 0.5^2 = 16.
+  MatD y(3, 2), mu(3, 2);
+  y << 0, 0, 1, 0, 2, 0;
+  mu << 0, 1, 1, 0, 2, 1;
+  EXPECT_NEAR(curvature_loss(y, mu, 3, 0.5, nullptr), 16.0, 1e-12);
+  // Bending as the target bends costs nothing, wherever both are.
+  EXPECT_NEAR(curvature_loss(mu, MatD(mu.array() + 3.0), 3, 0.5, nullptr), 0.0, 1e-12);
+
+  y = MatD::Random(12, 2), mu = MatD::Random(12, 2);  // two windows of 6 rows
+  MatD d_mu = MatD::Zero(12, 2);
+  curvature_loss(y, mu, 6, 0.3, &d_mu);
+  auto loss = [&] { return curvature_loss(y, mu, 6, 0.3, nullptr); };
+  expect_gradient(loss, mu.data(), mu.size(), std::vector<double>(d_mu.data(), d_mu.data() + d_mu.size()), 1e-6, "mu");
+  // The gradient is added, not assigned (training adds it to L_rec's): a second call doubles it.
+  curvature_loss(y, mu, 6, 0.3, &d_mu);
+  MatD once = MatD::Zero(12, 2);
+  curvature_loss(y, mu, 6, 0.3, &once);
+  EXPECT_TRUE(d_mu.isApprox(2 * once));
+  // Windows are separate: a jump between the last row of one and the first of the next is no bend.
+  MatD flat = MatD::Zero(12, 2), jump = MatD::Zero(12, 2);
+  jump.bottomRows(6).setConstant(1.0);
+  EXPECT_NEAR(curvature_loss(flat, jump, 6, 0.3, nullptr), 0.0, 1e-12);
+}
+
 TEST(Gradients, BceWithLogitsMatchesFiniteDifferencesAndHandValue) {
   MatD z(2, 1);
   z << 0.0, 2.0;
