@@ -45,24 +45,31 @@ Polyline bounding_corners(const std::vector<Stroke>& strokes) {
   return all;
 }
 
-// Andrew's monotone chain: the convex hull of `pts`, counter-clockwise (y up as stored), no
-// repeated end point. Fewer than three distinct points: those points.
-Polyline convex_hull(Polyline pts) {
-  std::sort(pts.begin(), pts.end(), [](Point2 a, Point2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  pts.erase(std::unique(pts.begin(), pts.end(), [](Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; }), pts.end());
-  if (pts.size() < 3) return pts;
+// The convex hull of `pts`, counter-clockwise (y up as stored), by gift wrapping: O(n h) for
+// the few dozen corners of a drawn outline, and no sort (whose code weighs 9 KB in the page's
+// module). Fewer than three points, or all on one line: fewer than three back (no area).
+Polyline convex_hull(const Polyline& pts) {
+  const std::size_t n = pts.size();
+  if (n < 3) return pts;
   auto cross = [](Point2 o, Point2 a, Point2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
-  Polyline hull(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {  // lower half
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {  // upper half
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k - 1);
+  std::size_t start = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (pts[i].x < pts[start].x || (pts[i].x == pts[start].x && pts[i].y < pts[start].y)) start = i;
+  Polyline hull;
+  std::size_t p = start;
+  do {
+    hull.push_back(pts[p]);
+    // The next corner: the point with every other point on its left (the farthest of a
+    // collinear run, so that no corner repeats).
+    std::size_t q = p;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (distance(pts[i], pts[p]) == 0) continue;
+      const double c = q == p ? -1 : cross(pts[p], pts[q], pts[i]);
+      if (c < 0 || (c == 0 && distance(pts[p], pts[i]) > distance(pts[p], pts[q]))) q = i;
+    }
+    if (q == p) break;  // every point is the same point
+    p = q;
+  } while (p != start && hull.size() <= n);
   return hull;
 }
 

@@ -91,7 +91,9 @@ function(gancnmp_wasm_module name)
   target_link_options(${name} PRIVATE
     ${_gancnmp_eh}
     --bind
-    -O3
+    # binaryen at -Os: the code is compiled at -O3 already; -Os at link keeps the page's module
+    # under its 400 KB budget (2.6 KB less than -O3) at no cost measured in node.
+    -Os
     "SHELL:-s MODULARIZE=1"
     "SHELL:-s EXPORT_ES6=1"
     "SHELL:-s EXPORT_NAME=createGanCnmpModule"
