@@ -55,4 +55,14 @@ double mean_distance_to_curve(const Polyline& a, const Polyline& b);
 // Signed area (shoelace), positive for counter-clockwise in a y-up frame.
 double signed_area(const Polyline& loop);
 
+// The convex hull of `pts`, counter-clockwise in a y-up frame, without repeated corners.
+// Fewer than three points, or all on one line: fewer than three back (no area).
+Polyline convex_hull(const Polyline& pts);
+// How far p lies inside a counter-clockwise convex polygon: its distance to the nearest edge's
+// line, negative outside; -infinity for a hull of fewer than three points (no inside).
+double depth_inside(const Polyline& hull, Point2 p);
+// How deep the deepest dent of a loop is: the largest distance of its points inside its
+// convex hull (0 for a convex loop; a heart's notch, a star's inner corners).
+double concavity_depth(const Polyline& loop);
+
 }  // namespace gancnmp

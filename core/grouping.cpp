@@ -45,48 +45,6 @@ Polyline bounding_corners(const std::vector<Stroke>& strokes) {
   return all;
 }
 
-// The convex hull of `pts`, counter-clockwise (y up as stored), by gift wrapping: O(n h) for
-// the few dozen corners of a drawn outline, and no sort (whose code weighs 9 KB in the page's
-// module). Fewer than three points, or all on one line: fewer than three back (no area).
-Polyline convex_hull(const Polyline& pts) {
-  const std::size_t n = pts.size();
-  if (n < 3) return pts;
-  auto cross = [](Point2 o, Point2 a, Point2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
-  std::size_t start = 0;
-  for (std::size_t i = 1; i < n; ++i)
-    if (pts[i].x < pts[start].x || (pts[i].x == pts[start].x && pts[i].y < pts[start].y)) start = i;
-  Polyline hull;
-  std::size_t p = start;
-  do {
-    hull.push_back(pts[p]);
-    // The next corner: the point with every other point on its left (the farthest of a
-    // collinear run, so that no corner repeats).
-    std::size_t q = p;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (distance(pts[i], pts[p]) == 0) continue;
-      const double c = q == p ? -1 : cross(pts[p], pts[q], pts[i]);
-      if (c < 0 || (c == 0 && distance(pts[p], pts[i]) > distance(pts[p], pts[q]))) q = i;
-    }
-    if (q == p) break;  // every point is the same point
-    p = q;
-  } while (p != start && hull.size() <= n);
-  return hull;
-}
-
-// How far p lies inside a counter-clockwise convex polygon: its distance to the nearest edge's
-// line, negative outside. A hull of fewer than three points has no inside.
-double depth_inside(const Polyline& hull, Point2 p) {
-  if (hull.size() < 3) return -INFINITY;
-  double depth = INFINITY;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Point2 a = hull[i], b = hull[(i + 1) % hull.size()];
-    const double len = distance(a, b);
-    if (len <= 0) continue;
-    depth = std::min(depth, ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / len);
-  }
-  return depth;
-}
-
 }  // namespace
 
 std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {

@@ -24,6 +24,12 @@ constexpr int kMatchWindow = 3;
 // angle 2 points of the right class, and gains 0.7 points upright).
 constexpr double kTurnPrior = 0.012;
 constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
+// A shape's dents must be drawn (a heart's notch, a star's inner corners): a stroke whose loop
+// dents less than the shape's clean outline by more than kDentSlack (in the frame's units)
+// costs kDentWeight times the shortfall. On the real drawings, 9 in 10 circles, squares,
+// triangles, diamonds and hexagons dent 0.09 or less, stars 0.17 and more, as do human-like
+// hearts (a heart's outline 0.24, a star's 0.22): without it a sloppy triangle fitted a heart.
+constexpr double kDentSlack = 0.06, kDentWeight = 0.2;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
 double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
@@ -66,6 +72,10 @@ double turn_prior(const ShapeSpec& shape, double turn_deg) {
 
 double closure_prior(const ShapeSpec& shape, double gap) {
   return (shape.closed ? kGapPrior * std::max(0.0, gap - kOpenGap) : kGapPrior * std::max(0.0, kClosedGap - gap));
+}
+
+double dent_prior(const Polyline& loop, const Polyline& target) {
+  return kDentWeight * std::max(0.0, concavity_depth(target) - concavity_depth(loop) - kDentSlack);
 }
 
 double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap) {
@@ -161,7 +171,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     const CanonicalLoop fine = frame(shape, b.turn_deg, M);
     const double d = 0.5 * (windowed_curve_distance(fine.points, target, kMatchWindow) +
                             windowed_curve_distance(target, fine.points, kMatchWindow));
-    b.score += d - b.distance;
+    b.score += d - b.distance + (shape.closed ? dent_prior(fine.points, target) : 0.0);
     b.distance = d;
     b.loop = fine;
     best[i] = b;

@@ -59,5 +59,8 @@ class StrokePoser {
 double turn_prior(const ShapeSpec& shape, double turn_deg);
 double closure_prior(const ShapeSpec& shape, double closure_gap);
 double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap);
+// What a closed stroke's loop costs for not denting as deep as the shape's target (both in the
+// pose's frame); fit() adds it to the refined poses' scores.
+double dent_prior(const Polyline& loop, const Polyline& target);
 
 }  // namespace gancnmp

@@ -38,6 +38,23 @@ TEST(PaperVocabulary, IsTheFourShapesOfThePaperUprightStartingAtTheTopAndGoingCl
   }
 }
 
+TEST(Hull, ConvexHullIsTheCornersCounterClockwiseAndDentsAreMeasuredFromIt) {
+  // A unit square with points inside and on its sides, given in no order.
+  const Polyline pts = {{0.5, 0.5}, {1, 1}, {0, 0}, {0.5, 0}, {1, 0}, {0.2, 0.7}, {0, 1}, {1, 0.5}, {0, 0}};
+  const Polyline hull = convex_hull(pts);
+  ASSERT_EQ(hull.size(), 4u);
+  EXPECT_GT(signed_area(Polyline{hull[0], hull[1], hull[2], hull[3], hull[0]}), 0);  // counter-clockwise
+  EXPECT_NEAR(signed_area(Polyline{hull[0], hull[1], hull[2], hull[3], hull[0]}), 1.0, 1e-12);
+  EXPECT_NEAR(depth_inside(hull, {0.5, 0.5}), 0.5, 1e-12);
+  EXPECT_NEAR(depth_inside(hull, {0.9, 0.5}), 0.1, 1e-12);
+  EXPECT_NEAR(depth_inside(hull, {1.5, 0.5}), -0.5, 1e-12);
+  EXPECT_EQ(convex_hull({{0, 0}, {1, 1}, {2, 2}}).size(), 2u);  // on one line: no area
+  EXPECT_EQ(depth_inside(convex_hull({{0, 0}, {1, 1}, {2, 2}}), {1, 1}), -INFINITY);
+  // The square's loop is convex; notched at the top middle down to y = 0.7, it dents 0.3.
+  EXPECT_NEAR(concavity_depth({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}), 0.0, 1e-12);
+  EXPECT_NEAR(concavity_depth({{0, 0}, {1, 0}, {1, 1}, {0.5, 0.7}, {0, 1}, {0, 0}}), 0.3, 1e-12);
+}
+
 TEST(Resampling, OpenResamplingIsUniformInArcLength) {
   const Polyline line{{0, 0}, {1, 0}, {1, 3}};
   const Polyline r = resample_open(line, 5);

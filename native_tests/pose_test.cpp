@@ -206,5 +206,20 @@ TEST(PoseSearch, PriorsFavourUprightAndTheRightKind) {
   EXPECT_GT(closure_prior(line, 0.0), 0.1);
 }
 
+// A heart needs its notch drawn: a triangle's loop (no dent) costs a third of a poor fit on the
+// heart, a heart's or a star's own loop nothing; a dent the shape lacks costs nothing here (the
+// distance sees it).
+TEST(PoseSearch, AStrokeMustDentAsDeepAsTheShapeDoes) {
+  const Polyline& heart = targets()[vocabulary().find("heart")][0];
+  const Polyline& star = targets()[vocabulary().find("star")][0];
+  const Polyline& triangle = targets()[vocabulary().find("triangle")][0];
+  EXPECT_GT(dent_prior(triangle, heart), 0.03);
+  EXPECT_EQ(dent_prior(heart, heart), 0);
+  EXPECT_EQ(dent_prior(star, star), 0);
+  EXPECT_EQ(dent_prior(heart, triangle), 0);
+  EXPECT_GT(concavity_depth(heart), 0.2);
+  EXPECT_NEAR(concavity_depth(triangle), 0, 1e-9);
+}
+
 }  // namespace
 }  // namespace gancnmp
