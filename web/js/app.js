@@ -511,8 +511,12 @@ function editSelection(fn) {
 const nudge = (dx, dy) => editSelection(() => select.nudge(dx, dy));
 const deleteSelection = () => editSelection(() => select.remove());
 const duplicate = () => editSelection(() => select.duplicate());
+// Delete / Backspace: deletes the selection; with nothing selected it does nothing to the
+// drawing (clearing the page is the toolbar's Clear), it only says so.
 function deleteKey() {
-  if (!deleteSelection()) clearAll();
+  if (deleteSelection()) return true;
+  if (!pointer.drawing && !select.items.length) flash('Nothing selected: Clear is in the toolbar');
+  return false;
 }
 function escape() {
   select.clear();
@@ -717,7 +721,7 @@ const actions = {
   undo, redo, revert, clear: clearAll,
   accept: () => acceptGhost(),
   exportJSON, exportPNG, exportSVG, exportExcalidraw, importJSON,
-  tool: setTool, selectAll, duplicate, nudge, deleteKey, deleteSelection,
+  tool: setTool, selectAll, duplicate, nudge, deleteKey,
   color: (v) => setSetting('color', v),
   width: (v) => setSetting('width', v),
   resetView: () => view.reset(),

@@ -233,7 +233,7 @@ export const SHORTCUTS = [
   ['Ctrl/⌘ A', 'Select all'],
   ['Ctrl/⌘ D', 'Duplicate the selection'],
   ['←↑→↓', 'Nudge the selection 1 px (Shift: 10 px)'],
-  ['Delete, Backspace', 'Delete the selection (nothing selected: Delete clears the page, undoable)'],
+  ['Delete, Backspace', 'Delete the selection (the page is cleared by Clear in the toolbar)'],
   ['Space drag, middle button, two fingers', 'Pan'],
   ['Ctrl/⌘ wheel, pinch, + / -', 'Zoom (10%–800%)'],
   ['0', 'Reset the view to 100%'],
@@ -281,8 +281,7 @@ export function attachKeys(actions) {
     else if (k === 'o') actions.setting('snap', 'off');
     else if (k === 'm') actions.toggleModel();
     else if (k === 'b') actions.toggleSigma();
-    else if (e.key === 'Delete') actions.deleteKey();
-    else if (e.key === 'Backspace') handled = actions.deleteSelection();
+    else if (e.key === 'Delete' || e.key === 'Backspace') handled = actions.deleteKey();
     else if (e.key === '?') actions.help();
     else if (e.key === 'Escape') actions.escape();
     else handled = false;

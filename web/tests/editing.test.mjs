@@ -203,6 +203,34 @@ test('shift-click adds, a rubber band selects, Ctrl+A and Esc; arrows nudge, Ctr
   await page.close();
 });
 
+test('Delete and Backspace with nothing selected leave the drawing alone and point to Clear', async () => {
+  const page = await suite.open();
+  const sq = await snappedSquare(page, 300, 300, 160);
+  await drawStroke(page, sloppy('circle', 650, 300, 160, { rand }));
+  const before = await settled(page);
+  assert.equal(before.length, 2);
+  for (const tool of ['p', 'v']) {
+    await page.keyboard.press(tool);
+    assert.deepEqual((await state(page)).selection, []);
+    for (const key of ['Delete', 'Backspace']) {
+      await page.keyboard.press(key);
+      assert.deepEqual(await items(page), before, `${key} with nothing selected (tool ${tool}) keeps every item`);
+      assert.match(await page.textContent('#status'), /nothing selected: Clear is in the toolbar/i, `${key} says where Clear is`);
+    }
+  }
+  await page.reload();
+  await page.evaluate(() => window.app.ready);
+  const noIds = (list) => list.map(({ id, ...rest }) => rest);
+  const reloaded = await items(page);
+  assert.deepEqual(noIds(reloaded), noIds(before), 'and the autosaved drawing is the whole drawing');
+  await page.keyboard.press('v');
+  await click(page, onInk(sq));
+  await page.keyboard.press('Delete');
+  assert.deepEqual((await items(page)).map((i) => i.id), [reloaded[1].id], 'with a selection Delete still deletes it');
+  noPageErrors(page);
+  await page.close();
+});
+
 test("a line's end handle moves that end; the select, pen and eraser tools show in the toolbar with their keys", async () => {
   const page = await suite.open();
   await drawStroke(page, sloppy('line', 400, 300, 300, { rand, angle: 20, n: 80 }));
