@@ -197,7 +197,7 @@ export function shapePicture(shape, size = 28, doc = document) {
 
 const ZOOM_SETTLE_MS = 180; // a zoom gesture is taken as over after this long without a step
 const BANDS = 32;           // a repaint of the whole layer is done in this many bands...
-const BAND_BUDGET_MS = 10;  // ...as many a frame as fit in this time (at least one)
+const BAND_BUDGET_MS = 8;   // ...as many a frame as are expected to fit in this time (at least one)
 
 export class Renderer {
   constructor(canvas, view) {
@@ -319,11 +319,17 @@ export class Renderer {
       const same = job && Object.keys(key).every((k) => job.key[k] === key[k]);
       this.job = same ? job : { key, next: 0 };
       const band = Math.ceil(H / BANDS), t0 = performance.now();
-      while (this.job.next < BANDS && (this.job.next === 0 || performance.now() - t0 < BAND_BUDGET_MS)) {
+      // A band is painted only when it is expected to end within the budget (its cost guessed
+      // from the slowest band so far of this repaint): checking the time only before a band let
+      // the last one run the frame's work to 15-25 ms, and the frame to 33 ms or more.
+      for (let first = true; this.job.next < BANDS; first = false) {
+        if (!first && performance.now() - t0 + (this.job.bandMs || 0) > BAND_BUDGET_MS) break;
+        const b0 = performance.now();
         this.paintLayer(s, 0, this.job.next * band, W, band, this.spare);
         // The canvas defers its drawing until its pixels are needed: reading one makes the
         // band's real cost fall here, where the budget can see it.
         this.spare.getContext('2d').getImageData(0, this.job.next * band, 1, 1);
+        this.job.bandMs = Math.max(this.job.bandMs || 0, performance.now() - b0);
         this.job.next++;
       }
       if (this.job.next < BANDS) {

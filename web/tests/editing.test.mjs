@@ -370,7 +370,11 @@ test('zoom (Ctrl+wheel, about the pointer) and pan (Space+drag, middle button) k
 // and the renderer's own work per frame. What the page controls is asserted: the median frame,
 // and no frame's work over 100 ms (one full redraw of this drawing takes 150-600 ms here, so
 // that catches a pan or zoom that redraws everything). A best run still over 50 ms is reported
-// as TODO with its figures, never as a pass.
+// as TODO with its figures, never as a pass. Zoom, 2026-12-16 at load 3-4: the repaint after
+// the zoom rests was 13-14 ms of work a frame (max 25-37 ms, p95 frame 33 ms) while it let its
+// last band overrun the 10 ms budget; with bands painted only when expected to fit in 8 ms,
+// 7 ms (p95 frame 16.8 ms). One 83 ms gap a run is left: Long Animation Frames put 60-70 ms
+// of it outside any script (before the frame's rendering), i.e. the machine, not the page.
 function judge(t, what, runs) {
   const best = runs.reduce((a, b) => (b.max < a.max ? b : a));
   for (const m of runs) assert.ok(m.workMax <= 100, `the renderer worked ${m.workMax.toFixed(1)} ms on one frame of the ${what}`);
