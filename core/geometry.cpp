@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "errors.hpp"
@@ -227,6 +228,26 @@ double concavity_depth(const Polyline& loop) {
   double deepest = 0;
   for (const Point2& p : loop) deepest = std::max(deepest, depth_inside(hull, p));
   return deepest;
+}
+
+double corner_share(const Polyline& loop) {
+  constexpr int kSteps = 48;
+  Polyline r = resample_closed(loop, kSteps + 1);
+  r.pop_back();  // (the last repeats the first)
+  std::vector<double> turn(kSteps);
+  double total = 0;
+  for (int i = 0; i < kSteps; ++i) {
+    const Point2 a = r[(i + kSteps - 1) % kSteps], b = r[i], c = r[(i + 1) % kSteps];
+    const double t = std::atan2((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x),
+                                (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y));
+    turn[i] = std::fabs(t);
+    total += turn[i];
+  }
+  if (!(total > 0)) return 0;
+  std::nth_element(turn.begin(), turn.begin() + kSteps / 4, turn.end(), std::greater<double>());
+  double sharpest = 0;
+  for (int i = 0; i < kSteps / 4; ++i) sharpest += turn[i];
+  return sharpest / total;
 }
 
 }  // namespace gancnmp

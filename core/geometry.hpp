@@ -65,4 +65,9 @@ double depth_inside(const Polyline& hull, Point2 p);
 // convex hull (0 for a convex loop; a heart's notch, a star's inner corners).
 double concavity_depth(const Polyline& loop);
 
+// How much of a loop's turning happens at corners: the share of its total absolute turning in
+// the sharpest quarter of 48 equal arc-length steps (a circle 0.25, a polygon with sharp
+// corners 1; drawn circles 0.42-0.57, drawn polygons 0.65 and more, 8 in 10).
+double corner_share(const Polyline& loop);
+
 }  // namespace gancnmp

@@ -30,6 +30,12 @@ constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
 // triangles, diamonds and hexagons dent 0.09 or less, stars 0.17 and more, as do human-like
 // hearts (a heart's outline 0.24, a star's 0.22): without it a sloppy triangle fitted a heart.
 constexpr double kDentSlack = 0.06, kDentWeight = 0.2;
+// And its corners: a stroke whose share of turning at corners (corner_share) differs from the
+// shape's outline by more than kCornerSlack costs kCornerWeight times the excess. Drawn circles
+// put 0.42-0.57 of their turning in the sharpest quarter of the loop, drawn polygons 0.65-0.9
+// (9 in 10 of each on the real drawings); clean: a circle 0.25, polygons 0.97-1, a heart 0.6,
+// a star 0.87. Without it a hexagon with soft corners fitted the circle.
+constexpr double kCornerSlack = 0.35, kCornerWeight = 0.1;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
 double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
@@ -76,6 +82,10 @@ double closure_prior(const ShapeSpec& shape, double gap) {
 
 double dent_prior(const Polyline& loop, const Polyline& target) {
   return kDentWeight * std::max(0.0, concavity_depth(target) - concavity_depth(loop) - kDentSlack);
+}
+
+double corner_prior(const Polyline& loop, const Polyline& target) {
+  return kCornerWeight * std::max(0.0, std::fabs(corner_share(target) - corner_share(loop)) - kCornerSlack);
 }
 
 double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap) {
@@ -171,7 +181,8 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     const CanonicalLoop fine = frame(shape, b.turn_deg, M);
     const double d = 0.5 * (windowed_curve_distance(fine.points, target, kMatchWindow) +
                             windowed_curve_distance(target, fine.points, kMatchWindow));
-    b.score += d - b.distance + (shape.closed ? dent_prior(fine.points, target) : 0.0);
+    b.score += d - b.distance +
+               (shape.closed ? dent_prior(fine.points, target) + corner_prior(fine.points, target) : 0.0);
     b.distance = d;
     b.loop = fine;
     best[i] = b;

@@ -62,5 +62,7 @@ double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap);
 // What a closed stroke's loop costs for not denting as deep as the shape's target (both in the
 // pose's frame); fit() adds it to the refined poses' scores.
 double dent_prior(const Polyline& loop, const Polyline& target);
+// What it costs for turning at corners more or less than the shape does (corner_share).
+double corner_prior(const Polyline& loop, const Polyline& target);
 
 }  // namespace gancnmp

@@ -55,6 +55,17 @@ TEST(Hull, ConvexHullIsTheCornersCounterClockwiseAndDentsAreMeasuredFromIt) {
   EXPECT_NEAR(concavity_depth({{0, 0}, {1, 0}, {1, 1}, {0.5, 0.7}, {0, 1}, {0, 0}}), 0.3, 1e-12);
 }
 
+TEST(Corners, ASquareTurnsOnlyAtItsCornersAndACircleEverywhere) {
+  // A square's 48 steps: all its turning (four quarter turns) at its four corners, in the
+  // sharpest quarter of the steps.
+  EXPECT_NEAR(corner_share({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}), 1.0, 1e-9);
+  // A circle turns the same at every step: the sharpest quarter holds a quarter.
+  Polyline circle;
+  for (int i = 0; i <= 480; ++i) circle.push_back({std::cos(2 * kPi * i / 480), std::sin(2 * kPi * i / 480)});
+  EXPECT_NEAR(corner_share(circle), 0.25, 0.01);
+  EXPECT_EQ(corner_share({{0, 0}, {0, 0}}), 0);  // no turning at all
+}
+
 TEST(Resampling, OpenResamplingIsUniformInArcLength) {
   const Polyline line{{0, 0}, {1, 0}, {1, 3}};
   const Polyline r = resample_open(line, 5);

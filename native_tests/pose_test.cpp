@@ -221,5 +221,18 @@ TEST(PoseSearch, AStrokeMustDentAsDeepAsTheShapeDoes) {
   EXPECT_NEAR(concavity_depth(triangle), 0, 1e-9);
 }
 
+// A hexagon's loop turns at its corners, a circle's everywhere: each costs something on the
+// other's shape, nothing on its own; a square and a hexagon are alike in this.
+TEST(PoseSearch, AStrokeMustTurnAtCornersAsTheShapeDoes) {
+  const Polyline& circle = targets()[vocabulary().find("circle")][0];
+  const Polyline& hexagon = targets()[vocabulary().find("hexagon")][0];
+  const Polyline& square = targets()[vocabulary().find("square")][0];
+  EXPECT_GT(corner_prior(hexagon, circle), 0.02);
+  EXPECT_GT(corner_prior(circle, hexagon), 0.02);
+  EXPECT_EQ(corner_prior(circle, circle), 0);
+  EXPECT_EQ(corner_prior(hexagon, hexagon), 0);
+  EXPECT_EQ(corner_prior(square, hexagon), 0);
+}
+
 }  // namespace
 }  // namespace gancnmp
