@@ -200,10 +200,11 @@ Polyline convex_hull(const Polyline& pts) {
     // The next corner: the point with every other point on its left (the farthest of a
     // collinear run, so that no corner repeats).
     std::size_t q = p;
+    auto d2 = [&](std::size_t i) { return (pts[i].x - pts[p].x) * (pts[i].x - pts[p].x) + (pts[i].y - pts[p].y) * (pts[i].y - pts[p].y); };
     for (std::size_t i = 0; i < n; ++i) {
-      if (distance(pts[i], pts[p]) == 0) continue;
+      if (pts[i].x == pts[p].x && pts[i].y == pts[p].y) continue;
       const double c = q == p ? -1 : cross(pts[p], pts[q], pts[i]);
-      if (c < 0 || (c == 0 && distance(pts[p], pts[i]) > distance(pts[p], pts[q]))) q = i;
+      if (c < 0 || (c == 0 && d2(i) > d2(q))) q = i;
     }
     if (q == p) break;  // every point is the same point
     p = q;
@@ -225,8 +226,21 @@ double depth_inside(const Polyline& hull, Point2 p) {
 
 double concavity_depth(const Polyline& loop) {
   const Polyline hull = convex_hull(loop);
+  if (hull.size() < 3) return 0;
+  // depth_inside for every point, with each edge's unit normal worked out once.
+  std::vector<Point2> from, normal;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Point2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    const double len = distance(a, b);
+    if (len > 0) from.push_back(a), normal.push_back({-(b.y - a.y) / len, (b.x - a.x) / len});
+  }
   double deepest = 0;
-  for (const Point2& p : loop) deepest = std::max(deepest, depth_inside(hull, p));
+  for (const Point2& p : loop) {
+    double depth = INFINITY;
+    for (std::size_t e = 0; e < from.size(); ++e)
+      depth = std::min(depth, normal[e].x * (p.x - from[e].x) + normal[e].y * (p.y - from[e].y));
+    deepest = std::max(deepest, depth);
+  }
   return deepest;
 }
 
