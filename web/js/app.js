@@ -23,6 +23,7 @@ import { SelectTool, Eraser, CLICK_TOL_PX, ERASER_PX } from './tools.js';
 import { PALETTE, WIDTHS, DEFAULT_WIDTH, handles as selectionHandles, handleAt, hitTest } from './edit.js';
 import { toExcalidraw, EXCALIDRAW_MIME } from './excalidraw.js';
 import { TeachPanel } from './teach_panel.js';
+import { openEarly as openTaughtStore } from './taught_store.js';
 
 const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
 const GHOST_INTERVAL_MS = 60; // completion is cheap, but 60 ms is as fast as the eye needs
@@ -48,6 +49,15 @@ const isPenWidth = (w) => WIDTHS.some((p) => p.width === w);
     if (isPenWidth(saved.width)) settings.width = saved.width;
   }
 }
+
+// The engine, the model file and the taught shapes' storage start loading before the rest of
+// the page is set up (the module compiles off the main thread meanwhile); app.ready, below,
+// waits for them.
+performance.mark('gancnmp:app-start');
+Engine.prefetch(settings.model);
+openTaughtStore();
+const engineLoading = Engine.create();
+engineLoading.catch(() => {}); // handled where app.ready awaits it
 
 const drawing = new Drawing();
 const canvas = $('canvas');
@@ -868,9 +878,9 @@ syncControls();
 $('status').textContent = 'Loading the engine…';
 
 app.ready = (async () => {
-  Engine.prefetch(settings.model);
   try {
-    engine = await Engine.create();
+    engine = await engineLoading;
+    performance.mark('gancnmp:engine-created');
   } catch (e) {
     app.engineError = e.message;
     showMessage(`${e.message}. Drawing works, but strokes are not corrected.`, 'engine');

@@ -67,7 +67,13 @@ function vocabularyOf(model) {
     }));
 }
 
-let prefetched = null;  // { name, response: Promise<Response> } from Engine.prefetch
+let prefetched = null;  // { name, text: Promise<string> } from Engine.prefetch
+
+async function fetchText(fetchFn, file) {
+  const res = await fetchFn(file, { cache: 'no-cache' });
+  if (!res.ok) throw new Error(`HTTP ${res.status}`);
+  return res.text();
+}
 
 export class Engine {
   constructor(wasm) {
@@ -87,14 +93,19 @@ export class Engine {
       throw new Error(`the engine (wasm/gancnmp.js) could not be loaded: ${e.message}`);
     }
     if (typeof mod.createEngine !== 'function') throw new Error('wasm/gancnmp.js has no createEngine()');
+    performance.mark?.('gancnmp:glue-imported');
     return new Engine(await mod.createEngine());
   }
 
-  // Starts downloading a model before the engine exists, so that the two load side by side;
-  // the next loadModel(name) uses it.
+  // Starts downloading a model before the engine exists, so that the two load side by side
+  // (the text is decoded as it arrives, while the module compiles); the next loadModel(name)
+  // uses it.
   static prefetch(name) {
     const spec = MODELS[name];
-    if (spec) prefetched = { name, response: fetch(spec.file, { cache: 'no-cache' }) };
+    if (!spec) return;
+    const text = fetchText(fetch, spec.file);
+    text.catch(() => {}); // told by the loadModel that uses it
+    prefetched = { name, text };
   }
 
   // Fetches and loads a model; the previous model stays active if this fails.
@@ -103,11 +114,10 @@ export class Engine {
     if (!spec) throw new Error(`unknown model "${name}"`);
     let text;
     try {
-      const early = prefetched && prefetched.name === name && fetchFn === fetch ? prefetched.response : null;
+      const early = prefetched && prefetched.name === name && fetchFn === fetch ? prefetched.text : null;
       prefetched = null;
-      const res = await (early || fetchFn(spec.file, { cache: 'no-cache' }));
-      if (!res.ok) throw new Error(`HTTP ${res.status}`);
-      text = await res.text();
+      text = await (early || fetchText(fetchFn, spec.file));
+      performance.mark?.('gancnmp:model-text');
     } catch (e) {
       throw new Error(`model ${spec.label} (${spec.file}) could not be fetched: ${e.message}`);
     }
@@ -121,7 +131,9 @@ export class Engine {
     if (!(name in MODELS)) throw new Error(`unknown model "${name}"`);
     let model;
     try {
+      performance.mark?.('gancnmp:wasm-load-start');
       model = this.wasm.loadModel(text);
+      performance.mark?.('gancnmp:wasm-load-end');
     } catch (e) {
       throw new Error(`${what} is not valid: ${e.message}`);
     }

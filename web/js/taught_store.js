@@ -43,6 +43,12 @@ function open() {
   return opening;
 }
 
+// Starts opening the database now (the page calls it first thing, so that the open goes on
+// while the engine loads, not after it); a failure here is met again, and told, at first use.
+export function openEarly() {
+  open().catch(() => {});
+}
+
 // Runs fn(store) in one transaction; resolves with the request's result once the transaction
 // has committed (not merely when the request succeeded).
 async function run(mode, doing, fn) {

@@ -176,3 +176,22 @@ test('the server sends .wasm as application/wasm (needed for streaming compilati
     fs.rmSync(root, { recursive: true, force: true });
   }
 });
+
+test('index.html preloads every module app.js imports, directly or not (one wave of fetches, not one per level)', () => {
+  const web = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..');
+  const graph = new Set();
+  const walk = (file) => {
+    if (graph.has(file)) return;
+    graph.add(file);
+    const src = fs.readFileSync(path.join(web, file), 'utf8');
+    for (const m of src.matchAll(/^\s*(?:import|export)\s[^'"]*?from\s+'(\.[^']+)'/gm)) walk(path.posix.join(path.posix.dirname(file), m[1]));
+  };
+  walk('js/app.js');
+  graph.delete('js/app.js');
+  assert.ok(graph.has('js/taught_store.js') && graph.size >= 12, `the import graph as read here: ${[...graph].join(', ')}`);
+  const html = fs.readFileSync(path.join(web, 'index.html'), 'utf8');
+  const preloaded = new Set([...html.matchAll(/<link rel="modulepreload" href="([^"]+)">/g)].map((m) => m[1]));
+  const missing = [...graph].filter((f) => !preloaded.has(f));
+  assert.deepEqual(missing, [], 'modules without a <link rel="modulepreload"> in index.html');
+  for (const f of preloaded) if (f.startsWith('js/')) assert.ok(fs.existsSync(path.join(web, f)), `index.html preloads ${f}, which does not exist`);
+});
