@@ -373,8 +373,9 @@ test('zoom (Ctrl+wheel, about the pointer) and pan (Space+drag, middle button) k
 // as TODO with its figures, never as a pass. Zoom, 2026-12-16 at load 3-4: the repaint after
 // the zoom rests was 13-14 ms of work a frame (max 25-37 ms, p95 frame 33 ms) while it let its
 // last band overrun the 10 ms budget; with bands painted only when expected to fit in 8 ms,
-// 7 ms (p95 frame 16.8 ms). One 83 ms gap a run is left: Long Animation Frames put 60-70 ms
-// of it outside any script (before the frame's rendering), i.e. the machine, not the page.
+// 7 ms (p95 frame 16.8 ms), and the zoom passes (best run's max 33.4 ms, in 2 of 3 runs of
+// this test at load 4-6). A run with an 83 ms gap still comes: Long Animation Frames put
+// 60-70 ms of it outside any script (before the frame's rendering), i.e. the machine.
 function judge(t, what, runs) {
   const best = runs.reduce((a, b) => (b.max < a.max ? b : a));
   for (const m of runs) assert.ok(m.workMax <= 100, `the renderer worked ${m.workMax.toFixed(1)} ms on one frame of the ${what}`);
