@@ -212,35 +212,23 @@ Polyline convex_hull(const Polyline& pts) {
   return hull;
 }
 
-double depth_inside(const Polyline& hull, Point2 p) {
-  if (hull.size() < 3) return -INFINITY;
-  double depth = INFINITY;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
+std::vector<double> depths_inside(const Polyline& hull, const Polyline& pts) {
+  std::vector<double> depth(pts.size(), hull.size() < 3 ? -INFINITY : INFINITY);
+  if (hull.size() < 3) return depth;
+  for (std::size_t i = 0; i < hull.size(); ++i) {  // edge by edge: its unit normal once
     const Point2 a = hull[i], b = hull[(i + 1) % hull.size()];
     const double len = distance(a, b);
     if (len <= 0) continue;
-    depth = std::min(depth, ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / len);
+    const Point2 normal{-(b.y - a.y) / len, (b.x - a.x) / len};
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      depth[k] = std::min(depth[k], normal.x * (pts[k].x - a.x) + normal.y * (pts[k].y - a.y));
   }
   return depth;
 }
 
 double concavity_depth(const Polyline& loop) {
-  const Polyline hull = convex_hull(loop);
-  if (hull.size() < 3) return 0;
-  // depth_inside for every point, with each edge's unit normal worked out once.
-  std::vector<Point2> from, normal;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Point2 a = hull[i], b = hull[(i + 1) % hull.size()];
-    const double len = distance(a, b);
-    if (len > 0) from.push_back(a), normal.push_back({-(b.y - a.y) / len, (b.x - a.x) / len});
-  }
   double deepest = 0;
-  for (const Point2& p : loop) {
-    double depth = INFINITY;
-    for (std::size_t e = 0; e < from.size(); ++e)
-      depth = std::min(depth, normal[e].x * (p.x - from[e].x) + normal[e].y * (p.y - from[e].y));
-    deepest = std::max(deepest, depth);
-  }
+  for (double d : depths_inside(convex_hull(loop), loop)) deepest = std::max(deepest, d);
   return deepest;
 }
 

@@ -58,9 +58,10 @@ double signed_area(const Polyline& loop);
 // The convex hull of `pts`, counter-clockwise in a y-up frame, without repeated corners.
 // Fewer than three points, or all on one line: fewer than three back (no area).
 Polyline convex_hull(const Polyline& pts);
-// How far p lies inside a counter-clockwise convex polygon: its distance to the nearest edge's
-// line, negative outside; -infinity for a hull of fewer than three points (no inside).
-double depth_inside(const Polyline& hull, Point2 p);
+// How far each point lies inside a counter-clockwise convex polygon: its distance to the
+// nearest edge's line, negative outside; -infinity for a hull of fewer than three points (no
+// inside).
+std::vector<double> depths_inside(const Polyline& hull, const Polyline& pts);
 // How deep the deepest dent of a loop is: the largest distance of its points inside its
 // convex hull (0 for a convex loop; a heart's notch, a star's inner corners).
 double concavity_depth(const Polyline& loop);

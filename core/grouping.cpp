@@ -60,9 +60,8 @@ std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {
     for (std::size_t j = 0; j < strokes.size(); ++j)
       if (j != i && !small[j])
         for (const StrokePoint& p : strokes[j]) others.push_back({p.x, p.y});
-    const Polyline hull = convex_hull(others);
     std::size_t inside = 0;
-    for (const StrokePoint& p : strokes[i]) inside += depth_inside(hull, {p.x, p.y}) >= kInsideMargin * size;
+    for (double d : depths_inside(convex_hull(others), bounding_corners({strokes[i]}))) inside += d >= kInsideMargin * size;
     if (static_cast<double>(inside) < kInsideShare * static_cast<double>(strokes[i].size()))
       outline.push_back(static_cast<int>(i));
   }

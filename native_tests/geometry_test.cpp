@@ -45,11 +45,13 @@ TEST(Hull, ConvexHullIsTheCornersCounterClockwiseAndDentsAreMeasuredFromIt) {
   ASSERT_EQ(hull.size(), 4u);
   EXPECT_GT(signed_area(Polyline{hull[0], hull[1], hull[2], hull[3], hull[0]}), 0);  // counter-clockwise
   EXPECT_NEAR(signed_area(Polyline{hull[0], hull[1], hull[2], hull[3], hull[0]}), 1.0, 1e-12);
-  EXPECT_NEAR(depth_inside(hull, {0.5, 0.5}), 0.5, 1e-12);
-  EXPECT_NEAR(depth_inside(hull, {0.9, 0.5}), 0.1, 1e-12);
-  EXPECT_NEAR(depth_inside(hull, {1.5, 0.5}), -0.5, 1e-12);
+  const std::vector<double> depth = depths_inside(hull, {{0.5, 0.5}, {0.9, 0.5}, {1.5, 0.5}});
+  ASSERT_EQ(depth.size(), 3u);
+  EXPECT_NEAR(depth[0], 0.5, 1e-12);
+  EXPECT_NEAR(depth[1], 0.1, 1e-12);
+  EXPECT_NEAR(depth[2], -0.5, 1e-12);
   EXPECT_EQ(convex_hull({{0, 0}, {1, 1}, {2, 2}}).size(), 2u);  // on one line: no area
-  EXPECT_EQ(depth_inside(convex_hull({{0, 0}, {1, 1}, {2, 2}}), {1, 1}), -INFINITY);
+  EXPECT_EQ(depths_inside(convex_hull({{0, 0}, {1, 1}, {2, 2}}), {{1, 1}}), std::vector<double>{-INFINITY});
   // The square's loop is convex; notched at the top middle down to y = 0.7, it dents 0.3.
   EXPECT_NEAR(concavity_depth({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}), 0.0, 1e-12);
   EXPECT_NEAR(concavity_depth({{0, 0}, {1, 0}, {1, 1}, {0.5, 0.7}, {0, 1}, {0, 0}}), 0.3, 1e-12);
