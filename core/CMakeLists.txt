@@ -11,6 +11,7 @@ add_library(gancnmp_core STATIC
   training.cpp
   model.cpp
   model_file.cpp
+  ordered_match.cpp
   shape_ops.cpp
   grouping.cpp
   json_reader.cpp

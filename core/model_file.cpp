@@ -65,6 +65,7 @@ json vocabulary_json(const Vocabulary& v) {
       json strokes = json::array();
       for (const Polyline& st : d.strokes) strokes.push_back(polyline_json(st));
       drawn.push_back({{"outline", d.outline}, {"strokes", strokes}, {"clean", d.clean}});
+      if (d.turn_deg) drawn.back()["turn_deg"] = *d.turn_deg;
     }
     out.push_back({{"name", s.name},
                    {"kind", s.closed ? "closed" : "open"},
@@ -208,6 +209,10 @@ Vocabulary read_vocabulary(const json& v) {
         if (drawn[k].is_object() && drawn[k].contains("clean")) {
           if (!drawn[k]["clean"].is_boolean()) fail(wd + ".clean", "must be true or false");
           d.clean = drawn[k]["clean"].get<bool>();
+        }
+        if (drawn[k].is_object() && drawn[k].contains("turn_deg")) {
+          if (!drawn[k]["turn_deg"].is_number()) fail(wd + ".turn_deg", "must be a number of degrees");
+          d.turn_deg = drawn[k]["turn_deg"].get<double>();
         }
         const json& strokes = field(drawn[k], wd, "strokes");
         if (!strokes.is_array() || strokes.size() > 16) fail(wd + ".strokes", "must be an array of 1 to 16 strokes");

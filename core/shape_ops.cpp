@@ -8,6 +8,7 @@
 #include "canonical.hpp"
 #include "errors.hpp"
 #include "open_fit.hpp"
+#include "ordered_match.hpp"
 #include "pose.hpp"
 
 namespace gancnmp {
@@ -387,6 +388,43 @@ Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Po
   return best;
 }
 
+// A taught open mark is known by the order of its ink (ordered_match.hpp), not by its
+// envelope: the stroke's result becomes the taught mark it lies on best in drawing order when
+// that is confident and the result so far is not a built-in shape at least as confident; a
+// result that was a taught mark by its envelope is judged again this way. `poses` gives the
+// mark's frame, for the network's sigma.
+void judge_taught_marks(const Model& model, const std::vector<Pose>& poses,
+                        const Polyline& line, bool y_down, ShapeResult& r) {
+  const double y_sign = y_down ? -1 : 1;
+  Polyline up;
+  for (const Point2& p : line) up.push_back({p.x, y_sign * p.y});
+  const OrderedFit fit = match_taught_marks(model.vocabulary, up);
+  if (fit.shape < 0) return;
+  const double confidence = ordered_confidence(fit.distance);
+  const int current = model.vocabulary.find(r.shape);
+  const bool was_taught_mark = current >= 0 && model.vocabulary.shapes[current].taught && !r.closed;
+  if (!was_taught_mark && (confidence < kConfident || r.confidence >= confidence)) return;
+
+  const ShapeSpec& spec = model.vocabulary.shapes[fit.shape];
+  const auto pose = std::find_if(poses.begin(), poses.end(), [&](const Pose& p) { return p.shape == fit.shape; });
+  Polyline mu, sigma;
+  decode(model, model_times(model.config.timesteps), pose->loop.points, mu, sigma);
+  const Frame& f = pose->loop.frame;
+  const int H = static_cast<int>(sigma.size()) / 2;
+  const Polyline placed = place_in_order(spec, fit);
+  r = ShapeResult{};
+  r.shape = spec.name;
+  r.closed = false;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    r.points.push_back({placed[i].x, y_sign * placed[i].y});
+    const std::size_t k = i * (H - 1) / std::max<std::size_t>(placed.size() - 1, 1);
+    r.sigma.push_back({2 * f.hx * sigma[k].x, 2 * f.hy * sigma[k].y});
+  }
+  r.angle_deg = normal_deg((fit.template_turn - fit.turn) / kDegree);
+  r.fit_error = fit.distance;
+  r.confidence = confidence;
+}
+
 }  // namespace
 
 ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o) {
@@ -462,6 +500,7 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
                      : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);
+  if (o.decisive) judge_taught_marks(model, poses, line, o.y_down, r);
   return r;
 }
 

@@ -360,6 +360,8 @@ ShapeSpec make_shape(const std::string& name, const std::vector<Prepared>& drawi
     const Normalised& n = norm[i];
     auto place = [&](Point2 p) { return pose(turned({(p.x - n.centre.x) / n.scale, (p.y - n.centre.y) / n.scale}, al[i].turn)); };
     DrawnStyle style;
+    style.turn_deg = -(al[i].turn + pose.turn) * 180 / kPi;  // place() turns by al[i].turn, then pose by pose.turn
+    style.turn_deg = *style.turn_deg - 360 * std::round(*style.turn_deg / 360);
     if (closed && drawings[i].strokes.size() == 1) {
       // One loop (its overshoot trimmed): the generator draws it from any start, either way round.
       Polyline loop = resample_closed(trim_overshoot(drawings[i].joined), kStylePoints);
@@ -378,14 +380,19 @@ ShapeSpec make_shape(const std::string& name, const std::vector<Prepared>& drawi
   return spec;
 }
 
-// The drawn styles of a taught shape as drawings (y up), to be taught with more.
+// The drawn styles of a taught shape as drawings (y up), turned back as they were drawn, to be
+// taught with more.
 std::vector<Prepared> styles_as_drawings(const ShapeSpec& spec) {
   std::vector<Drawing> drawings;
   for (const DrawnStyle& style : spec.drawn) {
     Drawing d;
+    const double back = style.turn_deg.value_or(0) * kPi / 180;
     for (const Polyline& p : style.strokes) {
       Stroke s;
-      for (const Point2& q : p) s.push_back({q.x, q.y, NAN});
+      for (const Point2& q : p) {
+        const Point2 drawn = turned(q, back);
+        s.push_back({drawn.x, drawn.y, NAN});
+      }
       d.push_back(s);
     }
     drawings.push_back(d);

@@ -128,6 +128,7 @@ void validate_vocabulary(const Vocabulary& v) {
       if (d.outline < 0 || d.outline >= static_cast<int>(s.outlines.size())) bad(w, "names an outline that does not exist");
       if (d.strokes.empty() || d.strokes.size() > 16) bad(w, "needs 1 to 16 strokes");
       if (d.clean && (!s.closed || d.strokes.size() != 1)) bad(w, "a clean style is one stroke of a closed shape");
+      if (d.turn_deg && !(std::fabs(*d.turn_deg) <= 360)) bad(w, "turn_deg must be a number of degrees within +-360");
       for (std::size_t j = 0; j < d.strokes.size(); ++j) check_line(d.strokes[j], false, w + ": stroke " + std::to_string(j));
     }
   }

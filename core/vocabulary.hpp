@@ -14,6 +14,7 @@
 // three strokes), for the human-like training strokes (shapes.hpp).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct DrawnStyle {
   // A clean way to draw the outline (a star as a pentagram): a one-stroke closed shape drawn
   // nearer this path than the outline itself is given back as this path, cleaned.
   bool clean = false;
+  // A taught shape's drawing: the turn (degrees, counter-clockwise) that takes it from the
+  // shape's reference pose back to how the person drew it, so that a mark is known by the way
+  // it was drawn (ordered_match.hpp). Absent for built-in styles and in files written before.
+  std::optional<double> turn_deg;
 };
 
 struct ShapeSpec {

@@ -78,6 +78,7 @@ std::string pct(double rate) {
 struct ShotResult {
   Tally tool, tool_named, dollar;
   std::map<std::string, Tally> tool_by, dollar_by;
+  std::map<std::string, std::map<std::string, int>> named_as;  // gesture -> what the tool made of it
   Tally builtin;
   double teach_seconds = 0;
   int teaches = 0;
@@ -139,6 +140,7 @@ int cmd_fewshot(const Argv& argv) {
           const bool dollar_right = dollar.recognise(positions(d[0])).name == g->label;
           res.tool.add(right), res.tool_named.add(named), res.dollar.add(dollar_right);
           res.tool_by[g->label].add(right), res.dollar_by[g->label].add(dollar_right);
+          ++res.named_as[g->label][!r ? "(no result)" : r->confidence < kMinConfidence ? "(left as drawn)" : r->shape];
         }
       res.builtin += builtin_named(model, sets);
       std::fprintf(stderr, "k %d, taught by %s: named rightly %s (so far), $1 %s, built-in %s\n", k, teacher.c_str(),
@@ -169,7 +171,8 @@ int cmd_fewshot(const Argv& argv) {
     nlohmann::json& j = report["shots"][std::to_string(k)];
     j = {{"tool", tally_json(r.tool)}, {"tool_named", tally_json(r.tool_named)}, {"dollar_one", tally_json(r.dollar)},
          {"builtin", tally_json(r.builtin)}, {"teach_seconds_mean", r.teach_seconds / std::max(r.teaches, 1)}};
-    for (const auto& [name, t] : r.tool_by) j["by_gesture"][name] = {{"tool", t.rate()}, {"dollar_one", r.dollar_by.at(name).rate()}};
+    for (const auto& [name, t] : r.tool_by)
+      j["by_gesture"][name] = {{"tool", t.rate()}, {"dollar_one", r.dollar_by.at(name).rate()}, {"named_as", r.named_as.at(name)}};
   }
   md << "\n| gesture |";
   for (const auto& [k, r] : results) md << " GAN-CNMP, " << k << " | $1, " << k << " |";

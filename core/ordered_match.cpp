@@ -1,0 +1,189 @@
+#include "ordered_match.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gancnmp {
+
+namespace {
+
+struct Normalised {
+  Polyline points;
+  double scale = 1;
+  Point2 centre{0, 0};
+};
+
+Normalised normalise(const Polyline& path) {
+  Normalised n;
+  n.points = resample_open(path, kOrderedPoints);
+  for (const Point2& p : n.points) n.centre.x += p.x / kOrderedPoints, n.centre.y += p.y / kOrderedPoints;
+  double sq = 0;
+  for (Point2& p : n.points) {
+    p = {p.x - n.centre.x, p.y - n.centre.y};
+    sq += (p.x * p.x + p.y * p.y) / kOrderedPoints;
+  }
+  n.scale = std::max(std::sqrt(sq), 1e-12);
+  for (Point2& p : n.points) p = {p.x / n.scale, p.y / n.scale};
+  return n;
+}
+
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+Point2 turned(Point2 p, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * p.x - s * p.y, s * p.x + c * p.y};
+}
+
+// The turn, stretch and distance that lay `a` best on `t` (both normalised, in order).
+OrderedFit lay_on(const Polyline& a, const Polyline& t, double max_turn) {
+  OrderedFit f;
+  const std::size_t n = a.size();
+  Polyline b(n);
+  // Turn and stretch, each solved with the other fixed, twice: the least-squares turn of the
+  // stretched stroke is the turn of the stroke against the template shrunk back.
+  for (int round = 0; round < 2; ++round) {
+    double dot = 0, cross = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 q{t[i].x / f.stretch_x, t[i].y / f.stretch_y};
+      dot += a[i].x * q.x + a[i].y * q.y, cross += a[i].x * q.y - a[i].y * q.x;
+    }
+    // (the squared distance is a cosine of the turn's offset from the best one, so within a
+    // limit the nearest allowed turn is the best allowed one)
+    f.turn = std::clamp(std::atan2(cross, dot), -max_turn, max_turn);
+    double bxt = 0, bxx = 0, byt = 0, byy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      b[i] = turned(a[i], f.turn);
+      bxt += b[i].x * t[i].x, bxx += b[i].x * b[i].x, byt += b[i].y * t[i].y, byy += b[i].y * b[i].y;
+    }
+    // Per axis, then held within kMaxStretch of each other about their geometric mean; a
+    // factor that comes out negative (the stroke goes the other way along that axis) is no
+    // stretch: that axis keeps the other's.
+    double sx = bxx > 1e-12 && bxt > 0 ? bxt / bxx : 0, sy = byy > 1e-12 && byt > 0 ? byt / byy : 0;
+    if (sx <= 0 && sy <= 0) sx = sy = 1;
+    if (sx <= 0) sx = sy;
+    if (sy <= 0) sy = sx;
+    const double g = std::sqrt(sx * sy), r = std::clamp(sx / sy, 1 / kMaxStretch, kMaxStretch);
+    sx = g * std::sqrt(r), sy = g / std::sqrt(r);
+    // Back to an rms radius of 1: the stretch changes the aspect only (a least-squares scale
+    // below 1 would shrink every distance, a bad fit's most).
+    double sq = 0;
+    for (const Point2& p : b) sq += (sx * sx * p.x * p.x + sy * sy * p.y * p.y) / n;
+    const double k = 1 / std::max(std::sqrt(sq), 1e-12);
+    f.stretch_x = sx * k, f.stretch_y = sy * k;
+  }
+  double d = 0;
+  for (std::size_t i = 0; i < n; ++i) d += std::hypot(f.stretch_x * b[i].x - t[i].x, f.stretch_y * b[i].y - t[i].y);
+  f.distance = d / n;
+  return f;
+}
+
+// A drawn style's strokes joined in drawing order, turned by `turn` (radians).
+Polyline joined(const DrawnStyle& style, double turn) {
+  Polyline p;
+  for (const Polyline& s : style.strokes)
+    for (const Point2& q : s) p.push_back(turned(q, turn));
+  return p;
+}
+
+Polyline turned_all(const Polyline& line, double turn) {
+  Polyline p;
+  for (const Point2& q : line) p.push_back(turned(q, turn));
+  return p;
+}
+
+// A template: a path, its turn from the reference pose, and how far a stroke may turn from it.
+struct Template {
+  Polyline path;
+  double turn = 0;
+  double max_turn_deg = 180;
+};
+
+// A taught mark's templates: its clean outline and each drawing, as drawn when the turns are
+// known (the outline at the drawings' mean turn), else in the reference pose, turned freely.
+std::vector<Template> templates_of(const ShapeSpec& spec) {
+  std::vector<Template> out;
+  double s = 0, c = 0;
+  bool known = false;
+  for (const DrawnStyle& style : spec.drawn) {
+    const double turn = style.turn_deg.value_or(0) * kDegree;
+    out.push_back({joined(style, turn), turn, style.turn_deg ? kMaxOrderedTurn : 180});
+    if (style.turn_deg) s += std::sin(turn), c += std::cos(turn), known = true;
+  }
+  const double mean = known ? std::atan2(s, c) : 0;
+  out.push_back({turned_all(spec.outlines[0], mean), mean, known ? kMaxOrderedTurn : 180});
+  return out;
+}
+
+}  // namespace
+
+Polyline ordered_signature(const Polyline& path, double* scale, Point2* centre) {
+  Normalised n = normalise(path);
+  if (scale) *scale = n.scale;
+  if (centre) *centre = n.centre;
+  return n.points;
+}
+
+OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool either_way, double max_turn_deg) {
+  const Normalised s = normalise(stroke);
+  OrderedFit best;
+  for (const bool reversed : {false, true}) {
+    if (reversed && !either_way) break;
+    Polyline a = s.points;
+    if (reversed) std::reverse(a.begin(), a.end());
+    OrderedFit f = lay_on(a, signature, max_turn_deg * kDegree);
+    if (f.distance < best.distance) {
+      best = f;
+      best.reversed = reversed;
+    }
+  }
+  best.scale = s.scale, best.centre = s.centre;
+  return best;
+}
+
+OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke) {
+  OrderedFit best;
+  for (int k = 0; k < static_cast<int>(vocabulary.shapes.size()); ++k) {
+    const ShapeSpec& spec = vocabulary.shapes[k];
+    if (!spec.taught || spec.closed) continue;
+    // The shape's distance is the mean of its two nearest templates' (one odd drawing of the
+    // teacher's, or another person's mark that happens to lie on it, decides less: on the real
+    // gestures 0.7 points more named rightly than the nearest alone); the nearest places it.
+    OrderedFit nearest;
+    double second = INFINITY;
+    for (const Template& t : templates_of(spec)) {
+      OrderedFit f = fit_in_order(stroke, ordered_signature(t.path), spec.symmetry == 1, t.max_turn_deg);
+      f.template_turn = t.turn;
+      if (f.distance < nearest.distance) {
+        second = nearest.distance;
+        nearest = f;
+      } else {
+        second = std::min(second, f.distance);
+      }
+    }
+    nearest.distance = 0.5 * (nearest.distance + second);  // every taught mark has its outline and a drawing
+    if (nearest.distance < best.distance) best = nearest, best.shape = k;
+  }
+  return best;
+}
+
+double ordered_confidence(double distance) {
+  return std::exp(-std::log(2.0) * (distance / kOrderedHalf) * (distance / kOrderedHalf));
+}
+
+Polyline place_in_order(const ShapeSpec& shape, const OrderedFit& fit) {
+  // The drawings share the outline's reference pose and size, so the outline at the matched
+  // template's turn, normalised by its own mean and radius, lies where that template does.
+  const Polyline outline = turned_all(shape.outlines[0], fit.template_turn);
+  double scale = 1;
+  Point2 centre;
+  ordered_signature(outline, &scale, &centre);
+  Polyline out;
+  for (const Point2& o : outline) {
+    const Point2 q{(o.x - centre.x) / scale / fit.stretch_x, (o.y - centre.y) / scale / fit.stretch_y};
+    const Point2 p = turned(q, -fit.turn);
+    out.push_back({fit.centre.x + fit.scale * p.x, fit.centre.y + fit.scale * p.y});
+  }
+  return out;
+}
+
+}  // namespace gancnmp

@@ -1,0 +1,77 @@
+// Taught marks known by the way they are drawn: a stroke compared with a taught open mark's
+// drawings point by point in drawing order, as the $1 recogniser compares gestures (Wobbrock,
+// Wilson & Li 2007).
+//
+// The pose search (pose.hpp) knows an open mark by its upper and lower envelopes along its main
+// axis. That suits lines and arrows, whose ink is all that matters, but it loses the order of
+// the ink: a pigtail, an x and a delete mark have alike envelopes, and another person's caret
+// is far from the teacher's in its worst stretch. Taught marks are few-point gestures a person
+// draws the same way each time, so here the order is the evidence:
+//   1. Both paths are resampled to kOrderedPoints points along their length, from where the
+//      pen started (a multi-stroke drawing: its strokes joined in drawing order), y up.
+//   2. Each is centred on its mean and scaled to a root mean square radius of 1.
+//   3. The stroke is turned onto the template by the least-squares turn (Procrustes), at most
+//      kMaxOrderedTurn either way from the template as the person drew it (a caret turned over
+//      is a v, a bracket turned a quarter a caret), then stretched along the template's axes
+//      by the least-squares factors, within kMaxStretch of each other: people draw a zigzag
+//      wide or narrow, but a stretch past that makes any mark another.
+//   4. The distance is the mean distance of corresponding points, in units of that radius.
+// A taught shape drawn the same way every time (symmetry 2, teach.hpp) is compared only in the
+// order drawn: a caret drawn left to right is no v turned over. Otherwise both ways.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "geometry.hpp"
+#include "vocabulary.hpp"
+
+namespace gancnmp {
+
+constexpr int kOrderedPoints = 64;
+// How far a stroke may be turned from a template drawn at a known turn, in degrees, and the
+// largest ratio of the stretch along one of the template's axes to the other's. On the real
+// unistroke gestures (5 drawings of one person taught, the other five people's named by the
+// nearest template) the names are right 92.6-93.2% for turns of 10-45 degrees and stretches of
+// 1.6-5; with the turn free (a taught file without turns) 88%, as $1, which is turn-free.
+constexpr double kMaxOrderedTurn = 30, kMaxStretch = 2;
+
+// How one stroke lies on one template: the map from the template's normalised frame into the
+// stroke's (y up), p = centre + scale * R(turn) * (stretch_x * q.x, stretch_y * q.y).
+struct OrderedFit {
+  int shape = -1;             // the vocabulary's index of the taught shape, -1: none
+  double distance = INFINITY;  // mean distance of corresponding points, in units of the rms radius
+  bool reversed = false;       // the stroke matched the template drawn the other way
+  double template_turn = 0;    // radians: the template's turn from the shape's reference pose
+  double turn = 0;             // radians, counter-clockwise: the stroke's onto the template
+  double stretch_x = 1, stretch_y = 1;
+  double scale = 1;
+  Point2 centre{0, 0};
+};
+
+// A path at kOrderedPoints points along its length, centred on its mean, rms radius 1; `scale`
+// and `centre` (if given) receive what was taken off.
+Polyline ordered_signature(const Polyline& path, double* scale = nullptr, Point2* centre = nullptr);
+
+// The best lie of `stroke` (y up, at least 2 distinct points) on the template `signature`
+// (an ordered_signature), in the order drawn and, if `either_way`, reversed; turned at most
+// `max_turn_deg` either way.
+OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool either_way,
+                        double max_turn_deg = kMaxOrderedTurn);
+
+// The taught open mark of the vocabulary whose drawings (drawn styles) and clean outline a
+// stroke (y up) lies on best in drawing order, by the mean distance of its two nearest; shape
+// -1 when the vocabulary has none.
+OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke);
+
+// The confidence of an ordered fit, 0..1: 0.5 at kOrderedHalf (calibrated on the real
+// unistroke gestures taught from one person and drawn by the others: see docs/RESULTS.md,
+// "Teaching a shape of your own").
+constexpr double kOrderedHalf = 0.38;
+double ordered_confidence(double distance);
+
+// The taught shape's clean outline (its reference pose) laid on the stroke as `fit` lays its
+// template: in the stroke's coordinates, y up.
+Polyline place_in_order(const ShapeSpec& shape, const OrderedFit& fit);
+
+}  // namespace gancnmp
