@@ -47,6 +47,19 @@ std::vector<Stroke> strokes_from_js(const val& flat, const val& counts) {
   return strokes_from_flat(doubles_from_js(flat), emscripten::convertJSArrayToNumberVector<int>(counts));
 }
 
+// The model file's UTF-8 bytes (a Uint8Array) into a std::string by one TypedArray.set: embind's
+// own std::string conversion copies a 1 MB JS string char by char in JS (50-110 ms of a cold
+// page load, on code not yet optimised), TextEncoder and this copy take a few ms.
+std::string bytes_from_js(const val& bytes) {
+  const std::size_t n = bytes["length"].as<std::size_t>();
+  if (n > kMaxModelFileBytes)
+    throw ModelFileError("model file: too large (" + std::to_string(n) + " bytes; the limit is " +
+                         std::to_string(kMaxModelFileBytes) + ")");
+  std::string text(n, '\0');
+  val(emscripten::typed_memory_view(n, reinterpret_cast<unsigned char*>(text.data()))).call<void>("set", bytes);
+  return text;
+}
+
 }  // namespace
 
 Stroke stroke_from_flat(const double* data, std::size_t n_values) {
@@ -80,9 +93,9 @@ std::vector<Stroke> strokes_from_flat(const std::vector<double>& flat, const std
   return strokes;
 }
 
-val WasmModel::load(const std::string& json_text) {
+val WasmModel::load(const val& utf8) {
   try {
-    LoadedModel lm = model_from_json(json_text);
+    LoadedModel lm = model_from_json(bytes_from_js(utf8));
     model_ = std::move(lm.model);  // a training checkpoint's optimiser state is not needed here
     loaded_ = true;
     return val::null();
@@ -309,8 +322,9 @@ val group_is_closed(const val& group_flat, const val& group_counts) {
   });
 }
 
-val load_profile(const std::string& json_text) {
+val load_profile(const val& utf8) {
   return guarded([&] {
+    const std::string json_text = bytes_from_js(utf8);
     const double t0 = emscripten_get_now();
     nlohmann::json j = nlohmann::json::parse(json_text);
     const double t1 = emscripten_get_now();

@@ -31,8 +31,9 @@ std::vector<Stroke> strokes_from_flat(const std::vector<double>& flat, const std
 
 class WasmModel {
  public:
-  // Parses a model file (JSON text). Returns null on success, or the error message.
-  emscripten::val load(const std::string& json_text);
+  // Parses a model file: its JSON text as UTF-8 bytes (a Uint8Array). Returns null on success,
+  // or the error message.
+  emscripten::val load(const emscripten::val& utf8);
   bool loaded() const { return loaded_; }
 
   // Each returns a result object, or {error: message}.
@@ -99,7 +100,7 @@ emscripten::val group_is_closed(const emscripten::val& group_flat, const emscrip
 // {entry (performance.now() on entry, after the string crossed), jsonParseMs (nlohmann
 // parse alone), jsonFreeMs, modelFromJsonMs (the whole core reader, prepare() included),
 // prepareMs (prepare() alone, run again)} or {error}.
-emscripten::val load_profile(const std::string& json_text);
+emscripten::val load_profile(const emscripten::val& utf8);
 
 // Build information for the page and the tests: SIMD, exceptions, versions.
 emscripten::val build_info();

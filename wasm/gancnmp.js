@@ -3,7 +3,7 @@
 // the wasm build). The page uses only this file; the embind names behind it are internal.
 //
 //   const engine = await createEngine();            // opts.wasmBinary: the .wasm bytes (optional)
-//   const model = engine.loadModel(jsonText);       // throws Error(message) on a bad file
+//   const model = engine.loadModel(jsonText);       // or its UTF-8 bytes; throws Error(message) on a bad file
 //   const r = model.correct([[x, y, t], ...]);      // or a Float64Array [x, y, t, x, y, t, ...]
 //   // r = { points: [[x, y], ...], sigma: [[sx, sy], ...], confidence, shape, angleDeg,
 //   //       fraction, closed, fitError, strokes? }
@@ -131,11 +131,25 @@ function shapeResult(r) {
   };
 }
 
+// A model file as the UTF-8 bytes that cross into WASM in one copy (a string is encoded by the
+// browser's own TextEncoder).
+function utf8Of(file) {
+  if (typeof file === 'string') return new TextEncoder().encode(file);
+  if (file instanceof Uint8Array) return file;
+  if (file instanceof ArrayBuffer) return new Uint8Array(file);
+  throw new Error('model file: must be JSON text (a string) or its UTF-8 bytes (a Uint8Array)');
+}
+
 const yDown = (opts) => (opts && opts.yDown === false ? false : true);
 
 // The plain-data sections of a model file (everything but the weights and checkpoint).
 function modelInfo(text) {
-  const j = JSON.parse(text);
+  let j;
+  try {
+    j = JSON.parse(text);
+  } catch {
+    return Object.freeze({});
+  }
   const info = {};
   for (const k of ['format', 'version', 'architecture', 'normalisation', 'training']) {
     if (j[k] !== undefined) info[k] = j[k];
@@ -158,15 +172,23 @@ function frozenVocabulary(list) {
 
 class Model {
   #native;
-  #info;
+  #info = null;
+  #text; // the file's text (or bytes) until info is first read
   #vocabulary = null;
 
-  constructor(native, info) {
+  constructor(native, text) {
     this.#native = native;
-    this.#info = info;
+    this.#text = text;
   }
 
+  // Parsed from the file when first read: a second parse of the whole 1 MB file, not to be
+  // paid on the way to the first stroke.
   get info() {
+    if (!this.#info) {
+      const t = this.#text;
+      this.#info = modelInfo(typeof t === 'string' ? t : new TextDecoder().decode(t));
+      this.#text = null;
+    }
     return this.#info;
   }
 
@@ -306,12 +328,14 @@ class Engine {
     return this.#mod.buildInfo();
   }
 
-  loadModel(jsonText) {
-    if (typeof jsonText !== 'string') throw new Error('model file: must be JSON text (a string)');
+  // file: the model file's JSON text (a string), or its UTF-8 bytes (a Uint8Array or an
+  // ArrayBuffer, e.g. a fetch's arrayBuffer(): no text to decode and encode again).
+  loadModel(file) {
+    const bytes = utf8Of(file);
     const native = new this.#mod.WasmModel();
     let err;
     try {
-      err = native.load(jsonText);
+      err = native.load(bytes);
     } catch (e) {
       native.delete();
       throw new Error(`model file: could not be loaded (${describe(e)})`);
@@ -320,21 +344,15 @@ class Engine {
       native.delete();
       throw new Error(err);
     }
-    let info;
-    try {
-      info = modelInfo(jsonText);
-    } catch (e) {
-      info = Object.freeze({});
-    }
-    return new Model(native, info);
+    return new Model(native, typeof file === 'string' ? file : bytes.slice());
   }
 
   // Diagnostics (web/bench/): where loadModel's time goes, in ms. stringInMs: the text
   // crossing into WASM (UTF-8 copy); jsonParseMs: nlohmann-json alone; modelFromJsonMs: the
   // core's whole reader (parse + checks + prepare); prepareMs: prepare() alone.
-  loadProfile(jsonText) {
+  loadProfile(file) {
     const t0 = performance.now();
-    const r = unwrap(this.#mod.loadProfile(jsonText));
+    const r = unwrap(this.#mod.loadProfile(utf8Of(file)));
     const totalMs = performance.now() - t0;
     return {
       stringInMs: r.entry - t0,
@@ -364,6 +382,9 @@ class Engine {
 //   opts.wasmBinary: the .wasm bytes (ArrayBuffer / Uint8Array); in node, without it, the
 //                    module's .wasm beside this file is read with fs
 //   opts.locateFile: (name, prefix) => URL of a module file, if not next to this one
+//   opts.module:     the .wasm compiled already (a WebAssembly.Module, or a promise of one, e.g.
+//                    WebAssembly.compileStreaming started by the page before its scripts
+//                    load): only instantiated here
 export async function createEngine(opts = {}) {
   if (typeof WebAssembly !== 'object') throw new Error('WebAssembly is not supported here');
   const args = {
@@ -373,15 +394,28 @@ export async function createEngine(opts = {}) {
   };
   if (opts.wasmBinary) args.wasmBinary = opts.wasmBinary;
   if (opts.locateFile) args.locateFile = opts.locateFile;
+  let fail = () => {};
+  const failed = new Promise((_, reject) => { fail = reject; });
+  failed.catch(() => {});
+  if (opts.module) {
+    // Emscripten's hook: instantiate with its imports, hand the instance back, {} = later.
+    // A failure rejects createEngine, as a failed fetch would.
+    args.instantiateWasm = (imports, receive) => {
+      Promise.resolve(opts.module)
+        .then((m) => WebAssembly.instantiate(m, imports))
+        .then((instance) => receive(instance), (e) => fail(e));
+      return {};
+    };
+  }
   let mod;
   try {
     // node: the module is built for the web (fetch), so read the .wasm beside this file.
-    if (!args.wasmBinary && !args.locateFile && typeof process === 'object' && process.versions?.node) {
+    if (!args.wasmBinary && !args.locateFile && !opts.module && typeof process === 'object' && process.versions?.node) {
       const { readFile } = await import('node:fs/promises');
       args.wasmBinary = await readFile(new URL(opts.teaching ? './gancnmp_teach_wasm.wasm' : './gancnmp_wasm.wasm', import.meta.url));
     }
     const create = opts.teaching ? (await import('./gancnmp_teach_wasm.js')).default : createGanCnmpModule;
-    mod = await create(args);
+    mod = await Promise.race([create(args), failed]);
   } catch (e) {
     throw new Error(`the GAN-CNMP WebAssembly module could not be loaded: ${describe(e)}`);
   }

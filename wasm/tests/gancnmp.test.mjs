@@ -107,7 +107,23 @@ describe('broken model files', () => {
     throwsError(() => engine.loadModel(JSON.stringify(j)), /^model file: weights/);
   });
   test('not a string', () => {
-    throwsError(() => engine.loadModel(42), 'model file: must be JSON text (a string)');
+    throwsError(() => engine.loadModel(42), 'model file: must be JSON text (a string) or its UTF-8 bytes (a Uint8Array)');
+  });
+  test('the file as UTF-8 bytes loads the same model as its text', { skip: noModel }, () => {
+    const text = readModel();
+    const stroke = makeStroke('square', 3, { n: 80 });
+    const fromText = engine.loadModel(text), fromBytes = engine.loadModel(new TextEncoder().encode(text));
+    const fromBuffer = engine.loadModel(new TextEncoder().encode(text).buffer);
+    try {
+      assert.deepEqual(fromBytes.correct(stroke), fromText.correct(stroke));
+      assert.deepEqual(fromBuffer.correct(stroke), fromText.correct(stroke));
+      assert.deepEqual(fromBytes.info, fromText.info);
+      assert.equal(fromBytes.info.format, 'gan-cnmp-model');
+    } finally {
+      for (const m of [fromText, fromBytes, fromBuffer]) m.dispose();
+    }
+    // A broken file as bytes is refused with the same message as its text.
+    throwsError(() => engine.loadModel(new TextEncoder().encode(text.slice(0, 1000))), 'model file: not valid JSON');
   });
 });
 

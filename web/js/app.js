@@ -81,7 +81,8 @@ const ui = {
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
   holdArmed: false,
   latencyStart: null,
-  ghostScheduled: false,
+  ghostScheduled: false, // a ghost is being made for the stroke in progress
+  strokeSeq: 0,          // counts the strokes begun: a ghost made for an earlier one is dropped
   ghostTimer: null,
   lastGhostAt: 0,
 };
@@ -251,15 +252,22 @@ function armGroupTimer() {
 // The dashed suggestion for a stroke in progress. A closed shape: the rest of its outline (not
 // when the stroke is all but complete). A straight stroke so far: the engine says it is a
 // line and gives the clean line itself (fraction 1), shown when it is confident about it.
-function completion(points) {
-  if (!engineReady() || points.length < GHOST_MIN_POINTS || pathLength(points) < GHOST_MIN_LENGTH) return null;
-  const r = guarded(() => engine.complete(points), null);
+const ghostWorth = (points) => engineReady() && points.length >= GHOST_MIN_POINTS && pathLength(points) >= GHOST_MIN_LENGTH;
+// The completion shown as the ghost, or null: an open mark only when the engine is sure of it,
+// a closed shape only when some of it is missing.
+function ghostOf(r) {
   if (!r) return null;
   if (!r.closed) return r.confidence >= settings.threshold ? r : null;
   if (!(r.fraction < GHOST_MAX_FRACTION)) return null;
   return r;
 }
+function completion(points) {
+  return ghostWorth(points) ? ghostOf(guarded(() => engine.complete(points), null)) : null;
+}
 
+// The ghost of the stroke in progress, at most every GHOST_INTERVAL_MS, made by the engine's
+// completion worker (engine.completeLater): the page's thread only draws it. One request at a
+// time; a result is shown only if its stroke is still being drawn.
 function scheduleGhost() {
   if (ui.ghostScheduled || !engineReady()) return;
   const wait = GHOST_INTERVAL_MS - (performance.now() - ui.lastGhostAt);
@@ -269,15 +277,18 @@ function scheduleGhost() {
     if (!ui.ghostTimer) ui.ghostTimer = setTimeout(() => { ui.ghostTimer = null; if (ui.current) scheduleGhost(); }, wait);
     return;
   }
-  ui.ghostScheduled = true;
-  requestAnimationFrame(() => {
+  const points = ui.current, n = points.length, stroke = ui.strokeSeq;
+  ui.lastGhostAt = performance.now();
+  if (!ghostWorth(points)) return;
+  ui.ghostScheduled = true; // until the answer is in
+  const shown = (r) => {
     ui.ghostScheduled = false;
-    if (!ui.current) return;
-    ui.lastGhostAt = performance.now();
-    const r = completion(ui.current);
+    if (!ui.current || ui.strokeSeq !== stroke) return;
     ui.ghost = r ? { ...r, forId: null } : null;
     renderer.request();
-  });
+    if (ui.current.length > n) scheduleGhost(); // the pen went on meanwhile
+  };
+  engine.completeLater(points).then((r) => shown(ghostOf(r)), () => shown(null));
 }
 
 function acceptGhost() {
@@ -414,6 +425,7 @@ const pointer = attachPointer(canvas, {
     clearTransient();
     closePopovers();
     ui.current = [p];
+    ui.strokeSeq++;
     ui.lastGhostAt = performance.now();
     renderer.request();
     return true;
@@ -894,8 +906,10 @@ app.ready = (async () => {
   if (!engine.ready) showVocabulary();
   $('status').textContent = idleStatus();
   renderer.request();
+  performance.mark('gancnmp:ready');
   return engine.ready;
 })();
+app.ready.then(() => renderer.warmSpare()); // the pans' layer, off the way to the first stroke
 
 // Exposed for tests and the console; the UI does not use these.
 Object.assign(app, { drawing, settings, view, select, renderer, teach, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting, setTool });

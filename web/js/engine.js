@@ -69,6 +69,67 @@ function vocabularyOf(model) {
 
 let prefetched = null;  // { name, text: Promise<string> } from Engine.prefetch
 
+// The ghost's completions in a Web Worker (completion_worker.js) that holds the page's model
+// file too: complete() is 8-25 ms of WASM, asked for every 60 ms while the pen moves, and off
+// the page's thread it no longer makes long tasks. Until the worker has the model (its own
+// load, some hundreds of ms after the page's) or if it cannot run, completions are made on the
+// page's thread as before: the ghost is the same either way.
+class Completer {
+  #worker;
+  #gen = 0;        // of the model file last sent
+  #readyGen = -1;  // of the model file the worker has loaded
+  #next = 1;
+  #waiting = new Map(); // id -> resolve
+  broken = false;
+
+  constructor(module) {
+    this.#worker = new Worker(new URL('./completion_worker.js', import.meta.url), { type: 'module' });
+    this.#worker.onmessage = (e) => this.#reply(e.data || {});
+    this.#worker.onerror = () => this.#fail();
+    if (module) this.#worker.postMessage({ type: 'module', module });
+  }
+
+  get ready() {
+    return !this.broken && this.#readyGen === this.#gen;
+  }
+
+  load(text) {
+    if (this.broken) return;
+    this.#gen++;
+    this.#worker.postMessage({ type: 'model', gen: this.#gen, text });
+  }
+
+  // -> Promise of the raw result of model.complete(), or null (no result: an odd stroke, a
+  // model changed meanwhile, a broken worker).
+  complete(stroke) {
+    const id = this.#next++;
+    return new Promise((resolve) => {
+      this.#waiting.set(id, resolve);
+      this.#worker.postMessage({ type: 'complete', id, gen: this.#gen, stroke });
+    });
+  }
+
+  #reply(msg) {
+    if (msg.type === 'model') {
+      if (msg.error) this.#fail();
+      else if (msg.gen === this.#gen) this.#readyGen = msg.gen;
+    } else if (msg.type === 'complete') {
+      const resolve = this.#waiting.get(msg.id);
+      this.#waiting.delete(msg.id);
+      if (resolve) resolve(msg.result && msg.gen === this.#gen ? msg.result : null);
+    } else if (msg.type === 'failed') {
+      this.#fail();
+    }
+  }
+
+  #fail() {
+    this.broken = true;
+    this.#worker.terminate();
+    for (const resolve of this.#waiting.values()) resolve(null);
+    this.#waiting.clear();
+  }
+}
+
 async function fetchText(fetchFn, file) {
   const res = await fetchFn(file, { cache: 'no-cache' });
   if (!res.ok) throw new Error(`HTTP ${res.status}`);
@@ -76,8 +137,10 @@ async function fetchText(fetchFn, file) {
 }
 
 export class Engine {
-  constructor(wasm) {
+  constructor(wasm, module = null) {
     this.wasm = wasm;
+    this.module = module; // the compiled .wasm, for the completion worker
+    this.completer = null;
     this.model = null;
     this.modelName = null;
     this.modelText = null; // the loaded model file's text
@@ -94,7 +157,11 @@ export class Engine {
     }
     if (typeof mod.createEngine !== 'function') throw new Error('wasm/gancnmp.js has no createEngine()');
     performance.mark?.('gancnmp:glue-imported');
-    return new Engine(await mod.createEngine());
+    // index.html starts compiling the .wasm before the page's scripts load (gancnmpCompile):
+    // then only the instance is made here.
+    const compiling = globalThis.gancnmpCompile;
+    const wasm = await mod.createEngine(compiling ? { module: compiling } : {});
+    return new Engine(wasm, compiling ? await compiling : null);
   }
 
   // Starts downloading a model before the engine exists, so that the two load side by side
@@ -155,6 +222,7 @@ export class Engine {
     this.modelName = name;
     this.modelText = text; // the Teach panel's worker starts from it
     this.shapes = shapes;
+    this.#startCompleter(text);
     return this.info();
   }
 
@@ -187,6 +255,37 @@ export class Engine {
 
   complete(stroke) {
     return normalise(this.model.complete(pack(stroke)), 'complete');
+  }
+
+  // The same as complete(), off the page's thread once the completion worker has the model:
+  // -> Promise of the result, or of null if there is none (an odd stroke, the model changed
+  // meanwhile). On the page's thread (a promise all the same) until then, or without workers.
+  completeLater(stroke) {
+    const c = this.completer;
+    if (!c || !c.ready) {
+      try {
+        return Promise.resolve(this.complete(stroke));
+      } catch (e) {
+        return Promise.resolve(null);
+      }
+    }
+    return c.complete(pack(stroke)).then((r) => {
+      try {
+        return r ? normalise(r, 'complete') : null;
+      } catch {
+        return null;
+      }
+    });
+  }
+
+  #startCompleter(text) {
+    if (typeof Worker !== 'function') return;
+    try {
+      if (!this.completer || this.completer.broken) this.completer = new Completer(this.module);
+      this.completer.load(text);
+    } catch {
+      this.completer = null; // no module workers here: completions stay on the page's thread
+    }
   }
 
   continuesGroup(groupStrokes, stroke) {

@@ -223,16 +223,30 @@ export class Renderer {
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(rect.width * dpr)), h = Math.max(1, Math.round(rect.height * dpr));
     if (w === this.canvas.width && h === this.canvas.height && dpr === this.dpr) return;
+    const first = this.width === 0;
     this.canvas.width = this.layer.width = this.spare.width = w;
     this.canvas.height = this.layer.height = this.spare.height = h;
     this.width = rect.width;
     this.height = rect.height;
     this.dpr = dpr;
     this.view.dpr = dpr;
-    // Both layers get their pixels now, not at the first pan (a stall of a frame or more).
-    for (const c of [this.layer, this.spare]) c.getContext('2d').fillRect(0, 0, 1, 1);
+    // The layer gets its pixels in the next frame, which draws into it; the spare one when the
+    // page is idle (at start-up once the app says it is ready, see warmSpare).
+    if (!first) this.warmSpare();
     this.layerState = null;
     this.request();
+  }
+
+  // Gives the spare layer (pans, zooms) its pixels when the page is idle, not at the first pan
+  // (a stall of a frame or more) nor on the way to the first stroke: a layer of 3 M device
+  // pixels costs 20-200 ms to allocate here (software canvas, a loaded machine).
+  warmSpare() {
+    const c = this.spare, w = c.width, h = c.height;
+    const warm = () => {
+      if (c.width === w && c.height === h) c.getContext('2d').fillRect(0, 0, 1, 1);
+    };
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(warm, { timeout: 2000 });
+    else setTimeout(warm, 200);
   }
 
   themeChanged() {
