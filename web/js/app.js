@@ -80,6 +80,7 @@ const ui = {
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
   holdArmed: false,
+  pending: [],      // strokes drawn while the model loads ({ id, heldStill }); null once it is in or failed
   latencyStart: null,
   ghostScheduled: false, // a ghost is being made for the stroke in progress
   strokeSeq: 0,          // counts the strokes begun: a ghost made for an earlier one is dropped
@@ -92,7 +93,8 @@ const app = {
   modelName: null,
   modelInfo: null,
   engineError: null,
-  ready: null,
+  ready: null,     // Promise -> true when the engine and model are in
+  drawable: null,  // Promise -> true at the first frame: strokes drawn from then on are corrected
   messages: [],
   get state() {
     return {
@@ -335,24 +337,37 @@ function acceptGhost() {
 
 // ---------------------------------------------------------------- input
 
-function strokeEnded(points, { heldStill, upTime }) {
+function strokeEnded(points, info) {
   ui.current = null;
   ui.holdArmed = false;
   ui.ghost = null; // the live ghost is recomputed below for strokes that stay open
   const item = { id: drawing.newId(), kind: 'raw', points, ...penStyle() };
   if (isDot(points)) {
-    settleGroup(upTime);
+    settleGroup(info.upTime);
     drawing.add(item);
     return;
   }
+  if (!engineReady()) {
+    drawing.add(item);
+    // Drawn before the model is in: corrected when it is (correctPending), as if drawn then.
+    if (ui.pending) ui.pending.push({ id: item.id, heldStill: info.heldStill });
+    return;
+  }
+  routeStroke(item, info);
+}
+
+// A finished stroke into the pipeline: it joins the shape in progress or starts one; a closed
+// one is corrected at once, an open one waits for a continuation. `added`: the item is in the
+// drawing already (a stroke drawn before the model was in).
+function routeStroke(item, { heldStill, upTime }, added = false) {
+  const points = item.points;
   let joined = false;
-  if (ui.group && engineReady()) {
+  if (ui.group) {
     const strokes = groupStrokes();
     joined = strokes.length > 0 && guarded(() => engine.continuesGroup(strokes, points), false);
   }
   if (ui.group && !joined) settleGroup(upTime);
-  drawing.add(item);
-  if (!engineReady()) return;
+  if (!added) drawing.add(item);
   if (joined) ui.group.ids.push(item.id);
   else ui.group = { ids: [item.id], timer: null };
 
@@ -374,6 +389,19 @@ function strokeEnded(points, { heldStill, upTime }) {
   const r = completion(points);
   ui.ghost = r ? { ...r, forId: item.id } : null;
   armGroupTimer();
+}
+
+// The model is in: the strokes drawn while it loaded go through the pipeline now, in the order
+// drawn (those erased or undone meanwhile are left out), as if they had just been drawn.
+function correctPending() {
+  const list = ui.pending || [];
+  ui.pending = null;
+  if (!engineReady()) return;
+  for (const p of list) {
+    const it = drawing.get(p.id);
+    if (it && it.kind === 'raw') routeStroke(it, { heldStill: p.heldStill, upTime: performance.now() }, true);
+  }
+  if (list.length) renderer.request();
 }
 
 const CURSORS = { corner: ['nwse-resize', 'nesw-resize'], rotate: 'grab', end: 'crosshair', inside: 'move' };
@@ -887,7 +915,13 @@ window.addEventListener('resize', () => renderer.resize()); // devicePixelRatio 
 matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => renderer.themeChanged());
 renderer.resize();
 syncControls();
-$('status').textContent = 'Loading the engine…';
+$('status').textContent = 'Loading the model… (what you draw now is corrected when it is in)';
+// The page takes strokes from its first frame on, before the engine and model are in (they are
+// corrected then): app.drawable resolves at that frame (mark gancnmp:drawable).
+app.drawable = new Promise((resolve) => requestAnimationFrame(() => {
+  performance.mark('gancnmp:drawable');
+  resolve(true);
+}));
 
 app.ready = (async () => {
   try {
@@ -909,7 +943,10 @@ app.ready = (async () => {
   performance.mark('gancnmp:ready');
   return engine.ready;
 })();
-app.ready.then(() => renderer.warmSpare()); // the pans' layer, off the way to the first stroke
+app.ready.then(() => {
+  correctPending();
+  renderer.warmSpare(); // the pans' layer, off the way to the first stroke
+});
 
 // Exposed for tests and the console; the UI does not use these.
 Object.assign(app, { drawing, settings, view, select, renderer, teach, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting, setTool });
