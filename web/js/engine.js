@@ -141,6 +141,7 @@ export class Engine {
     this.wasm = wasm;
     this.module = module; // the compiled .wasm, for the completion worker
     this.completer = null;
+    this.ghosts = { worker: 0, page: 0 }; // where completeLater's completions were made (tests)
     this.model = null;
     this.modelName = null;
     this.modelText = null; // the loaded model file's text
@@ -263,12 +264,14 @@ export class Engine {
   completeLater(stroke) {
     const c = this.completer;
     if (!c || !c.ready) {
+      this.ghosts.page++;
       try {
         return Promise.resolve(this.complete(stroke));
       } catch (e) {
         return Promise.resolve(null);
       }
     }
+    this.ghosts.worker++;
     return c.complete(pack(stroke)).then((r) => {
       try {
         return r ? normalise(r, 'complete') : null;

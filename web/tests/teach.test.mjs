@@ -4,7 +4,8 @@
 // on while the worker teaches, and its longest main-thread task is measured (a 'longtask'
 // PerformanceObserver: every task over 50 ms; long animation frames say whose work it was)
 // with the teaching's time, both printed. Asserted: teaching within 60 s, no task over 50 ms
-// while the page is idle during teaching, the panel's own script never 50 ms; a task over 50 ms of
+// while the page is idle during teaching, the panel's own script never 50 ms, the ghost made in
+// the completion worker while drawing during teaching; a task over 50 ms of
 // the page's own work while drawing meanwhile is reported as TODO with its figures (this shared
 // 2-core machine stalls it, as it stalls the frame-time test of editing.test.mjs). Then the
 // taught model is exported, broken and foreign files are refused on import and change nothing,
@@ -36,9 +37,13 @@ const watchLongTasks = (page) => page.addInitScript(() => {
   }).observe({ type: 'longtask', buffered: true });
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) {
+      const end = e.startTime + e.duration;
       window.__longFrames.push({
         start: e.startTime, duration: e.duration,
         scripts: e.scripts.map((x) => `${x.invoker} in ${(x.sourceURL || '?').split('/').pop()} (${Math.round(x.duration)} ms)`),
+        // The frame's rendering after its scripts (rAF callbacks on), and of it style and layout.
+        renderMs: e.renderStart ? end - e.renderStart : 0,
+        layoutMs: e.styleAndLayoutStart ? end - e.styleAndLayoutStart : 0,
       });
     }
   }).observe({ type: 'long-animation-frame', buffered: true });
@@ -125,13 +130,17 @@ test('a check mark taught from five drawings in the panel is corrected as one, a
   // idle until the teaching ends.
   const taught = () => page.evaluate(() => !!window.app.teach.lastTeach);
   const d0 = await now(page);
+  const ghosts0 = await page.evaluate(() => ({ ...window.app.engine.ghosts }));
   const drawn = await drawOnPage(page, 4, taught);
   const d1 = await now(page);
+  const ghosts = await page.evaluate((g0) => ({ worker: window.app.engine.ghosts.worker - g0.worker, page: window.app.engine.ghosts.page - g0.page }), ghosts0);
   const lossPoints = await page.locator('#teach-loss polyline').getAttribute('points').catch(() => null);
   await page.waitForFunction(() => window.app.teach.lastTeach, null, { timeout: 180000, polling: 200 });
   const wallMs = Date.now() - t0;
   const rec = await page.evaluate(() => window.app.teach.lastTeach);
-  const drawing = await longWork(page, d0, d1);
+  // Drawing stops when the page has the taught model: the task that took it in is reported
+  // apart (swapMs), not as drawing's.
+  const drawing = await longWork(page, d0, Math.min(d1, rec.doneAt));
   const idle = await longWork(page, d1, rec.doneAt);
   const all = await longWork(page, rec.startedAt, rec.doneAt);
   // The task that took the worker's model in (it began before the panel saw the message).
@@ -141,7 +150,11 @@ test('a check mark taught from five drawings in the panel is corrected as one, a
   console.log(`# longest main-thread task while teaching: ${describeWork(all)}; while ${drawn} strokes were drawn and corrected: ` +
     `${describeWork(drawing)} (the same drawing without teaching: ${describeWork(baseline)}); page idle: ${describeWork(idle)}; ` +
     `loading the taught model on the page afterwards: ${rec.loadMs.toFixed(0)} ms${swapMs ? ` (in a ${swapMs.toFixed(0)} ms task)` : ''}`);
-  for (const f of all.frames) console.log(`#   long frame ${f.duration.toFixed(0)} ms: ${f.scripts.join(', ') || 'no script (rendering)'}`);
+  console.log(`# ghosts while drawing during teaching: ${ghosts.worker} made in the completion worker, ${ghosts.page} on the page's thread`);
+  for (const f of all.frames) {
+    console.log(`#   long frame ${f.duration.toFixed(0)} ms: ${f.scripts.join(', ') || 'no script'}; rendering ${f.renderMs.toFixed(0)} ms ` +
+      `(style and layout on ${f.layoutMs.toFixed(0)} ms)`);
+  }
   assert.ok(drawn >= 1, 'the page was drawn on while teaching');
   assert.ok(lossPoints && lossPoints.split(' ').length >= 2, `a loss curve was drawn while teaching: ${lossPoints}`);
   // The teaching's own work on the page (its progress, the loss curve) is never a long task
@@ -150,10 +163,16 @@ test('a check mark taught from five drawings in the panel is corrected as one, a
   console.log(`# the panel's own script in long frames while teaching: at most ${panelMs} ms`);
   assert.ok(panelMs < LONG_TASK_MS, `the panel's script took ${panelMs} ms of a frame while teaching`);
   assert.equal(idle.count, 0, `main-thread tasks over ${LONG_TASK_MS} ms while teaching with the page idle: ${describeWork(idle)}`);
+  // The ghost's completion (8-25 ms of WASM a call, every 60 ms while the pen moves: the long
+  // tasks of drawing during teaching, 80-180 ms, when it ran on the page's thread) is made in
+  // the completion worker.
+  assert.ok(ghosts.worker > 0 && ghosts.page === 0, `ghosts while teaching: ${JSON.stringify(ghosts)}`);
   if (drawing.count) {
-    // The page's own work on a stroke (the ghost's completion, 10-25 ms of script here, the
-    // correction, the renderer) stretches past 50 ms when this shared 2-core machine is loaded,
-    // the more so with the worker on one of the cores: reported with its figures, never passed.
+    // What is left of the page's work on a stroke (the correction at pen-up, the renderer) is
+    // under 50 ms, but frames stretch past it when this shared 2-core machine is loaded (the
+    // teaching worker on one core, the completion worker's bursts, other sessions' builds):
+    // long frames with no script at all, the page's thread simply not run. Reported with its
+    // figures, never passed.
     const script = Math.max(0, ...drawing.frames.flatMap((f) => f.scripts.map(scriptMs)));
     t.todo(`tasks over ${LONG_TASK_MS} ms while drawing during teaching: ${describeWork(drawing)}, the longest script in them ` +
       `${script} ms (the same drawing without teaching: ${describeWork(baseline)}; load average ${os.loadavg()[0].toFixed(1)} on ${os.cpus().length} cores)`);
