@@ -104,10 +104,11 @@ export function browserSuite({ needs = [] } = {}) {
   return suite;
 }
 
-// A page in a fresh context whose engine and model are loaded (or not, if expectReady=false).
+// A page in a fresh context whose engine and model are loaded (or not, if expectReady=false);
+// drawable: returned at the page's first frame instead, the engine and model maybe not in yet.
 // page.close() closes its context too.
 export const openPages = new Set();
-export async function openApp(browser, baseURL, { expectReady = true, setup } = {}) {
+export async function openApp(browser, baseURL, { expectReady = true, setup, drawable = false } = {}) {
   const context = await browser.newContext();
   const page = await context.newPage();
   const close = page.close.bind(page);
@@ -121,6 +122,11 @@ export async function openApp(browser, baseURL, { expectReady = true, setup } = 
   page.on('pageerror', (e) => page.errors.push(e.message));
   if (setup) await setup(page);
   await page.goto(baseURL);
+  if (drawable) {
+    await page.waitForFunction(() => window.app && window.app.drawable instanceof Promise);
+    assert.equal(await page.evaluate(() => window.app.drawable), true);
+    return page;
+  }
   await page.waitForFunction(() => window.app && window.app.ready instanceof Promise);
   const ready = await page.evaluate(() => window.app.ready);
   if (expectReady && ready !== true) {

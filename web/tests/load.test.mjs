@@ -9,30 +9,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import os from 'node:os';
-import { browserSuite, openPages, rng, sloppy, drawStroke, settled } from './helpers.mjs';
+import { browserSuite, rng, sloppy, drawStroke, settled } from './helpers.mjs';
 
 const suite = browserSuite({ needs: ['wasm/gancnmp.js', 'models/gan-cnmp.json'] });
 const READY_MS = 1000; // the issue's bar
 const LOADS = 5;
-
-// A fresh page as openApp makes one, without waiting for app.ready.
-async function freshPage(setup) {
-  const context = await suite.browser.newContext();
-  const page = await context.newPage();
-  const close = page.close.bind(page);
-  page.close = async () => {
-    openPages.delete(page);
-    await close().catch(() => {});
-    await context.close().catch(() => {});
-  };
-  openPages.add(page);
-  page.errors = [];
-  page.on('pageerror', (e) => page.errors.push(e.message));
-  if (setup) await setup(page);
-  await page.goto(suite.url);
-  await page.waitForFunction(() => window.app && window.app.drawable instanceof Promise);
-  return page;
-}
 
 // The page's marks gancnmp:* in ms from navigation start.
 const marks = (page) => page.evaluate(() => Object.fromEntries(performance.getEntriesByType('mark')
@@ -43,8 +24,7 @@ const median = (a) => { const s = [...a].sort((x, y) => x - y); return (s[(s.len
 test(`cold page ready (drawable) under ${READY_MS} ms, the model in after it`, async () => {
   const runs = [];
   for (let i = 0; i < LOADS; ++i) {
-    const page = await freshPage();
-    assert.equal(await page.evaluate(() => window.app.drawable), true);
+    const page = await suite.open({ drawable: true });
     assert.equal(await page.evaluate(() => window.app.ready), true, 'the engine and model load');
     const m = await marks(page);
     assert.ok(Number.isFinite(m.drawable) && Number.isFinite(m.ready), `marks drawable and ready: ${JSON.stringify(m)}`);
@@ -63,11 +43,13 @@ test(`cold page ready (drawable) under ${READY_MS} ms, the model in after it`, a
 test('a stroke drawn before the model is in is corrected when it comes', async () => {
   let release;
   const held = new Promise((resolve) => { release = resolve; });
-  const page = await freshPage((p) => p.route('**/models/gan-cnmp.json', async (route) => {
-    await held;
-    await route.continue();
-  }));
-  await page.evaluate(() => window.app.drawable);
+  const page = await suite.open({
+    drawable: true,
+    setup: (p) => p.route('**/models/gan-cnmp.json', async (route) => {
+      await held;
+      await route.continue();
+    }),
+  });
   const stroke = sloppy('square', 420, 320, 220, { rand: rng(5) });
   await drawStroke(page, stroke);
   const before = await page.evaluate(() => ({ items: window.app.state.items, ready: window.app.engine ? window.app.engine.ready : false }));
