@@ -34,7 +34,7 @@ constexpr int kOrderedPoints = 64;
 // unistroke gestures (5 drawings of one person taught, the other five people's named by the
 // nearest template) the names are right 92.6-93.2% for turns of 10-45 degrees and stretches of
 // 1.6-5; with the turn free (a taught file without turns) 88%, as $1, which is turn-free.
-constexpr double kMaxOrderedTurn = 30, kMaxStretch = 2;
+constexpr double kMaxOrderedTurn = 15, kMaxStretch = 1.6;
 
 // How one stroke lies on one template: the map from the template's normalised frame into the
 // stroke's (y up), p = centre + scale * R(turn) * (stretch_x * q.x, stretch_y * q.y).
@@ -67,7 +67,7 @@ OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stro
 // The confidence of an ordered fit, 0..1: 0.5 at kOrderedHalf (calibrated on the real
 // unistroke gestures taught from one person and drawn by the others: see docs/RESULTS.md,
 // "Teaching a shape of your own").
-constexpr double kOrderedHalf = 0.38;
+constexpr double kOrderedHalf = 0.34;
 double ordered_confidence(double distance);
 
 // The taught shape's clean outline (its reference pose) laid on the stroke as `fit` lays its

@@ -5,6 +5,7 @@ add_executable(gancnmp_tests
   gradient_test.cpp
   optimizer_test.cpp
   geometry_test.cpp
+  ordered_match_test.cpp
   vocabulary_test.cpp
   pose_test.cpp
   open_fit_test.cpp

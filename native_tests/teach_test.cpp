@@ -122,15 +122,43 @@ TEST_F(Teach, AClosedShapeTaughtFromFiveDrawingsIsRecognisedAndCorrected) {
   EXPECT_LT(base().vocabulary.find("plus"), 0);
 }
 
-// Open marks are judged strictly (the worst stretch of the stroke against the clean outline,
-// shape_ops.cpp, so that non-shapes such as carets and braces are left as drawn), and a taught
-// outline is not bent onto the stroke (teach.hpp): a sloppy check mark is named rightly but
-// often not confident enough to be changed (measured with the models of 9cb3fda: 20 of 20
-// named, 6 of 20 corrected).
+// A taught open mark is judged by its drawing order (ordered_match.hpp): by the envelope and the
+// worst stretch alone, as lines and arrows are, 6 of 20 sloppy check marks were corrected
+// (models of 9cb3fda); in drawing order 20 of 20.
 TEST_F(Teach, AnOpenMarkTaughtFromFiveDrawingsIsRecognisedAndCorrected) {
   const Rates r = recognised(*both_, check_spec(), "check", 98);
   EXPECT_GE(r.named, 0.9);
-  EXPECT_GE(r.corrected, 0.2);
+  EXPECT_GE(r.corrected, 0.8);
+}
+
+// A taught mark is known at the turn it was drawn at: check marks taught lying on their side are
+// corrected when drawn so and left alone when drawn upright, after a save and a load, and after
+// being taught more (the earlier drawings keep their turn).
+std::vector<Drawing> on_their_side(std::vector<Drawing> ds) {
+  for (Drawing& d : ds)
+    for (Stroke& s : d)
+      for (StrokePoint& p : s) p = {-p.y, p.x, p.t};
+  return ds;
+}
+TEST_F(Teach, AMarkIsKnownAtTheTurnItWasDrawnAt) {
+  TeachOptions o;
+  o.steps = 0;
+  const Model taught = teach(base(), "check", on_their_side(drawings_of(check_spec(), 5, 12)), o);
+  const Model loaded = model_from_json(model_to_json(taught)).model;
+  const Model more = teach(loaded, "check", on_their_side(drawings_of(check_spec(), 2, 14)), o);
+  for (const Model* m : {&taught, &loaded, &more}) {
+    int sideways = 0, upright = 0;
+    for (const Drawing& d : on_their_side(drawings_of(check_spec(), 10, 98))) {
+      const ShapeResult r = result_of(*m, d);
+      sideways += r.shape == "check" && r.confidence >= kConfident;
+    }
+    for (const Drawing& d : drawings_of(check_spec(), 10, 98)) {
+      const ShapeResult r = result_of(*m, d);
+      upright += r.shape == "check" && r.confidence >= kConfident;
+    }
+    EXPECT_GE(sideways, 8);
+    EXPECT_LE(upright, 1);
+  }
 }
 
 TEST_F(Teach, TheTaughtShapeIsMadeFromTheDrawingsWithItsSymmetryAndKind) {

@@ -34,9 +34,10 @@ const char* kHelp =
     "  turn, and corrects the other people's drawings of them: named rightly = the gesture's name at\n"
     "  confidence >= 0.5. $1 (Wobbrock et al. 2007) is given the same drawings as templates. The built-in\n"
     "  shapes' real drawings (--quickdraw DIR, default ../shared/data/quickdraw, and the unistroke shapes)\n"
-    "  are judged as realeval does, before and after teaching.\n"
+    "  are judged as realeval does, before and after teaching. Each gesture is also held out in turn, the\n"
+    "  others taught, and its drawings by the others must not become a taught mark (left alone).\n"
     "  --steps N   fine-tuning steps per taught gesture (default 500: the names come from the pose search\n"
-    "              over the taught outlines, the steps tune the network's sigma and templates)\n"
+    "              and the drawing-order match, the steps tune the network's sigma and templates)\n"
     "  --json FILE every number; --markdown FILE the tables (also printed)\n";
 
 std::vector<int> parse_shots(const std::string& s) {
@@ -69,6 +70,14 @@ Tally builtin_named(const Model& model, const std::vector<RealSet>& sets) {
   return t;
 }
 
+// The first k drawings of a gesture by one person.
+std::vector<Drawing> examples_of(const RealSet& g, const std::string& person, int k) {
+  std::vector<Drawing> examples;
+  for (std::size_t i = 0; i < g.drawings.size() && static_cast<int>(examples.size()) < k; ++i)
+    if (g.subjects[i] == person) examples.push_back(g.drawings[i]);
+  return examples;
+}
+
 std::string pct(double rate) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "%.1f%%", 100 * rate);
@@ -80,6 +89,7 @@ struct ShotResult {
   std::map<std::string, Tally> tool_by, dollar_by;
   std::map<std::string, std::map<std::string, int>> named_as;  // gesture -> what the tool made of it
   Tally builtin;
+  Tally held_out_alone;  // a gesture not taught, drawn by the others: not taken for a taught one
   double teach_seconds = 0;
   int teaches = 0;
 };
@@ -123,9 +133,7 @@ int cmd_fewshot(const Argv& argv) {
       Model model = base;
       DollarOne dollar;
       for (const RealSet* g : gestures) {
-        std::vector<Drawing> examples;
-        for (std::size_t i = 0; i < g->drawings.size() && static_cast<int>(examples.size()) < k; ++i)
-          if (g->subjects[i] == teacher) examples.push_back(g->drawings[i]);
+        const std::vector<Drawing> examples = examples_of(*g, teacher, k);
         for (const Drawing& d : examples) dollar.add_template(g->label, positions(d[0]));
         const auto t0 = clock::now();
         model = teach(model, g->label, examples, o);
@@ -143,6 +151,22 @@ int cmd_fewshot(const Argv& argv) {
           ++res.named_as[g->label][!r ? "(no result)" : r->confidence < kMinConfidence ? "(left as drawn)" : r->shape];
         }
       res.builtin += builtin_named(model, sets);
+      // Never destroy a drawing: each gesture in turn held out, the others taught (vocabulary
+      // only: names come from the pose search and the drawing-order match, which fine-tuning
+      // does not change), its drawings by the others must not become a taught mark.
+      for (const RealSet* held : gestures) {
+        Model without = base;
+        TeachOptions vocabulary_only = o;
+        vocabulary_only.steps = 0;
+        for (const RealSet* g : gestures)
+          if (g != held) without = teach(without, g->label, examples_of(*g, teacher, k), vocabulary_only);
+        for (std::size_t i = 0; i < held->drawings.size(); ++i) {
+          if (held->subjects[i] == teacher) continue;
+          const std::optional<ShapeResult> r = product_result(without, held->drawings[i]);
+          const int s = r ? without.vocabulary.find(r->shape) : -1;
+          res.held_out_alone.add(!(r && s >= 0 && without.vocabulary.shapes[s].taught && r->confidence >= kMinConfidence));
+        }
+      }
       std::fprintf(stderr, "k %d, taught by %s: named rightly %s (so far), $1 %s, built-in %s\n", k, teacher.c_str(),
                    pct(res.tool.rate()).c_str(), pct(res.dollar.rate()).c_str(), pct(res.builtin.rate()).c_str());
     }
@@ -151,7 +175,7 @@ int cmd_fewshot(const Argv& argv) {
   std::ostringstream md;
   md << "| drawings taught | named rightly (GAN-CNMP) | named, any confidence | $1, same templates | lowest gesture "
         "(GAN-CNMP) | built-in shapes named rightly (before: "
-     << pct(builtin_before.rate()) << ") | teaching one gesture |\n|---|---|---|---|---|---|---|\n";
+     << pct(builtin_before.rate()) << ") | a gesture not taught left alone | teaching one gesture |\n|---|---|---|---|---|---|---|---|\n";
   nlohmann::json report;
   report["gestures"] = nlohmann::json::array();
   for (const RealSet* g : gestures) report["gestures"].push_back(g->label);
@@ -167,10 +191,10 @@ int cmd_fewshot(const Argv& argv) {
     md << "| " << k << " | " << pct(r.tool.rate()) << " | " << pct(r.tool_named.rate()) << " | " << pct(r.dollar.rate())
        << " | " << low << " " << pct(low_rate) << " | " << pct(r.builtin.rate()) << " ("
        << (r.builtin.rate() >= builtin_before.rate() ? "+" : "") << pct(r.builtin.rate() - builtin_before.rate())
-       << ") | " << secs << " |\n";
+       << ") | " << pct(r.held_out_alone.rate()) << " | " << secs << " |\n";
     nlohmann::json& j = report["shots"][std::to_string(k)];
     j = {{"tool", tally_json(r.tool)}, {"tool_named", tally_json(r.tool_named)}, {"dollar_one", tally_json(r.dollar)},
-         {"builtin", tally_json(r.builtin)}, {"teach_seconds_mean", r.teach_seconds / std::max(r.teaches, 1)}};
+         {"builtin", tally_json(r.builtin)}, {"held_out_left_alone", tally_json(r.held_out_alone)}, {"teach_seconds_mean", r.teach_seconds / std::max(r.teaches, 1)}};
     for (const auto& [name, t] : r.tool_by)
       j["by_gesture"][name] = {{"tool", t.rate()}, {"dollar_one", r.dollar_by.at(name).rate()}, {"named_as", r.named_as.at(name)}};
   }

@@ -1,0 +1,93 @@
+// The drawing-order match of taught marks (core/ordered_match.hpp): a stroke that is a template
+// moved, scaled and turned a little lies on it at distance 0 and is placed back onto itself; the
+// order counts (a mark drawn backwards is not its template unless the shape is drawn either
+// way); the turn is held within kMaxOrderedTurn of the way the template was drawn; a hand-worked
+// distance; and a taught mark of a vocabulary is found among several.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ordered_match.hpp"
+#include "test_support.hpp"
+
+namespace gancnmp {
+namespace {
+
+using namespace testing_support;
+
+// A zigzag of four strokes, y up, about the origin: an asymmetric mark with a clear order.
+Polyline zigzag() { return {{-1, 0.4}, {-0.5, -0.4}, {0, 0.4}, {0.5, -0.4}, {1, 0.6}}; }
+
+Polyline moved(const Polyline& p, double turn_deg, double scale, Point2 shift) {
+  const double a = turn_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
+  Polyline out;
+  for (const Point2& q : p) out.push_back({shift.x + scale * (c * q.x - s * q.y), shift.y + scale * (s * q.x + c * q.y)});
+  return out;
+}
+
+TEST(OrderedMatch, AMovedScaledSlightlyTurnedTemplateLiesOnItAndIsPlacedBackOntoItself) {
+  const Polyline stroke = moved(zigzag(), 10, 37, {200, -50});
+  const OrderedFit f = fit_in_order(stroke, ordered_signature(zigzag()), false);
+  EXPECT_LT(f.distance, 1e-9);
+  EXPECT_NEAR(f.turn, -10 * kPi / 180, 1e-9);  // the stroke is turned back onto the template
+  EXPECT_NEAR(f.stretch_x, 1, 1e-9);
+  EXPECT_NEAR(f.stretch_y, 1, 1e-9);
+  ShapeSpec spec;
+  spec.name = "zigzag", spec.closed = false, spec.taught = true, spec.outlines = {zigzag()};
+  const Polyline placed = place_in_order(spec, f);
+  ASSERT_EQ(placed.size(), stroke.size());
+  for (std::size_t i = 0; i < placed.size(); ++i) EXPECT_LT(distance(placed[i], stroke[i]), 1e-6) << i;
+}
+
+TEST(OrderedMatch, OrderCountsUnlessTheShapeIsDrawnEitherWay) {
+  const Polyline forwards = zigzag(), backwards(forwards.rbegin(), forwards.rend());
+  const Polyline sig = ordered_signature(zigzag());
+  EXPECT_GT(fit_in_order(backwards, sig, false).distance, 0.5);
+  const OrderedFit either = fit_in_order(backwards, sig, true);
+  EXPECT_LT(either.distance, 1e-9);
+  EXPECT_TRUE(either.reversed);
+}
+
+TEST(OrderedMatch, TheTurnIsHeldNearTheWayTheTemplateWasDrawn) {
+  const Polyline sideways = moved(zigzag(), 90, 1, {0, 0});
+  const Polyline sig = ordered_signature(zigzag());
+  EXPECT_GT(fit_in_order(sideways, sig, false).distance, 0.3);  // kMaxOrderedTurn, 15 degrees
+  EXPECT_LT(fit_in_order(sideways, sig, false, 180).distance, 1e-9);
+}
+
+// A straight stroke against itself drawn the other way, one way only, and no turn allowed: the
+// best stretch along the line would be negative (so none is applied) and the points meet their
+// mirror images: the distance is twice the mean distance of 64 evenly spaced points from the
+// centre of a segment scaled to a root mean square radius of 1.
+TEST(OrderedMatch, AReversedLineLiesTwiceItsMeanRadiusFromItself) {
+  const Polyline line{{0, 0}, {10, 0}};
+  const OrderedFit f = fit_in_order({{10, 0}, {0, 0}}, ordered_signature(line), false, 0);
+  double mean_abs = 0, mean_sq = 0;
+  for (int i = 0; i < kOrderedPoints; ++i) {
+    const double u = -1 + 2.0 * i / (kOrderedPoints - 1);
+    mean_abs += std::fabs(u) / kOrderedPoints, mean_sq += u * u / kOrderedPoints;
+  }
+  EXPECT_NEAR(f.distance, 2 * mean_abs / std::sqrt(mean_sq), 1e-9);
+}
+
+TEST(OrderedMatch, FindsTheTaughtMarkAmongSeveralAndIgnoresBuiltInShapes) {
+  Vocabulary v = builtin_vocabulary();
+  ShapeSpec z;
+  z.name = "zigzag", z.closed = false, z.taught = true, z.symmetry = 2, z.outlines = {zigzag()};
+  ShapeSpec hook;
+  hook.name = "hook", hook.closed = false, hook.taught = true, hook.symmetry = 2;
+  hook.outlines = {{{-1, 0}, {1, 0}, {1, 0.6}, {0.5, 0.6}}};
+  v.shapes.push_back(hook);
+  v.shapes.push_back(z);
+  for (ShapeSpec& s : v.shapes)
+    if (s.taught) s.drawn.push_back({0, {s.outlines[0]}, false, 0.0});
+  const OrderedFit f = match_taught_marks(v, moved(zigzag(), -5, 3, {1, 2}));
+  ASSERT_GE(f.shape, 0);
+  EXPECT_EQ(v.shapes[f.shape].name, "zigzag");
+  EXPECT_GT(ordered_confidence(f.distance), 0.99);
+  EXPECT_EQ(match_taught_marks(builtin_vocabulary(), zigzag()).shape, -1);  // nothing taught
+  EXPECT_NEAR(ordered_confidence(kOrderedHalf), 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace gancnmp
