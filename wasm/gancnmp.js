@@ -181,8 +181,8 @@ class Model {
     this.#text = text;
   }
 
-  // Parsed from the file when first read: a second parse of the whole 1 MB file, not to be
-  // paid on the way to the first stroke.
+  // Parsed from the file when first read: a second parse of the whole 1 MB file, paid only by
+  // those who read it (the page's workers never do).
   get info() {
     if (!this.#info) {
       const t = this.#text;
