@@ -188,14 +188,14 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
 }
 
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {
-  ShapeResult whole = correct(model, join_strokes(strokes), o);
+  ShapeResult whole = correct_joined(model, join_strokes(strokes), strokes, o);
   if (whole.confidence >= kConfident || strokes.size() < 2) return whole;
   // Not a shape as a whole: maybe its outline is one, drawn with marks inside or beside it.
   const std::vector<int> outline = outline_strokes(strokes);
   if (outline.empty() || outline.size() == strokes.size()) return whole;
   std::vector<Stroke> kept;
   for (int i : outline) kept.push_back(strokes[static_cast<std::size_t>(i)]);
-  ShapeResult r = correct(model, join_strokes(kept), o);
+  ShapeResult r = correct_joined(model, join_strokes(kept), kept, o);
   if (r.confidence < kConfident) return whole;
   r.strokes = outline;
   return r;

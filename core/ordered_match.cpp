@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace gancnmp {
 
@@ -77,12 +78,35 @@ OrderedFit lay_on(const Polyline& a, const Polyline& t, double max_turn) {
   return f;
 }
 
-// A drawn style's strokes joined in drawing order, turned by `turn` (radians).
+// A drawn style's strokes one after the other, as drawn, turned by `turn` (radians).
 Polyline joined(const DrawnStyle& style, double turn) {
   Polyline p;
   for (const Polyline& s : style.strokes)
     for (const Point2& q : s) p.push_back(turned(q, turn));
   return p;
+}
+
+// The ways a drawing's strokes may have been drawn: up to kMaxOrderedStrokes strokes in every
+// order and direction, joined one after the other; more, as given (`joined`).
+std::vector<Polyline> drawing_orders(const std::vector<Polyline>& strokes, const Polyline& joined) {
+  if (strokes.size() < 2 || strokes.size() > static_cast<std::size_t>(kMaxOrderedStrokes)) return {joined};
+  std::vector<Polyline> out;
+  std::vector<int> order(strokes.size());
+  std::iota(order.begin(), order.end(), 0);
+  do {
+    for (unsigned flips = 0; flips < (1u << strokes.size()); ++flips) {
+      Polyline p;
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        const Polyline& s = strokes[static_cast<std::size_t>(order[k])];
+        if (flips >> k & 1u)
+          p.insert(p.end(), s.rbegin(), s.rend());
+        else
+          p.insert(p.end(), s.begin(), s.end());
+      }
+      out.push_back(std::move(p));
+    }
+  } while (std::next_permutation(order.begin(), order.end()));
+  return out;
 }
 
 Polyline turned_all(const Polyline& line, double turn) {
@@ -140,8 +164,9 @@ OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool 
   return best;
 }
 
-OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke) {
+OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke, const std::vector<Polyline>& strokes) {
   OrderedFit best;
+  const std::vector<Polyline> orders = drawing_orders(strokes, stroke);
   for (int k = 0; k < static_cast<int>(vocabulary.shapes.size()); ++k) {
     const ShapeSpec& spec = vocabulary.shapes[k];
     if (!spec.taught || spec.closed) continue;
@@ -151,7 +176,12 @@ OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stro
     OrderedFit nearest;
     double second = INFINITY;
     for (const Template& t : templates_of(spec)) {
-      OrderedFit f = fit_in_order(stroke, ordered_signature(t.path), spec.symmetry == 1, t.max_turn_deg);
+      const Polyline signature = ordered_signature(t.path);
+      OrderedFit f;
+      for (const Polyline& drawn : orders) {
+        OrderedFit g = fit_in_order(drawn, signature, spec.symmetry == 1, t.max_turn_deg);
+        if (g.distance < f.distance) f = g;
+      }
       f.template_turn = t.turn;
       if (f.distance < nearest.distance) {
         second = nearest.distance;

@@ -8,7 +8,9 @@
 // is far from the teacher's in its worst stretch. Taught marks are few-point gestures a person
 // draws the same way each time, so here the order is the evidence:
 //   1. Both paths are resampled to kOrderedPoints points along their length, from where the
-//      pen started (a multi-stroke drawing: its strokes joined in drawing order), y up.
+//      pen started, y up. A drawing of several strokes is tried in every order and direction of
+//      its strokes, each joined to the next (as the $N recogniser does, Anthony & Wobbrock
+//      2010), against the person's drawings' strokes as drawn.
 //   2. Each is centred on its mean and scaled to a root mean square radius of 1.
 //   3. The stroke is turned onto the template by the least-squares turn (Procrustes), at most
 //      kMaxOrderedTurn either way from the template as the person drew it (a caret turned over
@@ -29,6 +31,9 @@
 namespace gancnmp {
 
 constexpr int kOrderedPoints = 64;
+// Drawings of more strokes than this are matched joined as grouping.hpp joins them (3 strokes:
+// 48 orders and directions).
+constexpr int kMaxOrderedStrokes = 3;
 // How far a stroke may be turned from a template drawn at a known turn, in degrees, and the
 // largest ratio of the stretch along one of the template's axes to the other's. On the real
 // unistroke gestures (5 drawings of one person taught, the other five people's named by the
@@ -61,13 +66,15 @@ OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool 
 
 // The taught open mark of the vocabulary whose drawings (drawn styles) and clean outline a
 // stroke (y up) lies on best in drawing order, by the mean distance of its two nearest; shape
-// -1 when the vocabulary has none.
-OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke);
+// -1 when the vocabulary has none. `strokes`: the strokes (y up, as drawn) `stroke` was joined
+// from, if it was.
+OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke,
+                              const std::vector<Polyline>& strokes = {});
 
 // The confidence of an ordered fit, 0..1: 0.5 at kOrderedHalf (calibrated on the real
 // unistroke gestures taught from one person and drawn by the others: see docs/RESULTS.md,
 // "Teaching a shape of your own").
-constexpr double kOrderedHalf = 0.34;
+constexpr double kOrderedHalf = 0.38;
 double ordered_confidence(double distance);
 
 // The taught shape's clean outline (its reference pose) laid on the stroke as `fit` lays its

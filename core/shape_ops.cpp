@@ -393,12 +393,17 @@ Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Po
 // that is confident and the result so far is not a built-in shape at least as confident; a
 // result that was a taught mark by its envelope is judged again this way. `poses` gives the
 // mark's frame, for the network's sigma.
-void judge_taught_marks(const Model& model, const std::vector<Pose>& poses,
-                        const Polyline& line, bool y_down, ShapeResult& r) {
+void judge_taught_marks(const Model& model, const std::vector<Pose>& poses, const Polyline& line,
+                        const std::vector<Stroke>& parts, bool y_down, ShapeResult& r) {
   const double y_sign = y_down ? -1 : 1;
-  Polyline up;
-  for (const Point2& p : line) up.push_back({p.x, y_sign * p.y});
-  const OrderedFit fit = match_taught_marks(model.vocabulary, up);
+  auto y_up = [&](auto&& points) {
+    Polyline up;
+    for (const auto& p : points) up.push_back({p.x, y_sign * p.y});
+    return up;
+  };
+  std::vector<Polyline> parts_up;
+  for (const Stroke& s : parts) parts_up.push_back(y_up(s));
+  const OrderedFit fit = match_taught_marks(model.vocabulary, y_up(line), parts_up);
   if (fit.shape < 0) return;
   const double confidence = ordered_confidence(fit.distance);
   const int current = model.vocabulary.find(r.shape);
@@ -427,7 +432,9 @@ void judge_taught_marks(const Model& model, const std::vector<Pose>& poses,
 
 }  // namespace
 
-ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o) {
+ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o) { return correct_joined(model, raw, {}, o); }
+
+ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vector<Stroke>& parts, const ShapeOptions& o) {
   const Stroke stroke = checked(raw);
   const Polyline line = positions(stroke);
   const StrokePoser poser(line, o.y_down);
@@ -500,7 +507,7 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
                      : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);
-  if (o.decisive) judge_taught_marks(model, poses, line, o.y_down, r);
+  if (o.decisive) judge_taught_marks(model, poses, line, parts, o.y_down, r);
   return r;
 }
 

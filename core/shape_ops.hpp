@@ -43,6 +43,10 @@ struct ShapeResult {
 
 // All points observed, all timesteps generated. Throws InputError for a bad stroke.
 ShapeResult correct(const Model& model, const Stroke& stroke, const ShapeOptions& o = {});
+// correct() of a stroke joined from `parts` (join_strokes, grouping.hpp): a taught mark is
+// matched against the parts in every order and direction (ordered_match.hpp) as well.
+ShapeResult correct_joined(const Model& model, const Stroke& joined, const std::vector<Stroke>& parts,
+                           const ShapeOptions& o = {});
 // A partial stroke observed, the rest generated; the drawn fraction is inferred.
 ShapeResult complete(const Model& model, const Stroke& stroke, const ShapeOptions& o = {});
 // The CNMP latent (mean encoder output) of a stroke in the canonical frame.

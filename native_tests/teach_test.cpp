@@ -131,6 +131,27 @@ TEST_F(Teach, AnOpenMarkTaughtFromFiveDrawingsIsRecognisedAndCorrected) {
   EXPECT_GE(r.corrected, 0.8);
 }
 
+// A mark drawn in two strokes (an x: one diagonal, then the other) is taught and known as one:
+// a new drawing's strokes are tried in every order and direction against the drawings' strokes
+// as they were drawn (the strokes joined as grouping.hpp joins them: 3 of 10, as the join of
+// an x's two diagonals goes either way).
+TEST_F(Teach, AMarkOfTwoStrokesIsKnownAsOne) {
+  ShapeSpec x;
+  x.name = "cross", x.closed = false, x.symmetry = 2;
+  x.outlines = {{{-1, 1}, {1, -1}, {1, 1}, {-1, -1}}};
+  x.drawn = {{0, {{{-1, 1}, {1, -1}}, {{1, 1}, {-1, -1}}}}};
+  TeachOptions o;
+  o.steps = 0;
+  const Model m = teach(base(), "cross", drawings_of(x, 5, 41), o);
+  int known = 0;
+  for (const Drawing& d : drawings_of(x, 10, 42)) {
+    ASSERT_EQ(d.size(), 2u);
+    const ShapeResult r = result_of(m, d);
+    known += r.shape == "cross" && r.confidence >= kConfident;
+  }
+  EXPECT_GE(known, 8);
+}
+
 // A taught mark is known at the turn it was drawn at: check marks taught lying on their side are
 // corrected when drawn so and left alone when drawn upright, after a save and a load, and after
 // being taught more (the earlier drawings keep their turn).
