@@ -189,18 +189,22 @@ export class Engine {
     } catch (e) {
       throw new Error(`model ${spec.label} (${spec.file}) could not be fetched: ${e.message}`);
     }
-    return this.loadModelText(name, text, { what: `model ${spec.label} (${spec.file})` });
+    this.loadModelText(name, text, { what: `model ${spec.label} (${spec.file})` });
+    return this.info();
   }
 
   // Loads a model file's text (a taught model from the browser's storage, an imported file) as
   // the model `name`; the previous model stays active if this fails. `check(shapes)` may refuse
-  // a valid file by returning a message (then nothing changes either).
-  loadModelText(name, text, { what = 'the model file', check } = {}) {
+  // a valid file by returning a message (then nothing changes either). bytes: the same file as
+  // UTF-8, when a worker made it so: encoding 1 MB of text here is 25-45 ms of this thread.
+  // The model's info() is not read here: it is a JSON.parse of the whole file (10-35 ms), which
+  // a caller keeping its tasks short does in a task of its own.
+  loadModelText(name, text, { what = 'the model file', check, bytes } = {}) {
     if (!(name in MODELS)) throw new Error(`unknown model "${name}"`);
     let model;
     try {
       performance.mark?.('gancnmp:wasm-load-start');
-      model = this.wasm.loadModel(text);
+      model = this.wasm.loadModel(bytes || text);
       performance.mark?.('gancnmp:wasm-load-end');
     } catch (e) {
       throw new Error(`${what} is not valid: ${e.message}`);
@@ -224,7 +228,6 @@ export class Engine {
     this.modelText = text; // the Teach panel's worker starts from it
     this.shapes = shapes;
     this.#startCompleter(text);
-    return this.info();
   }
 
   // The loaded model's shapes (see vocabularyOf); [] before a model is loaded.

@@ -328,7 +328,7 @@ export class TeachPanel {
     }
     const totalMs = performance.now() - t0;
     this.#showProgress(false);
-    const saved = await this.#adopt(model, answer.json, `the model with '${name}'`);
+    const saved = await this.#adopt(model, answer.json, `the model with '${name}'`, answer.bytes);
     // startedAt / doneAt: performance.now() at Learn and when the worker's model arrived;
     // loadMs: the page's engine loading it (one task on this thread, after the teaching).
     this.lastTeach = { name, teachMs: answer.teachMs, totalMs, steps: job.steps, startedAt: t0, doneAt: answer.receivedAt, loadMs: this.lastLoadMs };
@@ -366,7 +366,7 @@ export class TeachPanel {
         return;
       }
       const answer = await this.#run({ type: 'forget', modelText: engine.modelText, name });
-      const saved = await this.#adopt(model, answer.json, `the model without '${name}'`);
+      const saved = await this.#adopt(model, answer.json, `the model without '${name}'`, answer.bytes);
       if (saved !== null) this.#say(`Forgot '${name}'.${saved}`, 'ok');
     } catch (e) {
       if (!e.cancelled) this.#say(`Could not forget '${name}': ${e.message}.`, 'error');
@@ -375,20 +375,25 @@ export class TeachPanel {
 
   // The page's engine takes the model file the worker made, and storage keeps it. Returns ''
   // when both went well, a note when only storage failed, null when the page refused the file.
-  async #adopt(model, json, what) {
+  // bytes: the file as UTF-8 (the worker encoded it), so that the page's thread does not.
+  async #adopt(model, json, what, bytes) {
     const engine = this.host.engine();
-    // Loading a model file is one long task (100-200 ms): never in the middle of a stroke.
-    while (this.host.drawing()) await new Promise((resolve) => setTimeout(resolve, 50));
+    // Loading a model file is the page's longest task of a teaching: never in the middle of a
+    // stroke, and in pieces, each its own task (the worker's message, the WASM load, then the
+    // file's info and the page's lists), so that drawing can go on between them.
+    do await new Promise((resolve) => setTimeout(resolve, this.host.drawing() ? 50 : 0));
+    while (this.host.drawing());
     if (engine.modelName === model) {
       try {
         const t0 = performance.now();
-        const info = engine.loadModelText(model, json, { what });
+        engine.loadModelText(model, json, { what, bytes });
         this.lastLoadMs = performance.now() - t0;
-        this.host.modelLoaded(info);
       } catch (e) {
         this.#say(`${e.message}. Nothing was changed.`, 'error');
         return null;
       }
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      this.host.modelLoaded(engine.info());
     }
     let note = '';
     try {
@@ -522,11 +527,11 @@ export class TeachPanel {
     }
     const model = engine.modelName;
     try {
-      const info = engine.loadModelText(model, text, {
+      engine.loadModelText(model, text, {
         what: 'it',
         check: (shapes) => (shapes.some((s) => s.taught) ? null : 'it has no taught shapes'),
       });
-      this.host.modelLoaded(info);
+      this.host.modelLoaded(engine.info());
     } catch (e) {
       return refuse(e.message.replace(/^it is not valid: /, 'it is not a model file this page can use: '));
     }
@@ -554,9 +559,9 @@ export class TeachPanel {
     }
     if (text !== null) {
       try {
-        const info = engine.loadModelText(model, text, { what: 'the taught shapes kept in this browser' });
+        engine.loadModelText(model, text, { what: 'the taught shapes kept in this browser' });
         this.refresh();
-        return info;
+        return engine.info();
       } catch (e) {
         // Kept as it is (an export of it is still possible from the storage by a newer page);
         // the page works on with the shipped model.

@@ -8,7 +8,8 @@
 //   { id, type: 'forget', modelText, name }
 // Messages out:
 //   { id, type: 'progress', step, steps, rec }                       every 50 steps
-//   { id, type: 'done', json, result, teachMs }                      json: the new model file
+//   { id, type: 'done', json, bytes, result, teachMs }               json: the new model file;
+//                                                                    bytes: it as UTF-8 (transferred)
 //   { id, type: 'error', message }                                   the model is unchanged
 // Cancel: the page terminates this worker (teach() runs to its end without looking at
 // messages); nothing was changed on the page's side, and the next job starts a new worker.
@@ -57,7 +58,10 @@ async function job(msg) {
 self.onmessage = async (e) => {
   const msg = e.data || {};
   try {
-    self.postMessage({ id: msg.id, type: 'done', ...(await job(msg)) });
+    const done = await job(msg);
+    // The page loads the file from its UTF-8 bytes: encoded here, not on the page's thread.
+    const bytes = new TextEncoder().encode(done.json);
+    self.postMessage({ id: msg.id, type: 'done', ...done, bytes }, [bytes.buffer]);
   } catch (err) {
     self.postMessage({ id: msg.id, type: 'error', message: err && err.message ? err.message : String(err) });
   }

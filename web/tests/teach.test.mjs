@@ -144,12 +144,13 @@ test('a check mark taught from five drawings in the panel is corrected as one, a
   const idle = await longWork(page, d1, rec.doneAt);
   const all = await longWork(page, rec.startedAt, rec.doneAt);
   // The task that took the worker's model in (it began before the panel saw the message).
-  const swapMs = await page.evaluate((at) => Math.max(0, ...window.__longTasks.filter((k) => k.start + k.duration > at).map((k) => k.duration)), rec.doneAt);
+  const swapTasks = await page.evaluate((at) => window.__longTasks.filter((k) => k.start + k.duration > at).map((k) => Math.round(k.duration)), rec.doneAt);
+  const swapMs = Math.max(0, ...swapTasks);
   console.log(`# teaching 'check' in Chromium (${rec.steps} steps, 5 drawings): ${(rec.teachMs / 1000).toFixed(1)} s in the worker, ` +
     `${(rec.totalMs / 1000).toFixed(1)} s from Learn to the taught model (${(wallMs / 1000).toFixed(1)} s seen by the test)`);
   console.log(`# longest main-thread task while teaching: ${describeWork(all)}; while ${drawn} strokes were drawn and corrected: ` +
     `${describeWork(drawing)} (the same drawing without teaching: ${describeWork(baseline)}); page idle: ${describeWork(idle)}; ` +
-    `loading the taught model on the page afterwards: ${rec.loadMs.toFixed(0)} ms${swapMs ? ` (in a ${swapMs.toFixed(0)} ms task)` : ''}`);
+    `loading the taught model on the page afterwards: ${rec.loadMs.toFixed(0)} ms${swapMs ? ` (tasks over ${LONG_TASK_MS} ms from then on: ${swapTasks.join(', ')} ms)` : ''}`);
   console.log(`# ghosts while drawing during teaching: ${ghosts.worker} made in the completion worker, ${ghosts.page} on the page's thread`);
   for (const f of all.frames) {
     console.log(`#   long frame ${f.duration.toFixed(0)} ms: ${f.scripts.join(', ') || 'no script'}; rendering ${f.renderMs.toFixed(0)} ms ` +
