@@ -252,4 +252,26 @@ double corner_share(const Polyline& loop) {
   return sharpest / total;
 }
 
+namespace {
+// Twice the signed area of the triangle a b c: positive when c lies left of a -> b.
+double orientation(Point2 a, Point2 b, Point2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+}  // namespace
+
+int self_crossings(const Polyline& line) {
+  int crossings = 0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Point2 a = line[i], b = line[i + 1];
+    double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x), y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
+    for (std::size_t j = i + 2; j + 1 < line.size(); ++j) {
+      const Point2 c = line[j], d = line[j + 1];
+      // (a box test first: most pairs of a stroke are far apart)
+      if (std::max(c.x, d.x) < x0 || std::min(c.x, d.x) > x1 || std::max(c.y, d.y) < y0 || std::min(c.y, d.y) > y1)
+        continue;
+      const double o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+      crossings += ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
+    }
+  }
+  return crossings;
+}
+
 }  // namespace gancnmp

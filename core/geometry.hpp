@@ -71,4 +71,9 @@ double concavity_depth(const Polyline& loop);
 // corners 1; drawn circles 0.42-0.57, drawn polygons 0.65 and more, 8 in 10).
 double corner_share(const Polyline& loop);
 
+// How many times a line crosses itself: pairs of its segments, not neighbours, that cross
+// properly (touching and overlapping count not). A pentagram drawn in one stroke crosses 5
+// times, a circle drawn past its start once, a clean outline never.
+int self_crossings(const Polyline& line);
+
 }  // namespace gancnmp

@@ -39,6 +39,13 @@ constexpr double kDentSlack = 0.06, kDentWeight = 0.2;
 // (9 in 10 of each on the real drawings); clean: a circle 0.25, polygons 0.97-1, a heart 0.6,
 // a star 0.87. Without it a hexagon with soft corners fitted the circle.
 constexpr double kCornerSlack = 0.35, kCornerWeight = 0.1;
+// And how often it crosses itself: as often as one of the ways the shape is drawn in one
+// stroke (its outlines never; a star also as a pentagram, 5 times), give or take
+// kCrossingSlack (a loop drawn past its start crosses once more), else kCrossingWeight per
+// crossing more or fewer. Without it a sloppy pentagram fitted a triangle, a diamond or a
+// heart as well as the star's outline. The stroke is counted at kCrossingSteps steps.
+constexpr double kCrossingSlack = 1, kCrossingWeight = 0.01;
+constexpr int kCrossingSteps = 96;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
 double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
@@ -120,26 +127,34 @@ double corner_prior(const Polyline& loop, const Polyline& target) {
   return kCornerWeight * std::max(0.0, std::fabs(features_of(target).corners - corner_share(loop)) - kCornerSlack);
 }
 
+double crossing_prior(const ShapeSpec& shape, int stroke_crossings) {
+  if (!shape.closed) return 0.0;  // an open mark is judged by its bent fit (open_fit.hpp)
+  double nearest = stroke_crossings;  // to the outlines' none
+  for (const DrawnStyle& style : shape.drawn)
+    if (style.strokes.size() == 1) nearest = std::min<double>(nearest, std::abs(stroke_crossings - self_crossings(style.strokes[0])));
+  return kCrossingWeight * std::max(0.0, nearest - kCrossingSlack);
+}
+
 double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap) {
   return turn_prior(shape, turn_deg) + closure_prior(shape, closure_gap) + shape.prior;
 }
 
 StrokePoser::StrokePoser(const Polyline& line, bool y_down)
-    : closed_(line, y_down), open_(line, y_down) {}
+    : closed_(line, y_down), open_(line, y_down), crossings_(self_crossings(resample_open(line, kCrossingSteps))) {}
 
 CanonicalLoop StrokePoser::frame(const ShapeSpec& shape, double turn_deg, int M) const {
   return shape.closed ? closed_.at(turn_deg, M) : open_.at(turn_deg, M);
 }
 
 Pose StrokePoser::pose_at(const ShapeSpec& shape, int index, int outline, const Polyline& target, double turn_deg,
-                          int M, bool coarse) const {
+                          int M, bool coarse, double shape_cost) const {
   // coarse: the search's cheaper framing, at every third timestep of a closed shape
   Pose p;
   p.shape = index, p.outline = outline, p.turn_deg = turn_deg;
   const std::size_t stride = coarse && shape.closed ? coarse_stride(M) : 1;
   p.loop = shape.closed ? closed_.at(turn_deg, static_cast<int>((M - 1) / stride) + 1, coarse) : open_.at(turn_deg, M);
   p.distance = mean_pointwise(p.loop.points, target, stride);
-  p.score = p.distance + pose_prior(shape, turn_deg, p.loop.closure_gap);
+  p.score = p.distance + pose_prior(shape, turn_deg, p.loop.closure_gap) + shape_cost;
   return p;
 }
 
@@ -150,7 +165,7 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
   if (std::fabs(turn - nearest) <= kSnapTolerance) turn = nearest;
   // Report the turn nearest upright among the equivalent ones (a square at 100 degrees is at 10).
   if (shape.closed) turn = wrap(turn, period_of(shape));
-  return pose_at(shape, pose.shape, pose.outline, target, turn, M, false);
+  return pose_at(shape, pose.shape, pose.outline, target, turn, M, false, crossing_prior(shape, crossings_));
 }
 
 std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& targets, int M) const {
@@ -166,6 +181,9 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     return framed.back().second;
   };
   std::vector<Pose> best;
+  // What each shape costs whatever its turn (its crossings).
+  std::vector<double> shape_cost;
+  for (const ShapeSpec& shape : vocabulary.shapes) shape_cost.push_back(crossing_prior(shape, crossings_));
   for (int s = 0; s < static_cast<int>(vocabulary.shapes.size()); ++s) {
     const ShapeSpec& shape = vocabulary.shapes[s];
     std::vector<double> turns;
@@ -185,7 +203,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       for (double t : turns) {
         const CanonicalLoop& loop = coarse_loop(shape, t);
         const double d = mean_pointwise(loop.points, target, shape.closed ? stride : 1);
-        const double score = d + pose_prior(shape, t, loop.closure_gap);
+        const double score = d + pose_prior(shape, t, loop.closure_gap) + shape_cost[s];
         if (score < b.score) b.shape = s, b.outline = k, b.turn_deg = t, b.distance = d, b.score = score, best_loop = &loop;
       }
       b.loop = *best_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
@@ -204,7 +222,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       for (double dir : {-1.0, 1.0}) {
         double turn = b.turn_deg + dir * step;
         if (shape.closed && !shape.turns && std::fabs(wrap(turn, period_of(shape))) > kUprightTolerance) continue;
-        Pose p = pose_at(shape, b.shape, b.outline, target, turn, M, true);
+        Pose p = pose_at(shape, b.shape, b.outline, target, turn, M, true, shape_cost[b.shape]);
         if (p.score < b.score) b = std::move(p);
       }
     // Judge the refined ones by a distance that lets each point match the outline a few steps

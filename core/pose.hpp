@@ -48,11 +48,13 @@ class StrokePoser {
   Pose snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const;
 
  private:
+  // shape_cost: what the shape costs at any turn (crossing_prior).
   Pose pose_at(const ShapeSpec& shape, int index, int outline, const Polyline& target, double turn_deg, int M,
-               bool coarse) const;
+               bool coarse, double shape_cost) const;
 
   ClosedFramer closed_;
   OpenFramer open_;
+  int crossings_;  // how often the stroke crosses itself
 };
 
 // The score's priors, exposed for tests; pose_prior is their sum with the shape's own prior.
@@ -64,5 +66,9 @@ double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap);
 double dent_prior(const Polyline& loop, const Polyline& target);
 // What it costs for turning at corners more or less than the shape does (corner_share).
 double corner_prior(const Polyline& loop, const Polyline& target);
+// What a stroke that crosses itself `stroke_crossings` times costs for a shape that is drawn
+// in one stroke crossing itself more or less often (self_crossings of its outlines and its
+// one-stroke drawn styles); fit() adds it to every pose of the shape.
+double crossing_prior(const ShapeSpec& shape, int stroke_crossings);
 
 }  // namespace gancnmp

@@ -68,6 +68,21 @@ TEST(Corners, ASquareTurnsOnlyAtItsCornersAndACircleEverywhere) {
   EXPECT_EQ(corner_share({{0, 0}, {0, 0}}), 0);  // no turning at all
 }
 
+TEST(Crossings, APentagramCrossesItselfFiveTimesAnOutlineNever) {
+  Polyline pentagram, circle;
+  for (int k = 0; k <= 5; ++k) pentagram.push_back({std::cos(kPi / 2 + 4 * kPi * k / 5), std::sin(kPi / 2 + 4 * kPi * k / 5)});
+  EXPECT_EQ(self_crossings(pentagram), 5);
+  for (int i = 0; i <= 96; ++i) circle.push_back({std::cos(2 * kPi * i / 96), std::sin(2 * kPi * i / 96)});
+  EXPECT_EQ(self_crossings(circle), 0);  // its ends meet, they do not cross
+  // Drawn a tenth past its start, it crosses its first step once; a figure eight crosses once.
+  for (int i = 1; i <= 10; ++i) circle.push_back({std::cos(2 * kPi * i / 96 + 0.01), 1.02 * std::sin(2 * kPi * i / 96)});
+  EXPECT_EQ(self_crossings(circle), 1);
+  EXPECT_EQ(self_crossings({{0, 0}, {1, 1}, {1, 0}, {0, 1}, {0, 0}}), 1);
+  // Touching is not crossing: an L's corner, a V's point, a segment drawn back over itself.
+  EXPECT_EQ(self_crossings({{0, 1}, {0, 0}, {1, 0}}), 0);
+  EXPECT_EQ(self_crossings({{0, 0}, {1, 0}, {0.5, 0}, {2, 0}}), 0);
+}
+
 TEST(Resampling, OpenResamplingIsUniformInArcLength) {
   const Polyline line{{0, 0}, {1, 0}, {1, 3}};
   const Polyline r = resample_open(line, 5);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "geometry.hpp"
 #include "pose.hpp"
 #include "shapes.hpp"
 #include "test_support.hpp"
@@ -232,6 +233,39 @@ TEST(PoseSearch, AStrokeMustTurnAtCornersAsTheShapeDoes) {
   EXPECT_EQ(corner_prior(circle, circle), 0);
   EXPECT_EQ(corner_prior(hexagon, hexagon), 0);
   EXPECT_EQ(corner_prior(square, hexagon), 0);
+}
+
+// A star drawn as a pentagram crosses itself five times: free on the star (one of its drawn
+// styles), costly on a triangle or a heart (whose outlines never cross), one crossing of slack
+// either way (a loop drawn past its start). A human-like pentagram is found as a star.
+TEST(PoseSearch, AStrokeMustCrossItselfAsTheShapeIsDrawn) {
+  const ShapeSpec& star = vocabulary().shapes[vocabulary().find("star")];
+  const ShapeSpec& triangle = vocabulary().shapes[vocabulary().find("triangle")];
+  const ShapeSpec& line = vocabulary().shapes[vocabulary().find("line")];
+  for (int c : {0, 1, 4, 5, 6}) EXPECT_EQ(crossing_prior(star, c), 0) << c;
+  EXPECT_GT(crossing_prior(star, 3), 0);
+  EXPECT_EQ(crossing_prior(triangle, 1), 0);
+  EXPECT_GT(crossing_prior(triangle, 5), 0.03);
+  EXPECT_EQ(crossing_prior(line, 5), 0);  // open marks: their bent fit judges them
+
+  Rng rng(4);
+  int stars = 0, crossed = 0;
+  const ShapeSpec pentagram_only = [&] {
+    ShapeSpec s = star;
+    s.drawn = {s.drawn[0]};  // the pentagram (its clean style)
+    return s;
+  }();
+  Vocabulary drawn_as_pentagrams = vocabulary();
+  drawn_as_pentagrams.shapes[vocabulary().find("star")] = pentagram_only;
+  for (int i = 0; i < 20; ++i) {
+    const HumanDrawing h = human_like_drawing(drawn_as_pentagrams, vocabulary().find("star"), rng);
+    const Polyline stroke = positions(h.joined());
+    crossed += self_crossings(resample_open(stroke, 96)) >= 4;
+    const StrokePoser poser(stroke, true);
+    stars += vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name == "star";
+  }
+  EXPECT_GE(crossed, 18);
+  EXPECT_GE(stars, 18);
 }
 
 }  // namespace
