@@ -129,6 +129,8 @@ double corner_prior(const Polyline& loop, const Polyline& target) {
 
 double crossing_prior(const ShapeSpec& shape, int stroke_crossings) {
   if (!shape.closed) return 0.0;  // an open mark is judged by its bent fit (open_fit.hpp)
+  // (most strokes: as near the outlines' none as the slack allows, the styles need no counting)
+  if (stroke_crossings <= kCrossingSlack) return 0.0;
   double nearest = stroke_crossings;  // to the outlines' none
   for (const DrawnStyle& style : shape.drawn)
     if (style.strokes.size() == 1) nearest = std::min<double>(nearest, std::abs(stroke_crossings - self_crossings(style.strokes[0])));
