@@ -15,6 +15,7 @@ add_library(gancnmp_core STATIC
   shape_ops.cpp
   grouping.cpp
   json_reader.cpp
+  json_tree.cpp
   json_writer.cpp
   stroke_json.cpp
   classify.cpp

@@ -61,7 +61,7 @@ std::size_t utf8_length(std::string_view s) {
 }  // namespace
 
 void JsonReader::fail(const std::string& what) const {
-  throw InputError("input line is not valid JSON: " + what + " at byte " + std::to_string(pos_));
+  throw InputError(std::string(error_prefix_) + what + " at byte " + std::to_string(pos_));
 }
 
 void JsonReader::skip_space() {
@@ -235,9 +235,10 @@ std::string_view JsonReader::number_token() {
   return text_.substr(start, pos_ - start);
 }
 
-double JsonReader::read_number() {
+double JsonReader::read_number(std::string_view* token) {
   const std::string_view tok = number_token();
   first_in_container_ = false;
+  if (token) *token = tok;
 // libstdc++ (GCC 11+) has from_chars for double; Emscripten's libc++ 13 has not.
 #if defined(__cpp_lib_to_chars)
   double v = 0;
@@ -263,6 +264,13 @@ void JsonReader::literal(std::string_view word) {
 }
 
 void JsonReader::read_null() { literal("null"); }
+
+bool JsonReader::read_boolean() {
+  skip_space();
+  const bool value = pos_ < text_.size() && text_[pos_] == 't';
+  literal(value ? "true" : "false");
+  return value;
+}
 
 void JsonReader::skip_value() {
   // Iterative: `open` holds the brackets still open ('[' or '{').

@@ -1,10 +1,12 @@
-// A small pull reader over one JSON text, for the stroke lines of the command-line tools.
+// A small pull reader over one JSON text, for the stroke lines of the command-line tools (and,
+// through JsonTree, the model file).
 //
 // Why not nlohmann-json: it builds a tree of every value first (one allocation per number),
 // which was most of the CLI's parsing cost per stroke. This reads the text in one pass and
 // hands numbers straight to the caller. It accepts exactly RFC 8259 JSON (strings checked
 // for escapes and UTF-8) and never recurses, so no nesting can exhaust the stack.
-// Every syntax error throws InputError("input line is not valid JSON: <what> at byte N").
+// Every syntax error throws InputError("input line is not valid JSON: <what> at byte N") (the
+// prefix can be another).
 #pragma once
 
 #include <cstddef>
@@ -17,7 +19,9 @@ class JsonReader {
  public:
   enum class Kind { object, array, string, number, boolean, null };
 
-  explicit JsonReader(std::string_view text) : text_(text) {}
+  // error_prefix must outlive the reader.
+  explicit JsonReader(std::string_view text, std::string_view error_prefix = "input line is not valid JSON: ")
+      : text_(text), error_prefix_(error_prefix) {}
 
   // The kind of the next value (after white space); fails at the end of the text or on a
   // character that starts no value.
@@ -30,7 +34,10 @@ class JsonReader {
   bool next_in_object(std::string& name);  // reads the key into name, and its ':'
   // Scalars.
   std::string read_string();
-  double read_number();  // out of double's range gives +-infinity (the caller judges it)
+  // Out of double's range gives +-infinity (the caller judges it); `token`, if given, receives
+  // the number as written.
+  double read_number(std::string_view* token = nullptr);
+  bool read_boolean();
   void read_null();
   // Any one value, however nested, without looking at it.
   void skip_value();
@@ -53,6 +60,7 @@ class JsonReader {
   unsigned hex4();
 
   std::string_view text_;
+  std::string_view error_prefix_;
   std::size_t pos_ = 0;
   // True right after begin_*: the next element needs no ',' before it. Every complete value
   // leaves it false, so it serves every level of nesting.

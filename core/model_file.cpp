@@ -3,10 +3,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
+#include "json_tree.hpp"
 
 namespace gancnmp {
 
@@ -82,62 +85,73 @@ json vocabulary_json(const Vocabulary& v) {
 }
 
 // ---- reading, with a path in every message ----
+// Through JsonTree (json_tree.hpp), not nlohmann-json: parsing the 1 MB file was most of the
+// command-line tools' start-up.
+
+using Value = JsonTree::Value;
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
   throw ModelFileError("model file: " + where + ": " + what);
 }
 
-const json& field(const json& obj, const std::string& where, const char* key) {
+Value field(const Value& obj, const std::string& where, const char* key) {
   if (!obj.is_object()) fail(where, "must be an object");
-  const auto it = obj.find(key);
-  if (it == obj.end()) fail(where, std::string("missing \"") + key + "\"");
-  return *it;
+  const std::optional<Value> v = obj.find(key);
+  if (!v) fail(where, std::string("missing \"") + key + "\"");
+  return *v;
 }
 
-long long integer(const json& obj, const std::string& where, const char* key, long long lo, long long hi) {
-  const json& v = field(obj, where, key);
-  if (!v.is_number_integer()) fail(where + "." + key, "must be an integer");
-  const long long x = v.get<long long>();
+long long integer(const Value& obj, const std::string& where, const char* key, long long lo, long long hi) {
+  const Value v = field(obj, where, key);
+  if (!v.is_integer()) fail(where + "." + key, "must be an integer");
+  const long long x = v.as_int64();
   if (x < lo || x > hi) fail(where + "." + key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return x;
 }
 
-double number(const json& obj, const std::string& where, const char* key, double lo, double hi) {
-  const json& v = field(obj, where, key);
+double number(const Value& obj, const std::string& where, const char* key, double lo, double hi) {
+  const Value v = field(obj, where, key);
   if (!v.is_number()) fail(where + "." + key, "must be a number");
-  const double x = v.get<double>();
+  const double x = v.as_double();
   if (!std::isfinite(x) || x < lo || x > hi)
     fail(where + "." + key, "must be a finite number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return x;
 }
 
-void read_floats(const json& v, const std::string& where, float* out, std::size_t n) {
+bool boolean(const Value& v, const std::string& where) {
+  if (!v.is_boolean()) fail(where, "must be true or false");
+  return v.as_bool();
+}
+
+void read_floats(const Value& v, const std::string& where, float* out, std::size_t n) {
   if (!v.is_array()) fail(where, "must be an array of numbers");
   if (v.size() != n) fail(where, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!v[i].is_number()) fail(where + "[" + std::to_string(i) + "]", "is not a number");
-    const double x = v[i].get<double>();
-    if (!std::isfinite(x) || std::fabs(x) > 1e30) fail(where + "[" + std::to_string(i) + "]", "is not a finite weight");
-    out[i] = static_cast<float>(x);
+  std::size_t i = 0;
+  for (const Value x : v) {
+    if (!x.is_number()) fail(where + "[" + std::to_string(i) + "]", "is not a number");
+    const double d = x.as_double();
+    if (!std::isfinite(d) || std::fabs(d) > 1e30) fail(where + "[" + std::to_string(i) + "]", "is not a finite weight");
+    out[i++] = static_cast<float>(d);
   }
 }
 
-void read_layers(const json& arr, const std::string& where, std::vector<float>& params,
+void read_layers(const Value& arr, const std::string& where, std::vector<float>& params,
                  const std::vector<DenseLayout>& layers) {
   if (!arr.is_array()) fail(where, "must be an array of layers");
   if (arr.size() != layers.size())
     fail(where, "has " + std::to_string(arr.size()) + " layers, expected " + std::to_string(layers.size()));
-  for (std::size_t k = 0; k < layers.size(); ++k) {
+  std::size_t k = 0;
+  for (const Value layer : arr) {
     const std::string w = where + "[" + std::to_string(k) + "]";
-    const DenseLayout& l = layers[k];
-    if (integer(arr[k], w, "in", 1, 1 << 16) != l.in || integer(arr[k], w, "out", 1, 1 << 16) != l.out)
+    const DenseLayout& l = layers[k++];
+    if (integer(layer, w, "in", 1, 1 << 16) != l.in || integer(layer, w, "out", 1, 1 << 16) != l.out)
       fail(w, "shape must be " + std::to_string(l.in) + " x " + std::to_string(l.out));
-    read_floats(field(arr[k], w, "W"), w + ".W", params.data() + l.offset, std::size_t(l.in) * l.out);
-    read_floats(field(arr[k], w, "b"), w + ".b", params.data() + l.offset + std::size_t(l.in) * l.out, l.out);
+    read_floats(field(layer, w, "W"), w + ".W", params.data() + l.offset, std::size_t(l.in) * l.out);
+    read_floats(field(layer, w, "b"), w + ".b", params.data() + l.offset + std::size_t(l.in) * l.out, l.out);
   }
 }
 
-void read_adam(const json& v, const std::string& where, Adam<float>& a, std::size_t n) {
+void read_adam(const Value& v, const std::string& where, Adam<float>& a, std::size_t n) {
   a.t = integer(v, where, "t", 0, 1LL << 50);
   a.m.assign(n, 0.f);
   a.v.assign(n, 0.f);
@@ -147,77 +161,71 @@ void read_adam(const json& v, const std::string& where, Adam<float>& a, std::siz
     if (x < 0) fail(where + ".v", "second moments must not be negative");
 }
 
-void expect_widths(const json& v, const std::string& where, const std::vector<int>& expected) {
+void expect_widths(const Value& v, const std::string& where, const std::vector<int>& expected) {
   if (!v.is_array() || v.size() != expected.size()) fail(where, "must list " + std::to_string(expected.size()) + " widths");
-  for (std::size_t i = 0; i < expected.size(); ++i)
-    if (!v[i].is_number_integer() || v[i].get<int>() != expected[i])
-      fail(where, "does not match the layer sizes of this architecture");
+  std::size_t i = 0;
+  for (const Value x : v)
+    if (!x.is_integer() || x.as_int64() != expected[i++]) fail(where, "does not match the layer sizes of this architecture");
 }
 
-Polyline read_polyline(const json& v, const std::string& where) {
-  if (!v.is_array() || v.empty()) fail(where, "must be a non-empty array of [x, y] points");
+Polyline read_polyline(const Value& v, const std::string& where) {
+  if (!v.is_array() || v.size() == 0) fail(where, "must be a non-empty array of [x, y] points");
   if (v.size() > kMaxOutlinePoints) fail(where, "has more than " + std::to_string(kMaxOutlinePoints) + " points");
   Polyline p;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const json& q = v[i];
+  std::size_t i = 0;
+  for (const Value q : v) {
     if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
       fail(where + "[" + std::to_string(i) + "]", "must be a point [x, y]");
-    p.push_back({q[0].get<double>(), q[1].get<double>()});
+    p.push_back({q[0].as_double(), q[1].as_double()});
+    ++i;
   }
   return p;
 }
 
-Vocabulary read_vocabulary(const json& v) {
+Vocabulary read_vocabulary(const Value& v) {
   if (!v.is_array()) fail("vocabulary", "must be an array of shapes");
   if (v.size() > kMaxVocabulary) fail("vocabulary", "has more than " + std::to_string(kMaxVocabulary) + " shapes");
   Vocabulary out;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const std::string w = "vocabulary[" + std::to_string(i) + "]";
+  std::size_t i = 0;
+  for (const Value item : v) {
+    const std::string w = "vocabulary[" + std::to_string(i++) + "]";
     ShapeSpec s;
-    const json& name = field(v[i], w, "name");
+    const Value name = field(item, w, "name");
     if (!name.is_string()) fail(w + ".name", "must be a string");
-    s.name = name.get<std::string>();
-    const json& kind = field(v[i], w, "kind");
-    if (!kind.is_string() || (kind != "closed" && kind != "open"))
+    s.name = std::string(name.as_string());
+    const Value kind = field(item, w, "kind");
+    if (!kind.is_string() || (kind.as_string() != "closed" && kind.as_string() != "open"))
       fail(w + ".kind", "unknown shape kind (must be \"closed\" or \"open\")");
-    s.closed = kind == "closed";
-    const json& outlines = field(v[i], w, "outlines");
+    s.closed = kind.as_string() == "closed";
+    const Value outlines = field(item, w, "outlines");
     if (!outlines.is_array()) fail(w + ".outlines", "must be an array of outlines");
-    for (std::size_t k = 0; k < outlines.size() && k < 16; ++k)
-      s.outlines.push_back(read_polyline(outlines[k], w + ".outlines[" + std::to_string(k) + "]"));
-    s.symmetry = static_cast<int>(integer(v[i], w, "symmetry", 1, 12));
-    const json& turns = field(v[i], w, "turns");
-    if (!turns.is_boolean()) fail(w + ".turns", "must be true or false");
-    s.turns = turns.get<bool>();
-    s.snap_deg = number(v[i], w, "snap_deg", 1e-3, 360);
-    if (v[i].contains("prior")) s.prior = number(v[i], w, "prior", -kMaxShapePrior, kMaxShapePrior);
-    if (v[i].contains("bends")) {
-      if (!v[i]["bends"].is_boolean()) fail(w + ".bends", "must be true or false");
-      s.bends = v[i]["bends"].get<bool>();
+    std::size_t k = 0;
+    for (const Value o : outlines) {
+      if (k == 16) break;
+      s.outlines.push_back(read_polyline(o, w + ".outlines[" + std::to_string(k++) + "]"));
     }
-    if (v[i].contains("taught")) {
-      if (!v[i]["taught"].is_boolean()) fail(w + ".taught", "must be true or false");
-      s.taught = v[i]["taught"].get<bool>();
-    }
-    if (v[i].contains("drawn")) {
-      const json& drawn = v[i]["drawn"];
-      if (!drawn.is_array() || drawn.size() > 64) fail(w + ".drawn", "must be an array of at most 64 styles");
-      for (std::size_t k = 0; k < drawn.size(); ++k) {
-        const std::string wd = w + ".drawn[" + std::to_string(k) + "]";
+    s.symmetry = static_cast<int>(integer(item, w, "symmetry", 1, 12));
+    s.turns = boolean(field(item, w, "turns"), w + ".turns");
+    s.snap_deg = number(item, w, "snap_deg", 1e-3, 360);
+    if (item.contains("prior")) s.prior = number(item, w, "prior", -kMaxShapePrior, kMaxShapePrior);
+    if (const auto bends = item.find("bends")) s.bends = boolean(*bends, w + ".bends");
+    if (const auto taught = item.find("taught")) s.taught = boolean(*taught, w + ".taught");
+    if (const auto drawn = item.find("drawn")) {
+      if (!drawn->is_array() || drawn->size() > 64) fail(w + ".drawn", "must be an array of at most 64 styles");
+      std::size_t kd = 0;
+      for (const Value style : *drawn) {
+        const std::string wd = w + ".drawn[" + std::to_string(kd++) + "]";
         DrawnStyle d;
-        d.outline = static_cast<int>(integer(drawn[k], wd, "outline", 0, 15));
-        if (drawn[k].is_object() && drawn[k].contains("clean")) {
-          if (!drawn[k]["clean"].is_boolean()) fail(wd + ".clean", "must be true or false");
-          d.clean = drawn[k]["clean"].get<bool>();
+        d.outline = static_cast<int>(integer(style, wd, "outline", 0, 15));
+        if (const auto clean = style.find("clean")) d.clean = boolean(*clean, wd + ".clean");
+        if (const auto turn = style.find("turn_deg")) {
+          if (!turn->is_number()) fail(wd + ".turn_deg", "must be a number of degrees");
+          d.turn_deg = turn->as_double();
         }
-        if (drawn[k].is_object() && drawn[k].contains("turn_deg")) {
-          if (!drawn[k]["turn_deg"].is_number()) fail(wd + ".turn_deg", "must be a number of degrees");
-          d.turn_deg = drawn[k]["turn_deg"].get<double>();
-        }
-        const json& strokes = field(drawn[k], wd, "strokes");
+        const Value strokes = field(style, wd, "strokes");
         if (!strokes.is_array() || strokes.size() > 16) fail(wd + ".strokes", "must be an array of 1 to 16 strokes");
-        for (std::size_t j = 0; j < strokes.size(); ++j)
-          d.strokes.push_back(read_polyline(strokes[j], wd + ".strokes[" + std::to_string(j) + "]"));
+        std::size_t j = 0;
+        for (const Value st : strokes) d.strokes.push_back(read_polyline(st, wd + ".strokes[" + std::to_string(j++) + "]"));
         s.drawn.push_back(std::move(d));
       }
     }
@@ -270,11 +278,19 @@ LoadedModel model_from_json(const std::string& text) {
   if (text.size() > kMaxModelFileBytes)
     throw ModelFileError("model file: too large (" + std::to_string(text.size()) + " bytes; the limit is " +
                          std::to_string(kMaxModelFileBytes) + ")");
-  json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) throw ModelFileError("model file: not valid JSON");
+  // A byte order mark is no JSON, but editors write one (nlohmann-json, which read these files
+  // before, skipped it too).
+  const std::string_view body = std::string_view(text).substr(text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0);
+  std::optional<JsonTree> tree;
+  try {
+    tree.emplace(body, "model file: not valid JSON: ");
+  } catch (const InputError& e) {
+    throw ModelFileError(e.what());
+  }
+  const Value j = tree->root();
   if (!j.is_object()) throw ModelFileError("model file: must be a JSON object");
-  const json& format = field(j, "top level", "format");
-  if (!format.is_string() || format.get<std::string>() != kFormat)
+  const Value format = field(j, "top level", "format");
+  if (!format.is_string() || format.as_string() != kFormat)
     fail("format", std::string("must be \"") + kFormat + "\" (is this a GAN-CNMP model file?)");
   const long long version = integer(j, "top level", "version", 0, 1 << 20);
   if (version != kModelFormatVersion && version != 1)
@@ -283,7 +299,7 @@ LoadedModel model_from_json(const std::string& text) {
 
   LoadedModel out;
   Model& m = out.model;
-  const json& a = field(j, "top level", "architecture");
+  const Value a = field(j, "top level", "architecture");
   m.config.timesteps = static_cast<int>(integer(a, "architecture", "timesteps", 8, 1000));
   m.config.cnmp.hidden = static_cast<int>(integer(a, "architecture", "hidden", 1, 2048));
   m.config.cnmp.sigma_floor = number(a, "architecture", "sigma_floor", 1e-9, 1.0);
@@ -292,7 +308,7 @@ LoadedModel model_from_json(const std::string& text) {
   // The CNMP has 5 matrices of about hidden x hidden weights, each weight at least two bytes
   // of JSON ("0,"): refuse a width the file cannot hold before allocating memory for it (a
   // 1 KB file claiming hidden 2048 would otherwise cost 200 MB and a second).
-  const json& w = field(j, "top level", "weights");
+  const Value w = field(j, "top level", "weights");
   const std::size_t h = static_cast<std::size_t>(m.config.cnmp.hidden);
   if (text.size() / 2 < 5 * h * h)
     fail("architecture.hidden", std::to_string(h) + " needs more weights than a file of " + std::to_string(text.size()) +
@@ -301,16 +317,16 @@ LoadedModel model_from_json(const std::string& text) {
   expect_widths(field(a, "architecture", "encoder"), "architecture.encoder", widths(m.cnmp.encoder));
   expect_widths(field(a, "architecture", "decoder"), "architecture.decoder", widths(m.cnmp.decoder));
 
-  const json& t = field(j, "top level", "training");
-  const json& mode = field(t, "training", "mode");
-  if (!mode.is_string() || (mode != "gan" && mode != "cnmp")) fail("training.mode", "must be \"gan\" or \"cnmp\"");
-  m.training.mode = mode.get<std::string>();
+  const Value t = field(j, "top level", "training");
+  const Value mode = field(t, "training", "mode");
+  if (!mode.is_string() || (mode.as_string() != "gan" && mode.as_string() != "cnmp"))
+    fail("training.mode", "must be \"gan\" or \"cnmp\"");
+  m.training.mode = std::string(mode.as_string());
   m.training.steps = integer(t, "training", "steps", 0, 1LL << 40);
   m.training.batch = static_cast<int>(integer(t, "training", "batch", 1, 1 << 16));
-  const json& seed = field(t, "training", "seed");
-  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
-    fail("training.seed", "must be a non-negative integer");
-  m.training.seed = seed.get<std::uint64_t>();
+  const Value seed = field(t, "training", "seed");
+  if (!seed.is_integer() || seed.is_negative_integer()) fail("training.seed", "must be a non-negative integer");
+  m.training.seed = seed.as_uint64();
   m.training.lr = number(t, "training", "lr", 0, 10);
   m.training.lr_final = number(t, "training", "lr_final", 0, 10);
   m.training.gan_weight = number(t, "training", "gan_weight", 0, 1e3);
@@ -321,10 +337,10 @@ LoadedModel model_from_json(const std::string& text) {
   m.training.max_roughness = number(t, "training", "max_roughness", 0, 10);
   m.training.wall_seconds = number(t, "training", "wall_seconds", 0, 1e12);
 
-  const json& c = field(w, "weights", "cnmp");
+  const Value c = field(w, "weights", "cnmp");
   read_layers(field(c, "weights.cnmp", "encoder"), "weights.cnmp.encoder", m.cnmp.params, m.cnmp.encoder);
   read_layers(field(c, "weights.cnmp", "decoder"), "weights.cnmp.decoder", m.cnmp.params, m.cnmp.decoder);
-  const json& dwidths = field(a, "architecture", "discriminator");
+  const Value dwidths = field(a, "architecture", "discriminator");
   if (!dwidths.is_null()) {
     Discriminator<float> d(2 * m.config.half_window + 1);
     expect_widths(dwidths, "architecture.discriminator", widths(d.layers));
@@ -335,15 +351,16 @@ LoadedModel model_from_json(const std::string& text) {
   // Version 1 files knew the paper's four shapes and did not store them.
   m.vocabulary = version == 1 ? paper_vocabulary() : read_vocabulary(field(j, "top level", "vocabulary"));
 
-  if (j.contains("checkpoint")) {
-    const json& cp = j["checkpoint"];
+  if (const auto checkpoint = j.find("checkpoint")) {
+    const Value cp = *checkpoint;
     OptimizerState s;
     s.step = integer(cp, "checkpoint", "step", 0, 1LL << 40);
-    const json& rng = field(cp, "checkpoint", "rng");
+    const Value rng = field(cp, "checkpoint", "rng");
     if (!rng.is_array() || rng.size() != 4) fail("checkpoint.rng", "must hold 4 unsigned integers");
-    for (int i = 0; i < 4; ++i) {
-      if (!rng[i].is_number_unsigned() && !rng[i].is_number_integer()) fail("checkpoint.rng", "must hold 4 unsigned integers");
-      s.rng[i] = rng[i].get<std::uint64_t>();
+    int i = 0;
+    for (const Value x : rng) {
+      if (!x.is_integer()) fail("checkpoint.rng", "must hold 4 unsigned integers");
+      s.rng[i++] = x.as_uint64();
     }
     read_adam(field(cp, "checkpoint", "generator_adam"), "checkpoint.generator_adam", s.generator, m.cnmp.params.size());
     if (m.discriminator)

@@ -1,4 +1,4 @@
-// Model files: JSON (nlohmann-json) holding format and version, architecture, how strokes are
+// Model files: JSON (written with nlohmann-json, read with JsonTree) holding format and version, architecture, how strokes are
 // normalised, training settings and the weights; optionally the optimiser state of a
 // training checkpoint. Parsing checks every shape and value and names what is wrong.
 // No file I/O here: the tools write files atomically (tools/atomic_file.hpp).

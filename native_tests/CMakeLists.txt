@@ -13,6 +13,7 @@ add_executable(gancnmp_tests
   model_file_test.cpp
   bad_input_test.cpp
   json_lines_test.cpp
+  json_tree_test.cpp
   grouping_test.cpp
   trained_model_test.cpp
   limits_test.cpp
