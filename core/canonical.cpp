@@ -92,23 +92,27 @@ double pseudo_angle(double x, double y) {
 }
 }  // namespace
 
-// The M - 1 rays' directions and pseudo-angles, computed once per M (per thread).
+// The M - 1 rays' directions and pseudo-angles, computed once per M (per thread). The pose
+// search alternates between two M (its coarse and fine loops): a few are kept, not one.
 struct Rays {
   int M = 0;
   Polyline direction;
   std::vector<double> pseudo;
 };
 const Rays& rays_for(int M) {
-  static thread_local Rays r;
-  if (r.M != M) {
-    const int n = M - 1;
-    r.M = M;
-    r.direction.resize(n);
-    r.pseudo.resize(n);
-    for (int j = 0; j < n; ++j) {
-      r.direction[j] = {std::sin(j * kTwoPi / n), std::cos(j * kTwoPi / n)};
-      r.pseudo[j] = j == 0 ? 0.0 : pseudo_angle(r.direction[j].x, r.direction[j].y);
-    }
+  static thread_local Rays kept[4];
+  static thread_local int next = 0;
+  for (const Rays& r : kept)
+    if (r.M == M) return r;
+  Rays& r = kept[next];
+  next = (next + 1) % 4;
+  const int n = M - 1;
+  r.M = M;
+  r.direction.resize(n);
+  r.pseudo.resize(n);
+  for (int j = 0; j < n; ++j) {
+    r.direction[j] = {std::sin(j * kTwoPi / n), std::cos(j * kTwoPi / n)};
+    r.pseudo[j] = j == 0 ? 0.0 : pseudo_angle(r.direction[j].x, r.direction[j].y);
   }
   return r;
 }

@@ -345,6 +345,11 @@ void open_to_user(const ShapeSpec& spec, const OpenChoice& c, const Polyline& si
 Polyline clean_style_path(const ShapeSpec& spec, int outline, const Polyline& target, const StrokePoser& poser,
                           const Frame& f) {
   Polyline best;
+  // Most outlines have no clean style: then the stroke's distance to the outline (a tenth of
+  // correct()'s work) is not needed.
+  if (std::none_of(spec.drawn.begin(), spec.drawn.end(),
+                   [&](const DrawnStyle& s) { return s.clean && s.outline == outline; }))
+    return best;
   const Polyline stroke = poser.closed_points_in(f);
   double best_d = mean_distance_to_curve(stroke, target);
   // The reference pose's bounding box of the outline maps onto [-0.5, 0.5]^2, as the target's.
