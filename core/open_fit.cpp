@@ -34,6 +34,70 @@ Nearest nearest_on(const Polyline& line, Point2 p) {
   return best;
 }
 
+// The stroke's segments, prepared once per fit: the fit asks for the nearest point of the same
+// stroke some 2,000 times (a tenth of correct()'s work went there). Answers are exactly
+// nearest_on's: the same arithmetic on each segment tried, and a segment is skipped only when
+// its bounding box is (with a margin for rounding) no nearer than a segment already found.
+class SegmentIndex {
+ public:
+  explicit SegmentIndex(const Polyline& line) : line_(line) {
+    double extent = 0;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const Point2 a = line[i], b = line[i + 1];
+      boxes_.push_back({std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)});
+      extent = std::max({extent, std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
+    }
+    extent_ = extent;
+  }
+
+  // `hint`: a segment likely to be near (the previous answer for a neighbouring point), tried
+  // first for a bound; set to this answer's segment.
+  Nearest nearest(Point2 p, int& hint) const {
+    const int n = static_cast<int>(boxes_.size());
+    // Far more than the rounding of any coordinate here (about 1e-16 of its size).
+    const double tol = 1e-9 * (extent_ + std::fabs(p.x) + std::fabs(p.y));
+    const auto lower_bound = [&](int i) {
+      const Box& b = boxes_[i];
+      const double ex = std::max(std::max(b.x0 - p.x, p.x - b.x1) - tol, 0.0);
+      const double ey = std::max(std::max(b.y0 - p.y, p.y - b.y1) - tol, 0.0);
+      return (ex * ex + ey * ey) * (1 - 1e-12);
+    };
+    double bound = INFINITY;
+    if (hint >= 0 && hint < n) bound = at(p, hint).d2;
+    Nearest best;
+    double best_d2 = INFINITY;
+    for (int i = 0; i < n; ++i) {
+      const double lb = lower_bound(i);
+      if (lb > bound || lb >= best_d2) continue;  // cannot be nearer than what is known
+      const Candidate c = at(p, i);
+      if (c.d2 < best_d2) best_d2 = c.d2, best = c.nearest;
+    }
+    hint = best.segment;
+    return best;
+  }
+
+ private:
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  struct Candidate {
+    Nearest nearest;
+    double d2;
+  };
+  // nearest_on's arithmetic for one segment.
+  Candidate at(Point2 p, int i) const {
+    const Point2 a = line_[i], b = line_[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const double s = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    const Point2 q{a.x + s * dx, a.y + s * dy};
+    return {{q, i, s}, (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y)};
+  }
+
+  const Polyline& line_;
+  std::vector<Box> boxes_;
+  double extent_ = 0;
+};
+
 double worst_window(const std::vector<double>& d) {
   const int n = static_cast<int>(d.size()), w = std::min(kWindow, n);
   double sum = 0, worst = 0;
@@ -123,10 +187,12 @@ void start_at_corners(Polyline& vertices, const Polyline& corners) {
 }
 
 // Both ways: the stroke's distance to the path, the path's distance to the stroke.
-double fit_error(const Polyline& path, const Polyline& stroke) {
+double fit_error(const Polyline& path, const Polyline& stroke, const SegmentIndex& stroke_index) {
   std::vector<double> to_path, to_stroke;
   for (const Point2& q : stroke) to_path.push_back(distance(q, nearest_on(path, q).point));
-  for (const Point2& q : resample_open(path, kSamples)) to_stroke.push_back(distance(q, nearest_on(stroke, q).point));
+  int hint = -1;
+  for (const Point2& q : resample_open(path, kSamples))
+    to_stroke.push_back(distance(q, stroke_index.nearest(q, hint).point));
   return std::max(worst_window(to_path), worst_window(to_stroke));
 }
 }  // namespace
@@ -144,6 +210,7 @@ std::vector<int> mirror_pairs(const Polyline& vertices) {
 
 OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bool bend) {
   const Polyline stroke = resample_open(raw_stroke, kSamples);
+  const SegmentIndex stroke_index(stroke);
   // The distinct vertices (an arrow's tip appears twice in its outline: one vertex).
   Polyline vertices;
   std::vector<int> order;
@@ -177,10 +244,12 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
         add(m.segment, m.s, q, 1.0 / stroke.size());
       }
       const int segments = static_cast<int>(path.size()) - 1;
+      int hint = -1;
       for (int e = 0; e < segments; ++e)
         for (int i = 0; i < kSamplesPerSegment; ++i) {
           const double s = (i + 0.5) / kSamplesPerSegment;
-          add(e, s, nearest_on(stroke, lerp(path[e], path[e + 1], s)).point, 1.0 / (segments * kSamplesPerSegment));
+          add(e, s, stroke_index.nearest(lerp(path[e], path[e + 1], s), hint).point,
+              1.0 / (segments * kSamplesPerSegment));
         }
       if (!solve_spd(std::move(A), rhs)) break;
       if (!std::all_of(rhs.begin(), rhs.end(), [](Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); })) break;
@@ -188,7 +257,7 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
     }
   }
   fit.bent = path_of(vertices, order);
-  if (bend) fit.error = fit_error(fit.bent, stroke);  // unbent, a mark is judged by its envelope
+  if (bend) fit.error = fit_error(fit.bent, stroke, stroke_index);  // unbent, a mark is judged by its envelope
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror
   // image (an arrow's tail and tip); each other vertex and its partner are averaged across it.
