@@ -99,7 +99,7 @@ describe('broken model files', () => {
   }
   test('a truncated real model file', { skip: noModel }, () => {
     const text = readModel();
-    throwsError(() => engine.loadModel(text.slice(0, text.length >> 1)), 'model file: not valid JSON');
+    throwsError(() => engine.loadModel(text.slice(0, text.length >> 1)), /^model file: not valid JSON: .+ at byte \d+$/);
   });
   test('a model with a wrong weight shape', { skip: noModel }, () => {
     const j = JSON.parse(readModel());
@@ -123,7 +123,8 @@ describe('broken model files', () => {
       for (const m of [fromText, fromBytes, fromBuffer]) m.dispose();
     }
     // A broken file as bytes is refused with the same message as its text.
-    throwsError(() => engine.loadModel(new TextEncoder().encode(text.slice(0, 1000))), 'model file: not valid JSON');
+    throwsError(() => engine.loadModel(new TextEncoder().encode(text.slice(0, 1000))),
+      "model file: not valid JSON: expected ',' or ']', found the end at byte 1000");
   });
 });
 
