@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <string>
 #include <utility>
 
 #include <emscripten/emscripten.h>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
+#include "json_tree.hpp"
 
 namespace gancnmp::wasm {
 
@@ -326,9 +327,11 @@ val load_profile(const val& utf8) {
   return guarded([&] {
     const std::string json_text = bytes_from_js(utf8);
     const double t0 = emscripten_get_now();
-    nlohmann::json j = nlohmann::json::parse(json_text);
+    // The JSON tree alone (model_from_json's first step), then freed: the rest of
+    // modelFromJsonMs is reading the model out of it.
+    auto tree = std::make_unique<JsonTree>(json_text, "model file");
     const double t1 = emscripten_get_now();
-    j = nlohmann::json();
+    tree.reset();
     const double t2 = emscripten_get_now();
     LoadedModel lm = model_from_json(json_text);
     const double t3 = emscripten_get_now();

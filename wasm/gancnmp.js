@@ -348,7 +348,7 @@ class Engine {
   }
 
   // Diagnostics (web/bench/): where loadModel's time goes, in ms. stringInMs: the text
-  // crossing into WASM (UTF-8 copy); jsonParseMs: nlohmann-json alone; modelFromJsonMs: the
+  // crossing into WASM (UTF-8 copy); jsonParseMs: the JSON tree alone (core/json_tree.hpp); modelFromJsonMs: the
   // core's whole reader (parse + checks + prepare); prepareMs: prepare() alone.
   loadProfile(file) {
     const t0 = performance.now();
