@@ -147,8 +147,10 @@ Polyline ordered_signature(const Polyline& path, double* scale, Point2* centre) 
   return n.points;
 }
 
-OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool either_way, double max_turn_deg) {
-  const Normalised s = normalise(stroke);
+namespace {
+// fit_in_order on a stroke already normalised (match_taught_marks normalises each drawing
+// order once for all templates).
+OrderedFit fit_normalised(const Normalised& s, const Polyline& signature, bool either_way, double max_turn_deg) {
   OrderedFit best;
   for (const bool reversed : {false, true}) {
     if (reversed && !either_way) break;
@@ -163,10 +165,16 @@ OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool 
   best.scale = s.scale, best.centre = s.centre;
   return best;
 }
+}  // namespace
+
+OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool either_way, double max_turn_deg) {
+  return fit_normalised(normalise(stroke), signature, either_way, max_turn_deg);
+}
 
 OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke, const std::vector<Polyline>& strokes) {
   OrderedFit best;
-  const std::vector<Polyline> orders = drawing_orders(strokes, stroke);
+  std::vector<Normalised> orders;
+  for (const Polyline& drawn : drawing_orders(strokes, stroke)) orders.push_back(normalise(drawn));
   for (int k = 0; k < static_cast<int>(vocabulary.shapes.size()); ++k) {
     const ShapeSpec& spec = vocabulary.shapes[k];
     if (!spec.taught || spec.closed) continue;
@@ -178,8 +186,8 @@ OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stro
     for (const Template& t : templates_of(spec)) {
       const Polyline signature = ordered_signature(t.path);
       OrderedFit f;
-      for (const Polyline& drawn : orders) {
-        OrderedFit g = fit_in_order(drawn, signature, spec.symmetry == 1, t.max_turn_deg);
+      for (const Normalised& drawn : orders) {
+        OrderedFit g = fit_normalised(drawn, signature, spec.symmetry == 1, t.max_turn_deg);
         if (g.distance < f.distance) f = g;
       }
       f.template_turn = t.turn;
