@@ -1,14 +1,22 @@
 // The conditional generator of GAN-CNMP: a Conditional Neural Movement Primitive.
 //
-//   encoder h : (t, x, y) -> 128 -> ReLU -> 128 -> ReLU -> 128      one row per observation
+//   encoder h : (f(t), x, y) -> 128 -> act -> 128 -> act -> 128      one row per observation
 //   aggregate : r = mean of h over the observations of a drawing
-//   decoder g : (r, t_q) = 129 -> 128 -> ReLU -> 128 -> ReLU -> 128 -> ReLU -> 4
+//   decoder g : (r, f(t_q)) -> 128 -> act -> 128 -> act -> 128 -> act -> 4
 //   output    : mu = out[0:2], sigma = softplus(out[2:4]) + sigma_floor
+//
+// The paper's network (and the default) has act = ReLU and f(t) = t: 3 encoder inputs and
+// 129 decoder inputs. Two choices are data of the model file (CnmpShape):
+//  * act (layers.hpp): ReLU makes the output piecewise linear in t, a polygon whose kinks
+//    show when it is decoded at more query times; tanh or softplus make it smooth;
+//  * f(t) = the time as K Fourier pairs (sin 2 pi k t, cos 2 pi k t), k = 1..K, instead of t:
+//    every outline is a closed loop with t = 0 and t = 1 the same point, and these features
+//    are the same there by construction (a raw t has to learn that the ends meet).
 //
 // Two exact rewrites make it cheap without changing the maths:
 //  * the encoder's last layer is linear, so mean(h2 W3 + b3) = mean(h2) W3 + b3: it runs once
 //    per drawing instead of once per observation;
-//  * the decoder's first layer splits as [r, t] W1 = r W1[0:128] + t W1[128]: the r part is
+//  * the decoder's first layer splits as [r, f(t)] W1 = r W1[0:H] + f(t) W1[H:]: the r part is
 //    shared by all queries of a drawing and computed once.
 #pragma once
 
@@ -24,12 +32,25 @@ namespace gancnmp {
 struct CnmpShape {
   int hidden = 128;          // width of every hidden layer and of the latent r
   double sigma_floor = 1e-3;  // sigma never goes below this (in the model frame)
+  Activation activation = Activation::relu;  // of every hidden layer, encoder and decoder
+  int time_features = 0;     // K: t fed as K (sin, cos) pairs; 0: t itself (the paper's)
+  // Inputs that carry the time: 1 for t itself, 2K for the Fourier pairs.
+  int time_width() const { return time_features == 0 ? 1 : 2 * time_features; }
 };
+
+// Largest K a model may have: past the 100 timesteps' Nyquist frequency (50) they alias.
+constexpr int kMaxTimeFeatures = 32;
+
+// The time features f(t) of t = src(i, t_col) for every row i, into out's columns
+// [out_col, out_col + 2K) (out sized by the caller): sin 2 pi k t, cos 2 pi k t for k = 1..K,
+// from one sin and cos per row by the angle-addition recurrence.
+template <class S>
+void fourier_time_features(const Mat<S>& src, Eigen::Index t_col, int K, Mat<S>& out, Eigen::Index out_col);
 
 template <class S> struct Cnmp {
   CnmpShape shape;
-  std::vector<DenseLayout> encoder;  // 3->H, H->H, H->H
-  std::vector<DenseLayout> decoder;  // (H+1)->H, H->H, H->H, H->4
+  std::vector<DenseLayout> encoder;  // (F+2)->H, H->H, H->H with F = shape.time_width()
+  std::vector<DenseLayout> decoder;  // (H+F)->H, H->H, H->H, H->4
   std::vector<DenseLayout> encoder_hidden;  // encoder[0..1]: run on every observation
   std::vector<DenseLayout> decoder_rest;    // decoder[1..3]: after the split first layer
   std::vector<S> params;             // every weight, one flat buffer
@@ -53,10 +74,12 @@ template <class S> struct CnmpBatch {
 
 // Everything the backward pass needs from the forward pass.
 template <class S> struct CnmpCache {
+  Mat<S> enc_in;    // [sum n_b, F+2] the encoder's input (f(t), x, y); only with time features
+  Mat<S> query_f;   // [B*T, F] f(t) of every query; only with time features
   MlpCache<S> enc;  // h1, h2 for every observation
   Mat<S> h_mean;    // [B, H] mean of h2 per drawing
   Mat<S> r;         // [B, H] latent per drawing
-  Mat<S> d1;        // [B*T, H] decoder first hidden layer (after ReLU)
+  Mat<S> d1;        // [B*T, H] decoder first hidden layer (after its activation)
   MlpCache<S> dec;  // the remaining decoder layers: d2, d3, out [B*T, 4]
   Mat<S> mu;        // [B*T, 2]
   Mat<S> sigma;     // [B*T, 2]

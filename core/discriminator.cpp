@@ -22,14 +22,14 @@ template <class S> void Discriminator<S>::zero_grad() { std::fill(grads.begin(),
 
 template <class S>
 void discriminator_forward(const Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache) {
-  mlp_forward(d.params, d.layers, windows, cache.mlp, /*relu_on_last=*/false);
+  mlp_forward(d.params, d.layers, windows, cache.mlp, /*act_on_last=*/false);
 }
 
 template <class S>
 void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache,
                             const Mat<S>& d_logits, Mat<S>* d_windows) {
   cache.d_logits = d_logits;
-  mlp_backward(d.params, d.grads, d.layers, windows, cache.mlp, cache.d_logits, d_windows, /*relu_on_last=*/false);
+  mlp_backward(d.params, d.grads, d.layers, windows, cache.mlp, cache.d_logits, d_windows, /*act_on_last=*/false);
 }
 
 template struct Discriminator<float>;

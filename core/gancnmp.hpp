@@ -5,7 +5,7 @@
 //   vocabulary.hpp  the shapes a model knows, as data (stored in its model file)
 //   pose.hpp        the turn that fits a stroke best to each shape
 //   shapes.hpp      human-like drawings of any shape of a vocabulary
-//   layers.hpp      dense layer, ReLU, MLP: forward and backward side by side
+//   layers.hpp      dense layer, activations (ReLU, tanh, softplus), MLP: forward and backward
 //   cnmp.hpp        the conditional generator (encoder, mean, decoder)
 //   discriminator.hpp, losses.hpp, adam.hpp   the rest of GAN-CNMP training
 //   training.hpp    data pool, batches, one training step, checkpoint state

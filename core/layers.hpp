@@ -1,4 +1,5 @@
-// The building blocks of every network: a dense layer, ReLU, softplus, and a plain MLP.
+// The building blocks of every network: a dense layer, the activations (ReLU, tanh, softplus),
+// and a plain MLP.
 // Forward and backward sit side by side; backward ADDS into parameter gradients (llm.c style)
 // so one zero_grad clears them and a GAN generator can collect gradients through the
 // discriminator. All functions are templates on the scalar so that the unit tests can run
@@ -6,6 +7,8 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -78,13 +81,6 @@ void dense_backward(Mat<S>* dX, DenseRef<S> grad, const Mat<S>& dY, const Eigen:
   else dX->noalias() = dY * p.W.transpose();
 }
 
-// ReLU in place: y = max(x, 0).
-template <class S> void relu_forward(Mat<S>& Y) { Y = Y.cwiseMax(S(0)); }
-// dL/dX = dL/dY where y > 0 (y is the ReLU output), in place on dY.
-template <class S> void relu_backward(Mat<S>& dY, const Mat<S>& Y) {
-  dY = (Y.array() > S(0)).select(dY, S(0));
-}
-
 // softplus(x) = log(1 + e^x), written so that it never overflows.
 template <class S> S softplus(S x) {
   using std::exp;
@@ -96,8 +92,57 @@ template <class S> S sigmoid(S x) {
   return x >= S(0) ? S(1) / (S(1) + exp(-x)) : exp(x) / (S(1) + exp(x));
 }
 
-// A stack of dense layers with ReLU after each one except (optionally) the last.
-// acts[i] holds the output of layer i (after its ReLU, if any): the backward pass needs them.
+// The hidden layers' nonlinearity. ReLU is the paper's (and the PyTorch reference's); its
+// networks are piecewise linear in their inputs, so a decoder's outline is a polygon in t
+// whose kinks show when it is decoded finely. tanh and softplus are smooth. Each one's
+// derivative is written in terms of its OUTPUT, so the backward pass needs only the
+// activations the forward pass keeps anyway (no pre-activation cache):
+//   relu     y = max(x, 0)          dy/dx = [y > 0]
+//   tanh     y = tanh(x)            dy/dx = 1 - y^2
+//   softplus y = log(1 + e^x)       dy/dx = sigmoid(x) = 1 - e^-y   (as e^y = 1 + e^x)
+enum class Activation { relu, tanh, softplus };
+
+// The name a model file stores ("relu", "tanh", "softplus").
+inline const char* activation_name(Activation a) {
+  switch (a) {
+    case Activation::tanh: return "tanh";
+    case Activation::softplus: return "softplus";
+    case Activation::relu: break;
+  }
+  return "relu";
+}
+// The activation of that name, if it is one.
+inline std::optional<Activation> activation_from_name(std::string_view name) {
+  for (Activation a : {Activation::relu, Activation::tanh, Activation::softplus})
+    if (name == activation_name(a)) return a;
+  return std::nullopt;
+}
+// For messages: the names a file or a flag may give.
+constexpr const char* kActivationNames = "\"relu\", \"tanh\" or \"softplus\"";
+
+// In place: Y = act(Y).
+template <class S> void activation_forward(Activation a, Mat<S>& Y) {
+  switch (a) {
+    case Activation::relu: Y = Y.cwiseMax(S(0)); return;
+    case Activation::tanh: Y = Y.array().tanh().matrix(); return;
+    // max(x, 0) + log(1 + e^-|x|): never overflows.
+    case Activation::softplus:
+      Y = (Y.array().max(S(0)) + (-Y.array().abs()).exp().log1p()).matrix();
+      return;
+  }
+}
+// dL/dX = dL/dY * act'(x), written through the output Y = act(X), in place on dY.
+template <class S> void activation_backward(Activation a, Mat<S>& dY, const Mat<S>& Y) {
+  switch (a) {
+    case Activation::relu: dY = (Y.array() > S(0)).select(dY, S(0)); return;
+    case Activation::tanh: dY.array() *= S(1) - Y.array().square(); return;
+    // 1 - e^-y as -expm1(-y): exact where y is tiny (x very negative).
+    case Activation::softplus: dY.array() *= -((-Y.array()).expm1()); return;
+  }
+}
+
+// A stack of dense layers with the activation after each one except (optionally) the last.
+// acts[i] holds the output of layer i (after its activation, if any): the backward pass needs them.
 template <class S> struct MlpCache {
   std::vector<Mat<S>> acts;
   // dL/d(acts[i]) for i < last, written by the backward pass: kept here so that training,
@@ -107,12 +152,12 @@ template <class S> struct MlpCache {
 
 template <class S>
 void mlp_forward(const std::vector<S>& params, const std::vector<DenseLayout>& layers, const Mat<S>& X,
-                 MlpCache<S>& cache, bool relu_on_last) {
+                 MlpCache<S>& cache, bool act_on_last, Activation act = Activation::relu) {
   cache.acts.resize(layers.size());
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const Mat<S>& in = i == 0 ? X : cache.acts[i - 1];
     dense_forward(cache.acts[i], in, dense_view(params, layers[i]));
-    if (i + 1 < layers.size() || relu_on_last) relu_forward(cache.acts[i]);
+    if (i + 1 < layers.size() || act_on_last) activation_forward(act, cache.acts[i]);
   }
 }
 
@@ -120,11 +165,12 @@ void mlp_forward(const std::vector<S>& params, const std::vector<DenseLayout>& l
 // dX receives dL/dX if given.
 template <class S>
 void mlp_backward(const std::vector<S>& params, std::vector<S>& grads, const std::vector<DenseLayout>& layers,
-                  const Mat<S>& X, MlpCache<S>& cache, Mat<S>& dOut, Mat<S>* dX, bool relu_on_last) {
+                  const Mat<S>& X, MlpCache<S>& cache, Mat<S>& dOut, Mat<S>* dX, bool act_on_last,
+                  Activation act = Activation::relu) {
   cache.d_acts.resize(layers.size());
   for (std::size_t k = layers.size(); k-- > 0;) {
     Mat<S>& dY = k + 1 == layers.size() ? dOut : cache.d_acts[k];
-    if (k + 1 < layers.size() || relu_on_last) relu_backward(dY, cache.acts[k]);
+    if (k + 1 < layers.size() || act_on_last) activation_backward(act, dY, cache.acts[k]);
     const Mat<S>& in = k == 0 ? X : cache.acts[k - 1];
     dense_backward(k > 0 ? &cache.d_acts[k - 1] : dX, dense_view(grads, layers[k]), dY, in, dense_view(params, layers[k]));
   }

@@ -52,9 +52,9 @@ template <class S> S bce_with_logits(const Mat<S>& logits, typename NoDeduce<S>:
 //   L_curv = mean over windows and inner steps of sum over x, y of ((d2 mu_j - d2 y_j) / scale)^2
 // Zero for a window that bends as the target does: smooth where the shape is smooth, sharp at
 // its corners (a target's corner is in d2 y), unlike a plain penalty on d2 mu. Adds its
-// gradient to *d_mu (which must be sized as mu) when given. Not in the shipped training: at the
+// gradient to *d_mu (which must be sized as mu) when given. Not in the shipped models: at the
 // weights tried it took the wiggles out of the network's outlines but bowed their sides and
-// cost shape accuracy (docs/RESULTS.md, "Clean shapes").
+// cost shape accuracy (docs/RESULTS.md, "Clean shapes"); `gancnmp train --curvature-weight W`.
 template <class S>
 S curvature_loss(const Mat<S>& y, const Mat<S>& mu, int T, typename NoDeduce<S>::type::Scalar scale, GradOut<S> d_mu) {
   const Eigen::Index windows = mu.rows() / T, inner = T - 2;

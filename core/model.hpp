@@ -32,6 +32,7 @@ struct TrainingInfo {
   double lr = 1e-3;
   double lr_final = 1e-5;
   double gan_weight = 1.0;
+  double curvature_weight = 0;  // weight of curvature_loss (losses.hpp) added to L_rec; 0: the paper's
   double d_lr = 1e-4;  // the discriminator's Adam rate, constant (the paper's); faster kills its ReLUs
   double partial_prob = 0.3;
   int pool_per_class = 1024;

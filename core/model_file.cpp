@@ -244,6 +244,8 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
   j["architecture"] = {{"timesteps", m.config.timesteps},
                        {"hidden", m.config.cnmp.hidden},
                        {"sigma_floor", m.config.cnmp.sigma_floor},
+                       {"activation", activation_name(m.config.cnmp.activation)},
+                       {"time_features", m.config.cnmp.time_features},
                        {"max_obs", m.config.max_obs},
                        {"half_window", m.config.half_window},
                        {"encoder", widths(m.cnmp.encoder)},
@@ -259,7 +261,8 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
   j["training"] = {{"mode", t.mode},           {"steps", t.steps},
                    {"batch", t.batch},         {"seed", t.seed},
                    {"lr", t.lr},               {"lr_final", t.lr_final},
-                   {"gan_weight", t.gan_weight}, {"d_lr", t.d_lr}, {"partial_prob", t.partial_prob},
+                   {"gan_weight", t.gan_weight}, {"curvature_weight", t.curvature_weight},
+                   {"d_lr", t.d_lr}, {"partial_prob", t.partial_prob},
                    {"pool_per_class", t.pool_per_class}, {"max_roughness", t.max_roughness},
                    {"wall_seconds", t.wall_seconds}};
   j["weights"] = {{"cnmp", {{"encoder", layers_json(m.cnmp.params, m.cnmp.encoder)},
@@ -303,6 +306,14 @@ LoadedModel model_from_json(const std::string& text) {
   m.config.timesteps = static_cast<int>(integer(a, "architecture", "timesteps", 8, 1000));
   m.config.cnmp.hidden = static_cast<int>(integer(a, "architecture", "hidden", 1, 2048));
   m.config.cnmp.sigma_floor = number(a, "architecture", "sigma_floor", 1e-9, 1.0);
+  // Added with the smooth networks: files without them have the paper's ReLU and raw t.
+  if (const auto act = a.find("activation")) {
+    const std::optional<Activation> known = act->is_string() ? activation_from_name(act->as_string()) : std::nullopt;
+    if (!known) fail("architecture.activation", std::string("must be ") + kActivationNames);
+    m.config.cnmp.activation = *known;
+  }
+  if (a.contains("time_features"))
+    m.config.cnmp.time_features = static_cast<int>(integer(a, "architecture", "time_features", 0, kMaxTimeFeatures));
   m.config.max_obs = static_cast<int>(integer(a, "architecture", "max_obs", 1, 1000));
   m.config.half_window = static_cast<int>(integer(a, "architecture", "half_window", 0, 100));
   // The CNMP has 5 matrices of about hidden x hidden weights, each weight at least two bytes
@@ -332,6 +343,7 @@ LoadedModel model_from_json(const std::string& text) {
   m.training.gan_weight = number(t, "training", "gan_weight", 0, 1e3);
   // Added after the first models were trained: optional, with the value they were trained with.
   m.training.d_lr = t.contains("d_lr") ? number(t, "training", "d_lr", 0, 10) : m.training.lr;
+  if (t.contains("curvature_weight")) m.training.curvature_weight = number(t, "training", "curvature_weight", 0, 1e3);
   m.training.partial_prob = number(t, "training", "partial_prob", 0, 1);
   m.training.pool_per_class = static_cast<int>(integer(t, "training", "pool_per_class", 1, 1 << 20));
   m.training.max_roughness = number(t, "training", "max_roughness", 0, 10);

@@ -198,6 +198,13 @@ StepLosses Trainer::step() {
   StepLosses losses;
   Mat<float>& d_mu = d_mu_;
   losses.rec = gaussian_nll(target_, gcache_.mu, gcache_.sigma, &d_mu, &d_sigma_);
+  if (training_.curvature_weight > 0) {
+    // In units of 0.01 of the model frame: a kink of about 20 degrees at a step of 3% costs 1.
+    // Its gradient is scaled into d_curv_ first, so that the weight applies to it alone.
+    d_curv_.setZero(d_mu.rows(), d_mu.cols());
+    losses.rec += training_.curvature_weight * curvature_loss(target_, gcache_.mu, T, 0.01f, &d_curv_);
+    d_mu += static_cast<float>(training_.curvature_weight) * d_curv_;
+  }
 
   if (training_.mode == "gan") {
     to_windows_into(gcache_.mu, T, fake_);

@@ -84,6 +84,7 @@ class Trainer {
   CnmpCache<float> gcache_;
   DiscriminatorCache<float> dcache_;
   Mat<float> d_mu_, d_sigma_;           // dL/dmu, dL/dsigma [B*T, 2]
+  Mat<float> d_curv_;                   // dL_curv/dmu [B*T, 2], with a curvature weight
   Mat<float> fake_, real_;              // windows [B, 2T] of generated means and of targets
   Mat<float> d_logits_, d_windows_;     // dL/dlogits [B, 1], dL/dwindows [B, 2T]
   std::vector<int> scratch_counts_, scratch_drawings_, scratch_idx_;  // sample_batch's

@@ -15,11 +15,15 @@ namespace {
 using MatD = Mat<double>;
 
 // Relative error between analytic and numeric gradients, with a floor for tiny values.
-double rel_err(double a, double b) { return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), 1e-6}); }
+double rel_err(double a, double b, double floor = 1e-6) {
+  return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), floor});
+}
 
-// Checks d loss / d x[i] for every entry of x by central differences.
+// Checks d loss / d x[i] for every entry of x by central differences. `floor`: gradients below
+// it are judged against it (whole networks: their losses' rounding through many layers gives
+// central differences an absolute noise near 1e-10, a relative 1e-4 of a 1e-6 gradient).
 void expect_gradient(const std::function<double()>& loss, double* x, std::size_t n, const std::vector<double>& analytic,
-                     double tol = 1e-5, const char* what = "") {
+                     double tol = 1e-5, const char* what = "", double floor = 1e-6) {
   ASSERT_EQ(analytic.size(), n);
   const double h = 1e-6;
   for (std::size_t i = 0; i < n; ++i) {
@@ -30,7 +34,7 @@ void expect_gradient(const std::function<double()>& loss, double* x, std::size_t
     const double down = loss();
     x[i] = keep;
     const double numeric = (up - down) / (2 * h);
-    ASSERT_LT(rel_err(analytic[i], numeric), tol) << what << " entry " << i << ": analytic " << analytic[i]
+    ASSERT_LT(rel_err(analytic[i], numeric, floor), tol) << what << " entry " << i << ": analytic " << analytic[i]
                                                    << " numeric " << numeric;
   }
 }
@@ -51,6 +55,52 @@ TEST(Gradients, DenseLayerMatchesFiniteDifferences) {
   dense_backward(&dX, dense_view(grads, layers[0]), R, X, dense_view(std::as_const(params), layers[0]));
   expect_gradient(loss, params.data(), n, grads, 1e-6, "dense params");
   expect_gradient(loss, X.data(), X.size(), std::vector<double>(dX.data(), dX.data() + dX.size()), 1e-6, "dense input");
+}
+
+TEST(Gradients, EveryActivationMatchesFiniteDifferencesAndHandValues) {
+  MatD x(1, 3);
+  x << -1.0, 0.0, 2.0;
+  const struct {
+    Activation act;
+    double at[3];
+  } cases[] = {{Activation::relu, {0.0, 0.0, 2.0}},
+               {Activation::tanh, {std::tanh(-1.0), 0.0, std::tanh(2.0)}},
+               {Activation::softplus, {std::log1p(std::exp(-1.0)), std::log(2.0), 2.0 + std::log1p(std::exp(-2.0))}}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(activation_name(c.act));
+    MatD y = x;
+    activation_forward(c.act, y);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(y(0, i), c.at[i], 1e-15);
+    // Away from ReLU's kink at 0 (it has no derivative there) and including softplus's far
+    // tails, where 1 - e^-y must not lose the gradient.
+    MatD X = MatD::Random(4, 5) * 3, R = MatD::Random(4, 5);
+    X(0, 0) = -30, X(0, 1) = 30;
+    X = (X.array().abs() < 1e-3).select(0.5, X);
+    auto loss = [&] {
+      MatD Y = X;
+      activation_forward(c.act, Y);
+      return (Y.array() * R.array()).sum();
+    };
+    MatD Y = X, dX = R;
+    activation_forward(c.act, Y);
+    activation_backward(c.act, dX, Y);
+    expect_gradient(loss, X.data(), X.size(), std::vector<double>(dX.data(), dX.data() + dX.size()), 1e-6,
+                    activation_name(c.act));
+  }
+  // softplus far out: finite, and never overflows.
+  MatD far(1, 2);
+  far << -800.0, 800.0;
+  activation_forward(Activation::softplus, far);
+  EXPECT_EQ(far(0, 0), 0.0);
+  EXPECT_EQ(far(0, 1), 800.0);
+}
+
+TEST(Gradients, ActivationNamesReadBack) {
+  for (Activation a : {Activation::relu, Activation::tanh, Activation::softplus})
+    EXPECT_EQ(activation_from_name(activation_name(a)), a);
+  EXPECT_FALSE(activation_from_name("ReLU").has_value());
+  EXPECT_FALSE(activation_from_name("silu").has_value());
+  EXPECT_FALSE(activation_from_name("").has_value());
 }
 
 TEST(Gradients, MlpWithReluMatchesFiniteDifferences) {
@@ -74,6 +124,48 @@ TEST(Gradients, MlpWithReluMatchesFiniteDifferences) {
     expect_gradient(loss, params.data(), n, grads, 1e-5, "mlp params");
     expect_gradient(loss, X.data(), X.size(), std::vector<double>(dX.data(), dX.data() + dX.size()), 1e-5, "mlp input");
   }
+}
+
+TEST(Gradients, MlpWithSmoothActivationsMatchesFiniteDifferences) {
+  std::vector<DenseLayout> layers;
+  const std::size_t n = layout_dense_stack({3, 6, 6, 2}, layers);
+  std::vector<double> params(n), grads(n, 0.0);
+  Rng rng(12);
+  for (double& p : params) p = rng.normal();
+  MatD X = MatD::Random(5, 3), R = MatD::Random(5, 2);
+  for (Activation act : {Activation::tanh, Activation::softplus})
+    for (bool act_last : {false, true}) {
+      SCOPED_TRACE(activation_name(act));
+      std::fill(grads.begin(), grads.end(), 0.0);
+      auto loss = [&] {
+        MlpCache<double> c;
+        mlp_forward(params, layers, X, c, act_last, act);
+        return (c.acts.back().array() * R.array()).sum();
+      };
+      MlpCache<double> cache;
+      mlp_forward(params, layers, X, cache, act_last, act);
+      MatD dOut = R, dX;
+      mlp_backward(params, grads, layers, X, cache, dOut, &dX, act_last, act);
+      expect_gradient(loss, params.data(), n, grads, 1e-5, "mlp params");
+      expect_gradient(loss, X.data(), X.size(), std::vector<double>(dX.data(), dX.data() + dX.size()), 1e-5,
+                      "mlp input");
+    }
+}
+
+TEST(Gradients, FourierTimeFeaturesAreSinCosPairsThatMeetAtTheLoopsEnds) {
+  MatD t(4, 1);
+  t << 0.0, 0.1, 0.37, 1.0;
+  const int K = kMaxTimeFeatures;  // the recurrence's rounding grows with k: check the largest
+  MatD f = MatD::Constant(4, 2 * K + 1, 7.0);
+  fourier_time_features(t, 0, K, f, 1);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(f(i, 0), 7.0) << "columns before out_col are left alone";
+    for (int k = 1; k <= K; ++k) {
+      EXPECT_NEAR(f(i, 2 * k - 1), std::sin(2 * M_PI * k * t(i, 0)), 1e-12) << "k " << k;
+      EXPECT_NEAR(f(i, 2 * k), std::cos(2 * M_PI * k * t(i, 0)), 1e-12) << "k " << k;
+    }
+  }
+  for (int c = 1; c <= 2 * K; ++c) EXPECT_NEAR(f(0, c), f(3, c), 1e-12) << "t = 0 and t = 1 are one point";
 }
 
 TEST(Gradients, GaussianNllMatchesFiniteDifferencesAndHandValue) {
@@ -151,55 +243,106 @@ CnmpBatch<double> small_batch(Rng& rng, int B, int T) {
   return b;
 }
 
+// Every activation with t itself and with time features.
+const struct CnmpVariant {
+  Activation activation;
+  int time_features;
+} kCnmpVariants[] = {{Activation::relu, 0},     {Activation::tanh, 0}, {Activation::softplus, 0},
+                     {Activation::relu, 3},     {Activation::tanh, 3}, {Activation::softplus, 2}};
+
 TEST(Gradients, WholeCnmpMatchesFiniteDifferences) {
-  CnmpShape shape;
-  shape.hidden = 8;  // small, so that every parameter can be checked
-  Cnmp<double> net(shape);
-  Rng rng(3);
-  net.init(rng);
-  const CnmpBatch<double> batch = small_batch(rng, 3, 4);
-  const MatD y = MatD::Random(12, 2) * 0.5;
-  auto loss = [&] {
-    CnmpCache<double> c;
-    cnmp_forward(net, batch, c);
-    return gaussian_nll(y, c.mu, c.sigma, nullptr, nullptr);
-  };
-  CnmpCache<double> cache;
-  cnmp_forward(net, batch, cache);
-  MatD d_mu, d_sigma;
-  gaussian_nll(y, cache.mu, cache.sigma, &d_mu, &d_sigma);
-  net.zero_grad();
-  cnmp_backward(net, batch, cache, d_mu, d_sigma);
-  expect_gradient(loss, net.params.data(), net.params.size(), net.grads, 1e-4, "cnmp");
+  for (const CnmpVariant& v : kCnmpVariants) {
+    SCOPED_TRACE(std::string(activation_name(v.activation)) + ", time features " + std::to_string(v.time_features));
+    CnmpShape shape;
+    shape.hidden = 8;  // small, so that every parameter can be checked
+    shape.activation = v.activation;
+    shape.time_features = v.time_features;
+    Cnmp<double> net(shape);
+    Rng rng(3);
+    net.init(rng);
+    const CnmpBatch<double> batch = small_batch(rng, 3, 4);
+    const MatD y = MatD::Random(12, 2) * 0.5;
+    auto loss = [&] {
+      CnmpCache<double> c;
+      cnmp_forward(net, batch, c);
+      return gaussian_nll(y, c.mu, c.sigma, nullptr, nullptr);
+    };
+    CnmpCache<double> cache;
+    cnmp_forward(net, batch, cache);
+    MatD d_mu, d_sigma;
+    gaussian_nll(y, cache.mu, cache.sigma, &d_mu, &d_sigma);
+    net.zero_grad();
+    cnmp_backward(net, batch, cache, d_mu, d_sigma);
+    expect_gradient(loss, net.params.data(), net.params.size(), net.grads, 1e-4, "cnmp", 1e-5);
+  }
+}
+
+// The time input of one row as the plain network sees it: t, or its sin/cos pairs written out.
+MatD time_input(double t, int K) {
+  if (K == 0) return MatD::Constant(1, 1, t);
+  MatD f(1, 2 * K);
+  for (int k = 1; k <= K; ++k) f(0, 2 * k - 2) = std::sin(2 * M_PI * k * t), f(0, 2 * k - 1) = std::cos(2 * M_PI * k * t);
+  return f;
 }
 
 TEST(Gradients, CnmpSplitLayersEqualTheUnsplitNetwork) {
   // The two rewrites (mean before the encoder's linear last layer, the decoder's first layer
-  // split into a shared r part and a t part) must equal the plain formulation.
-  CnmpShape shape;
-  shape.hidden = 16;
-  Cnmp<double> net(shape);
-  Rng rng(4);
-  net.init(rng);
-  const CnmpBatch<double> batch = small_batch(rng, 2, 3);
-  CnmpCache<double> cache;
-  cnmp_forward(net, batch, cache);
-  int row = 0;
-  for (int b = 0; b < 2; ++b) {
-    MlpCache<double> enc;
-    mlp_forward(net.params, net.encoder, MatD(batch.obs.middleRows(row, batch.obs_count[b])), enc, false);
-    const MatD r = enc.acts.back().colwise().mean();
-    row += batch.obs_count[b];
-    for (int j = 0; j < 3; ++j) {
-      MatD in(1, 17);
-      in << r, batch.query_t(b * 3 + j, 0);
-      MlpCache<double> dec;
-      mlp_forward(net.params, net.decoder, in, dec, false);
-      EXPECT_NEAR(dec.acts.back()(0, 0), cache.mu(b * 3 + j, 0), 1e-12);
-      EXPECT_NEAR(dec.acts.back()(0, 1), cache.mu(b * 3 + j, 1), 1e-12);
-      EXPECT_NEAR(softplus(dec.acts.back()(0, 2)) + shape.sigma_floor, cache.sigma(b * 3 + j, 0), 1e-12);
+  // split into a shared r part and a time part) must equal the plain formulation, whatever
+  // the activation and the time input.
+  for (const CnmpVariant& v : kCnmpVariants) {
+    SCOPED_TRACE(std::string(activation_name(v.activation)) + ", time features " + std::to_string(v.time_features));
+    CnmpShape shape;
+    shape.hidden = 16;
+    shape.activation = v.activation;
+    shape.time_features = v.time_features;
+    const int F = shape.time_width();
+    Cnmp<double> net(shape);
+    Rng rng(4);
+    net.init(rng);
+    const CnmpBatch<double> batch = small_batch(rng, 2, 3);
+    CnmpCache<double> cache;
+    cnmp_forward(net, batch, cache);
+    int row = 0;
+    for (int b = 0; b < 2; ++b) {
+      const int n = batch.obs_count[b];
+      MatD obs(n, F + 2);
+      for (int i = 0; i < n; ++i) obs.row(i) << time_input(batch.obs(row + i, 0), v.time_features), batch.obs(row + i, 1),
+                                      batch.obs(row + i, 2);
+      MlpCache<double> enc;
+      mlp_forward(net.params, net.encoder, obs, enc, false, v.activation);
+      const MatD r = enc.acts.back().colwise().mean();
+      row += n;
+      for (int j = 0; j < 3; ++j) {
+        MatD in(1, 16 + F);
+        in << r, time_input(batch.query_t(b * 3 + j, 0), v.time_features);
+        MlpCache<double> dec;
+        mlp_forward(net.params, net.decoder, in, dec, false, v.activation);
+        EXPECT_NEAR(dec.acts.back()(0, 0), cache.mu(b * 3 + j, 0), 1e-12);
+        EXPECT_NEAR(dec.acts.back()(0, 1), cache.mu(b * 3 + j, 1), 1e-12);
+        EXPECT_NEAR(softplus(dec.acts.back()(0, 2)) + shape.sigma_floor, cache.sigma(b * 3 + j, 0), 1e-12);
+      }
     }
   }
+}
+
+TEST(Gradients, TimeFeaturesMakeTheDecodedLoopMeetItself) {
+  // With time features t = 0 and t = 1 are one input, so the output is exactly the same point
+  // there (with t itself it is not, which decode() has to smooth over).
+  CnmpShape shape;
+  shape.hidden = 16;
+  shape.activation = Activation::tanh;
+  shape.time_features = 4;
+  Cnmp<double> net(shape);
+  Rng rng(6);
+  net.init(rng);
+  CnmpBatch<double> batch = small_batch(rng, 1, 2);
+  batch.query_t << 0.0, 1.0;
+  CnmpCache<double> cache;
+  cnmp_forward(net, batch, cache);
+  EXPECT_NEAR(cache.mu(0, 0), cache.mu(1, 0), 1e-12);
+  EXPECT_NEAR(cache.mu(0, 1), cache.mu(1, 1), 1e-12);
+  EXPECT_EQ(net.encoder.front().in, 10);
+  EXPECT_EQ(net.decoder.front().in, 24);
 }
 
 TEST(Gradients, DiscriminatorAndGeneratorLossThroughItMatchFiniteDifferences) {

@@ -40,6 +40,43 @@ TEST(ModelFile, RoundTripKeepsEveryWeightAndSetting) {
   }
 }
 
+TEST(ModelFile, TheNetworksActivationAndTimeFeaturesAreStoredAndDefaultToThePapers) {
+  ModelConfig config;
+  config.cnmp.activation = Activation::tanh;
+  config.cnmp.time_features = 3;
+  TrainingInfo info;
+  info.steps = 3;
+  info.pool_per_class = 2;
+  info.curvature_weight = 0.25;
+  Trainer t(config, info);
+  for (int i = 0; i < 3; ++i) t.step();
+  const Model m = t.snapshot();
+  const Model back = model_from_json(model_to_json(m)).model;
+  EXPECT_EQ(back.config.cnmp.activation, Activation::tanh);
+  EXPECT_EQ(back.config.cnmp.time_features, 3);
+  EXPECT_EQ(back.training.curvature_weight, 0.25);
+  EXPECT_EQ(back.cnmp.params, m.cnmp.params);
+  EXPECT_EQ(back.cnmp.encoder.front().in, 8);
+  EXPECT_EQ(model_to_json(back), model_to_json(m));
+  for (std::size_t s = 0; s < m.templates.size(); ++s)
+    for (std::size_t o = 0; o < m.templates[s].size(); ++o)
+      for (std::size_t j = 0; j < m.templates[s][o].size(); ++j) {
+        EXPECT_EQ(back.templates[s][o][j].x, m.templates[s][o][j].x);
+        EXPECT_EQ(back.templates[s][o][j].y, m.templates[s][o][j].y);
+      }
+
+  // A file written before these fields existed is the paper's network: ReLU, t itself.
+  json j = json::parse(model_to_json(tiny_trained_model("cnmp")));
+  j["architecture"].erase("activation");
+  j["architecture"].erase("time_features");
+  j["training"].erase("curvature_weight");
+  const Model old = model_from_json(j.dump()).model;
+  EXPECT_EQ(old.config.cnmp.activation, Activation::relu);
+  EXPECT_EQ(old.config.cnmp.time_features, 0);
+  EXPECT_EQ(old.training.curvature_weight, 0.0);
+  EXPECT_EQ(old.cnmp.encoder.front().in, 3);
+}
+
 TEST(ModelFile, CheckpointKeepsTheOptimiserState) {
   TrainingInfo info;
   info.steps = 8;
@@ -96,6 +133,18 @@ TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
       {"wrong layer count", [](json& j) { j["weights"]["cnmp"]["decoder"].erase(3); }, "layers, expected 4"},
       {"discriminator missing", [](json& j) { j["weights"].erase("discriminator"); }, "discriminator"},
       {"layer shape lies", [](json& j) { j["weights"]["cnmp"]["encoder"][0]["in"] = 4; }, "shape must be 3 x 128"},
+      {"unknown activation", [](json& j) { j["architecture"]["activation"] = "gelu"; },
+       "architecture.activation: must be \"relu\", \"tanh\" or \"softplus\""},
+      {"activation not a string", [](json& j) { j["architecture"]["activation"] = 1; }, "architecture.activation"},
+      {"negative time features", [](json& j) { j["architecture"]["time_features"] = -1; },
+       "architecture.time_features: must be in [0, 32]"},
+      {"time features beyond the limit", [](json& j) { j["architecture"]["time_features"] = 33; },
+       "architecture.time_features"},
+      // The weights are a ReLU, raw-t network's: 3 encoder inputs, not 2 * 4 + 2.
+      {"time features the weights lack", [](json& j) { j["architecture"]["time_features"] = 4; },
+       "architecture.encoder"},
+      {"negative curvature weight", [](json& j) { j["training"]["curvature_weight"] = -1; },
+       "training.curvature_weight"},
   };
   expect_each_refused(good, cases);
   for (const std::string& text : {std::string(""), std::string("{"), std::string("[1,2]"), std::string("null"),

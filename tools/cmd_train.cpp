@@ -30,10 +30,16 @@ const char* kHelp =
     "  --lr-final X           ... cosine-decayed to this at the end (default 1e-5)\n"
     "  --d-lr X               discriminator learning rate, constant (default 1e-4, the paper's)\n"
     "  --gan-weight X         weight of L_G in the generator loss (default 1)\n"
+    "  --curvature-weight X   weight of a curvature term (bend as the clean target bends) added to\n"
+    "                         L_rec (default 0, the paper's: none)\n"
     "  --partial-prob X       share of batches observing one stretch of the loop (default 0.3)\n"
     "  --pool N               human-like training strokes per class (default 1024)\n"
     "  --roughness X          their roughness is U(0, X) (default 2; 1 = a typical quick stroke)\n"
     "  --max-obs N            1..N observations per training drawing (default 25, as the paper)\n"
+    "  --activation NAME      the CNMP's hidden layers: relu (default, the paper's), tanh or softplus\n"
+    "                         (smooth: the output is no polygon in t)\n"
+    "  --time-features K      t fed to the CNMP as K (sin, cos) pairs of 2 pi k t, k = 1..K, which meet\n"
+    "                         at t = 0 and 1 as the closed loops do (default 0: t itself, the paper's)\n"
     "  --out FILE             the trained model (JSON), written atomically\n"
     "  --log FILE.csv         loss log: step,rec,d,g,lr,steps_per_s,elapsed_s\n"
     "  --checkpoint-every N   steps between checkpoints to OUT.ckpt.json (default 2000)\n"
@@ -52,8 +58,9 @@ std::string format_eta(double seconds) {
 }  // namespace
 
 int cmd_train(const Argv& argv) {
-  const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--d-lr", "--gan-weight", "--partial-prob",
-                      "--pool", "--max-obs", "--roughness", "--out", "--log", "--checkpoint-every"},
+  const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--d-lr", "--gan-weight",
+                      "--curvature-weight", "--partial-prob", "--pool", "--max-obs", "--roughness", "--activation",
+                      "--time-features", "--out", "--log", "--checkpoint-every"},
                {"--resume", "--quiet"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
@@ -73,11 +80,18 @@ int cmd_train(const Argv& argv) {
   info.lr = a.number("--lr", 1e-3, 1e-8, 1.0);
   info.lr_final = a.number("--lr-final", 1e-5, 0.0, 1.0);
   info.gan_weight = a.number("--gan-weight", 1.0, 0.0, 1000.0);
+  info.curvature_weight = a.number("--curvature-weight", 0.0, 0.0, 1000.0);
   info.d_lr = a.number("--d-lr", 1e-4, 0.0, 1.0);
   info.partial_prob = a.number("--partial-prob", 0.3, 0.0, 1.0);
   info.pool_per_class = static_cast<int>(a.integer("--pool", 1024, 1, 100000));
   info.max_roughness = a.number("--roughness", 2.0, 0.0, 10.0);
   config.max_obs = static_cast<int>(a.integer("--max-obs", 25, 1, config.timesteps - 1));
+  if (a.has("--activation")) {
+    const std::optional<Activation> act = activation_from_name(a.str("--activation"));
+    if (!act) throw UsageError(std::string("--activation must be ") + kActivationNames + ", got '" + a.str("--activation") + "'");
+    config.cnmp.activation = *act;
+  }
+  config.cnmp.time_features = static_cast<int>(a.integer("--time-features", 0, 0, kMaxTimeFeatures));
   const long long every = a.integer("--checkpoint-every", 2000, 1, 100000000);
   const bool quiet = a.has("--quiet");
 
@@ -88,10 +102,15 @@ int cmd_train(const Argv& argv) {
     LoadedModel loaded = model_from_json(read_file(ckpt, kMaxModelFileBytes));
     if (!loaded.checkpoint) throw std::runtime_error(ckpt + " holds no optimiser state");
     const TrainingInfo& was = loaded.model.training;
+    const CnmpShape& net = loaded.model.config.cnmp;
     if (was.mode != info.mode || was.seed != info.seed || was.batch != info.batch || was.steps != info.steps ||
-        was.pool_per_class != info.pool_per_class || loaded.model.config.max_obs != config.max_obs)
+        was.pool_per_class != info.pool_per_class || loaded.model.config.max_obs != config.max_obs ||
+        was.curvature_weight != info.curvature_weight || net.activation != config.cnmp.activation ||
+        net.time_features != config.cnmp.time_features)
       throw std::runtime_error("--resume: " + ckpt + " was made with other settings (mode " + was.mode + ", steps " +
-                               std::to_string(was.steps) + ", seed " + std::to_string(was.seed) +
+                               std::to_string(was.steps) + ", seed " + std::to_string(was.seed) + ", activation " +
+                               activation_name(net.activation) + ", time features " +
+                               std::to_string(net.time_features) +
                                "); pass the same flags");
     trainer.restore(loaded.model, *loaded.checkpoint);
     elapsed_before = was.wall_seconds;
