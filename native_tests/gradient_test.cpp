@@ -103,46 +103,23 @@ TEST(Gradients, ActivationNamesReadBack) {
   EXPECT_FALSE(activation_from_name("").has_value());
 }
 
-TEST(Gradients, MlpWithReluMatchesFiniteDifferences) {
+TEST(Gradients, MlpWithEveryActivationMatchesFiniteDifferences) {
   std::vector<DenseLayout> layers;
   const std::size_t n = layout_dense_stack({3, 6, 6, 2}, layers);
   std::vector<double> params(n), grads(n, 0.0);
   Rng rng(2);
   for (double& p : params) p = rng.normal();
   MatD X = MatD::Random(5, 3), R = MatD::Random(5, 2);
-  for (bool relu_last : {false, true}) {
-    std::fill(grads.begin(), grads.end(), 0.0);
-    MlpCache<double> cache;
-    auto loss = [&] {
-      MlpCache<double> c;
-      mlp_forward(params, layers, X, c, relu_last);
-      return (c.acts.back().array() * R.array()).sum();
-    };
-    mlp_forward(params, layers, X, cache, relu_last);
-    MatD dOut = R, dX;
-    mlp_backward(params, grads, layers, X, cache, dOut, &dX, relu_last);
-    expect_gradient(loss, params.data(), n, grads, 1e-5, "mlp params");
-    expect_gradient(loss, X.data(), X.size(), std::vector<double>(dX.data(), dX.data() + dX.size()), 1e-5, "mlp input");
-  }
-}
-
-TEST(Gradients, MlpWithSmoothActivationsMatchesFiniteDifferences) {
-  std::vector<DenseLayout> layers;
-  const std::size_t n = layout_dense_stack({3, 6, 6, 2}, layers);
-  std::vector<double> params(n), grads(n, 0.0);
-  Rng rng(12);
-  for (double& p : params) p = rng.normal();
-  MatD X = MatD::Random(5, 3), R = MatD::Random(5, 2);
-  for (Activation act : {Activation::tanh, Activation::softplus})
+  for (Activation act : {Activation::relu, Activation::tanh, Activation::softplus})
     for (bool act_last : {false, true}) {
       SCOPED_TRACE(activation_name(act));
       std::fill(grads.begin(), grads.end(), 0.0);
+      MlpCache<double> cache;
       auto loss = [&] {
         MlpCache<double> c;
         mlp_forward(params, layers, X, c, act_last, act);
         return (c.acts.back().array() * R.array()).sum();
       };
-      MlpCache<double> cache;
       mlp_forward(params, layers, X, cache, act_last, act);
       MatD dOut = R, dX;
       mlp_backward(params, grads, layers, X, cache, dOut, &dX, act_last, act);
