@@ -35,6 +35,33 @@ Point2 turned(Point2 p, double a) {
   return {c * p.x - s * p.y, s * p.x + c * p.y};
 }
 
+// Dynamic time warping in a band (see the header). Every path from (0, 0) to (n-1, n-1) has
+// weights summing to 2n (a diagonal step moves along both paths and weighs 2, a step along one
+// weighs 1, the first pair 2), so dividing by 2n is a weighted mean, and the straight path (i
+// with i) is exactly the pointwise mean.
+}  // namespace
+
+double banded_distance(const Polyline& a, const Polyline& t, int band) {
+  const int n = static_cast<int>(a.size());
+  // Rows of the cost table, kept two at a time; cells outside the band stay infinite.
+  std::vector<double> previous(n, INFINITY), current(n, INFINITY);
+  for (int i = 0; i < n; ++i) {
+    std::fill(current.begin(), current.end(), INFINITY);
+    for (int j = std::max(0, i - band); j <= std::min(n - 1, i + band); ++j) {
+      const double dx = a[i].x - t[j].x, dy = a[i].y - t[j].y, c = std::sqrt(dx * dx + dy * dy);
+      double best = i == 0 && j == 0 ? 2 * c : INFINITY;
+      if (i > 0 && j > 0) best = std::min(best, previous[j - 1] + 2 * c);
+      if (i > 0) best = std::min(best, previous[j] + c);
+      if (j > 0) best = std::min(best, current[j - 1] + c);
+      current[j] = best;
+    }
+    std::swap(previous, current);
+  }
+  return previous[n - 1] / (2 * n);
+}
+
+namespace {
+
 // The turn, stretch and distance that lay `a` best on `t` (both normalised, in order).
 OrderedFit lay_on(const Polyline& a, const Polyline& t, double max_turn) {
   OrderedFit f;
@@ -72,9 +99,8 @@ OrderedFit lay_on(const Polyline& a, const Polyline& t, double max_turn) {
     const double k = 1 / std::max(std::sqrt(sq), 1e-12);
     f.stretch_x = sx * k, f.stretch_y = sy * k;
   }
-  double d = 0;
-  for (std::size_t i = 0; i < n; ++i) d += std::hypot(f.stretch_x * b[i].x - t[i].x, f.stretch_y * b[i].y - t[i].y);
-  f.distance = d / n;
+  for (Point2& p : b) p = {f.stretch_x * p.x, f.stretch_y * p.y};
+  f.distance = banded_distance(b, t, kOrderedBand);
   return f;
 }
 

@@ -17,7 +17,9 @@
 //      is a v, a bracket turned a quarter a caret), then stretched along the template's axes
 //      by the least-squares factors, within kMaxStretch of each other: people draw a zigzag
 //      wide or narrow, but a stretch past that makes any mark another.
-//   4. The distance is the mean distance of corresponding points, in units of that radius.
+//   4. The distance is the mean distance of corresponding points, in units of that radius,
+//      where a point may correspond to one a little earlier or later along the other (within
+//      kOrderedBand points: people pace a mark's parts differently, above all a pigtail's loop).
 // A taught shape drawn the same way every time (symmetry 2, teach.hpp) is compared only in the
 // order drawn: a caret drawn left to right is no v turned over. Otherwise both ways.
 #pragma once
@@ -40,6 +42,11 @@ constexpr int kMaxOrderedStrokes = 3;
 // nearest template) the names are right 92.6-93.2% for turns of 10-45 degrees and stretches of
 // 1.6-5; with the turn free (a taught file without turns) 88%, as $1, which is turn-free.
 constexpr double kMaxOrderedTurn = 15, kMaxStretch = 1.6;
+// How far along the other path (in points of kOrderedPoints) a point may find its partner: a
+// tenth of the length, the classic Sakoe-Chiba band. On the real unistroke gestures (5 drawings
+// of one person taught, the others' named) 2-10 points all beat point by point; a check's short
+// first arm and a v's half differ by more than this, so they are not warped into each other.
+constexpr int kOrderedBand = 6;
 
 // How one stroke lies on one template: the map from the template's normalised frame into the
 // stroke's (y up), p = centre + scale * R(turn) * (stretch_x * q.x, stretch_y * q.y).
@@ -58,6 +65,14 @@ struct OrderedFit {
 // and `centre` (if given) receive what was taken off.
 Polyline ordered_signature(const Polyline& path, double* scale = nullptr, Point2* centre = nullptr);
 
+// The mean distance of corresponding points of `a` and `t` (the same number of points), where
+// a point may correspond to one up to `band` points earlier or later along the other (dynamic
+// time warping in a Sakoe-Chiba band). People pace the parts of a mark differently: a pigtail's
+// loop drawn larger moves every later point along the length, and point by point ($1's way)
+// that reads as another mark. Never more than the pointwise mean (band 0), equal to it for
+// paths paced alike.
+double banded_distance(const Polyline& a, const Polyline& t, int band);
+
 // The best lie of `stroke` (y up, at least 2 distinct points) on the template `signature`
 // (an ordered_signature), in the order drawn and, if `either_way`, reversed; turned at most
 // `max_turn_deg` either way.
@@ -74,7 +89,7 @@ OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stro
 // The confidence of an ordered fit, 0..1: 0.5 at kOrderedHalf (calibrated on the real
 // unistroke gestures taught from one person and drawn by the others: see docs/RESULTS.md,
 // "Teaching a shape of your own").
-constexpr double kOrderedHalf = 0.38;
+constexpr double kOrderedHalf = 0.24;
 double ordered_confidence(double distance);
 
 // The taught shape's clean outline (its reference pose) laid on the stroke as `fit` lays its

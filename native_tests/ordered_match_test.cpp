@@ -1,8 +1,8 @@
 // The drawing-order match of taught marks (core/ordered_match.hpp): a stroke that is a template
 // moved, scaled and turned a little lies on it at distance 0 and is placed back onto itself; the
 // order counts (a mark drawn backwards is not its template unless the shape is drawn either
-// way); the turn is held within kMaxOrderedTurn of the way the template was drawn; a hand-worked
-// distance; and a taught mark of a vocabulary is found among several.
+// way); the turn is held within kMaxOrderedTurn of the way the template was drawn; hand-worked
+// distances; a mark paced differently still lies on its template; and a taught mark of a vocabulary is found among several.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,11 +55,23 @@ TEST(OrderedMatch, TheTurnIsHeldNearTheWayTheTemplateWasDrawn) {
   EXPECT_LT(fit_in_order(sideways, sig, false, 180).distance, 1e-9);
 }
 
+// Warping in a band, worked by hand on three points along x: a = 0, 1, 2 against t = 0, 0, 2,
+// one point of slack. The cheapest path pairs a's 0 with t's first two 0s (costs 0 and 0), a's 1
+// with t's second 0 (cost 1, a step along a: weight 1), a's 2 with t's 2 (0, diagonal): 1 of a
+// total weight of 2n = 6. Point by point (band 0) it is (0 + 1 + 0) / 3.
+TEST(OrderedMatch, BandedDistanceOnAHandWorkedCase) {
+  const Polyline a{{0, 0}, {1, 0}, {2, 0}}, t{{0, 0}, {0, 0}, {2, 0}};
+  EXPECT_NEAR(banded_distance(a, t, 1), 1.0 / 6, 1e-12);
+  EXPECT_NEAR(banded_distance(a, t, 0), 1.0 / 3, 1e-12);
+  EXPECT_NEAR(banded_distance(a, a, 2), 0, 1e-12);
+}
+
 // A straight stroke against itself drawn the other way, one way only, and no turn allowed: the
 // best stretch along the line would be negative (so none is applied) and the points meet their
-// mirror images: the distance is twice the mean distance of 64 evenly spaced points from the
-// centre of a segment scaled to a root mean square radius of 1.
-TEST(OrderedMatch, AReversedLineLiesTwiceItsMeanRadiusFromItself) {
+// mirror images, point by point twice the mean distance of 64 evenly spaced points from the
+// centre of a segment scaled to a root mean square radius of 1. The band lets the points near
+// the middle pair with their neighbours across it, so the distance is less, though still far.
+TEST(OrderedMatch, AReversedLineLiesNearlyTwiceItsMeanRadiusFromItself) {
   const Polyline line{{0, 0}, {10, 0}};
   const OrderedFit f = fit_in_order({{10, 0}, {0, 0}}, ordered_signature(line), false, 0);
   double mean_abs = 0, mean_sq = 0;
@@ -67,7 +79,21 @@ TEST(OrderedMatch, AReversedLineLiesTwiceItsMeanRadiusFromItself) {
     const double u = -1 + 2.0 * i / (kOrderedPoints - 1);
     mean_abs += std::fabs(u) / kOrderedPoints, mean_sq += u * u / kOrderedPoints;
   }
-  EXPECT_NEAR(f.distance, 2 * mean_abs / std::sqrt(mean_sq), 1e-9);
+  const double pointwise = 2 * mean_abs / std::sqrt(mean_sq);
+  EXPECT_LT(f.distance, pointwise - 1e-3);
+  EXPECT_GT(f.distance, 0.75 * pointwise);
+}
+
+// A mark started a little early (a lead-in a sixth of its length) shifts every point along
+// the length: point by point it would not be taken for its template (confidence under 0.5),
+// warped it is.
+TEST(OrderedMatch, AMarkPacedDifferentlyStillLiesOnItsTemplate) {
+  Polyline early = zigzag();
+  early.insert(early.begin(), {-1.34, 0.94});  // back along the first side
+  const Polyline a = ordered_signature(early), t = ordered_signature(zigzag());
+  EXPECT_LT(ordered_confidence(banded_distance(a, t, 0)), 0.5);
+  EXPECT_LT(banded_distance(a, t, kOrderedBand), 0.6 * banded_distance(a, t, 0));
+  EXPECT_GT(ordered_confidence(fit_in_order(early, t, false).distance), 0.5);
 }
 
 TEST(OrderedMatch, FindsTheTaughtMarkAmongSeveralAndIgnoresBuiltInShapes) {
