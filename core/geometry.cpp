@@ -50,6 +50,16 @@ Polyline positions(const Stroke& stroke) {
 
 // sqrt of the sum of squares, not std::hypot: coordinates are limited to 1e7, so nothing can
 // overflow, and hypot's care for that is most of the cost of auto-correct outside the network.
+Point2 turned(Point2 p, double radians) {
+  const double c = std::cos(radians), s = std::sin(radians);
+  return {c * p.x - s * p.y, s * p.x + c * p.y};
+}
+
+Point2 turned_about(Point2 p, Point2 centre, double radians) {
+  const Point2 q = turned({p.x - centre.x, p.y - centre.y}, radians);
+  return {centre.x + q.x, centre.y + q.y};
+}
+
 double distance(Point2 a, Point2 b) {
   const double dx = a.x - b.x, dy = a.y - b.y;
   return std::sqrt(dx * dx + dy * dy);

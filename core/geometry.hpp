@@ -31,6 +31,9 @@ void validate_stroke(const Stroke& stroke, const char* what = "stroke");
 Polyline positions(const Stroke& stroke);
 
 double distance(Point2 a, Point2 b);
+// `p` turned counter-clockwise (y up) by `radians` about the origin, or about `centre`.
+Point2 turned(Point2 p, double radians);
+Point2 turned_about(Point2 p, Point2 centre, double radians);
 double path_length(const Polyline& line);
 // Largest side of the bounding box.
 double extent(const Polyline& line);

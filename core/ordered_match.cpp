@@ -30,10 +30,6 @@ Normalised normalise(const Polyline& path) {
 
 constexpr double kDegree = 3.14159265358979323846 / 180;
 
-Point2 turned(Point2 p, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * p.x - s * p.y, s * p.x + c * p.y};
-}
 
 // Dynamic time warping in a band (see the header). Every path from (0, 0) to (n-1, n-1) has
 // weights summing to 2n (a diagonal step moves along both paths and weighs 2, a step along one

@@ -68,10 +68,6 @@ Normalised normalise(const Polyline& joined, bool closed) {
   return n;
 }
 
-Point2 turned(Point2 p, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * p.x - s * p.y, s * p.x + c * p.y};
-}
 
 // How `x` is best laid onto `ref`: x's point (j + shift) % n (of x reversed, if so) turned by
 // `turn` matches ref's point j; `cost` is the mean squared distance left.

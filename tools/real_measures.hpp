@@ -129,11 +129,6 @@ inline void measure_clean(const Vocabulary& vocabulary, const ShapeResult& r, co
     st.side_bow.push_back(rectangle_side_bow(r.points));
 }
 
-inline Point2 turned(Point2 p, Point2 c, double deg) {
-  const double a = deg * M_PI / 180, ca = std::cos(a), sa = std::sin(a);
-  return {c.x + ca * (p.x - c.x) - sa * (p.y - c.y), c.y + sa * (p.x - c.x) + ca * (p.y - c.y)};
-}
-
 // People draw shapes at any angle: the stroke turned by `deg` about its box centre, corrected,
 // the result turned back and compared with the true shape of the stroke as drawn.
 inline void measure_turned(const Model& model, const Stroke& stroke, const std::string& shape, double deg, Stats& st,
@@ -145,7 +140,7 @@ inline void measure_turned(const Model& model, const Stroke& stroke, const std::
   const Point2 centre{(x0 + x1) / 2, (y0 + y1) / 2};
   Stroke turned_stroke = stroke;
   for (StrokePoint& p : turned_stroke) {
-    const Point2 q = turned({p.x, p.y}, centre, deg);
+    const Point2 q = turned_about({p.x, p.y}, centre, deg * M_PI / 180);
     p.x = q.x, p.y = q.y;
   }
   const std::optional<ShapeResult> r = product_result(model, {turned_stroke}, o);
@@ -157,7 +152,7 @@ inline void measure_turned(const Model& model, const Stroke& stroke, const std::
     return;
   }
   Polyline back;
-  for (const Point2& p : r->points) back.push_back(turned(p, centre, -deg));
+  for (const Point2& p : r->points) back.push_back(turned_about(p, centre, -deg * M_PI / 180));
   st.turned_error.push_back(shape_error(back, *truth));
   st.turned_closer.add(st.turned_error.back() < shape_error(drawn, *truth));
 }
