@@ -16,7 +16,9 @@ namespace {
 // and the refining steps (each tried either way).
 constexpr double kCoarseStep = 15;
 constexpr int kRefined = 6;
-constexpr double kRefineSteps[] = {5, 2.5};
+// (The 1.25 step: at 2.5-degree steps a square turned 36 degrees was found at 35 with twice its
+// distance at 36, and lost to a diamond tilted 9; turned real shapes' right class 91.8 -> 92.4%.)
+constexpr double kRefineSteps[] = {5, 2.5, 1.25};
 constexpr int kMatchWindow = 3;
 // Priors, in the units of the distance (model frame; a good fit is 0.01-0.03, another shape
 // 0.05 and more): a full half-period away from upright costs kTurnPrior; an open stroke
@@ -26,6 +28,18 @@ constexpr int kMatchWindow = 3;
 // degrees (0.004 before the shapes had priors; 0.012 costs real shapes turned by a random
 // angle 2 points of the right class, and gains 0.7 points upright).
 constexpr double kTurnPrior = 0.012;
+// A shape that does not turn (a diamond) may still be drawn tilted by up to kUprightTolerance,
+// and pays kTurnPrior per kTiltDeg of tilt. A right-angled rhombus tilted by u is also a
+// square turned by 45 - u (the same stroke; the aspect, equal diagonals, is what makes it
+// both), which pays kTurnPrior * (45 - u) / 45 plus the square's prior: the two cost the same
+// at u = 5 degrees, so such a rhombus drawn within about 5 degrees of upright is a diamond and
+// one tilted further the square turned as drawn (near 5-8 degrees the fit decides) (a rhombus of unequal diagonals fits no square
+// and stays a diamond at any allowed tilt). When the tilt was charged as a turn of a shape of
+// no symmetry (a full half turn for kTurnPrior), a tilt of 10 degrees cost 0.0007 and real
+// squares turned by 35-55 degrees became tilted diamonds: turned right class 91.1 -> 91.8%
+// over all real sets, named rightly 88.8 -> 89.1%; 22.5-30 here change no upright diamond,
+// 20 costs one, 10 five.
+constexpr double kTiltDeg = 22.5;
 constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
 // A shape's dents must be drawn (a heart's notch, a star's inner corners): a stroke whose loop
 // dents less than the shape's clean outline by more than kDentSlack (in the frame's units)
@@ -83,7 +97,7 @@ Targets canonical_targets(const Vocabulary& vocabulary, int M) {
 double turn_prior(const ShapeSpec& shape, double turn_deg) {
   if (!shape.closed) return 0.0;  // lines and arrows go every way in a diagram
   const double p = period_of(shape);
-  return kTurnPrior * std::fabs(wrap(turn_deg, p)) / (0.5 * p);
+  return kTurnPrior * std::fabs(wrap(turn_deg, p)) / (shape.turns ? 0.5 * p : kTiltDeg);
 }
 
 double closure_prior(const ShapeSpec& shape, double gap) {

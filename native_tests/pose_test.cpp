@@ -85,8 +85,8 @@ INSTANTIATE_TEST_SUITE_P(
                       PoseCase{"square", 0, 200, 90},
                       PoseCase{"triangle", 0, 0, 360}, PoseCase{"triangle", 0, 30, 360}, PoseCase{"triangle", 0, 75, 360},
                       PoseCase{"triangle", 0, 135, 360}, PoseCase{"triangle", 0, 180, 360},
-                      PoseCase{"diamond", 0, 0, 90}, PoseCase{"diamond", 0, -8, 90}, PoseCase{"diamond", 0, -4, 90},
-                      PoseCase{"diamond", 0, 4, 90}, PoseCase{"diamond", 0, 8, 90}, PoseCase{"diamond", 0, -8, 90, 1.4},
+                      PoseCase{"diamond", 0, 0, 90}, PoseCase{"diamond", 0, -4, 90}, PoseCase{"diamond", 0, 4, 90},
+                      PoseCase{"diamond", 0, 8, 90, 0.7}, PoseCase{"diamond", 0, -8, 90, 1.4},
                       PoseCase{"diamond", 0, 4, 90, 0.7},
                       PoseCase{"hexagon", 0, 0, 60}, PoseCase{"hexagon", 0, 30, 60}, PoseCase{"hexagon", 0, 75, 60},
                       PoseCase{"hexagon", 0, 135, 60}, PoseCase{"hexagon", 0, 200, 60},
@@ -108,6 +108,37 @@ TEST(PoseSearch, ASquareTurned45DegreesIsAnUprightDiamondAsPeopleMeanIt) {
     EXPECT_EQ(vocabulary().shapes[best.shape].name, "diamond") << turn;
     EXPECT_NEAR(best.turn_deg, 0, 1) << turn;
   }
+}
+
+// The same stroke is a right-angled rhombus tilted by u and a square turned by 45 - u: within
+// 5 degrees of upright it is a diamond (above), tilted more the square turned as drawn, and a
+// rhombus of unequal diagonals is a diamond at any allowed tilt (its aspect fits no square).
+// When a tilt cost what a turn of a shape without symmetry costs, all of these were diamonds.
+TEST(PoseSearch, ARightAngledRhombusTiltedPastFiveDegreesIsTheSquareTurnedAsDrawn) {
+  for (double turn : {34.0, -34.0, 36.0, -36.0, 53.0, 128.0}) {
+    const StrokePoser poser(drawn("square", 0, turn), true);
+    const Pose best = poser.fit(vocabulary(), targets(), M).front();
+    EXPECT_EQ(vocabulary().shapes[best.shape].name, "square") << turn;
+    EXPECT_NEAR(angle_gap(best.turn_deg, turn, 90), 0, 3) << turn;
+  }
+  for (double tilt : {-8.0, 8.0})
+    for (double aspect : {0.7, 1.4}) {
+      const StrokePoser poser(drawn("diamond", 0, tilt, aspect), true);
+      EXPECT_EQ(vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name, "diamond")
+          << tilt << " " << aspect;
+    }
+  // Human-like squares (core/shapes.hpp) turned by 35-40 degrees either way stay squares.
+  Rng rng(7);
+  HumanStrokeOptions o;
+  o.turn_probability = -1;
+  int squares = 0;
+  for (int i = 0; i < 20; ++i) {
+    o.turn_deg = (i % 2 ? 1 : -1) * (35 + i % 6);
+    const HumanDrawing h = human_like_drawing(vocabulary(), vocabulary().find("square"), rng, o);
+    const StrokePoser poser(positions(h.joined()), true);
+    squares += vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name == "square";
+  }
+  EXPECT_GE(squares, 16);
 }
 
 TEST(PoseSearch, EveryOutlineOfEveryShapeIsNamedRightAtAnyTurn) {
