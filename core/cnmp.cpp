@@ -102,10 +102,11 @@ template <class S> void cnmp_forward(const Cnmp<S>& net, const CnmpBatch<S>& bat
           (batch.query_t.middleRows(b * T, T) * w_t).rowwise() + cache.shared.row(b);
   } else {
     const Mat<S>& f = decoder_time(net, batch, cache);
-    const auto W_f = L1.W.bottomRows(f.cols());  // [F, H]; F is small, a direct product
+    // [F, H]. Eigen's blocked product: its lazy one was half the cost of the whole forward here.
+    const auto W_f = L1.W.bottomRows(f.cols());
     for (int b = 0; b < B; ++b)
       cache.d1.middleRows(b * T, T).noalias() =
-          (f.middleRows(b * T, T).lazyProduct(W_f)).rowwise() + cache.shared.row(b);
+          (f.middleRows(b * T, T) * W_f).rowwise() + cache.shared.row(b);
   }
   activation_forward(net.shape.activation, cache.d1);
 
