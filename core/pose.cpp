@@ -162,18 +162,6 @@ CanonicalLoop StrokePoser::frame(const ShapeSpec& shape, double turn_deg, int M)
   return shape.closed ? closed_.at(turn_deg, M) : open_.at(turn_deg, M);
 }
 
-Pose StrokePoser::pose_at(const ShapeSpec& shape, int index, int outline, const Polyline& target, double turn_deg,
-                          int M, bool coarse, double shape_cost) const {
-  // coarse: the search's cheaper framing, at every third timestep of a closed shape
-  Pose p;
-  p.shape = index, p.outline = outline, p.turn_deg = turn_deg;
-  const std::size_t stride = coarse && shape.closed ? coarse_stride(M) : 1;
-  p.loop = shape.closed ? closed_.at(turn_deg, static_cast<int>((M - 1) / stride) + 1, coarse) : open_.at(turn_deg, M);
-  p.distance = mean_pointwise(p.loop.points, target, stride);
-  p.score = p.distance + pose_prior(shape, turn_deg, p.loop.closure_gap) + shape_cost;
-  return p;
-}
-
 Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const {
   const int M = static_cast<int>(target.size());
   double turn = pose.turn_deg;
@@ -181,20 +169,50 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
   if (std::fabs(turn - nearest) <= kSnapTolerance) turn = nearest;
   // Report the turn nearest upright among the equivalent ones (a square at 100 degrees is at 10).
   if (shape.closed) turn = wrap(turn, period_of(shape));
-  return pose_at(shape, pose.shape, pose.outline, target, turn, M, false, crossing_prior(shape, crossings_));
+  Pose p = pose;
+  p.turn_deg = turn;
+  // Unmoved and framed finely already (fit()'s refined poses, open marks): that loop is the
+  // very framing frame() would make again.
+  if (turn != pose.turn_deg || pose.coarse || static_cast<int>(pose.loop.points.size()) != M) p.loop = frame(shape, turn, M);
+  p.coarse = false;
+  p.distance = mean_pointwise(p.loop.points, target);
+  p.score = p.distance + pose_prior(shape, turn, p.loop.closure_gap) + crossing_prior(shape, crossings_);
+  return p;
 }
 
 std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& targets, int M) const {
   const std::size_t stride = coarse_stride(M);
   const int coarse_M = static_cast<int>((M - 1) / stride) + 1;
-  // Coarse framings, shared by every closed shape tried at the same turn (keyed in tenths of a degree).
-  std::deque<std::pair<long, CanonicalLoop>> framed;  // (a deque: the references handed out stay valid)
-  auto coarse_loop = [&](const ShapeSpec& shape, double turn) -> const CanonicalLoop& {
-    const long key = shape.closed ? std::lround(turn * 10) : 1000000 + std::lround(turn * 10);
-    for (const auto& f : framed)
-      if (f.first == key) return f.second;
-    framed.emplace_back(key, shape.closed ? closed_.at(turn, coarse_M, true) : open_.at(turn, M));
-    return framed.back().second;
+  // Framings are shared by every shape tried at the same turn: the coarse grid's by all closed
+  // shapes, the refining steps' and the fine ones' by the shapes refined from the same turn (two
+  // outlines of a triangle, a circle and a square). A framing depends on nothing but the kind
+  // (closed or open), the turn and whether it is coarse, so a shared one is the very loop that
+  // framing again would give; turns are told apart by their bits, not rounded.
+  struct Framed {
+    bool closed, coarse;
+    std::uint64_t turn_bits;
+    CanonicalLoop loop;
+  };
+  std::deque<Framed> framed;  // (a deque: the references handed out stay valid)
+  auto framed_at = [&](const ShapeSpec& shape, double turn, bool coarse) -> const CanonicalLoop& {
+    std::uint64_t bits;
+    std::memcpy(&bits, &turn, sizeof bits);
+    coarse = coarse && shape.closed;  // an open mark has one framing (open_.at)
+    for (const Framed& f : framed)
+      if (f.closed == shape.closed && f.coarse == coarse && f.turn_bits == bits) return f.loop;
+    framed.push_back({shape.closed, coarse, bits,
+                      !shape.closed ? open_.at(turn, M) : coarse ? closed_.at(turn, coarse_M, true) : closed_.at(turn, M)});
+    return framed.back().loop;
+  };
+  // A pose on the coarse framings (a closed shape's at every stride-th timestep).
+  auto coarse_pose = [&](int s, int k, double turn, double shape_cost) {
+    const ShapeSpec& shape = vocabulary.shapes[s];
+    const CanonicalLoop& loop = framed_at(shape, turn, true);
+    Pose p;
+    p.shape = s, p.outline = k, p.turn_deg = turn, p.coarse = shape.closed;
+    p.distance = mean_pointwise(loop.points, targets[s][k], shape.closed ? stride : 1);
+    p.score = p.distance + pose_prior(shape, turn, loop.closure_gap) + shape_cost;
+    return std::make_pair(p, &loop);
   };
   std::vector<Pose> best;
   // What each shape costs whatever its turn (its crossings).
@@ -212,15 +230,12 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       for (double t = 0; t < period_of(shape) - 1e-9; t += kCoarseStep) turns.push_back(t);
     }
     for (int k = 0; k < static_cast<int>(shape.outlines.size()); ++k) {
-      const Polyline& target = targets[s][k];
       Pose b;
       b.score = INFINITY;
       const CanonicalLoop* best_loop = nullptr;
       for (double t : turns) {
-        const CanonicalLoop& loop = coarse_loop(shape, t);
-        const double d = mean_pointwise(loop.points, target, shape.closed ? stride : 1);
-        const double score = d + pose_prior(shape, t, loop.closure_gap) + shape_cost[s];
-        if (score < b.score) b.shape = s, b.outline = k, b.turn_deg = t, b.distance = d, b.score = score, best_loop = &loop;
+        const auto [p, loop] = coarse_pose(s, k, t, shape_cost[s]);
+        if (p.score < b.score) b = p, best_loop = loop;
       }
       b.loop = *best_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
       best.push_back(b);
@@ -238,19 +253,20 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       for (double dir : {-1.0, 1.0}) {
         double turn = b.turn_deg + dir * step;
         if (shape.closed && !shape.turns && std::fabs(wrap(turn, period_of(shape))) > kUprightTolerance) continue;
-        Pose p = pose_at(shape, b.shape, b.outline, target, turn, M, true, shape_cost[b.shape]);
-        if (p.score < b.score) b = std::move(p);
+        const Pose p = coarse_pose(b.shape, b.outline, turn, shape_cost[b.shape]).first;
+        if (p.score < b.score) b = p;  // (its loop: the fine framing below)
       }
     // Judge the refined ones by a distance that lets each point match the outline a few steps
     // either way (both ways round): a sloppy star's points are never exactly where a clean
     // star's are, and a point-by-point distance would prefer any blob to it.
-    const CanonicalLoop fine = frame(shape, b.turn_deg, M);
+    const CanonicalLoop& fine = framed_at(shape, b.turn_deg, false);
     const double d = 0.5 * (windowed_curve_distance(fine.points, target, kMatchWindow) +
                             windowed_curve_distance(target, fine.points, kMatchWindow));
     b.score += d - b.distance +
                (shape.closed ? dent_prior(fine.points, target) + corner_prior(fine.points, target) : 0.0);
     b.distance = d;
     b.loop = fine;
+    b.coarse = false;
     best[i] = b;
   }
   std::sort(best.begin(), best.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });

@@ -29,6 +29,7 @@ struct Pose {
   double distance = 0;    // mean distance of the stroke's loop to the target (model units)
   double score = 0;       // distance plus the priors: lower is better
   CanonicalLoop loop;     // the stroke in this pose's frame
+  bool coarse = false;    // loop is the search's cheaper framing (fewer points), not frame()'s
 };
 
 class StrokePoser {
@@ -48,10 +49,6 @@ class StrokePoser {
   Pose snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const;
 
  private:
-  // shape_cost: what the shape costs at any turn (crossing_prior).
-  Pose pose_at(const ShapeSpec& shape, int index, int outline, const Polyline& target, double turn_deg, int M,
-               bool coarse, double shape_cost) const;
-
   ClosedFramer closed_;
   OpenFramer open_;
   int crossings_;  // how often the stroke crosses itself

@@ -224,6 +224,35 @@ TEST(PoseSearch, SnappedTurnsNearAMultipleOfSnapDegOntoItAndLeavesTwentyDegreesA
   }
 }
 
+// fit() shares its framings between shapes tried at the same turn: every pose it hands out as
+// finely framed must be exactly the stroke framed at its turn, and the ones it does not are
+// the coarse search's (fewer points).
+TEST(PoseSearch, EveryPoseNotMarkedCoarseIsTheStrokeFramedAtItsTurn) {
+  int fine = 0, coarse = 0;
+  for (const char* shape : {"square", "triangle", "heart", "arrow", "circle"})
+    for (double turn : {0.0, 7.0, 40.0}) {
+      SCOPED_TRACE(std::string(shape) + " at " + std::to_string(turn));
+      const StrokePoser poser(drawn(shape, 0, turn), true);
+      for (const Pose& p : poser.fit(vocabulary(), targets(), M)) {
+        const ShapeSpec& spec = vocabulary().shapes[p.shape];
+        if (p.coarse) {
+          EXPECT_TRUE(spec.closed);
+          EXPECT_LT(p.loop.points.size(), static_cast<std::size_t>(M));
+          ++coarse;
+          continue;
+        }
+        const CanonicalLoop framed = poser.frame(spec, p.turn_deg, M);
+        ASSERT_EQ(framed.points.size(), p.loop.points.size()) << spec.name;
+        for (std::size_t j = 0; j < framed.points.size(); ++j)
+          ASSERT_EQ(distance(framed.points[j], p.loop.points[j]), 0) << spec.name << " at " << p.turn_deg;
+        EXPECT_EQ(framed.frame.turn, p.loop.frame.turn);
+        ++fine;
+      }
+    }
+  EXPECT_GT(fine, 0);
+  EXPECT_GT(coarse, 0);
+}
+
 TEST(PoseSearch, PriorsFavourUprightAndTheRightKind) {
   const ShapeSpec& square = vocabulary().shapes[vocabulary().find("square")];
   const ShapeSpec& line = vocabulary().shapes[vocabulary().find("line")];
