@@ -125,12 +125,16 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
   // is visited once and only tried against the rays it spans.
   const int rays = M - 1;
   const Rays& R = rays_for(M);
-  std::vector<double> best_r2(rays, -1.0);  // squared radius of the farthest crossing so far
+  // Working arrays kept per thread (the pose search resamples some 50 loops a stroke, and
+  // allocating these was a good part of it); each is written in full before it is read.
+  static thread_local std::vector<double> best_r2, angle;
+  static thread_local std::vector<int> F, G;
+  best_r2.assign(rays, -1.0);  // squared radius of the farthest crossing so far
   Polyline out(M);
   // For each point: F = the first ray at or after its pseudo-angle, G = one past the last ray
   // at or before it; neighbouring points are close, so both are found by walking.
-  std::vector<double> angle(K);
-  std::vector<int> F(K), G(K);
+  angle.resize(K);
+  F.resize(K), G.resize(K);
   int f = 0, g = 0;
   constexpr double eps = 1e-12;
   for (std::size_t i = 0; i < K; ++i) {
@@ -232,7 +236,8 @@ ClosedFramer::ClosedFramer(const Polyline& line, bool y_down) {
 CanonicalLoop ClosedFramer::at(double turn_deg, int M, bool coarse) const {
   const double turn = turn_deg * kDegree, c = std::cos(turn), s = std::sin(turn);
   const Polyline& loop = coarse ? coarse_ : loop_;
-  Polyline turned(loop.size());
+  static thread_local Polyline turned;  // (written in full below; kept, as resample_by_angle's arrays)
+  turned.resize(loop.size());
   Box box;
   for (std::size_t i = 0; i < loop.size(); ++i) {
     turned[i] = {c * loop[i].x + s * loop[i].y, -s * loop[i].x + c * loop[i].y};

@@ -146,7 +146,8 @@ double windowed_curve_distance(const Polyline& a, const Polyline& b, int window)
     Point2 a, d;
     double inv_len2;
   };
-  std::vector<Segment> seg(n);
+  static thread_local std::vector<Segment> seg;  // kept per thread: allocating it cost as much as a short loop
+  seg.resize(n);
   for (int j = 0; j < n; ++j) {
     const Point2 d{b[j + 1].x - b[j].x, b[j + 1].y - b[j].y};
     const double len2 = d.x * d.x + d.y * d.y;
