@@ -48,6 +48,14 @@ class SegmentIndex {
       extent = std::max({extent, std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
     }
     extent_ = extent;
+    // Each block's box holds its segments' boxes (min of the mins, max of the maxes, exactly).
+    for (std::size_t first = 0; first < boxes_.size(); first += kBlock) {
+      Box b = boxes_[first];
+      for (std::size_t i = first + 1; i < std::min(first + kBlock, boxes_.size()); ++i)
+        b = {std::min(b.x0, boxes_[i].x0), std::max(b.x1, boxes_[i].x1), std::min(b.y0, boxes_[i].y0),
+             std::max(b.y1, boxes_[i].y1)};
+      blocks_.push_back(b);
+    }
   }
 
   // `hint`: a segment likely to be near (the previous answer for a neighbouring point), tried
@@ -56,8 +64,7 @@ class SegmentIndex {
     const int n = static_cast<int>(boxes_.size());
     // Far more than the rounding of any coordinate here (about 1e-16 of its size).
     const double tol = 1e-9 * (extent_ + std::fabs(p.x) + std::fabs(p.y));
-    const auto lower_bound = [&](int i) {
-      const Box& b = boxes_[i];
+    const auto lower_bound = [&](const Box& b) {
       const double ex = std::max(std::max(b.x0 - p.x, p.x - b.x1) - tol, 0.0);
       const double ey = std::max(std::max(b.y0 - p.y, p.y - b.y1) - tol, 0.0);
       return (ex * ex + ey * ey) * (1 - 1e-12);
@@ -66,11 +73,20 @@ class SegmentIndex {
     if (hint >= 0 && hint < n) bound = at(p, hint).d2;
     Nearest best;
     double best_d2 = INFINITY;
-    for (int i = 0; i < n; ++i) {
-      const double lb = lower_bound(i);
-      if (lb > bound || lb >= best_d2) continue;  // cannot be nearer than what is known
-      const Candidate c = at(p, i);
-      if (c.d2 < best_d2) best_d2 = c.d2, best = c.nearest;
+    // A block is passed over when its box could not be nearer: lower_bound is monotonic in the
+    // box (a larger box gives a bound no larger, in floating point too: each step is a
+    // subtraction, max, square or sum of the coordinates), so then each of its segments' boxes
+    // would have been passed over too (best_d2 does not change while they are), and the answer
+    // is the one segment by segment gives.
+    for (int first = 0; first < n; first += kBlock) {
+      const double block_lb = lower_bound(blocks_[first / kBlock]);
+      if (block_lb > bound || block_lb >= best_d2) continue;
+      for (int i = first; i < std::min(first + kBlock, n); ++i) {
+        const double lb = lower_bound(boxes_[i]);
+        if (lb > bound || lb >= best_d2) continue;  // cannot be nearer than what is known
+        const Candidate c = at(p, i);
+        if (c.d2 < best_d2) best_d2 = c.d2, best = c.nearest;
+      }
     }
     hint = best.segment;
     return best;
@@ -93,8 +109,11 @@ class SegmentIndex {
     return {{q, i, s}, (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y)};
   }
 
+  // Segments in blocks of kBlock with one box each: most of a 63-segment stroke is far from
+  // any one point, and is passed over a block at a time.
+  static constexpr int kBlock = 8;
   const Polyline& line_;
-  std::vector<Box> boxes_;
+  std::vector<Box> boxes_, blocks_;
   double extent_ = 0;
 };
 
