@@ -155,7 +155,8 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
     const bool wraps = angle[hi] < angle[lo];
     const long first = F[lo], last = (wraps ? rays : 0) + G[hi] - 1;
     for (long k = first; k <= last; ++k) {
-      const int ray = static_cast<int>(k % rays);
+      // k < 2 * rays (first >= 0, last < rays + G[hi] <= 2 * rays): k % rays without a division
+      const int ray = static_cast<int>(k < rays ? k : k - rays);
       const Point2 hit = ray_hit(a, b, R.direction[ray]);
       const double r2 = hit.x * hit.x + hit.y * hit.y;
       if (r2 > best_r2[ray]) best_r2[ray] = r2, out[ray] = hit;
