@@ -377,14 +377,16 @@ struct Choice {
 Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Pose>& poses) {
   const int M = model.config.timesteps;
   const std::vector<float> t = model_times(M);
+  // The runner-up too when its score is within kAmbiguous of the best one's.
+  const std::size_t candidates = poses.size() >= 2 && !(poses[1].score - poses[0].score > kAmbiguous) ? 2 : 1;
   Choice best;
-  for (std::size_t i = 0; i < std::min<std::size_t>(2, poses.size()); ++i) {
-    if (i == 1 && poses[1].score - poses[0].score > kAmbiguous) break;
+  for (std::size_t i = 0; i < candidates; ++i) {
     const ShapeSpec& spec = model.vocabulary.shapes[poses[i].shape];
     const Polyline& target = model.targets[poses[i].shape][poses[i].outline];
     Choice c;
     c.pose = poser.snapped(poses[i], spec, target);
     decode(model, t, c.pose.loop.points, c.mu, c.sigma);
+    if (candidates == 1) return c;  // nothing to weigh it against (its score is finite: it would win)
     c.score = pointwise_distance(c.mu, model.templates[c.pose.shape][c.pose.outline]) +
               kStrokeEvidence * windowed_curve_distance(c.pose.loop.points, target, 3) +
               pose_prior(spec, c.pose.turn_deg, c.pose.loop.closure_gap);
