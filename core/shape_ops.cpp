@@ -285,11 +285,14 @@ OpenChoice best_open(const Model& model, const StrokePoser& poser, const std::ve
     for (const Pose& q : poses) {
       const ShapeSpec& spec = model.vocabulary.shapes[q.shape];
       if (spec.closed || (q.shape == best.shape) != same_shape) continue;
+      // Another shape is taken only from a decided one that fits less than well: none is
+      // bent when it fits well (it could not be taken).
+      if (!same_shape && !(chosen.error > kGoodOpenFit)) break;
       for (const double turn : spec.symmetry == 1 ? std::vector<double>{q.turn_deg, q.turn_deg + 180}
                                                   : std::vector<double>{q.turn_deg}) {
         Pose p = q;
         p.turn_deg = turn;
-        p.loop = poser.frame(spec, turn, M);
+        if (turn != q.turn_deg || q.coarse) p.loop = poser.frame(spec, turn, M);  // (else q's loop is that framing)
         OpenChoice c = bend_open(model, p, poser);
         if (same_shape ? c.error < chosen.error : chosen.error > kGoodOpenFit && c.error < kClearlyBetter * chosen.error)
           chosen = std::move(c);
