@@ -376,7 +376,8 @@ struct Choice {
 };
 
 // The pose to correct a stroke in: the best model-free one, or the runner-up when the network's
-// output for it agrees better with the shape's template.
+// output for it agrees better with the shape's template. mu and sigma are left empty when
+// there was no runner-up to weigh (the network has not run).
 Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Pose>& poses) {
   const int M = model.config.timesteps;
   const std::vector<float> t = model_times(M);
@@ -388,8 +389,10 @@ Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Po
     const Polyline& target = model.targets[poses[i].shape][poses[i].outline];
     Choice c;
     c.pose = poser.snapped(poses[i], spec, target);
+    // Alone, it is chosen whatever its score (a finite one would win): the caller decodes it,
+    // once it knows the pose it keeps (an open mark may change it).
+    if (candidates == 1) return c;
     decode(model, t, c.pose.loop.points, c.mu, c.sigma);
-    if (candidates == 1) return c;  // nothing to weigh it against (its score is finite: it would win)
     c.score = pointwise_distance(c.mu, model.templates[c.pose.shape][c.pose.outline]) +
               kStrokeEvidence * windowed_curve_distance(c.pose.loop.points, target, 3) +
               pose_prior(spec, c.pose.turn_deg, c.pose.loop.closure_gap);
@@ -456,9 +459,10 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     // The network's sigma for the mark found, unless it is the decided one (turned a little).
     if (open->pose.shape != c.pose.shape || std::fabs(normal_deg(open->pose.turn_deg - c.pose.turn_deg)) > 90) {
       c.pose = open->pose;
-      decode(model, model_times(model.config.timesteps), c.pose.loop.points, c.mu, c.sigma);
+      c.mu.clear(), c.sigma.clear();
     }
   }
+  if (c.sigma.empty()) decode(model, model_times(model.config.timesteps), c.pose.loop.points, c.mu, c.sigma);
   const Pose& p = c.pose;
   const ShapeSpec& spec = model.vocabulary.shapes[p.shape];
   // The network's output for a stroke between two shapes is a blend of them (a rounded
