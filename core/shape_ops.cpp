@@ -166,8 +166,9 @@ Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke
     }
     for (int j = 0; j < n; ++j) {
       double best = INFINITY;
-      for (int k = -kFitWindow; k <= kFitWindow; ++k) {
-        const int i = ((j + k) % n + n) % n;
+      // i = (j + k) mod n, stepped round the loop: no remainder (a division) per window step
+      int i = ((j - kFitWindow) % n + n) % n;
+      for (int k = -kFitWindow; k <= kFitWindow; ++k, i = i + 1 == n ? 0 : i + 1) {
         const Point2 q0 = result[i], q1 = result[i + 1], p0 = framed[i], p1 = framed[i + 1];
         const double dx = p1.x - p0.x, dy = p1.y - p0.y;
         const double u = std::clamp(((stroke[j].x - p0.x) * dx + (stroke[j].y - p0.y) * dy) * inv_len2[i], 0.0, 1.0);
