@@ -482,8 +482,7 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     const Frame f = refit_frame(p.loop.frame, mu, p.loop.points);
     to_user(mu, c.sigma, [&](Point2 q) { return from_model(f, q); }, 2 * f.hx, 2 * f.hy, p.loop.user_start,
             p.loop.reversed, r);
-    if (!style.empty()) {  // its corners as the path joins them, the sigma of the nearest timestep
-      const int M = static_cast<int>(mu.size());
+    if (!style.empty()) {  // its corners as the path joins them, the sigma where each lies in time
       // From the corner nearest where the pen started, the way round the stroke went.
       Polyline corners(style.begin(), style.end() - 1);
       for (Point2& q : corners) q = from_model(f, q);
@@ -501,8 +500,11 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
       corners.push_back(corners.front());
       r.points = corners;
       r.sigma.clear();
+      // Between timesteps, sigma is interpolated: the nearest one flipped where a corner lay
+      // half way between two (a pentagram turned by -35.75 degrees: 6.6 natively, 11.2 in WASM,
+      // from a rounding difference in the corner's time).
       for (const Point2& q : r.points) {
-        const Point2 sg = c.sigma[static_cast<std::size_t>(std::lround(clock_time(to_model(f, q)) * (M - 1)))];
+        const Point2 sg = point_at_time(c.sigma, clock_time(to_model(f, q)));
         r.sigma.push_back({2 * f.hx * sg.x, 2 * f.hy * sg.y});
       }
     }
