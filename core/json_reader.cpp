@@ -195,10 +195,23 @@ void JsonReader::string_body(std::string* out) {
       if (out) append_utf8(*out, cp);
       continue;
     }
-    std::size_t n = 1;
-    if (static_cast<unsigned char>(c) >= 0x80 && (n = utf8_length(text_.substr(pos_))) == 0) fail("a string that is not UTF-8");
-    if (out) out->append(text_.data() + pos_, n);
-    pos_ += n;
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      const std::size_t n = utf8_length(text_.substr(pos_));
+      if (n == 0) fail("a string that is not UTF-8");
+      if (out) out->append(text_.data() + pos_, n);
+      pos_ += n;
+      continue;
+    }
+    // A run of plain ASCII is taken whole (a model file's weights are one string of ~100 KB:
+    // a character at a time, its copy was most of the file's parse).
+    std::size_t end = pos_ + 1;
+    while (end < text_.size()) {
+      const unsigned char d = static_cast<unsigned char>(text_[end]);
+      if (d == '"' || d == '\\' || d < 0x20 || d >= 0x80) break;
+      ++end;
+    }
+    if (out) out->append(text_.data() + pos_, end - pos_);
+    pos_ = end;
   }
 }
 

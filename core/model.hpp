@@ -14,7 +14,8 @@
 namespace gancnmp {
 
 // 2: the vocabulary is stored in the file (version 1 files are read with the paper's four shapes).
-constexpr int kModelFormatVersion = 2;
+// 3: weights as base64 float32 bytes (arrays of numbers, as versions 1 and 2 wrote them, still read).
+constexpr int kModelFormatVersion = 3;
 
 struct ModelConfig {
   int timesteps = 100;  // M: every drawing is resampled to M points, t = j / (M - 1)

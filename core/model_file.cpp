@@ -1,6 +1,8 @@
 #include "model_file.hpp"
 
 #include <charconv>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -27,18 +29,45 @@ double shortest(float v) {
   return std::strtod(buf, nullptr);
 }
 
-json floats(const float* p, std::size_t n) {
-  json a = json::array();
-  for (std::size_t i = 0; i < n; ++i) a.push_back(shortest(p[i]));
-  return a;
+// Weights are written as their float32 bytes, little-endian, in base64: exact, a third of the
+// decimal text, and read without parsing a number each (the page loads a taught model while the
+// person draws: the decimal file's 84,000 numbers were most of a 60-90 ms task there).
+// read_floats reads both forms, so files written before load as they did.
+constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+json floats(const float* p, std::size_t n, WeightText as) {
+  if (as == WeightText::numbers) {
+    json a = json::array();
+    for (std::size_t i = 0; i < n; ++i) a.push_back(shortest(p[i]));
+    return a;
+  }
+  std::string bytes(4 * n, '\0');
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t u;
+    std::memcpy(&u, &p[i], 4);
+    for (int b = 0; b < 4; ++b) bytes[4 * i + b] = static_cast<char>(u >> (8 * b) & 0xFF);
+  }
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t left = bytes.size() - i;
+    std::uint32_t v = std::uint32_t(static_cast<unsigned char>(bytes[i])) << 16;
+    if (left > 1) v |= std::uint32_t(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    if (left > 2) v |= std::uint32_t(static_cast<unsigned char>(bytes[i + 2]));
+    out += kBase64[v >> 18 & 63];
+    out += kBase64[v >> 12 & 63];
+    out += left > 1 ? kBase64[v >> 6 & 63] : '=';
+    out += left > 2 ? kBase64[v & 63] : '=';
+  }
+  return out;
 }
 
-json layers_json(const std::vector<float>& params, const std::vector<DenseLayout>& layers) {
+json layers_json(const std::vector<float>& params, const std::vector<DenseLayout>& layers, WeightText as) {
   json out = json::array();
   for (const DenseLayout& l : layers) {
     const float* base = params.data() + l.offset;
-    out.push_back({{"in", l.in}, {"out", l.out}, {"W", floats(base, std::size_t(l.in) * l.out)},
-                   {"b", floats(base + std::size_t(l.in) * l.out, l.out)}});
+    out.push_back({{"in", l.in}, {"out", l.out}, {"W", floats(base, std::size_t(l.in) * l.out, as)},
+                   {"b", floats(base + std::size_t(l.in) * l.out, l.out, as)}});
   }
   return out;
 }
@@ -49,8 +78,8 @@ std::vector<int> widths(const std::vector<DenseLayout>& layers) {
   return w;
 }
 
-json adam_json(const Adam<float>& a) {
-  return {{"t", a.t}, {"m", floats(a.m.data(), a.m.size())}, {"v", floats(a.v.data(), a.v.size())}};
+json adam_json(const Adam<float>& a, WeightText as) {
+  return {{"t", a.t}, {"m", floats(a.m.data(), a.m.size(), as)}, {"v", floats(a.v.data(), a.v.size(), as)}};
 }
 
 json polyline_json(const Polyline& p) {
@@ -123,8 +152,49 @@ bool boolean(const Value& v, const std::string& where) {
   return v.as_bool();
 }
 
+// The value of each base64 digit, -1 for a byte that is none.
+struct Base64Digits {
+  signed char value[256];
+  constexpr Base64Digits() : value() {
+    for (int c = 0; c < 256; ++c) value[c] = -1;
+    for (int d = 0; d < 64; ++d) value[static_cast<unsigned char>(kBase64[d])] = static_cast<signed char>(d);
+  }
+};
+constexpr Base64Digits kBase64Digits;
+
+// `text` (base64 of n little-endian float32s, as `floats` writes them) into out.
+void read_base64_floats(std::string_view text, const std::string& where, float* out, std::size_t n) {
+  if (text.size() % 4 != 0) fail(where, "is not base64 (its length is not a multiple of 4)");
+  const std::size_t pad = !text.empty() && text.back() == '=' ? (text.size() > 1 && text[text.size() - 2] == '=' ? 2 : 1) : 0;
+  const std::size_t bytes = text.size() / 4 * 3 - pad;
+  if (bytes != 4 * n)
+    fail(where, "has " + std::to_string(bytes) + " bytes of weights, expected " + std::to_string(4 * n) + " (" +
+                    std::to_string(n) + " float32)");
+  std::vector<unsigned char> raw(text.size() / 4 * 3);
+  for (std::size_t i = 0; i < text.size(); i += 4) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const char c = text[i + k];
+      int d = kBase64Digits.value[static_cast<unsigned char>(c)];
+      if (c == '=' && i + 4 == text.size() && k >= 4 - pad) d = 0;  // the padding, at the very end only
+      if (d < 0) fail(where, "is not base64 (character " + std::to_string(i + k) + ")");
+      v = v << 6 | std::uint32_t(d);
+    }
+    raw[i / 4 * 3] = v >> 16 & 0xFF, raw[i / 4 * 3 + 1] = v >> 8 & 0xFF, raw[i / 4 * 3 + 2] = v & 0xFF;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t u = std::uint32_t(raw[4 * i]) | std::uint32_t(raw[4 * i + 1]) << 8 |
+                            std::uint32_t(raw[4 * i + 2]) << 16 | std::uint32_t(raw[4 * i + 3]) << 24;
+    float x;
+    std::memcpy(&x, &u, 4);
+    if (!std::isfinite(x) || std::fabs(x) > 1e30f) fail(where + "[" + std::to_string(i) + "]", "is not a finite weight");
+    out[i] = x;
+  }
+}
+
 void read_floats(const Value& v, const std::string& where, float* out, std::size_t n) {
-  if (!v.is_array()) fail(where, "must be an array of numbers");
+  if (v.is_string()) return read_base64_floats(v.as_string(), where, out, n);
+  if (!v.is_array()) fail(where, "must be an array of numbers or their float32 bytes in base64");
   if (v.size() != n) fail(where, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
   std::size_t i = 0;
   for (const Value x : v) {
@@ -237,7 +307,7 @@ Vocabulary read_vocabulary(const Value& v) {
 
 }  // namespace
 
-std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
+std::string model_to_json(const Model& m, const OptimizerState* checkpoint, WeightText as) {
   json j;
   j["format"] = kFormat;
   j["version"] = kModelFormatVersion;
@@ -265,14 +335,14 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint) {
                    {"d_lr", t.d_lr}, {"partial_prob", t.partial_prob},
                    {"pool_per_class", t.pool_per_class}, {"max_roughness", t.max_roughness},
                    {"wall_seconds", t.wall_seconds}};
-  j["weights"] = {{"cnmp", {{"encoder", layers_json(m.cnmp.params, m.cnmp.encoder)},
-                            {"decoder", layers_json(m.cnmp.params, m.cnmp.decoder)}}}};
-  if (m.discriminator) j["weights"]["discriminator"] = layers_json(m.discriminator->params, m.discriminator->layers);
+  j["weights"] = {{"cnmp", {{"encoder", layers_json(m.cnmp.params, m.cnmp.encoder, as)},
+                            {"decoder", layers_json(m.cnmp.params, m.cnmp.decoder, as)}}}};
+  if (m.discriminator) j["weights"]["discriminator"] = layers_json(m.discriminator->params, m.discriminator->layers, as);
   if (checkpoint) {
     j["checkpoint"] = {{"step", checkpoint->step},
                        {"rng", {checkpoint->rng[0], checkpoint->rng[1], checkpoint->rng[2], checkpoint->rng[3]}},
-                       {"generator_adam", adam_json(checkpoint->generator)}};
-    if (m.discriminator) j["checkpoint"]["discriminator_adam"] = adam_json(checkpoint->discriminator);
+                       {"generator_adam", adam_json(checkpoint->generator, as)}};
+    if (m.discriminator) j["checkpoint"]["discriminator_adam"] = adam_json(checkpoint->discriminator, as);
   }
   return j.dump();
 }
@@ -296,7 +366,7 @@ LoadedModel model_from_json(const std::string& text) {
   if (!format.is_string() || format.as_string() != kFormat)
     fail("format", std::string("must be \"") + kFormat + "\" (is this a GAN-CNMP model file?)");
   const long long version = integer(j, "top level", "version", 0, 1 << 20);
-  if (version != kModelFormatVersion && version != 1)
+  if (version < 1 || version > kModelFormatVersion)
     fail("version", std::to_string(version) + " is not supported (this build reads version " +
                         std::to_string(kModelFormatVersion) + ")");
 

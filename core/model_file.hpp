@@ -15,7 +15,12 @@ namespace gancnmp {
 // Files larger than this are refused before parsing (a model is ~1 MB, a checkpoint ~3 MB).
 constexpr std::size_t kMaxModelFileBytes = 64u << 20;
 
-std::string model_to_json(const Model& model, const OptimizerState* checkpoint = nullptr);
+// How weights are written: their float32 bytes in base64 (the default: exact, a third of the
+// text, fast to read) or as decimal numbers (each the shortest that reads back exactly, for
+// people reading the file); both are read.
+enum class WeightText { base64, numbers };
+std::string model_to_json(const Model& model, const OptimizerState* checkpoint = nullptr,
+                          WeightText weights = WeightText::base64);
 
 struct LoadedModel {
   Model model;                              // prepared, ready to use

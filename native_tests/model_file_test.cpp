@@ -116,8 +116,66 @@ void expect_each_refused(const std::string& good, const std::vector<BrokenCase>&
   }
 }
 
-TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
+// Weights as base64 float32 bytes (what is written) and as decimal numbers (what versions 1
+// and 2 wrote, and WeightText::numbers) give the very same model, checkpoint included.
+TEST(ModelFile, WeightsAsBase64AndAsNumbersReadBackExactly) {
+  Trainer t(ModelConfig{}, TrainingInfo{});
+  for (int i = 0; i < 3; ++i) t.step();
+  const Model m = t.snapshot();
+  const std::string b64 = model_to_json(m, &t.optimizer_state()),
+                    numbers = model_to_json(m, &t.optimizer_state(), WeightText::numbers);
+  EXPECT_TRUE(json::parse(b64)["weights"]["cnmp"]["encoder"][0]["W"].is_string());
+  EXPECT_TRUE(json::parse(numbers)["weights"]["cnmp"]["encoder"][0]["W"].is_array());
+  for (const std::string* file : {&b64, &numbers}) {
+    const LoadedModel back = model_from_json(*file);
+    EXPECT_EQ(back.model.cnmp.params, m.cnmp.params);
+    ASSERT_TRUE(back.model.discriminator && m.discriminator);
+    EXPECT_EQ(back.model.discriminator->params, m.discriminator->params);
+    ASSERT_TRUE(back.checkpoint);
+    EXPECT_EQ(back.checkpoint->generator.m, t.optimizer_state().generator.m);
+    EXPECT_EQ(back.checkpoint->generator.v, t.optimizer_state().generator.v);
+  }
+  // Written again from what was read, byte for byte the same file.
+  EXPECT_EQ(model_to_json(model_from_json(b64).model), model_to_json(m));
+  // A trained model's weights (the shipped one's) take under half the text as base64.
+  const Model shipped =
+      model_from_json(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json")).model;
+  EXPECT_LT(model_to_json(shipped).size(), model_to_json(shipped, nullptr, WeightText::numbers).size() / 2);
+}
+
+// Each case puts other float32s in place of the first three of encoder[0].b (12 bytes: 16
+// base64 characters, no padding) or breaks the text.
+TEST(ModelFile, BrokenBase64WeightsAreRefusedWithAClearMessage) {
   const std::string good = model_to_json(tiny_trained_model("gan"));
+  const auto put_first = [](json& j, const std::string& sixteen) {
+    const std::string b = j["weights"]["cnmp"]["encoder"][0]["b"];
+    j["weights"]["cnmp"]["encoder"][0]["b"] = sixteen + b.substr(16);
+  };
+  const std::vector<BrokenCase> cases = {
+      {"NaN bytes", [&](json& j) { put_first(j, "AADAfwAAAAAAAAAA"); }, "weights.cnmp.encoder[0].b[0]: is not a finite weight"},
+      {"infinity bytes", [&](json& j) { put_first(j, "AACAfwAAAAAAAAAA"); }, "is not a finite weight"},
+      {"huge weight", [&](json& j) { put_first(j, "mXaWfgAAAAAAAAAA"); }, "is not a finite weight"},
+      {"not base64", [&](json& j) { put_first(j, "AA*AfwAAAAAAAAAA"); }, "weights.cnmp.encoder[0].b: is not base64 (character 2)"},
+      {"cut short", [](json& j) {
+         std::string w = j["weights"]["cnmp"]["decoder"][1]["W"];
+         j["weights"]["cnmp"]["decoder"][1]["W"] = w.substr(0, w.size() - 8);
+       }, "weights.cnmp.decoder[1].W: has"},
+      {"ragged length", [](json& j) {
+         std::string w = j["weights"]["cnmp"]["decoder"][1]["W"];
+         j["weights"]["cnmp"]["decoder"][1]["W"] = w.substr(0, w.size() - 1);
+       }, "not a multiple of 4"},
+      {"padding inside", [](json& j) {
+         std::string w = j["weights"]["cnmp"]["decoder"][1]["W"];
+         w[4] = '=';
+         j["weights"]["cnmp"]["decoder"][1]["W"] = w;
+       }, "is not base64 (character 4)"},
+  };
+  expect_each_refused(good, cases);
+}
+
+TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
+  // Weights as numbers, so that single weights can be broken (the base64 cases are above).
+  const std::string good = model_to_json(tiny_trained_model("gan"), nullptr, WeightText::numbers);
   const std::vector<BrokenCase> cases = {
       {"wrong format", [](json& j) { j["format"] = "something-else"; }, "format"},
       {"future version", [](json& j) { j["version"] = 99; }, "version"},
@@ -232,7 +290,7 @@ TEST(ModelFileVocabulary, AVersion2FileRoundTripsItsVocabularyExactly) {
     SCOPED_TRACE(v.names());
     const Model m = with_vocabulary(tiny, v);
     const std::string file = model_to_json(m);
-    EXPECT_EQ(json::parse(file)["version"], 2);
+    EXPECT_EQ(json::parse(file)["version"], kModelFormatVersion);
     const LoadedModel back = model_from_json(file);
     expect_same_vocabulary(back.model.vocabulary, v);
     EXPECT_EQ(model_to_json(back.model), file);
@@ -323,17 +381,18 @@ TEST(ModelFileVocabulary, AVersion1FileLoadsWithThePapersFourShapes) {
   const Model m = model_from_json(j.dump()).model;
   expect_same_vocabulary(m.vocabulary, paper_vocabulary());
   EXPECT_EQ(m.vocabulary.names(), "circle, square, triangle, diamond");
-  // Written back, it is a version 2 file that stores them.
+  // Written back, it is a file of this version that stores them.
   const json again = json::parse(model_to_json(m));
-  EXPECT_EQ(again["version"], 2);
+  EXPECT_EQ(again["version"], kModelFormatVersion);
   expect_same_vocabulary(model_from_json(again.dump()).model.vocabulary, paper_vocabulary());
 }
 
 TEST(ModelFileVocabulary, TheShippedModelsLoadWithTheirVocabularies) {
-  // gan-cnmp.json: version 2, trained on the built-in shapes. cnmp.json: the same since 56dcb10
-  // (before, a version 1 file, read with the paper's four: still accepted).
+  // gan-cnmp.json: this version (3: weights in base64; version 2 before, the same weights),
+  // trained on the built-in shapes. cnmp.json: the same since 56dcb10 (before, a version 1
+  // file, read with the paper's four: still accepted).
   const Model& gan = testing_support::shipped_model("gan-cnmp.json");
-  EXPECT_EQ(json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json"))["version"], 2);
+  EXPECT_EQ(json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json"))["version"], kModelFormatVersion);
   // Exactly the built-in vocabulary (a change to it, such as a prior, must reach the shipped files).
   expect_same_vocabulary(gan.vocabulary, builtin_vocabulary(), 1e-9);
   const json cnmp_file = json::parse(testing_support::slurp(std::string(GANCNMP_SOURCE_DIR) + "/web/models/cnmp.json"));

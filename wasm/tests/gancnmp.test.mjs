@@ -103,7 +103,8 @@ describe('broken model files', () => {
   });
   test('a model with a wrong weight shape', { skip: noModel }, () => {
     const j = JSON.parse(readModel());
-    j.weights.cnmp.encoder[0].W.pop();
+    const layer = j.weights.cnmp.encoder[0];
+    layer.W = Array.isArray(layer.W) ? layer.W.slice(0, -1) : layer.W.slice(0, -8); // numbers, or base64 float32 bytes
     throwsError(() => engine.loadModel(JSON.stringify(j)), /^model file: weights/);
   });
   test('not a string', () => {
