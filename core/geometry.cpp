@@ -243,24 +243,59 @@ double concavity_depth(const Polyline& loop) {
   return deepest;
 }
 
-double corner_share(const Polyline& loop) {
-  constexpr int kSteps = 48;
-  Polyline r = resample_closed(loop, kSteps + 1);
+namespace {
+// The absolute turning at each of `steps` equal arc-length steps round a loop, and their sum.
+std::vector<double> step_turnings(const Polyline& loop, int steps, double& total) {
+  Polyline r = resample_closed(loop, steps + 1);
   r.pop_back();  // (the last repeats the first)
-  std::vector<double> turn(kSteps);
-  double total = 0;
-  for (int i = 0; i < kSteps; ++i) {
-    const Point2 a = r[(i + kSteps - 1) % kSteps], b = r[i], c = r[(i + 1) % kSteps];
-    const double t = std::atan2((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x),
-                                (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y));
-    turn[i] = std::fabs(t);
+  std::vector<double> turn(steps);
+  total = 0;
+  for (int i = 0; i < steps; ++i) {
+    const Point2 a = r[(i + steps - 1) % steps], b = r[i], c = r[(i + 1) % steps];
+    turn[i] = std::fabs(std::atan2((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x),
+                                   (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y)));
     total += turn[i];
   }
+  return turn;
+}
+}  // namespace
+
+double corner_share(const Polyline& loop) {
+  constexpr int kSteps = 48;
+  double total = 0;
+  std::vector<double> turn = step_turnings(loop, kSteps, total);
   if (!(total > 0)) return 0;
   std::nth_element(turn.begin(), turn.begin() + kSteps / 4, turn.end(), std::greater<double>());
   double sharpest = 0;
   for (int i = 0; i < kSteps / 4; ++i) sharpest += turn[i];
   return sharpest / total;
+}
+
+std::vector<double> corner_turnings(const Polyline& loop, int corners) {
+  constexpr int kSteps = 48, kHalfWidth = 1;  // a corner: 3 steps of 48
+  double total = 0;
+  const std::vector<double> turn = step_turnings(loop, kSteps, total);
+  std::vector<double> out;
+  if (!(total > 0)) return out;
+  std::vector<bool> taken(kSteps, false);
+  for (int k = 0; k < corners; ++k) {  // the sharpest stretch not yet taken, greedily
+    double best = -1;
+    int at = -1;
+    for (int i = 0; i < kSteps; ++i) {
+      double sum = 0;
+      bool free = true;
+      for (int o = -kHalfWidth; o <= kHalfWidth; ++o) {
+        const int q = (i + o + kSteps) % kSteps;
+        free = free && !taken[q];
+        sum += turn[q];
+      }
+      if (free && sum > best) best = sum, at = i;
+    }
+    if (at < 0) break;  // no room for another corner
+    for (int o = -kHalfWidth; o <= kHalfWidth; ++o) taken[(at + o + kSteps) % kSteps] = true;
+    out.push_back(best / total);
+  }
+  return out;
 }
 
 namespace {

@@ -74,6 +74,12 @@ double concavity_depth(const Polyline& loop);
 // corners 1; drawn circles 0.42-0.57, drawn polygons 0.65 and more, 8 in 10).
 double corner_share(const Polyline& loop);
 
+// The loop's corners, sharpest first: the share of its total absolute turning in each of the
+// `corners` sharpest non-overlapping stretches of 3 of 48 equal arc-length steps (fewer when
+// no room is left). A clean triangle 1/3 each then 0, a square 1/4 each, a gem (a flat top over
+// a point, 5 corners) 0.30, 0.21, 0.21, 0.14, 0.14.
+std::vector<double> corner_turnings(const Polyline& loop, int corners);
+
 // How many times a line crosses itself: pairs of its segments, not neighbours, that cross
 // properly (touching and overlapping count not). A pentagram drawn in one stroke crosses 5
 // times, a circle drawn past its start once, a clean outline never.

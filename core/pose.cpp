@@ -53,6 +53,14 @@ constexpr double kDentSlack = 0.06, kDentWeight = 0.2;
 // (9 in 10 of each on the real drawings); clean: a circle 0.25, polygons 0.97-1, a heart 0.6,
 // a star 0.87. Without it a hexagon with soft corners fitted the circle.
 constexpr double kCornerSlack = 0.35, kCornerWeight = 0.1;
+// And its corners beyond the third (extra_corner_share): a stroke that turns less at its 4th
+// and 5th sharpest corners than the shape's outline by more than kExtraCornerSlack costs
+// kExtraCornerWeight times the shortfall. Drawn triangles put 0.2 or less of their turning
+// there (median 0.07), drawn squares, diamonds and hexagons 0.12 and more (9 in 10; median
+// 0.18-0.23); clean: a triangle 0, a square or a rhombus 0.25, a gem 0.28, a hexagon 0.33, a
+// circle 0.12. Without it a triangle turned to point down fitted the gem (a flat top over a
+// point) better than the triangle, which pays the full turn prior.
+constexpr double kExtraCornerSlack = 0.14, kExtraCornerWeight = 0.2;
 // And how often it crosses itself: as often as one of the ways the shape is drawn in one
 // stroke (its outlines never; a star also as a pentagram, 5 times), give or take
 // kCrossingSlack (a loop drawn past its start crosses once more), else kCrossingWeight per
@@ -78,6 +86,13 @@ double mean_pointwise(const Polyline& a, const Polyline& b, std::size_t stride =
   return d / static_cast<double>(a.size() - 1);
 }
 }  // namespace
+
+double extra_corner_share(const Polyline& loop) {
+  const std::vector<double> c = corner_turnings(loop, 5);
+  double extra = 0;
+  for (std::size_t k = 3; k < c.size(); ++k) extra += c[k];
+  return extra;
+}
 
 Polyline canonical_target(const ShapeSpec& shape, int outline, int M) {
   const Polyline dense = clean_outline(shape, outline, 4 * M);
@@ -110,7 +125,7 @@ namespace {
 // never finds another's). A vocabulary has at most a few hundred outlines.
 struct OutlineFeatures {
   std::uint64_t key;
-  double dent, corners;
+  double dent, corners, extra_corners;
 };
 const OutlineFeatures& features_of(const Polyline& target) {
   std::uint64_t key = 1469598103934665603ull;  // FNV-1a over the coordinates' bits
@@ -124,7 +139,7 @@ const OutlineFeatures& features_of(const Polyline& target) {
   for (const OutlineFeatures& f : known)
     if (f.key == key) return f;
   if (known.size() >= 1024) known.clear();
-  known.push_back({key, concavity_depth(target), corner_share(target)});
+  known.push_back({key, concavity_depth(target), corner_share(target), extra_corner_share(target)});
   return known.back();
 }
 }  // namespace
@@ -139,6 +154,10 @@ double dent_prior(const Polyline& loop, const Polyline& target) {
 
 double corner_prior(const Polyline& loop, const Polyline& target) {
   return kCornerWeight * std::max(0.0, std::fabs(features_of(target).corners - corner_share(loop)) - kCornerSlack);
+}
+
+double extra_corner_prior(double stroke_extra, const Polyline& target) {
+  return kExtraCornerWeight * std::max(0.0, features_of(target).extra_corners - stroke_extra - kExtraCornerSlack);
 }
 
 double crossing_prior(const ShapeSpec& shape, int stroke_crossings) {
@@ -156,7 +175,14 @@ double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap) {
 }
 
 StrokePoser::StrokePoser(const Polyline& line, bool y_down)
-    : closed_(line, y_down), open_(line, y_down), crossings_(self_crossings(resample_open(line, kCrossingSteps))) {}
+    : closed_(line, y_down),
+      open_(line, y_down),
+      crossings_(self_crossings(resample_open(line, kCrossingSteps))),
+      extra_corners_(extra_corner_share(line)) {}
+
+double StrokePoser::outline_cost(const ShapeSpec& shape, const Polyline& target) const {
+  return crossing_prior(shape, crossings_) + (shape.closed ? extra_corner_prior(extra_corners_, target) : 0.0);
+}
 
 CanonicalLoop StrokePoser::frame(const ShapeSpec& shape, double turn_deg, int M) const {
   return shape.closed ? closed_.at(turn_deg, M) : open_.at(turn_deg, M);
@@ -176,7 +202,7 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
   if (turn != pose.turn_deg || pose.coarse || static_cast<int>(pose.loop.points.size()) != M) p.loop = frame(shape, turn, M);
   p.coarse = false;
   p.distance = mean_pointwise(p.loop.points, target);
-  p.score = p.distance + pose_prior(shape, turn, p.loop.closure_gap) + crossing_prior(shape, crossings_);
+  p.score = p.distance + pose_prior(shape, turn, p.loop.closure_gap) + outline_cost(shape, target);
   return p;
 }
 
@@ -215,9 +241,6 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     return std::make_pair(p, &loop);
   };
   std::vector<Pose> best;
-  // What each shape costs whatever its turn (its crossings).
-  std::vector<double> shape_cost;
-  for (const ShapeSpec& shape : vocabulary.shapes) shape_cost.push_back(crossing_prior(shape, crossings_));
   for (int s = 0; s < static_cast<int>(vocabulary.shapes.size()); ++s) {
     const ShapeSpec& shape = vocabulary.shapes[s];
     std::vector<double> turns;
@@ -230,11 +253,12 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       for (double t = 0; t < period_of(shape) - 1e-9; t += kCoarseStep) turns.push_back(t);
     }
     for (int k = 0; k < static_cast<int>(shape.outlines.size()); ++k) {
+      const double cost = outline_cost(shape, targets[s][k]);  // whatever the turn: its crossings and corners
       Pose b;
       b.score = INFINITY;
       const CanonicalLoop* best_loop = nullptr;
       for (double t : turns) {
-        const auto [p, loop] = coarse_pose(s, k, t, shape_cost[s]);
+        const auto [p, loop] = coarse_pose(s, k, t, cost);
         if (p.score < b.score) b = p, best_loop = loop;
       }
       b.loop = *best_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
@@ -253,7 +277,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       for (double dir : {-1.0, 1.0}) {
         double turn = b.turn_deg + dir * step;
         if (shape.closed && !shape.turns && std::fabs(wrap(turn, period_of(shape))) > kUprightTolerance) continue;
-        const Pose p = coarse_pose(b.shape, b.outline, turn, shape_cost[b.shape]).first;
+        const Pose p = coarse_pose(b.shape, b.outline, turn, outline_cost(shape, target)).first;
         if (p.score < b.score) b = p;  // (its loop: the fine framing below)
       }
     // Judge the refined ones by a distance that lets each point match the outline a few steps

@@ -51,7 +51,11 @@ class StrokePoser {
  private:
   ClosedFramer closed_;
   OpenFramer open_;
-  int crossings_;  // how often the stroke crosses itself
+  // What an outline of the shape costs at any turn (crossing_prior, extra_corner_prior).
+  double outline_cost(const ShapeSpec& shape, const Polyline& target) const;
+
+  int crossings_;         // how often the stroke crosses itself
+  double extra_corners_;  // its turning at its 4th and 5th corners (extra_corner_share)
 };
 
 // The score's priors, exposed for tests; pose_prior is their sum with the shape's own prior.
@@ -67,5 +71,11 @@ double corner_prior(const Polyline& loop, const Polyline& target);
 // in one stroke crossing itself more or less often (self_crossings of its outlines and its
 // one-stroke drawn styles); fit() adds it to every pose of the shape.
 double crossing_prior(const ShapeSpec& shape, int stroke_crossings);
+// The share of a loop's turning at its 4th and 5th sharpest corners (corner_turnings): a
+// triangle has none, a square, a diamond, a hexagon do.
+double extra_corner_share(const Polyline& loop);
+// What a stroke whose share is `stroke_extra` costs for a closed shape's target (the outline's
+// share counted from the target) that turns more at corners beyond its third.
+double extra_corner_prior(double stroke_extra, const Polyline& target);
 
 }  // namespace gancnmp

@@ -295,6 +295,38 @@ TEST(PoseSearch, AStrokeMustTurnAtCornersAsTheShapeDoes) {
   EXPECT_EQ(corner_prior(square, hexagon), 0);
 }
 
+// A triangle has three corners, a gem (a flat top over a point) five: a triangle's loop costs
+// something on the gem, nothing on itself, and a square's or a gem's loop nothing on the gem.
+// Human-like triangles turned to point down or sideways stay triangles (without the rule a
+// flat top over a point fitted the gem better than the triangle, which pays the full turn).
+TEST(PoseSearch, AStrokeMustTurnAtAsManyCornersAsTheShape) {
+  const Polyline& triangle = targets()[vocabulary().find("triangle")][0];
+  const Polyline& square = targets()[vocabulary().find("square")][0];
+  const Polyline& gem = targets()[vocabulary().find("diamond")][2];
+  const std::vector<double> three = corner_turnings(clean_outline(vocabulary().shapes[vocabulary().find("triangle")], 0, 400), 5);
+  ASSERT_GE(three.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(three[k], 1.0 / 3, 0.02) << k;
+  EXPECT_NEAR(extra_corner_share(triangle), 0, 0.02);
+  EXPECT_NEAR(extra_corner_share(square), 0.25, 0.03);
+  EXPECT_NEAR(extra_corner_share(gem), 0.28, 0.03);
+  EXPECT_GT(extra_corner_prior(extra_corner_share(triangle), gem), 0.02);
+  EXPECT_EQ(extra_corner_prior(extra_corner_share(triangle), triangle), 0);
+  EXPECT_EQ(extra_corner_prior(extra_corner_share(square), gem), 0);
+  EXPECT_EQ(extra_corner_prior(extra_corner_share(gem), gem), 0);
+
+  Rng rng(11);
+  HumanStrokeOptions o;
+  o.turn_probability = -1;
+  int triangles = 0;
+  for (int i = 0; i < 20; ++i) {
+    o.turn_deg = 180 + (i % 3 - 1) * 90 + (i % 5 - 2) * 3;  // pointing left, down or right
+    const HumanDrawing h = human_like_drawing(vocabulary(), vocabulary().find("triangle"), rng, o);
+    const StrokePoser poser(positions(h.joined()), true);
+    triangles += vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name == "triangle";
+  }
+  EXPECT_GE(triangles, 17);
+}
+
 // A star drawn as a pentagram crosses itself five times: free on the star (one of its drawn
 // styles), costly on a triangle or a heart (whose outlines never cross), one crossing of slack
 // either way (a loop drawn past its start). A human-like pentagram is found as a star.
