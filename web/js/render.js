@@ -146,22 +146,34 @@ function meets(it, rect) {
   return b.maxX + w >= rect.minX && b.minX - w <= rect.maxX && b.maxY + w >= rect.minY && b.minY - w <= rect.maxY;
 }
 
+// What of items is drawn: not the hidden ids (being dragged, or erased), only what meets rect.
+const shownItems = (items, hidden, rect) => items.filter((it) => !(hidden && hidden.has(it.id)) && meets(it, rect));
+
+// The drawing in two passes, the uncertainty bands under all the ink: [pass, item] in the
+// order painted (a repaint spread over frames paints a stretch of this list each frame).
+const paintOrder = (shown, showSigma) => [
+  ...(showSigma ? shown.filter((it) => it.kind === 'shape' && it.sigma).map((it) => ['sigma', it]) : []),
+  ...shown.map((it) => ['ink', it]),
+];
+
+function paintStep(ctx, [pass, it], colors) {
+  if (pass === 'sigma') {
+    fillBand(ctx, it.points, it.sigma, colors.sigma, isClosedItem(it));
+    return;
+  }
+  ctx.strokeStyle = it.color || colors.ink;
+  for (const r of itemPaths(it)) {
+    ctx.lineWidth = r.width;
+    ctx.stroke(r.path);
+  }
+}
+
 // hidden: ids not drawn (being dragged, or erased); rect: only what meets it is drawn.
 export function drawItems(ctx, items, colors, { showSigma = false, hidden = null, rect = null } = {}) {
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
-  const shown = items.filter((it) => !(hidden && hidden.has(it.id)) && meets(it, rect));
-  if (showSigma) {
-    for (const it of shown) if (it.kind === 'shape' && it.sigma) fillBand(ctx, it.points, it.sigma, colors.sigma, isClosedItem(it));
-  }
   ctx.setLineDash([]);
-  for (const it of shown) {
-    ctx.strokeStyle = it.color || colors.ink;
-    for (const r of itemPaths(it)) {
-      ctx.lineWidth = r.width;
-      ctx.stroke(r.path);
-    }
-  }
+  for (const step of paintOrder(shownItems(items, hidden, rect), showSigma)) paintStep(ctx, step, colors);
 }
 
 // A small picture of a vocabulary shape from its clean outline (y up, about [-1, 1]^2), as an
@@ -196,8 +208,8 @@ export function shapePicture(shape, size = 28, doc = document) {
 }
 
 const ZOOM_SETTLE_MS = 180; // a zoom gesture is taken as over after this long without a step
-const BANDS = 32;           // a repaint of the whole layer is done in this many bands...
-const BAND_BUDGET_MS = 8;   // ...as many a frame as are expected to fit in this time (at least one)
+const REPAINT_BUDGET_MS = 8; // a repaint of the whole layer paints this long a frame...
+const REPAINT_CHUNK = 16;    // ...in stretches of this many items, the time looked at after each
 
 export class Renderer {
   constructor(canvas, view) {
@@ -284,8 +296,8 @@ export class Renderer {
   }
 
   // Brings the layer up to date with the scene and the view. Returns true when it is; false
-  // while a zoom gesture goes on, when the layer as it is (scaled) stands in for it; or the
-  // height of the new picture's top part painted so far into the spare layer (see draw).
+  // while a zoom gesture goes on or a repaint is under way (the spare layer not yet complete),
+  // when the layer as it is (scaled) stands in for it.
   drawLayer(s) {
     const v = this.view, L = this.layerState;
     const job = this.job;
@@ -327,28 +339,43 @@ export class Renderer {
       if (iy < 0) this.paintLayer(s, 0, H + iy, W, -iy);
     } else if (L) {
       // All of it anew (a zoom has rested, a large change): a large drawing takes longer than a
-      // frame, so the new picture is painted into the spare layer band by band, a few each
-      // frame, over the old picture (scaled), and takes its place when it is complete.
+      // frame, so the new picture is painted into the spare layer a stretch of items at a time,
+      // as many a frame as are expected to fit in the budget, while the old picture (scaled)
+      // stands in; it takes the old one's place when it is complete. By items, not by bands of
+      // the layer: a band of a zoomed-out drawing of 2,000 strokes met hundreds of them and cost
+      // 30-70 ms alone (on a loaded machine), and an item crossing several bands was drawn in each.
       const key = { items: s.items, hidden: s.hidden, sigma: s.showSigma, scale: v.scale, x: v.x, y: v.y };
       const same = job && Object.keys(key).every((k) => job.key[k] === key[k]);
-      this.job = same ? job : { key, next: 0 };
-      const band = Math.ceil(H / BANDS), t0 = performance.now();
-      // A band is painted only when it is expected to end within the budget (its cost guessed
-      // from the slowest band so far of this repaint): checking the time only before a band let
-      // the last one run the frame's work to 15-25 ms, and the frame to 33 ms or more.
-      for (let first = true; this.job.next < BANDS; first = false) {
-        if (!first && performance.now() - t0 + (this.job.bandMs || 0) > BAND_BUDGET_MS) break;
-        const b0 = performance.now();
-        this.paintLayer(s, 0, this.job.next * band, W, band, this.spare);
-        // The canvas defers its drawing until its pixels are needed: reading one makes the
-        // band's real cost fall here, where the budget can see it.
-        this.spare.getContext('2d').getImageData(0, this.job.next * band, 1, 1);
-        this.job.bandMs = Math.max(this.job.bandMs || 0, performance.now() - b0);
-        this.job.next++;
+      const ctx = this.spare.getContext('2d');
+      if (same) this.job = job;
+      else {
+        const [minX, minY] = v.toWorld([0, 0]), [maxX, maxY] = v.toWorld([W / this.dpr, H / this.dpr]);
+        this.job = { key, next: 0, stepMs: 0, steps: paintOrder(shownItems(s.items, s.hidden, { minX, minY, maxX, maxY }), s.showSigma) };
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.fillStyle = this.colors.bg;
+        ctx.fillRect(0, 0, W, H);
       }
-      if (this.job.next < BANDS) {
+      const J = this.job, t0 = performance.now();
+      ctx.save();
+      ctx.setTransform(this.dpr * v.scale, 0, 0, this.dpr * v.scale, this.dpr * v.x, this.dpr * v.y);
+      ctx.lineCap = 'round';
+      ctx.lineJoin = 'round';
+      ctx.setLineDash([]);
+      // A stretch is painted only when it is expected to end within the budget (its cost guessed
+      // from the slowest stretch so far), and at least one a frame.
+      for (let first = true; J.next < J.steps.length; first = false) {
+        if (!first && performance.now() - t0 + J.stepMs > REPAINT_BUDGET_MS) break;
+        const b0 = performance.now(), end = Math.min(J.steps.length, J.next + REPAINT_CHUNK);
+        for (; J.next < end; J.next++) paintStep(ctx, J.steps[J.next], this.colors);
+        // The canvas defers its drawing until its pixels are needed: reading one makes the
+        // stretch's real cost fall here, where the budget can see it.
+        ctx.getImageData(0, 0, 1, 1);
+        J.stepMs = Math.max(J.stepMs, performance.now() - b0);
+      }
+      ctx.restore();
+      if (J.next < J.steps.length) {
         this.request();
-        return Math.min(H, this.job.next * band);
+        return false;
       }
       this.job = null;
       [this.layer, this.spare] = [this.spare, this.layer];
@@ -395,8 +422,7 @@ export class Renderer {
     const c = this.colors;
     const v = this.view, d = this.dpr;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    const done = this.drawLayer(s);
-    if (done === true) ctx.drawImage(this.layer, 0, 0);
+    if (this.drawLayer(s)) ctx.drawImage(this.layer, 0, 0);
     else {
       // Layer pixel p shows world w = (p / d - L.x) / L.scale, now on screen at d (w s + x).
       const L = this.layerState, k = v.scale / L.scale;
@@ -407,10 +433,6 @@ export class Renderer {
       ctx.imageSmoothingEnabled = false;
       ctx.drawImage(this.layer, 0, 0);
       ctx.imageSmoothingEnabled = true;
-      if (done) {
-        ctx.setTransform(1, 0, 0, 1, 0, 0);
-        ctx.drawImage(this.spare, 0, 0, this.spare.width, done, 0, 0, this.spare.width, done);
-      }
     }
     // Overlays in world coordinates.
     ctx.setTransform(d * v.scale, 0, 0, d * v.scale, d * v.x, d * v.y);

@@ -3,6 +3,7 @@
 // and one undo step for every edit.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import * as E from '../js/edit.js';
 import { SelectTool, Eraser } from '../js/tools.js';
 import { Drawing, validateDrawing, serialise } from '../js/drawing.js';
@@ -299,6 +300,35 @@ test('select tool: nudge, delete, duplicate, restyle; the eraser: one undo step 
   assert.deepEqual(d.items, before, 'one undo brings both back');
   er.press([700, 700]);
   assert.equal(er.release(), null, 'erasing nothing is no edit');
+});
+
+// WCAG's contrast ratio of two #rrggbb colours (relative luminance of sRGB).
+function contrast(a, b) {
+  const lum = (hex) => {
+    const [r, g, bl] = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16) / 255).map((c) => (c <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4));
+    return 0.2126 * r + 0.7152 * g + 0.0722 * bl;
+  };
+  const [hi, lo] = [lum(a), lum(b)].sort((x, y) => y - x);
+  return (hi + 0.05) / (lo + 0.05);
+}
+
+test('the palette: 6-8 colours, each readable on the light and the dark canvas of style.css; three pen widths', () => {
+  const css = fs.readFileSync(new URL('../style.css', import.meta.url), 'utf8');
+  const dark = css.slice(css.indexOf('prefers-color-scheme: dark'));
+  const varOf = (text, name) => text.match(new RegExp(`--${name}:\\s*(#[0-9a-f]{6})`, 'i'))[1];
+  const themes = [['light', varOf(css, 'canvas-bg'), varOf(css, 'ink')], ['dark', varOf(dark, 'canvas-bg'), varOf(dark, 'ink')]];
+  assert.notEqual(themes[0][1], themes[1][1], 'two canvases');
+  assert.ok(E.PALETTE.length >= 6 && E.PALETTE.length <= 8, `${E.PALETTE.length} colours`);
+  assert.equal(E.PALETTE.filter((p) => p.color === null).length, 1, "one of them the theme's ink");
+  for (const [theme, bg, ink] of themes) {
+    assert.ok(contrast(ink, bg) >= 7, `the ink on the ${theme} canvas: ${contrast(ink, bg).toFixed(2)}:1`);
+    for (const p of E.PALETTE.filter((q) => q.color)) {
+      assert.ok(contrast(p.color, bg) >= 3.4, `${p.name} ${p.color} on the ${theme} canvas ${bg}: ${contrast(p.color, bg).toFixed(2)}:1`);
+    }
+  }
+  assert.equal(contrast('#777777', '#ffffff') < 4.5 && contrast('#ffffff', '#000000') > 20, true, 'the measure itself');
+  assert.deepEqual(E.WIDTHS.map((w) => w.width), [1.5, 2.5, 5]);
+  assert.ok(E.WIDTHS.some((w) => w.width === E.DEFAULT_WIDTH));
 });
 
 test('styles, turned strokes and pen pressure survive a saved file', () => {

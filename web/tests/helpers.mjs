@@ -7,6 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
+import { decodePng } from './png.mjs';
 
 export const WEB = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 export const OUT = path.resolve(WEB, '..', 'build', 'test-output');
@@ -206,4 +207,65 @@ export function distToPolyline(p, pts) {
     best = Math.min(best, Math.hypot(a[0] + u * dx - p[0], a[1] + u * dy - p[1]));
   }
   return best;
+}
+
+// What a screenshot shows on the canvas: the pixels of the theme's ink colour (within 40 of it
+// in each channel summed over three; the selection's accent, the faint stroke under a shape and
+// the page's chrome around the canvas are not counted, nor the boxes of its elements over the
+// canvas, such as the revert button). Takes the screenshot (to `file` as
+// well, when given) and decodes the PNG itself: what was on the screen, not what the page or
+// its canvas says. Returns { count, box: { minX, minY, maxX, maxY } (canvas CSS px) or null,
+// has(x, y) (device px of the canvas) , dpr }.
+export async function screenInk(page, file) {
+  const img = decodePng(await page.screenshot(file ? { path: file } : {}));
+  const [ox, oy, w, h] = await canvasOrigin(page);
+  const dpr = img.width / page.viewportSize().width;
+  const hex = (await page.evaluate(() => getComputedStyle(document.documentElement).getPropertyValue('--ink'))).trim();
+  // The page's own elements shown over the canvas (the revert button's label is in the ink's
+  // colour): their boxes are not the drawing, and are left out.
+  const over = await page.evaluate(() => {
+    const canvas = document.getElementById('canvas');
+    return [...document.querySelectorAll('body *')].filter((el) => !el.contains(canvas) && el.checkVisibility && el.checkVisibility())
+      .map((el) => el.getBoundingClientRect()).filter((r) => r.width > 0 && r.height > 0).map((r) => [r.left, r.top, r.right, r.bottom]);
+  });
+  const ink = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+  assert.ok(/^#[0-9a-f]{6}$/i.test(hex), `the theme's ink is a colour: ${hex}`);
+  const x0 = Math.round(ox * dpr), y0 = Math.round(oy * dpr), W = Math.round(w * dpr), H = Math.round(h * dpr);
+  const mask = new Uint8Array(W * H);
+  let count = 0, minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  const hidden = new Uint8Array(W * H);
+  for (const [l, t, r, b] of over) {
+    for (let y = Math.max(0, Math.floor(t * dpr) - y0); y < Math.min(H, Math.ceil(b * dpr) - y0); y++) {
+      for (let x = Math.max(0, Math.floor(l * dpr) - x0); x < Math.min(W, Math.ceil(r * dpr) - x0); x++) hidden[y * W + x] = 1;
+    }
+  }
+  for (let y = 0; y < H; y++) {
+    for (let x = 0; x < W; x++) {
+      if (hidden[y * W + x]) continue;
+      const i = ((y0 + y) * img.width + x0 + x) * img.channels;
+      const d = Math.abs(img.data[i] - ink[0]) + Math.abs(img.data[i + 1] - ink[1]) + Math.abs(img.data[i + 2] - ink[2]);
+      if (d > 40) continue;
+      mask[y * W + x] = 1;
+      count++;
+      minX = Math.min(minX, x), maxX = Math.max(maxX, x), minY = Math.min(minY, y), maxY = Math.max(maxY, y);
+    }
+  }
+  return {
+    count, dpr,
+    box: count ? { minX: minX / dpr, minY: minY / dpr, maxX: (maxX + 1) / dpr, maxY: (maxY + 1) / dpr } : null,
+    has: (x, y) => x >= 0 && y >= 0 && x < W && y < H && mask[y * W + x] === 1,
+    each(f) { for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) if (mask[y * W + x]) f(x, y); },
+  };
+}
+
+// The fraction of a's ink pixels that b has within 1 device px once shifted by (dx, dy) CSS px:
+// 1 when b shows a's picture moved by (dx, dy).
+export function inkMatch(a, b, dx = 0, dy = 0) {
+  const sx = Math.round(dx * a.dpr), sy = Math.round(dy * a.dpr);
+  let n = 0, hit = 0;
+  a.each((x, y) => {
+    n++;
+    for (let e = -1; e <= 1; e++) for (let f = -1; f <= 1; f++) if (b.has(x + sx + e, y + sy + f)) { hit++; return; }
+  });
+  return n ? hit / n : 0;
 }
