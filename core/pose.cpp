@@ -46,7 +46,12 @@ constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
 // costs kDentWeight times the shortfall. On the real drawings, 9 in 10 circles, squares,
 // triangles, diamonds and hexagons dent 0.09 or less, stars 0.17 and more, as do human-like
 // hearts (a heart's outline 0.24, a star's 0.22): without it a sloppy triangle fitted a heart.
-constexpr double kDentSlack = 0.06, kDentWeight = 0.2;
+// A stroke denting kDentEnough or more pays nothing, however deep the shape's own dent: people
+// draw a heart's notch shallower than the classic curve's. Hearts with round lobes and a notch
+// of 5-18% of their height (a style the stroke generator does not make) were read as gems 27%
+// of the time with the slack alone, 11% with this; no real star changed, one real triangle
+// with a dented side (0.124) became a heart (ShippedModel.CorrectsAHeartWithRoundLobes...).
+constexpr double kDentSlack = 0.06, kDentWeight = 0.2, kDentEnough = 0.13;
 // And its corners: a stroke whose share of turning at corners (corner_share) differs from the
 // shape's outline by more than kCornerSlack costs kCornerWeight times the excess. Drawn circles
 // put 0.42-0.57 of their turning in the sharpest quarter of the loop, drawn polygons 0.65-0.9
@@ -149,7 +154,7 @@ double dent_prior(const Polyline& loop, const Polyline& target) {
   // depths both scale with points times corners), within 0.01 of it for a notch wider than 3%.
   Polyline sparse;
   for (std::size_t i = 0; i < loop.size(); i += 3) sparse.push_back(loop[i]);
-  return kDentWeight * std::max(0.0, features_of(target).dent - concavity_depth(sparse) - kDentSlack);
+  return kDentWeight * std::max(0.0, std::min(features_of(target).dent - kDentSlack, kDentEnough) - concavity_depth(sparse));
 }
 
 double corner_prior(const Polyline& loop, const Polyline& target) {

@@ -267,14 +267,16 @@ TEST(PoseSearch, PriorsFavourUprightAndTheRightKind) {
   EXPECT_GT(closure_prior(line, 0.0), 0.1);
 }
 
-// A heart needs its notch drawn: a triangle's loop (no dent) costs a third of a poor fit on the
-// heart, a heart's or a star's own loop nothing; a dent the shape lacks costs nothing here (the
-// distance sees it).
+// A heart needs its notch drawn: a triangle's loop (no dent) costs a quarter of a poor fit on
+// the heart, a heart's or a star's own loop nothing; a dent the shape lacks costs nothing here
+// (the distance sees it).
 TEST(PoseSearch, AStrokeMustDentAsDeepAsTheShapeDoes) {
   const Polyline& heart = targets()[vocabulary().find("heart")][0];
   const Polyline& star = targets()[vocabulary().find("star")][0];
   const Polyline& triangle = targets()[vocabulary().find("triangle")][0];
-  EXPECT_GT(dent_prior(triangle, heart), 0.03);
+  // A loop without a dent pays the whole of what is asked of one, 0.13 (kDentEnough), not
+  // the heart's own 0.24 less the 0.06 slack: 0.2 x 0.13.
+  EXPECT_NEAR(dent_prior(triangle, heart), 0.2 * 0.13, 1e-12);
   EXPECT_EQ(dent_prior(heart, heart), 0);
   EXPECT_EQ(dent_prior(star, star), 0);
   EXPECT_EQ(dent_prior(heart, triangle), 0);

@@ -377,6 +377,54 @@ TEST_P(ShippedModel, DISABLED_LeavesSpiralsOfSeveralTurnsAndLowZigzagsAlone) {
                               {"stretched scribble", scribble(40, 0)}, {"another stretched one", scribble(40, 1.3)}});
 }
 
+// A heart as many people draw one, in a style the stroke generator does not make: two round
+// lobes (circles of radius 1 whose centres are `c` either side of the middle, so that they meet
+// 1 - sqrt(1 - c^2) below their tops: the notch) and straight sides down to the point (y up,
+// from the notch clockwise).
+Polyline round_lobed_heart(double c) {
+  const double depth = 2.6;  // the point, below the lobes' centres
+  // The right lobe from the notch over its top to where the line to the point leaves it.
+  const double from = std::atan2(std::sqrt(1 - c * c), -c);
+  double to = std::atan2(-depth, -c) + std::acos(1 / std::hypot(c, depth));
+  if (to > from) to -= 2 * M_PI;
+  Polyline half;
+  for (int i = 0; i <= 40; ++i) {
+    const double a = from + (to - from) * i / 40;
+    half.push_back({c + std::cos(a), std::sin(a)});
+  }
+  const Point2 leave = half.back();
+  for (int i = 1; i <= 20; ++i) half.push_back({leave.x * (1 - i / 20.0), leave.y + (-depth - leave.y) * i / 20.0});
+  Polyline heart = half;
+  for (int i = static_cast<int>(half.size()) - 2; i >= 0; --i) heart.push_back({-half[i].x, half[i].y});
+  return heart;
+}
+
+// Hearts with a notch of 8% and 11% of their height, upright and tilted, from the notch and from
+// the point, either way round: hearts, not gems. Measured: 15 of 16; 11 with the dent asked of a
+// heart as deep as its clean curve's (0.24) less the slack (kDentEnough, pose.cpp). A notch of
+// 5.5% (lobes 0.6 apart) is still a gem upright.
+TEST_P(ShippedModel, CorrectsAHeartWithRoundLobesAndAShallowNotchAsAHeart) {
+  SKIP_UNLESS_KNOWN(heart, "heart");
+  int hearts = 0, n = 0;
+  for (const double c : {0.7, 0.8})
+    for (const double turn : {0.0, 20.0})
+      for (const bool from_point : {false, true})
+        for (const bool reversed_way : {false, true}) {
+          Polyline p = round_lobed_heart(c);
+          if (from_point) std::rotate(p.begin(), p.begin() + 60, p.end() - 1), p.back() = p.front();
+          if (reversed_way) std::reverse(p.begin(), p.end());
+          const ShapeResult r = correct(model(), as_stroke(on_screen(p, turn)));
+          expect_sane(r, model());
+          hearts += r.shape == "heart" && r.confidence > 0.5;
+          ++n;
+          if (r.shape != "heart")
+            std::printf("  lobes %.1f apart, turned %.0f%s%s: %s\n", c, turn, from_point ? ", from the point" : "",
+                        reversed_way ? ", anticlockwise" : "", r.shape.c_str());
+        }
+  std::printf("[ %s ] round-lobed hearts corrected as hearts: %d of %d\n", GetParam(), hearts, n);
+  EXPECT_GE(hearts, n - 2);
+}
+
 // Two V's, the second drawn the same way round as the first: joined into one rhombus.
 std::vector<Stroke> two_vs(double width, double height) {
   Stroke v1, v2;
