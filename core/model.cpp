@@ -14,6 +14,7 @@ void prepare(Model& model) {
       decode(model, model_times(M), model.targets[s][k], model.templates[s][k], sigma);
       model.templates_by_arc[s][k] = resample_closed(model.templates[s][k], M);
     }
+  model.ordered_templates = ordered_templates(model.vocabulary);
 }
 
 }  // namespace gancnmp

@@ -8,6 +8,7 @@
 #include "cnmp.hpp"
 #include "discriminator.hpp"
 #include "geometry.hpp"
+#include "ordered_match.hpp"
 #include "pose.hpp"
 #include "vocabulary.hpp"
 
@@ -56,6 +57,8 @@ struct Model {
   Targets templates;
   // The templates resampled uniformly in arc length (for fitting partial strokes, which are).
   Targets templates_by_arc;
+  // Taught open marks' templates for the drawing-order match (ordered_match.hpp).
+  OrderedTemplates ordered_templates;
 };
 
 // Computes the derived fields; call after the weights change (loading does it).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 namespace gancnmp {
 
@@ -29,34 +30,6 @@ Normalised normalise(const Polyline& path) {
 }
 
 constexpr double kDegree = 3.14159265358979323846 / 180;
-
-
-// Dynamic time warping in a band (see the header). Every path from (0, 0) to (n-1, n-1) has
-// weights summing to 2n (a diagonal step moves along both paths and weighs 2, a step along one
-// weighs 1, the first pair 2), so dividing by 2n is a weighted mean, and the straight path (i
-// with i) is exactly the pointwise mean.
-}  // namespace
-
-double banded_distance(const Polyline& a, const Polyline& t, int band) {
-  const int n = static_cast<int>(a.size());
-  // Rows of the cost table, kept two at a time; cells outside the band stay infinite.
-  std::vector<double> previous(n, INFINITY), current(n, INFINITY);
-  for (int i = 0; i < n; ++i) {
-    std::fill(current.begin(), current.end(), INFINITY);
-    for (int j = std::max(0, i - band); j <= std::min(n - 1, i + band); ++j) {
-      const double dx = a[i].x - t[j].x, dy = a[i].y - t[j].y, c = std::sqrt(dx * dx + dy * dy);
-      double best = i == 0 && j == 0 ? 2 * c : INFINITY;
-      if (i > 0 && j > 0) best = std::min(best, previous[j - 1] + 2 * c);
-      if (i > 0) best = std::min(best, previous[j] + c);
-      if (j > 0) best = std::min(best, current[j - 1] + c);
-      current[j] = best;
-    }
-    std::swap(previous, current);
-  }
-  return previous[n - 1] / (2 * n);
-}
-
-namespace {
 
 // The turn, stretch and distance that lay `a` best on `t` (both normalised, in order).
 OrderedFit lay_on(const Polyline& a, const Polyline& t, double max_turn) {
@@ -137,39 +110,6 @@ Polyline turned_all(const Polyline& line, double turn) {
   return p;
 }
 
-// A template: a path, its turn from the reference pose, and how far a stroke may turn from it.
-struct Template {
-  Polyline path;
-  double turn = 0;
-  double max_turn_deg = 180;
-};
-
-// A taught mark's templates: its clean outline and each drawing, as drawn when the turns are
-// known (the outline at the drawings' mean turn), else in the reference pose, turned freely.
-std::vector<Template> templates_of(const ShapeSpec& spec) {
-  std::vector<Template> out;
-  double s = 0, c = 0;
-  bool known = false;
-  for (const DrawnStyle& style : spec.drawn) {
-    const double turn = style.turn_deg.value_or(0) * kDegree;
-    out.push_back({joined(style, turn), turn, style.turn_deg ? kMaxOrderedTurn : 180});
-    if (style.turn_deg) s += std::sin(turn), c += std::cos(turn), known = true;
-  }
-  const double mean = known ? std::atan2(s, c) : 0;
-  out.push_back({turned_all(spec.outlines[0], mean), mean, known ? kMaxOrderedTurn : 180});
-  return out;
-}
-
-}  // namespace
-
-Polyline ordered_signature(const Polyline& path, double* scale, Point2* centre) {
-  Normalised n = normalise(path);
-  if (scale) *scale = n.scale;
-  if (centre) *centre = n.centre;
-  return n.points;
-}
-
-namespace {
 // fit_in_order on a stroke already normalised (match_taught_marks normalises each drawing
 // order once for all templates).
 OrderedFit fit_normalised(const Normalised& s, const Polyline& signature, bool either_way, double max_turn_deg) {
@@ -189,27 +129,85 @@ OrderedFit fit_normalised(const Normalised& s, const Polyline& signature, bool e
 }
 }  // namespace
 
+// Dynamic time warping in a band (see the header). Every path from (0, 0) to (n-1, n-1) has
+// weights summing to 2n (a diagonal step moves along both paths and weighs 2, a step along one
+// weighs 1, the first pair 2), so dividing by 2n is a weighted mean, and the straight path (i
+// with i) is exactly the pointwise mean.
+double banded_distance(const Polyline& a, const Polyline& t, int band) {
+  const int n = static_cast<int>(a.size());
+  // Rows of the cost table, kept two at a time, reused from call to call (a stroke is matched
+  // against every template of every taught mark). A row is written only within its band and
+  // the cell on each side of it, the ones the next row reads beyond this row's band: they are
+  // infinite, as every cell outside the band is.
+  thread_local std::vector<double> previous, current;
+  if (static_cast<int>(previous.size()) < n) previous.resize(n), current.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const int lo = std::max(0, i - band), hi = std::min(n - 1, i + band);
+    if (lo > 0) current[lo - 1] = INFINITY;
+    for (int j = lo; j <= hi; ++j) {
+      const double dx = a[i].x - t[j].x, dy = a[i].y - t[j].y, c = std::sqrt(dx * dx + dy * dy);
+      double best = i == 0 && j == 0 ? 2 * c : INFINITY;
+      if (i > 0 && j > 0) best = std::min(best, previous[j - 1] + 2 * c);
+      if (i > 0) best = std::min(best, previous[j] + c);
+      if (j > 0) best = std::min(best, current[j - 1] + c);
+      current[j] = best;
+    }
+    if (hi + 1 < n) current[hi + 1] = INFINITY;
+    std::swap(previous, current);
+  }
+  return previous[n - 1] / (2 * n);
+}
+
+Polyline ordered_signature(const Polyline& path, double* scale, Point2* centre) {
+  Normalised n = normalise(path);
+  if (scale) *scale = n.scale;
+  if (centre) *centre = n.centre;
+  return n.points;
+}
+
 OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool either_way, double max_turn_deg) {
   return fit_normalised(normalise(stroke), signature, either_way, max_turn_deg);
 }
 
-OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke, const std::vector<Polyline>& strokes) {
-  OrderedFit best;
-  std::vector<Normalised> orders;
-  for (const Polyline& drawn : drawing_orders(strokes, stroke)) orders.push_back(normalise(drawn));
-  for (int k = 0; k < static_cast<int>(vocabulary.shapes.size()); ++k) {
+OrderedTemplates ordered_templates(const Vocabulary& vocabulary) {
+  OrderedTemplates out(vocabulary.shapes.size());
+  for (std::size_t k = 0; k < vocabulary.shapes.size(); ++k) {
     const ShapeSpec& spec = vocabulary.shapes[k];
     if (!spec.taught || spec.closed) continue;
+    std::vector<OrderedTemplate>& templates = out[k];
+    double s = 0, c = 0;
+    bool known = false;
+    for (const DrawnStyle& style : spec.drawn) {
+      const double turn = style.turn_deg.value_or(0) * kDegree;
+      templates.push_back({ordered_signature(joined(style, turn)), turn, style.turn_deg ? kMaxOrderedTurn : 180});
+      if (style.turn_deg) s += std::sin(turn), c += std::cos(turn), known = true;
+    }
+    const double mean = known ? std::atan2(s, c) : 0;
+    templates.push_back({ordered_signature(turned_all(spec.outlines[0], mean)), mean, known ? kMaxOrderedTurn : 180});
+  }
+  return out;
+}
+
+OrderedFit match_taught_marks(const Vocabulary& vocabulary, const OrderedTemplates& templates, const Polyline& stroke,
+                              const std::vector<Polyline>& strokes) {
+  OrderedFit best;
+  if (templates.size() != vocabulary.shapes.size())
+    throw std::logic_error("match_taught_marks: the templates are not this vocabulary's");
+  std::vector<Normalised> orders;
+  for (int k = 0; k < static_cast<int>(vocabulary.shapes.size()); ++k) {
+    if (templates[k].empty()) continue;
+    if (orders.empty())
+      for (const Polyline& drawn : drawing_orders(strokes, stroke)) orders.push_back(normalise(drawn));
+    const ShapeSpec& spec = vocabulary.shapes[k];
     // The shape's distance is the mean of its two nearest templates' (one odd drawing of the
     // teacher's, or another person's mark that happens to lie on it, decides less: on the real
     // gestures 0.7 points more named rightly than the nearest alone); the nearest places it.
     OrderedFit nearest;
     double second = INFINITY;
-    for (const Template& t : templates_of(spec)) {
-      const Polyline signature = ordered_signature(t.path);
+    for (const OrderedTemplate& t : templates[k]) {
       OrderedFit f;
       for (const Normalised& drawn : orders) {
-        OrderedFit g = fit_normalised(drawn, signature, spec.symmetry == 1, t.max_turn_deg);
+        OrderedFit g = fit_normalised(drawn, t.signature, spec.symmetry == 1, t.max_turn_deg);
         if (g.distance < f.distance) f = g;
       }
       f.template_turn = t.turn;

@@ -79,11 +79,24 @@ double banded_distance(const Polyline& a, const Polyline& t, int band);
 OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool either_way,
                         double max_turn_deg = kMaxOrderedTurn);
 
-// The taught open mark of the vocabulary whose drawings (drawn styles) and clean outline a
-// stroke (y up) lies on best in drawing order, by the mean distance of its two nearest; shape
-// -1 when the vocabulary has none. `strokes`: the strokes (y up, as drawn) `stroke` was joined
-// from, if it was.
-OrderedFit match_taught_marks(const Vocabulary& vocabulary, const Polyline& stroke,
+// A template of a taught open mark: the ordered_signature of its clean outline or of one of
+// the person's drawings, as drawn when the turns are known (the outline at the drawings' mean
+// turn), else in the reference pose and turned freely.
+struct OrderedTemplate {
+  Polyline signature;
+  double turn = 0;            // radians: its turn from the shape's reference pose
+  double max_turn_deg = 180;  // how far a stroke may be turned onto it
+};
+// Per shape of a vocabulary: a taught open mark's templates, none for any other shape. Made
+// once per model (prepare(), model.hpp), not for every stroke.
+using OrderedTemplates = std::vector<std::vector<OrderedTemplate>>;
+OrderedTemplates ordered_templates(const Vocabulary& vocabulary);
+
+// The taught open mark of the vocabulary whose templates (`templates`, made from that
+// vocabulary) a stroke (y up) lies on best in drawing order, by the mean distance of its two
+// nearest; shape -1 when the vocabulary has none. `strokes`: the strokes (y up, as drawn)
+// `stroke` was joined from, if it was.
+OrderedFit match_taught_marks(const Vocabulary& vocabulary, const OrderedTemplates& templates, const Polyline& stroke,
                               const std::vector<Polyline>& strokes = {});
 
 // The confidence of an ordered fit, 0..1: 0.5 at kOrderedHalf (calibrated on the real

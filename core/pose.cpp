@@ -29,16 +29,16 @@ constexpr int kMatchWindow = 3;
 // angle 2 points of the right class, and gains 0.7 points upright).
 constexpr double kTurnPrior = 0.012;
 // A shape that does not turn (a diamond) may still be drawn tilted by up to kUprightTolerance,
-// and pays kTurnPrior per kTiltDeg of tilt. A right-angled rhombus tilted by u is also a
-// square turned by 45 - u (the same stroke; the aspect, equal diagonals, is what makes it
-// both), which pays kTurnPrior * (45 - u) / 45 plus the square's prior: the two cost the same
-// at u = 5 degrees, so such a rhombus drawn within about 5 degrees of upright is a diamond and
-// one tilted further the square turned as drawn (near 5-8 degrees the fit decides) (a rhombus of unequal diagonals fits no square
-// and stays a diamond at any allowed tilt). When the tilt was charged as a turn of a shape of
-// no symmetry (a full half turn for kTurnPrior), a tilt of 10 degrees cost 0.0007 and real
-// squares turned by 35-55 degrees became tilted diamonds: turned right class 91.1 -> 91.8%
-// over all real sets, named rightly 88.8 -> 89.1%; 22.5-30 here change no upright diamond,
-// 20 costs one, 10 five.
+// and pays kTurnPrior per kTiltDeg of tilt. A right-angled rhombus tilted by u is also a square
+// turned by 45 - u (the same stroke; the aspect, equal diagonals, is what makes it both), which
+// pays kTurnPrior * (45 - u) / 45 plus the square's prior: the two cost the same at u = 5
+// degrees, so such a rhombus drawn within about 5 degrees of upright is a diamond and one
+// tilted further the square turned as drawn (near 5-8 degrees the fit decides); a rhombus of
+// unequal diagonals fits no square and stays a diamond at any allowed tilt. When the tilt was
+// charged as a turn of a shape of no symmetry (a full half turn for kTurnPrior), a tilt of 10
+// degrees cost 0.0007 and real squares turned by 35-55 degrees became tilted diamonds: turned
+// right class 91.1 -> 91.8% over all real sets, named rightly 88.8 -> 89.1%; 22.5-30 here
+// change no upright diamond, 20 costs one, 10 five.
 constexpr double kTiltDeg = 22.5;
 constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
 // A shape's dents must be drawn (a heart's notch, a star's inner corners): a stroke whose loop

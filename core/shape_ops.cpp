@@ -405,9 +405,10 @@ Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Po
 // A taught open mark is known by the order of its ink (ordered_match.hpp), not by its
 // envelope: the stroke's result becomes the taught mark it lies on best in drawing order when
 // that is confident and the result so far is not a built-in shape at least as confident; a
-// result that was a taught mark by its envelope is judged again this way. `poses` gives the
-// mark's frame, for the network's sigma.
-void judge_taught_marks(const Model& model, const std::vector<Pose>& poses, const Polyline& line,
+// result that was a taught mark by its envelope is judged again this way. The network's sigma
+// is the decided pose's (`decided`, decoded already) when that is the mark's, else the network
+// is run on the mark's pose among `poses`.
+void judge_taught_marks(const Model& model, const std::vector<Pose>& poses, const Choice& decided, const Polyline& line,
                         const std::vector<Stroke>& parts, bool y_down, ShapeResult& r) {
   const double y_sign = y_down ? -1 : 1;
   auto y_up = [&](auto&& points) {
@@ -417,7 +418,7 @@ void judge_taught_marks(const Model& model, const std::vector<Pose>& poses, cons
   };
   std::vector<Polyline> parts_up;
   for (const Stroke& s : parts) parts_up.push_back(y_up(s));
-  const OrderedFit fit = match_taught_marks(model.vocabulary, y_up(line), parts_up);
+  const OrderedFit fit = match_taught_marks(model.vocabulary, model.ordered_templates, y_up(line), parts_up);
   if (fit.shape < 0) return;
   const double confidence = ordered_confidence(fit.distance);
   const int current = model.vocabulary.find(r.shape);
@@ -425,9 +426,13 @@ void judge_taught_marks(const Model& model, const std::vector<Pose>& poses, cons
   if (!was_taught_mark && (confidence < kConfident || r.confidence >= confidence)) return;
 
   const ShapeSpec& spec = model.vocabulary.shapes[fit.shape];
-  const auto pose = std::find_if(poses.begin(), poses.end(), [&](const Pose& p) { return p.shape == fit.shape; });
-  Polyline mu, sigma;
-  decode(model, model_times(model.config.timesteps), pose->loop.points, mu, sigma);
+  const Pose* pose = &decided.pose;
+  Polyline mu, decoded;
+  if (decided.pose.shape != fit.shape) {
+    pose = &*std::find_if(poses.begin(), poses.end(), [&](const Pose& p) { return p.shape == fit.shape; });
+    decode(model, model_times(model.config.timesteps), pose->loop.points, mu, decoded);
+  }
+  const Polyline& sigma = pose == &decided.pose ? decided.sigma : decoded;
   const Frame& f = pose->loop.frame;
   const int H = static_cast<int>(sigma.size()) / 2;
   const Polyline placed = place_in_order(spec, fit);
@@ -524,7 +529,7 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
                      : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);
-  if (o.decisive) judge_taught_marks(model, poses, line, parts, o.y_down, r);
+  if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   return r;
 }
 

@@ -2,7 +2,8 @@
 // moved, scaled and turned a little lies on it at distance 0 and is placed back onto itself; the
 // order counts (a mark drawn backwards is not its template unless the shape is drawn either
 // way); the turn is held within kMaxOrderedTurn of the way the template was drawn; hand-worked
-// distances; a mark paced differently still lies on its template; and a taught mark of a vocabulary is found among several.
+// distances; a mark paced differently still lies on its template; the banded distance kept between
+// calls is the whole table's; and a taught mark of a vocabulary is found among several.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,6 +97,38 @@ TEST(OrderedMatch, AMarkPacedDifferentlyStillLiesOnItsTemplate) {
   EXPECT_GT(ordered_confidence(fit_in_order(early, t, false).distance), 0.5);
 }
 
+// The banded table is kept between calls (only its band and the cells beside it written):
+// each call equals the whole table filled afresh, whatever the calls before it were (a longer
+// path, a wider band).
+double full_table_distance(const Polyline& a, const Polyline& t, int band) {
+  const int n = static_cast<int>(a.size());
+  std::vector<std::vector<double>> d(n, std::vector<double>(n, INFINITY));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (std::abs(i - j) > band) continue;
+      const double c = distance(a[i], t[j]);
+      double best = i == 0 && j == 0 ? 2 * c : INFINITY;
+      if (i > 0 && j > 0) best = std::min(best, d[i - 1][j - 1] + 2 * c);
+      if (i > 0) best = std::min(best, d[i - 1][j] + c);
+      if (j > 0) best = std::min(best, d[i][j - 1] + c);
+      d[i][j] = best;
+    }
+  return d[n - 1][n - 1] / (2 * n);
+}
+
+TEST(OrderedMatch, TheBandedDistanceKeptBetweenCallsEqualsTheWholeTable) {
+  Polyline early = zigzag();
+  early.insert(early.begin(), {-1.34, 0.94});
+  const Polyline a = ordered_signature(early), t = ordered_signature(zigzag());
+  const Polyline a_short(a.begin(), a.begin() + 20), t_short(t.begin() + 10, t.begin() + 30);
+  for (const int band : {12, 0, 6, 1, 30, 3})
+    for (const bool whole : {true, false, true}) {
+      const Polyline& x = whole ? a : a_short;
+      const Polyline& y = whole ? t : t_short;
+      EXPECT_NEAR(banded_distance(x, y, band), full_table_distance(x, y, band), 1e-12) << band << " " << whole;
+    }
+}
+
 TEST(OrderedMatch, FindsTheTaughtMarkAmongSeveralAndIgnoresBuiltInShapes) {
   Vocabulary v = builtin_vocabulary();
   ShapeSpec z;
@@ -107,11 +140,12 @@ TEST(OrderedMatch, FindsTheTaughtMarkAmongSeveralAndIgnoresBuiltInShapes) {
   v.shapes.push_back(z);
   for (ShapeSpec& s : v.shapes)
     if (s.taught) s.drawn.push_back({0, {s.outlines[0]}, false, 0.0});
-  const OrderedFit f = match_taught_marks(v, moved(zigzag(), -5, 3, {1, 2}));
+  const OrderedFit f = match_taught_marks(v, ordered_templates(v), moved(zigzag(), -5, 3, {1, 2}));
   ASSERT_GE(f.shape, 0);
   EXPECT_EQ(v.shapes[f.shape].name, "zigzag");
   EXPECT_GT(ordered_confidence(f.distance), 0.99);
-  EXPECT_EQ(match_taught_marks(builtin_vocabulary(), zigzag()).shape, -1);  // nothing taught
+  const Vocabulary builtin = builtin_vocabulary();
+  EXPECT_EQ(match_taught_marks(builtin, ordered_templates(builtin), zigzag()).shape, -1);  // nothing taught
   EXPECT_NEAR(ordered_confidence(kOrderedHalf), 0.5, 1e-12);
 }
 

@@ -153,13 +153,15 @@ int cmd_fewshot(const Argv& argv) {
       res.builtin += builtin_named(model, sets);
       // Never destroy a drawing: each gesture in turn held out, the others taught (vocabulary
       // only: names come from the pose search and the drawing-order match, which fine-tuning
-      // does not change), its drawings by the others must not become a taught mark.
+      // does not change), its drawings by the others must not become a taught mark. All are
+      // taught once and each forgotten in turn: the same vocabulary, in the same order, as the
+      // others taught without it.
+      TeachOptions vocabulary_only = o;
+      vocabulary_only.steps = 0;
+      Model all_taught = base;
+      for (const RealSet* g : gestures) all_taught = teach(all_taught, g->label, examples_of(*g, teacher, k), vocabulary_only);
       for (const RealSet* held : gestures) {
-        Model without = base;
-        TeachOptions vocabulary_only = o;
-        vocabulary_only.steps = 0;
-        for (const RealSet* g : gestures)
-          if (g != held) without = teach(without, g->label, examples_of(*g, teacher, k), vocabulary_only);
+        const Model without = forget(all_taught, held->label);
         for (std::size_t i = 0; i < held->drawings.size(); ++i) {
           if (held->subjects[i] == teacher) continue;
           const std::optional<ShapeResult> r = product_result(without, held->drawings[i]);
