@@ -363,14 +363,29 @@ TEST_P(ShippedModel, LeavesSpiralsZigzagsAndScribblesAlone) {
   EXPECT_GT(correct(m, human_like_drawing(m.vocabulary, 1, rng).joined()).confidence, 0.5);
 }
 
+// A zigzag of steep teeth hugs a line's envelope, but draws far more ink than a line: it is
+// never straightened into one (it was a line, 0.74, before the mark's ink was weighed: a
+// stroke more than 1.3 times its bent path's length is no open mark of it, shape_ops.cpp).
+// A line drawn with a hook at its end is still a line.
+TEST_P(ShippedModel, NeverStraightensAZigzagOfSteepTeethIntoALine) {
+  const ShapeResult r = correct(model(), zigzag(6, 60, 40));
+  EXPECT_FALSE(r.shape == "line" && r.confidence >= 0.5) << r.shape << " " << r.confidence;
+  Stroke hooked = straight({100, 200}, {400, 200});
+  for (int i = 1; i <= 6; ++i) hooked.push_back({400 - 3.0 * i, 200 + 4.0 * i, NAN});
+  const ShapeResult line = correct(model(), hooked);
+  EXPECT_EQ(line.shape, "line");
+  EXPECT_GE(line.confidence, 0.5);
+}
+
 // Core bugs (enable when fixed; measured confidences, both models):
 //  - a spiral of two or more turns is a confident circle (0.99 for 2 turns from radius 30 to
 //    70; 0.57 for 3 turns from 10): the closed frame keeps only the outermost crossing of each
 //    ray (so that a gem's facets are ignored), the inner turns vanish, and neither the fit nor
 //    the closure gap sees them;
-//  - a zigzag of low, close teeth is a confident line (0.99 for teeth 30 wide and 10 high, 0.84
-//    for 40 high: slopes of 53 degrees), as is a long stretched scribble (0.59, 0.58): an open
-//    mark's fit is measured on its upper and lower envelopes, which a zigzag's teeth hug.
+//  - a zigzag of low, close teeth is a confident line (0.98 for teeth 30 wide and 10 high); one
+//    of teeth 40 high (slopes of 53 degrees) an arrow (0.73), as is a long stretched scribble
+//    (0.58, 0.55): an open mark's fit is measured on its upper and lower envelopes, which a
+//    zigzag's teeth hug.
 TEST_P(ShippedModel, DISABLED_LeavesSpiralsOfSeveralTurnsAndLowZigzagsAlone) {
   expect_left_alone(GetParam(), model(), {{"spiral of 2 turns", spiral(2, 30)}, {"spiral of 3 turns", spiral(3, 10)},
                               {"zigzag of low teeth", zigzag(6, 60, 10)}, {"zigzag of 53 degrees", zigzag(6, 60, 40)},
