@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <numeric>
 #include <vector>
 
 #include "shapes.hpp"
@@ -76,6 +77,12 @@ constexpr int kCrossingSteps = 96;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
 double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
+// The turns a closed shape is searched over: its period, made a multiple of a quarter turn. The
+// frame stretches the stroke per axis (its box in the frame), which only quarter turns leave
+// alone: a star's 72 degrees give the same clean star but another box of a drawn one, squashed
+// along another line (searched over 72 degrees only, real stars turned by a random angle were
+// framed 4-7% of their size off as often as not: closer than the stroke 38 -> 80%).
+double search_period_of(const ShapeSpec& s) { return 360.0 / std::gcd(s.symmetry, 4); }
 // The coarse search samples closed loops at every third timestep when M allows (a third of
 // the rays; an outline's corners still fall on rays within 4 degrees).
 std::size_t coarse_stride(int M) { return (M - 1) % 3 == 0 && M > 30 ? 3 : 1; }
@@ -198,8 +205,9 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
   double turn = pose.turn_deg;
   const double nearest = shape.snap_deg * std::round(turn / shape.snap_deg);
   if (std::fabs(turn - nearest) <= kSnapTolerance) turn = nearest;
-  // Report the turn nearest upright among the equivalent ones (a square at 100 degrees is at 10).
-  if (shape.closed) turn = wrap(turn, period_of(shape));
+  // Report the turn nearest upright among the equivalent ones that frame the stroke alike (a
+  // square at 100 degrees is at 10; a star at 100 stays there, search_period_of).
+  if (shape.closed) turn = wrap(turn, search_period_of(shape));
   Pose p = pose;
   p.turn_deg = turn;
   // Unmoved and framed finely already (fit()'s refined poses, open marks): that loop is the
@@ -255,7 +263,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     } else if (!shape.turns) {
       turns = {-kUprightTolerance, -kUprightTolerance / 2, 0, kUprightTolerance / 2, kUprightTolerance};
     } else {
-      for (double t = 0; t < period_of(shape) - 1e-9; t += kCoarseStep) turns.push_back(t);
+      for (double t = 0; t < search_period_of(shape) - 1e-9; t += kCoarseStep) turns.push_back(t);
     }
     for (int k = 0; k < static_cast<int>(shape.outlines.size()); ++k) {
       const double cost = outline_cost(shape, targets[s][k]);  // whatever the turn: its crossings and corners

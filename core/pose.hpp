@@ -3,7 +3,8 @@
 // where the stroke looks most like the shape's clean outline (canonical.hpp), so it never has
 // to learn turns. Model-free: the stroke's canonical loop is compared with each outline's
 // canonical loop (its "target") at a grid of turns, the best ones refined.
-//   closed shapes: turns every 15 degrees over 360 / symmetry, refined to about 1 degree;
+//   closed shapes: turns every 15 degrees over 360 / symmetry (made a multiple of 90: the
+//                  frame stretches per axis), refined to about 1 degree;
 //                  shapes that do not turn only near upright (within kUprightTolerance);
 //   open shapes:   the stroke's main axis, either way round for a shape with a head.
 // Scores add two priors to the distance: people draw shapes upright more often than not (a
