@@ -69,27 +69,42 @@ inline std::vector<float> stroke_latent(const Model& model, const Stroke& stroke
 // clean outline in its canonical frame, at the turn that fits the stroke best (not snapped),
 // mapped back into the stroke's frame (after overshoot and hooks are trimmed); an open mark's
 // outline bent onto the stroke as auto-correct bends it (an arrow's head where it was drawn).
-inline Polyline ideal_at_stroke(const Vocabulary& vocabulary, const Polyline& stroke, int shape, bool y_down) {
+// With the centre it turns about and its turn as seen (counter-clockwise; an open mark's axis
+// from east), which the product snaps.
+struct PlacedIdeal {
+  Polyline points;
+  Point2 centre;
+  double turn_deg = 0;
+};
+inline PlacedIdeal placed_ideal(const Vocabulary& vocabulary, const Polyline& stroke, int shape, bool y_down) {
   const Targets targets = canonical_targets(vocabulary, 100);
   const StrokePoser poser(stroke, y_down);
   for (const Pose& p : poser.fit(vocabulary, targets, 100))
     if (p.shape == shape) {
       // A closed outline as the model frames it; an open mark as its clean path.
       const ShapeSpec& spec = vocabulary.shapes[shape];
-      Polyline out;
-      if (spec.closed)
-        for (const Point2& q : canonical_target(spec, p.outline, 400)) out.push_back(from_model(p.loop.frame, q));
-      else {  // bent onto the stroke (if the shape bends) and made symmetric, as auto-correct
-              // does (open_fit.hpp), not snapped
+      PlacedIdeal out;
+      if (spec.closed) {
+        for (const Point2& q : canonical_target(spec, p.outline, 400)) out.points.push_back(from_model(p.loop.frame, q));
+        out.centre = from_model(p.loop.frame, {0, 0});
+        out.turn_deg = p.turn_deg;
+      } else {  // bent onto the stroke (if the shape bends) and made symmetric, as auto-correct
+                // does (open_fit.hpp), not snapped
         Polyline placed;
         for (const Point2& q : spec.outlines[p.outline]) placed.push_back({q.x / 2, q.y / 2});
         const Polyline stroke_in_frame = poser.open_points_in(p.loop.frame);
-        for (const Point2& q : resample_open(fit_open_outline(placed, stroke_in_frame, spec.bends).clean, 400))
-          out.push_back(from_model(p.loop.frame, q));
+        const OpenFit fit = fit_open_outline(placed, stroke_in_frame, spec.bends);
+        for (const Point2& q : resample_open(fit.clean, 400)) out.points.push_back(from_model(p.loop.frame, q));
+        const Point2 from = from_model(p.loop.frame, fit.axis_from), to = from_model(p.loop.frame, fit.axis_to);
+        out.centre = {0.5 * (from.x + to.x), 0.5 * (from.y + to.y)};
+        out.turn_deg = std::atan2((y_down ? -1 : 1) * (to.y - from.y), to.x - from.x) * 180 / M_PI;
       }
       return out;
     }
   return {};
+}
+inline Polyline ideal_at_stroke(const Vocabulary& vocabulary, const Polyline& stroke, int shape, bool y_down) {
+  return placed_ideal(vocabulary, stroke, shape, y_down).points;
 }
 
 // The first `share` of a stroke by arc length.

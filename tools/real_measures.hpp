@@ -145,16 +145,28 @@ inline void measure_turned(const Model& model, const Stroke& stroke, const std::
   }
   const std::optional<ShapeResult> r = product_result(model, {turned_stroke}, o);
   st.turned_class.add(r && r->shape == shape);
-  const std::optional<Polyline> truth = true_shape(model.vocabulary, shape, drawn);
-  if (!truth) return;
+  const int index = model.vocabulary.find(shape);
+  if (index < 0) return;
+  const PlacedIdeal truth = placed_ideal(model.vocabulary, drawn, index, /*y_down=*/true);
   if (!r) {
     st.turned_closer.add(false);
     return;
   }
   Polyline back;
   for (const Point2& p : r->points) back.push_back(turned_about(p, centre, -deg * M_PI / 180));
-  st.turned_error.push_back(shape_error(back, *truth));
-  st.turned_closer.add(st.turned_error.back() < shape_error(drawn, *truth));
+  // The result is asked to snap onto an axis of the turned drawing (within kSnapTolerance of a
+  // multiple of the shape's snap_deg: lines to 45 degrees, as diagram tools do), so it is
+  // judged against the true shape snapped alike: turned about its centre as the product turns
+  // it (y down: turning by deg turns it clockwise as seen). The stroke is judged against the
+  // true shape as drawn. (Against the unsnapped truth, every snapped line lost to its stroke:
+  // turned Quick, Draw! lines closer 68.9%, each miss a snapped one.)
+  const double snap = model.vocabulary.shapes[index].snap_deg, seen = truth.turn_deg - deg;
+  const double off = snap > 0 ? snap * std::round(seen / snap) - seen : 0;
+  Polyline snapped;
+  for (const Point2& p : truth.points)
+    snapped.push_back(std::fabs(off) <= kSnapTolerance ? turned_about(p, truth.centre, -off * M_PI / 180) : p);
+  st.turned_error.push_back(shape_error(back, snapped));
+  st.turned_closer.add(st.turned_error.back() < shape_error(drawn, truth.points));
 }
 
 // Called for every drawing of a set with the product's result (nothing: refused) and why it
