@@ -276,6 +276,7 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
     }
   }
   fit.bent = path_of(vertices, order);
+  fit.ink = path_length(stroke) / std::max(path_length(fit.bent), 1e-12);
   if (bend) fit.error = fit_error(fit.bent, stroke, stroke_index);  // unbent, a mark is judged by its envelope
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror

@@ -23,6 +23,9 @@ struct OpenFit {
   // axis over their mean, 0 when a pair lies on one side (a barb folded onto the other or laid
   // along the shaft), 1 for an outline without mirror pairs.
   double spread = 1;
+  // The stroke's length (at the fit's kSamples steps along it: a pen's jitter, a point a pixel,
+  // would lengthen it) over `bent`'s: how much ink was drawn for the path.
+  double ink = 1;
   Point2 axis_from, axis_to;  // `clean`'s axis (an arrow: tail to tip; a line: its ends)
 };
 

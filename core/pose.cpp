@@ -161,7 +161,8 @@ double dent_prior(const Polyline& loop, const Polyline& target) {
   // depths both scale with points times corners), within 0.01 of it for a notch wider than 3%.
   Polyline sparse;
   for (std::size_t i = 0; i < loop.size(); i += 3) sparse.push_back(loop[i]);
-  return kDentWeight * std::max(0.0, std::min(features_of(target).dent - kDentSlack, kDentEnough) - concavity_depth(sparse));
+  const double asked = std::min(features_of(target).dent - kDentSlack, kDentEnough);
+  return kDentWeight * std::max(0.0, asked - concavity_depth(sparse));
 }
 
 double corner_prior(const Polyline& loop, const Polyline& target) {
@@ -285,12 +286,13 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
   for (int i = 0; i < std::min<int>(kRefined, static_cast<int>(best.size())); ++i) {
     const ShapeSpec& shape = vocabulary.shapes[best[i].shape];
     const Polyline& target = targets[best[i].shape][best[i].outline];
+    const double cost = outline_cost(shape, target);  // whatever the turn
     Pose b = best[i];
     for (double step : kRefineSteps)
       for (double dir : {-1.0, 1.0}) {
         double turn = b.turn_deg + dir * step;
         if (shape.closed && !shape.turns && std::fabs(wrap(turn, period_of(shape))) > kUprightTolerance) continue;
-        const Pose p = coarse_pose(b.shape, b.outline, turn, outline_cost(shape, target)).first;
+        const Pose p = coarse_pose(b.shape, b.outline, turn, cost).first;
         if (p.score < b.score) b = p;  // (its loop: the fine framing below)
       }
     // Judge the refined ones by a distance that lets each point match the outline a few steps

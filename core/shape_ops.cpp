@@ -270,16 +270,13 @@ OpenChoice bend_open(const Model& model, const Pose& pose, const StrokePoser& po
   // and steep): at a quarter, 13 of 60 real one-stroke arrows were left as drawn, at a sixth 8,
   // while the marks to leave alone stayed within one drawing (a curly brace).
   c.error = c.fit.spread >= kMinSpread ? std::sqrt(c.fit.error * c.fit.error + c.fit.asymmetry * c.fit.asymmetry / 36) : 1.0;
-  // As much ink as the mark: a stroke much longer than the bent path wiggles or goes back and
-  // forth along it (a zigzag's teeth hug a line's envelope), one much shorter leaves parts of
-  // the path undrawn (a check mark or a brace bent into an arrow's head). On the real drawings
-  // one-stroke lines draw 1.00-1.07 times their bent path's length (also stretched twice as
-  // wide), arrows 0.88-1.21; the marks to leave alone that were given as lines 1.13-1.48,
-  // as arrows 0.45-0.68.
-  // The stroke at the fit's 64 steps along it: a pen's jitter, a point a pixel, would lengthen it.
-  const double ink = path_length(resample_open(poser.open_points_in(pose.loop.frame), 64)) /
-                     std::max(path_length(c.fit.bent), 1e-12);
-  if (ink < kMinInk || ink > kMaxInk) c.error = 1.0;
+  // As much ink as the mark (OpenFit::ink): a stroke much longer than the bent path wiggles or
+  // goes back and forth along it (a zigzag's teeth hug a line's envelope), one much shorter
+  // leaves parts of the path undrawn (a check mark or a brace bent into an arrow's head). On
+  // the real drawings one-stroke lines draw 1.00-1.07 times their bent path's length (also
+  // stretched twice as wide), arrows 0.88-1.21; the marks to leave alone that were given as
+  // lines 1.13-1.48, as arrows 0.45-0.68.
+  if (c.fit.ink < kMinInk || c.fit.ink > kMaxInk) c.error = 1.0;
   return c;
 }
 
