@@ -141,33 +141,34 @@ double segment_distance2(Point2 p, Point2 a, Point2 b) {
 double windowed_curve_distance(const Polyline& a, const Polyline& b, int window) {
   const int n = static_cast<int>(b.size()) - 1;  // segments of the closed loop b
   if (a.empty() || n < 1) return INFINITY;
-  // Each segment of b is tried by up to 2 * window + 1 points: set it up once.
-  struct Segment {
-    Point2 a, d;
-    double inv_len2;
-  };
-  static thread_local std::vector<Segment> seg;  // kept per thread: allocating it cost as much as a short loop
-  seg.resize(n);
-  for (int j = 0; j < n; ++j) {
-    const Point2 d{b[j + 1].x - b[j].x, b[j + 1].y - b[j].y};
-    const double len2 = d.x * d.x + d.y * d.y;
-    seg[j] = {b[j], d, len2 > 0 ? 1.0 / len2 : 0.0};
+  const int m = static_cast<int>(a.size()), w = 2 * window + 1;
+  // Point i is tried against segments (i + k) mod n, k = -window..window: laid out once in
+  // that order (column c holds segment (c - window) mod n), so that each k is one pass over
+  // contiguous arrays for all points, which the compiler vectorises; the arithmetic per pair
+  // and the minimum over the same pairs are as before, so the distance is too. Kept per
+  // thread: allocating them cost as much as a short loop.
+  static thread_local std::vector<double> ax, ay, dx, dy, inv, best;
+  const int cols = m + w - 1;
+  ax.resize(cols), ay.resize(cols), dx.resize(cols), dy.resize(cols), inv.resize(cols);
+  for (int c = 0, j = ((-window) % n + n) % n; c < cols; ++c, j = j + 1 == n ? 0 : j + 1) {
+    const double ux = b[j + 1].x - b[j].x, uy = b[j + 1].y - b[j].y, len2 = ux * ux + uy * uy;
+    ax[c] = b[j].x, ay[c] = b[j].y, dx[c] = ux, dy[c] = uy, inv[c] = len2 > 0 ? 1.0 / len2 : 0.0;
+  }
+  best.assign(m, INFINITY);  // squared: one square root per point, not per segment
+  for (int k = 0; k < w; ++k) {
+    const double *sx = ax.data() + k, *sy = ay.data() + k, *tx = dx.data() + k, *ty = dy.data() + k,
+                 *si = inv.data() + k;
+    double* bst = best.data();
+    for (int i = 0; i < m; ++i) {
+      const double px = a[i].x - sx[i], py = a[i].y - sy[i];
+      const double u = std::clamp((px * tx[i] + py * ty[i]) * si[i], 0.0, 1.0);
+      const double ex = px - u * tx[i], ey = py - u * ty[i];
+      bst[i] = std::min(bst[i], ex * ex + ey * ey);
+    }
   }
   double sum = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const Point2 p = a[i];
-    double best = INFINITY;  // squared: one square root per point, not per segment
-    int j = ((static_cast<int>(i) - window) % n + n) % n;
-    for (int k = -window; k <= window; ++k, j = j + 1 == n ? 0 : j + 1) {
-      const Segment& s = seg[j];
-      const double px = p.x - s.a.x, py = p.y - s.a.y;
-      const double u = std::clamp((px * s.d.x + py * s.d.y) * s.inv_len2, 0.0, 1.0);
-      const double ex = px - u * s.d.x, ey = py - u * s.d.y;
-      best = std::min(best, ex * ex + ey * ey);
-    }
-    sum += std::sqrt(best);
-  }
-  return sum / static_cast<double>(a.size());
+  for (int i = 0; i < m; ++i) sum += std::sqrt(best[i]);
+  return sum / static_cast<double>(m);
 }
 
 double distance_to_polyline(Point2 p, const Polyline& line) {
@@ -304,17 +305,36 @@ double orientation(Point2 a, Point2 b, Point2 c) { return (b.x - a.x) * (c.y - a
 }  // namespace
 
 int self_crossings(const Polyline& line) {
-  int crossings = 0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+  // Each segment's box, and one box per block of kBlock segments: most pairs of a stroke are
+  // far apart, and a block whose box misses a segment's is passed over at once (each of its
+  // segments' boxes would have missed it too, so the count is the pair by pair one).
+  constexpr std::size_t kBlock = 8;
+  struct Box {
+    double x0, x1, y0, y1;
+    bool misses(const Box& o) const { return o.x1 < x0 || o.x0 > x1 || o.y1 < y0 || o.y0 > y1; }
+  };
+  const std::size_t segments = line.size() < 2 ? 0 : line.size() - 1;
+  static thread_local std::vector<Box> box, block;  // (kept per thread, as the other working arrays)
+  box.resize(segments);
+  block.clear();
+  for (std::size_t i = 0; i < segments; ++i) {
     const Point2 a = line[i], b = line[i + 1];
-    double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x), y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
-    for (std::size_t j = i + 2; j + 1 < line.size(); ++j) {
-      const Point2 c = line[j], d = line[j + 1];
-      // (a box test first: most pairs of a stroke are far apart)
-      if (std::max(c.x, d.x) < x0 || std::min(c.x, d.x) > x1 || std::max(c.y, d.y) < y0 || std::min(c.y, d.y) > y1)
-        continue;
-      const double o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-      crossings += ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
+    box[i] = {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)};
+    if (i % kBlock == 0) block.push_back(box[i]);
+    Box& k = block.back();
+    k = {std::min(k.x0, box[i].x0), std::max(k.x1, box[i].x1), std::min(k.y0, box[i].y0), std::max(k.y1, box[i].y1)};
+  }
+  int crossings = 0;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const Point2 a = line[i], b = line[i + 1];
+    for (std::size_t first = (i + 2) / kBlock * kBlock; first < segments; first += kBlock) {
+      if (box[i].misses(block[first / kBlock])) continue;
+      for (std::size_t j = std::max(first, i + 2); j < std::min(first + kBlock, segments); ++j) {
+        if (box[i].misses(box[j])) continue;
+        const Point2 c = line[j], d = line[j + 1];
+        const double o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+        crossings += ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
+      }
     }
   }
   return crossings;

@@ -157,11 +157,15 @@ const OutlineFeatures& features_of(const Polyline& target) {
 }  // namespace
 
 double dent_prior(const Polyline& loop, const Polyline& target) {
+  const double asked = std::min(features_of(target).dent - kDentSlack, kDentEnough);
+  // A shape that dents less than the slack (every convex one) asks for nothing: no depth (at
+  // least 0) could cost, so the stroke's hull is not wrapped (5% of correct()'s work outside
+  // the network went there).
+  if (!(asked > 0)) return 0.0;
   // The stroke's dent from every third point: a ninth of the work (the hull's wrapping and the
   // depths both scale with points times corners), within 0.01 of it for a notch wider than 3%.
   Polyline sparse;
   for (std::size_t i = 0; i < loop.size(); i += 3) sparse.push_back(loop[i]);
-  const double asked = std::min(features_of(target).dent - kDentSlack, kDentEnough);
   return kDentWeight * std::max(0.0, asked - concavity_depth(sparse));
 }
 
