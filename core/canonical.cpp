@@ -94,10 +94,24 @@ double pseudo_angle(double x, double y) {
 
 // The M - 1 rays' directions and pseudo-angles, computed once per M (per thread). The pose
 // search alternates between two M (its coarse and fine loops): a few are kept, not one.
+// `below[b]` counts the rays whose pseudo-angle is below b / scale: the buckets (`buckets` of
+// them over the pseudo-angles' [0, 4), 1 / scale wide) are narrower
+// than the rays' spacing, so at most one ray lies in a bucket, and the rays below any angle
+// are the bucket's count plus that one ray when it is below too (pseudo ends with +infinity).
 struct Rays {
-  int M = 0;
+  int M = 0, buckets = 0;
+  double scale = 0;  // buckets / 4, a power of 2
   Polyline direction;
   std::vector<double> pseudo;
+  std::vector<int> below;
+  // How many rays have a pseudo-angle below v (at most v when `or_equal`): exactly what
+  // walking the sorted pseudo-angles to v would count. (v * scale is exact: a power of 2.)
+  int count(double v, bool or_equal) const {
+    const double x = v * scale;
+    const int b = x >= buckets ? buckets : x >= 0 ? static_cast<int>(x) : 0;  // (0 for NaN too)
+    const int k = below[b];
+    return k + (or_equal ? pseudo[k] <= v : pseudo[k] < v);
+  }
 };
 const Rays& rays_for(int M) {
   static thread_local Rays kept[4];
@@ -109,12 +123,28 @@ const Rays& rays_for(int M) {
   const int n = M - 1;
   r.M = M;
   r.direction.resize(n);
-  r.pseudo.resize(n);
+  r.pseudo.resize(n + 1);
   for (int j = 0; j < n; ++j) {
     r.direction[j] = {std::sin(j * kTwoPi / n), std::cos(j * kTwoPi / n)};
     r.pseudo[j] = j == 0 ? 0.0 : pseudo_angle(r.direction[j].x, r.direction[j].y);
   }
-  return r;
+  r.pseudo[n] = INFINITY;
+  // Rays are pi / n apart or more in pseudo-angle (it grows at least half as fast as the
+  // angle); buckets of 4 / (2 n) or less are narrower. Checked, not assumed: doubled until no
+  // bucket holds two rays.
+  r.buckets = 8;
+  while (r.buckets < 2 * n) r.buckets *= 2;
+  for (;; r.buckets *= 2) {
+    r.scale = r.buckets / 4.0;
+    r.below.assign(r.buckets + 1, 0);
+    bool one_each = true;
+    for (int b = 0, k = 0; b <= r.buckets; ++b) {
+      while (k < n && r.pseudo[k] < static_cast<double>(b) / r.scale) ++k;
+      r.below[b] = k;
+      one_each = one_each && (b == 0 || k - r.below[b - 1] <= 1);
+    }
+    if (one_each) return r;
+  }
 }
 
 Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
@@ -132,18 +162,14 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
   best_r2.assign(rays, -1.0);  // squared radius of the farthest crossing so far
   Polyline out(M);
   // For each point: F = the first ray at or after its pseudo-angle, G = one past the last ray
-  // at or before it; neighbouring points are close, so both are found by walking.
+  // at or before it (counted by bucket: walking from the previous point's was a branch per
+  // step that the processor could not foresee).
   angle.resize(K);
   F.resize(K), G.resize(K);
-  int f = 0, g = 0;
   constexpr double eps = 1e-12;
   for (std::size_t i = 0; i < K; ++i) {
     const double a = angle[i] = pseudo_angle(loop[i].x, loop[i].y);
-    while (f < rays && R.pseudo[f] < a - eps) ++f;
-    while (f > 0 && R.pseudo[f - 1] >= a - eps) --f;
-    while (g < rays && R.pseudo[g] <= a + eps) ++g;
-    while (g > 0 && R.pseudo[g - 1] > a + eps) --g;
-    F[i] = f, G[i] = g;
+    F[i] = R.count(a - eps, false), G[i] = R.count(a + eps, true);
   }
   for (std::size_t i = 0; i + 1 < K; ++i) {
     const Point2 a = loop[i], b = loop[i + 1];
