@@ -950,4 +950,5 @@ app.ready.then(() => {
 
 // Exposed for tests and the console; the UI does not use these.
 Object.assign(app, { drawing, settings, view, select, renderer, teach, undo, redo, revert, clear: clearAll, accept: acceptGhost, setModel, setSetting, setTool });
+app.savedItems = () => store.readScene().items || []; // what a reload would bring back
 Object.defineProperty(app, 'engine', { get: () => engine }); // tests simulate a crashed module through it

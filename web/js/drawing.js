@@ -138,6 +138,16 @@ export function serialise(items, extra = {}) {
   return { format: FORMAT, version: FORMAT_VERSION, ...extra, items };
 }
 
+// JSON.stringify(item), made once per item: committed items are never mutated, and the
+// autosave of a 2,000-stroke drawing (3.4 MB) spent ~100 ms of the main thread stringifying
+// items it had stringified before.
+const itemText = new WeakMap();
+export function itemJSON(it) {
+  let t = itemText.get(it);
+  if (t === undefined) itemText.set(it, (t = JSON.stringify(it)));
+  return t;
+}
+
 const MAX_POINTS = 100000;
 const MAX_WIDTH = 64;
 const isColor = (v) => typeof v === 'string' && /^#[0-9a-f]{6}$/i.test(v);

@@ -207,6 +207,14 @@ export function shapePicture(shape, size = 28, doc = document) {
   return svg;
 }
 
+// The items of `after` past the end of `before` when `after` is `before` with items appended
+// (the same objects in the same order), else null.
+function appendedItems(before, after) {
+  if (after.length <= before.length) return null;
+  for (let i = 0; i < before.length; i++) if (before[i] !== after[i]) return null;
+  return after.slice(before.length);
+}
+
 const ZOOM_SETTLE_MS = 180; // a zoom gesture is taken as over after this long without a step
 const REPAINT_BUDGET_MS = 8; // a repaint of the whole layer paints this long a frame...
 const REPAINT_CHUNK = 16;    // ...in stretches of this many items, the time looked at after each
@@ -295,6 +303,17 @@ export class Renderer {
     ctx.restore();
   }
 
+  // Paints items over the layer as it stands (they come last in the paint order).
+  paintOver(s, items) {
+    const ctx = this.layer.getContext('2d');
+    const v = this.view, d = this.dpr;
+    ctx.save();
+    ctx.setTransform(d * v.scale, 0, 0, d * v.scale, d * v.x, d * v.y);
+    const [minX, minY] = v.toWorld([0, 0]), [maxX, maxY] = v.toWorld([this.width, this.height]);
+    drawItems(ctx, items, this.colors, { hidden: s.hidden, rect: { minX, minY, maxX, maxY } });
+    ctx.restore();
+  }
+
   // Brings the layer up to date with the scene and the view. Returns true when it is; false
   // while a zoom gesture goes on or a repaint is under way (the spare layer not yet complete),
   // when the layer as it is (scaled) stands in for it.
@@ -315,6 +334,16 @@ export class Renderer {
     const same = sameItems && L.scale === v.scale;
     if (same && L.x === v.x && L.y === v.y) return true;
     if (L && !sameItems && L.sigma === s.showSigma && L.scale === v.scale && L.x === v.x && L.y === v.y) {
+      // Items only added on top (a stroke, a pen-up's shape): painted over the layer as it is,
+      // which is what a repaint of their rectangle would give. Repainting that rectangle of a
+      // large drawing meant redrawing the dozens of strokes under it (3-5 ms of a pen-up on
+      // 2,000 strokes here); with the bands shown they go under all ink, so that path does.
+      const added = L.hidden === s.hidden && !s.showSigma ? appendedItems(L.items, s.items) : null;
+      if (added) {
+        this.paintOver(s, added);
+        this.layerState = { ...L, items: s.items };
+        return true;
+      }
       // An edit (a stroke, a correction, a move, an erased item): only where items changed is
       // drawn anew, so that an edit costs a large drawing no more than a small one.
       const r = this.changedRect(L, s);

@@ -1,6 +1,6 @@
 // Autosave to localStorage, export (SVG, PNG, JSON) and import. Nothing here touches the
 // drawing directly: callers pass items in and get validated items back.
-import { serialise, validateDrawing } from './drawing.js';
+import { FORMAT, FORMAT_VERSION, itemJSON, validateDrawing } from './drawing.js';
 import { bbox } from './geometry.js';
 import { drawItems, sigmaBand, openBandWidth, isClosedItem, hasPressure, pressureFactor } from './render.js';
 import { DEFAULT_WIDTH, widthOf } from './edit.js';
@@ -29,16 +29,132 @@ export function readJSON(key) {
   }
 }
 
+const FULL = 'browser storage is full';
+
 export function writeJSON(key, value) {
+  writeText(key, JSON.stringify(value));
+}
+
+function writeText(key, text) {
   const s = storage();
   if (!s) throw new Error('browser storage is not available');
   try {
-    s.setItem(key, JSON.stringify(value));
+    s.setItem(key, text);
   } catch (e) {
     const full = e && (e.name === 'QuotaExceededError' || e.code === 22 || e.code === 1014);
-    throw new Error(full ? 'browser storage is full' : `browser storage refused the save (${e.message})`);
+    throw new Error(full ? FULL : `browser storage refused the save (${e.message})`);
   }
 }
+
+// The scene is kept in parts: SCENE_KEY holds { format, version, savedAt, chunks: [key] } and
+// each key a run of at most CHUNK_ITEMS items (a JSON array). A save writes only the runs that
+// changed since the last save (a stroke: the last run) under new keys, then the list of keys,
+// then removes the keys no longer listed, so that the list always names a complete drawing.
+// One key for the whole scene cost a 2,000-stroke drawing (3.4 MB) 100-600 ms of the main
+// thread per save (setItem alone), a stall 250 ms after every stroke.
+export const CHUNK_ITEMS = 64;
+const chunkPrefix = `${SCENE_KEY}.`;
+// What the storage holds now: [{ key, items }] in order (the items are the page's objects),
+// and the list as this page last wrote or read it. When the list in storage is another (the
+// page open in a second tab saved since), none of the runs are taken as stored: the save
+// writes them all and then removes every run it does not list, so the last save is whole.
+let stored = [];
+let storedList = null;
+let keySeq = 0;
+const keyTag = Math.random().toString(36).slice(2, 8);
+
+// The runs of `items` to store: a run stored before is kept where the same items (the same
+// objects) follow one another; the rest goes into new runs, a new run taking in a short run
+// before it (so that strokes added one by one make full runs, not one run each).
+export function planChunks(items, before = []) {
+  const byFirst = new Map(before.map((c) => [c.items[0], c]));
+  const out = [];
+  let fresh = [];
+  const flush = () => {
+    const last = out[out.length - 1];
+    if (fresh.length && last && last.items.length + fresh.length <= CHUNK_ITEMS) fresh = [...out.pop().items, ...fresh];
+    for (let i = 0; i < fresh.length; i += CHUNK_ITEMS) out.push({ key: null, items: fresh.slice(i, i + CHUNK_ITEMS) });
+    fresh = [];
+  };
+  for (let i = 0; i < items.length;) {
+    const c = byFirst.get(items[i]);
+    if (c && i + c.items.length <= items.length && c.items.every((it, k) => items[i + k] === it)) {
+      flush();
+      out.push(c);
+      i += c.items.length;
+    } else fresh.push(items[i++]);
+  }
+  flush();
+  return out;
+}
+
+// Writes the scene: new runs, then the list, then drops what is no longer listed. When the new
+// runs do not fit beside the old ones (a move of everything in a large drawing), the old ones
+// go first: for those few milliseconds a closing page would leave an incomplete scene, which
+// is the price of not failing a save that fits. On a failure the scene stored before stays
+// (put back if it had to go).
+export function saveScene(items, extra = {}) {
+  const s = storage();
+  if (!s) throw new Error('browser storage is not available');
+  const head = s.getItem(SCENE_KEY);
+  const ours = head === storedList;
+  if (!ours) stored = [];
+  const plan = planChunks(items, stored);
+  const listed = new Set(plan.map((c) => c.key).filter(Boolean));
+  const chunkText = (c) => `[${c.items.map(itemJSON).join(',')}]`;
+  const dropped = stored.filter((c) => !listed.has(c.key));
+  const written = [];
+  let list = null;
+  const write = () => {
+    for (const c of plan) {
+      if (c.key) continue;
+      const key = `${chunkPrefix}${keyTag}${(keySeq++).toString(36)}`;
+      writeText(key, chunkText(c));
+      written.push(key);
+      c.key = key;
+    }
+    list = JSON.stringify({ format: FORMAT, version: FORMAT_VERSION, ...extra, chunks: plan.map((c) => c.key) });
+    writeText(SCENE_KEY, list);
+  };
+  const undo = () => {
+    for (const key of written.splice(0)) s.removeItem(key);
+    for (const c of plan) if (!listed.has(c.key)) c.key = null;
+  };
+  try {
+    write();
+  } catch (e) {
+    undo();
+    if (e.message !== FULL) throw e;
+    // The old runs (and a scene of one key, from before runs) go first; put back on a failure.
+    for (const c of dropped) s.removeItem(c.key);
+    if (head !== null) s.removeItem(SCENE_KEY);
+    try {
+      write();
+    } catch (again) {
+      undo();
+      for (const c of dropped) s.setItem(c.key, chunkText(c));
+      if (head !== null) s.setItem(SCENE_KEY, head);
+      throw again;
+    }
+  }
+  const now = new Set(plan.map((c) => c.key));
+  if (ours) {
+    for (const c of dropped) s.removeItem(c.key);
+  } else {
+    for (const key of chunkKeys(s)) if (!now.has(key)) s.removeItem(key);
+  }
+  stored = plan;
+  storedList = list;
+}
+
+const chunkKeys = (s) => {
+  const keys = [];
+  for (let i = 0; i < s.length; i++) {
+    const key = s.key(i);
+    if (key && key.startsWith(chunkPrefix)) keys.push(key);
+  }
+  return keys;
+};
 
 // Saves at most every `delay` ms; reports success/failure so the page can show it
 // (a failing autosave must be visible, but must never stop drawing).
@@ -47,7 +163,7 @@ export function createAutosave(getItems, { delay = 250, onError, onSaved } = {})
   const save = () => {
     timer = null;
     try {
-      writeJSON(SCENE_KEY, serialise(getItems(), { savedAt: new Date().toISOString() }));
+      saveScene(getItems(), { savedAt: new Date().toISOString() });
       onSaved && onSaved();
     } catch (e) {
       onError && onError(e);
@@ -66,15 +182,40 @@ export function createAutosave(getItems, { delay = 250, onError, onSaved } = {})
   };
 }
 
-export function loadScene() {
+// The scene as stored: { items, error }, and the runs it was read from (the items' objects as
+// returned). A scene saved in one key (before runs) is read too; its first save stores runs.
+export function readScene() {
   const { value, error } = readJSON(SCENE_KEY);
-  if (error) return { items: null, error };
-  if (!value) return { items: null, error: null };
+  if (error) return { items: null, error, chunks: [] };
+  if (!value) return { items: null, error: null, chunks: [] };
   try {
-    return { items: validateDrawing(value), error: null };
+    if (!Array.isArray(value.chunks)) return { items: validateDrawing(value), error: null, chunks: [] };
+    const parts = value.chunks.map((key) => {
+      const part = readJSON(String(key));
+      if (part.error || !Array.isArray(part.value)) throw new Error(part.error || `its part ${key} is missing`);
+      return part.value;
+    });
+    const items = validateDrawing({ ...value, items: parts.flat() });
+    let at = 0;
+    const chunks = parts.map((part, i) => ({ key: value.chunks[i], items: items.slice(at, (at += part.length)) }));
+    return { items, error: null, chunks };
   } catch (e) {
-    return { items: null, error: `the saved drawing could not be read (${e.message})` };
+    return { items: null, error: `the saved drawing could not be read (${e.message})`, chunks: [] };
   }
+}
+
+// The scene at start-up: what readScene gives, and the storage from then on holds just what it
+// lists (parts a save left behind when the page closed mid-way are removed).
+export function loadScene() {
+  const r = readScene();
+  const s = storage();
+  stored = r.chunks;
+  storedList = s ? s.getItem(SCENE_KEY) : null;
+  if (s && !r.error) {
+    const listed = new Set(r.chunks.map((c) => c.key));
+    for (const key of chunkKeys(s)) if (!listed.has(key)) s.removeItem(key);
+  }
+  return { items: r.items, error: r.error };
 }
 
 export function parseDrawingText(text) {

@@ -193,7 +193,7 @@ test('the drawing survives a reload', async () => {
   const page = await suite.open();
   await drawStroke(page, sloppy('diamond', 420, 300, 220, { rand }));
   const items = await settled(page);
-  await page.waitForFunction(() => (localStorage.getItem('gancnmp.scene.v1') || '').includes('"diamond"'));
+  await page.waitForFunction(() => window.app.savedItems().some((i) => i.shape === 'diamond'));
   await page.reload();
   await page.evaluate(() => window.app.ready);
   const again = await page.evaluate(() => window.app.state.items);
@@ -218,7 +218,7 @@ test('a crash of the WASM module mid-session shows a message, keeps the drawing,
   const items = await settled(page);
   assert.match(await page.locator('#status').textContent(), /not corrected \(unreachable executed\); kept as drawn/i);
   assert.deepEqual(items.map((i) => i.kind), ['shape', 'raw'], 'the shape stays and the new stroke is kept as drawn');
-  await page.waitForFunction((n) => (JSON.parse(localStorage.getItem('gancnmp.scene.v1') || '{}').items || []).length === n, items.length, { timeout: 5000 });
+  await page.waitForFunction((n) => window.app.savedItems().length === n, items.length, { timeout: 5000 });
   await page.reload();
   await page.evaluate(() => window.app.ready);
   const again = await page.evaluate(() => window.app.state.items);

@@ -4,8 +4,9 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { rng } from './strokes.mjs';
 import { resample, blend, blendOpen, OPEN_BLEND_POINTS, pathLength, concatStrokes, bbox } from '../js/geometry.js';
-import { Drawing, validateDrawing, serialise } from '../js/drawing.js';
+import { Drawing, validateDrawing, serialise, itemJSON } from '../js/drawing.js';
 import { resolveInRoot, createServer } from '../serve.mjs';
 
 const square = (n = 41) => {
@@ -96,6 +97,102 @@ test('a saved drawing round-trips; bad files are refused with a message that say
   bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'shape', shape: 7, points: [[0, 0]] }] }, /item 0: "shape" must be a shape's name/);
   bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'shape', shape: ' ', points: [[0, 0]] }] }, /"shape" must be/);
   bad({ format: 'gancnmp-drawing', version: 1, items: [{ kind: 'raw', points: [] }] }, /non-empty/);
+});
+
+// localStorage as the page has it, counting what is written; `quota`: characters it holds.
+function fakeStorage(quota = Infinity) {
+  const m = new Map();
+  const used = () => [...m].reduce((n, [k, v]) => n + k.length + v.length, 0);
+  return {
+    m, written: 0,
+    get length() { return m.size; },
+    key: (i) => [...m.keys()][i] ?? null,
+    getItem: (k) => (m.has(k) ? m.get(k) : null),
+    setItem(k, v) {
+      if (used() - (m.has(k) ? k.length + m.get(k).length : 0) + k.length + v.length > quota) throw new DOMException('full', 'QuotaExceededError');
+      m.set(k, String(v));
+      this.written += v.length;
+    },
+    removeItem: (k) => m.delete(k),
+  };
+}
+
+test('the autosave writes only the parts of the scene that changed, and a reload reads the whole scene back', async () => {
+  const ls = fakeStorage();
+  globalThis.window = { localStorage: ls };
+  const store = await import('../js/storage.js');
+  const r = rng(5);
+  const stroke = (i) => ({ id: i, kind: 'raw', points: Array.from({ length: 40 }, (_, k) => [Math.round(r() * 9000) / 10, Math.round(r() * 9000) / 10, k * 8]) });
+  const d = new Drawing();
+  d.load(Array.from({ length: 300 }, (_, i) => stroke(i + 1)));
+  const size = (items) => items.reduce((n, it) => n + itemJSON(it).length, 0);
+  const back = () => store.readScene().items.map((it) => it.points);
+  // What a save wrote besides the list of parts.
+  const save = () => {
+    ls.written = 0;
+    store.saveScene(d.items, { savedAt: 'now' });
+    assert.deepEqual(back(), d.items.map((it) => it.points), 'what is read back is the drawing');
+    return ls.written - ls.getItem(store.SCENE_KEY).length;
+  };
+  assert.ok(save() >= size(d.items), 'the first save writes it all');
+  for (let k = 0; k < 70; k++) {
+    d.add(stroke(1000 + k));
+    const w = save();
+    assert.ok(w <= size(d.items.slice(-store.CHUNK_ITEMS)) + store.CHUNK_ITEMS + 1, `a stroke added (${k}): ${w} chars written, at most a part of CHUNK_ITEMS items`);
+  }
+  d.remove([d.items[150].id]);
+  assert.ok(save() <= size(d.items.slice(0, store.CHUNK_ITEMS)) + store.CHUNK_ITEMS + 1, 'one removed in the middle: its part rewritten');
+  d.update(new Map([[d.items[10].id, { ...d.items[10], color: '#1c7ed6' }]]), 'style');
+  assert.ok(save() <= size(d.items.slice(0, store.CHUNK_ITEMS)) + store.CHUNK_ITEMS + 1, 'one restyled: its part rewritten');
+  const parts = [...ls.m.keys()].filter((k) => k.startsWith(`${store.SCENE_KEY}.`));
+  assert.equal(parts.length, JSON.parse(ls.getItem(store.SCENE_KEY)).chunks.length, 'no part is left behind');
+  assert.ok(parts.length <= Math.ceil(d.items.length / store.CHUNK_ITEMS) + 3, `${parts.length} parts for ${d.items.length} items`);
+  // A reload: the parts read are the parts kept, and a part left by a save cut short goes.
+  ls.setItem(`${store.SCENE_KEY}.leftover`, '[]');
+  const loaded = store.loadScene();
+  assert.equal(ls.getItem(`${store.SCENE_KEY}.leftover`), null);
+  const e = new Drawing();
+  e.load(loaded.items);
+  e.add(stroke(5000));
+  ls.written = 0;
+  store.saveScene(e.items);
+  assert.ok(ls.written <= size(e.items.slice(-store.CHUNK_ITEMS)) + store.CHUNK_ITEMS + 1, 'after a reload a stroke still writes one part');
+  // A scene saved in one key (before parts) is read, and its first save stores parts.
+  ls.m.clear();
+  ls.setItem(store.SCENE_KEY, JSON.stringify(serialise(d.items)));
+  assert.deepEqual(store.loadScene().items.map((it) => it.points), d.items.map((it) => it.points));
+  // The page in two tabs: each save leaves a whole scene, whichever tab saved last.
+  const other = await import('../js/storage.js?second-tab');
+  store.loadScene();
+  other.loadScene();
+  const f = new Drawing();
+  f.load(d.items.slice(0, 100));
+  store.saveScene(d.items);
+  other.saveScene(f.items);
+  assert.equal(store.readScene().items.length, 100, 'the second tab saved last');
+  d.add(stroke(7000));
+  store.saveScene(d.items);
+  assert.deepEqual(back(), d.items.map((it) => it.points), 'then the first tab: its whole drawing');
+  assert.equal([...ls.m.keys()].filter((k) => k.startsWith(`${store.SCENE_KEY}.`)).length, JSON.parse(ls.getItem(store.SCENE_KEY)).chunks.length);
+  f.add(stroke(7001));
+  other.saveScene(f.items);
+  assert.deepEqual(back(), f.items.map((it) => it.points), 'and the second again');
+  // Near the quota: a scene of one key (from before parts) moves into parts, and a change of
+  // every item, which does not fit beside the old parts, is saved.
+  const all = JSON.stringify(serialise(d.items)).length;
+  globalThis.window = { localStorage: fakeStorage(1.5 * all) };
+  window.localStorage.setItem(store.SCENE_KEY, JSON.stringify(serialise(d.items)));
+  store.loadScene();
+  store.saveScene(d.items);
+  assert.ok(Array.isArray(JSON.parse(window.localStorage.getItem(store.SCENE_KEY)).chunks));
+  d.update(new Map(d.items.map((it) => [it.id, { ...it, color: '#e03131' }])), 'style');
+  store.saveScene(d.items);
+  assert.ok(store.readScene().items.every((it) => it.color === '#e03131'));
+  // Over it: the save fails with the reason and the scene saved before is still read.
+  d.add({ id: 9999, kind: 'raw', points: Array.from({ length: 40000 }, (_, k) => [k, k, k]) });
+  assert.throws(() => store.saveScene(d.items), /browser storage is full/);
+  assert.equal(store.readScene().items.length, d.items.length - 1);
+  delete globalThis.window;
 });
 
 test('open shapes (lines, arrows) keep their kind, path and angle through a saved file; any vocabulary name is read', () => {
