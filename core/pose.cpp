@@ -6,6 +6,7 @@
 #include <cstring>
 #include <deque>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 #include "shapes.hpp"
@@ -17,6 +18,9 @@ namespace {
 // and the refining steps (each tried either way).
 constexpr double kCoarseStep = 15;
 constexpr int kRefined = 6;
+// Of those, how many also refine their shape's turn nearest the stroke (fit(): the result is
+// nearly always one of the best two).
+constexpr int kRefinedNearest = 2;
 // (The 1.25 step: at 2.5-degree steps a square turned 36 degrees was found at 35 with twice its
 // distance at 36, and lost to a diamond tilted 9; turned real shapes' right class 91.8 -> 92.4%.)
 constexpr double kRefineSteps[] = {5, 2.5, 1.25};
@@ -258,7 +262,16 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     p.score = p.distance + pose_prior(shape, turn, loop.closure_gap) + shape_cost;
     return std::make_pair(p, &loop);
   };
-  std::vector<Pose> best;
+  // Per outline, the coarse pose of the lowest score; for a shape that turns, also the one
+  // nearest the stroke (lowest distance) when that is at another turn. The turn prior says
+  // which shape a stroke more likely is (people draw upright), not which of a shape's turns
+  // they meant: an ellipse drawn tilted is the tilted ellipse, a triangle drawn pointing down
+  // is that triangle, though an upright one of its turns scores a little lower.
+  struct Candidate {
+    Pose pose;
+    std::optional<Pose> nearest;
+  };
+  std::vector<Candidate> best;
   for (int s = 0; s < static_cast<int>(vocabulary.shapes.size()); ++s) {
     const ShapeSpec& shape = vocabulary.shapes[s];
     std::vector<double> turns;
@@ -272,26 +285,31 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     }
     for (int k = 0; k < static_cast<int>(shape.outlines.size()); ++k) {
       const double cost = outline_cost(shape, targets[s][k]);  // whatever the turn: its crossings and corners
-      Pose b;
-      b.score = INFINITY;
-      const CanonicalLoop* best_loop = nullptr;
+      Pose b, n;
+      b.score = n.distance = INFINITY;
+      const CanonicalLoop *b_loop = nullptr, *n_loop = nullptr;
       for (double t : turns) {
         const auto [p, loop] = coarse_pose(s, k, t, cost);
-        if (p.score < b.score) b = p, best_loop = loop;
+        if (p.score < b.score) b = p, b_loop = loop;
+        if (p.distance < n.distance) n = p, n_loop = loop;
       }
-      b.loop = *best_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
-      best.push_back(b);
+      b.loop = *b_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
+      Candidate c{b, std::nullopt};
+      if (shape.closed && shape.turns && n.turn_deg != b.turn_deg) n.loop = *n_loop, c.nearest = n;
+      best.push_back(std::move(c));
     }
   }
-  std::sort(best.begin(), best.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });
+  auto by_score = [](const Candidate& a, const Candidate& b) { return a.pose.score < b.pose.score; };
+  std::sort(best.begin(), best.end(), by_score);
 
-  // Refine the best few: step the turn either way while that helps (snapped() frames the
-  // chosen one finely).
-  for (int i = 0; i < std::min<int>(kRefined, static_cast<int>(best.size())); ++i) {
-    const ShapeSpec& shape = vocabulary.shapes[best[i].shape];
-    const Polyline& target = targets[best[i].shape][best[i].outline];
+  // Refine the best few: step the turn either way while that helps, then judge them by a
+  // distance that lets each point match the outline a few steps either way (both ways round):
+  // a sloppy star's points are never exactly where a clean star's are, and a point-by-point
+  // distance would prefer any blob to it.
+  auto refine = [&](Pose b) {
+    const ShapeSpec& shape = vocabulary.shapes[b.shape];
+    const Polyline& target = targets[b.shape][b.outline];
     const double cost = outline_cost(shape, target);  // whatever the turn
-    Pose b = best[i];
     for (double step : kRefineSteps)
       for (double dir : {-1.0, 1.0}) {
         double turn = b.turn_deg + dir * step;
@@ -299,9 +317,6 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
         const Pose p = coarse_pose(b.shape, b.outline, turn, cost).first;
         if (p.score < b.score) b = p;  // (its loop: the fine framing below)
       }
-    // Judge the refined ones by a distance that lets each point match the outline a few steps
-    // either way (both ways round): a sloppy star's points are never exactly where a clean
-    // star's are, and a point-by-point distance would prefer any blob to it.
     const CanonicalLoop& fine = framed_at(shape, b.turn_deg, false);
     const double d = 0.5 * (windowed_curve_distance(fine.points, target, kMatchWindow) +
                             windowed_curve_distance(target, fine.points, kMatchWindow));
@@ -310,10 +325,28 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     b.distance = d;
     b.loop = fine;
     b.coarse = false;
-    best[i] = b;
+    return b;
+  };
+  std::vector<Pose> out;
+  for (int i = 0; i < static_cast<int>(best.size()); ++i) {
+    if (i >= kRefined) {
+      out.push_back(best[i].pose);
+      continue;
+    }
+    Pose b = refine(best[i].pose);
+    if (best[i].nearest && i < kRefinedNearest) {
+      // The turn that fits better is the result; the shape keeps the better of the two scores.
+      const Pose n = refine(*best[i].nearest);
+      if (n.distance < b.distance) {
+        const double score = std::min(b.score, n.score);
+        b = n;
+        b.score = score;
+      }
+    }
+    out.push_back(b);
   }
-  std::sort(best.begin(), best.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });
-  return best;
+  std::sort(out.begin(), out.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });
+  return out;
 }
 
 }  // namespace gancnmp

@@ -9,7 +9,9 @@
 //   open shapes:   the stroke's main axis, either way round for a shape with a head.
 // Scores add two priors to the distance: people draw shapes upright more often than not (a
 // right-angled rhombus drawn upright is a diamond, not a square turned 45 degrees), and an
-// open stroke is not a closed shape (nor the other way round).
+// open stroke is not a closed shape (nor the other way round). The turn prior weighs which
+// shape a stroke is, not which of a shape's turns: the best two shapes are also refined at the
+// turn nearest the stroke, and a shape keeps that turn when it fits better there.
 #pragma once
 
 #include <vector>

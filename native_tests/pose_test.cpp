@@ -121,6 +121,39 @@ TEST(PoseSearch, AStarSquashedAlongAnArmIsFramedAlongItAtAnyTurn) {
   }
 }
 
+// The turn prior weighs which shape a stroke is, not which of a shape's turns it is: turning
+// the paper turns the ellipse found with it. Chosen by its score, an upright ellipse's prior
+// outweighed the better fit of a sloppy stroke tilted, so the same circle came out tilted
+// one way drawn upright and another drawn turned: Quick, Draw! circles turned by a random
+// angle came out closer to their true shape than the stroke 88% of the time, 98% with the
+// turn chosen by the fit (the unistroke gestures' circles 80 -> 93%).
+TEST(PoseSearch, TurningAnEllipseTurnsTheEllipseFound) {
+  Rng rng(11);
+  HumanStrokeOptions o;
+  o.turn_probability = -1;
+  o.roughness = 1.5;
+  const int circle = vocabulary().find("circle");
+  auto found_turn = [&](const Polyline& stroke) {
+    const StrokePoser poser(stroke, true);
+    const Pose best = poser.fit(vocabulary(), targets(), M).front();
+    EXPECT_EQ(best.shape, circle);
+    return best.turn_deg;
+  };
+  int alike = 0;
+  for (int i = 0; i < 40; ++i) {
+    o.turn_deg = rng.uniform(-90, 90);
+    const Polyline stroke = positions(human_like_drawing(vocabulary(), circle, rng, o).joined());
+    const double deg = rng.uniform(20, 70);
+    Polyline turned;
+    for (const Point2& p : stroke) turned.push_back(turned_about(p, {0, 0}, deg * M_PI / 180));
+    // (y down: turning by deg turns the drawing clockwise as seen, its turn by -deg; a drawn
+    // circle is nearly round, so its tilt is found to within a few degrees only)
+    const double a = found_turn(stroke), b = found_turn(turned);
+    alike += std::fabs(angle_gap(b, a - deg, 90)) <= 10;
+  }
+  EXPECT_GE(alike, 30);  // of 40 (24 when a shape's turn was chosen by its score)
+}
+
 TEST(PoseSearch, ASquareTurned45DegreesIsAnUprightDiamondAsPeopleMeanIt) {
   for (double turn : {45.0, 135.0, -45.0}) {
     const StrokePoser poser(drawn("square", 0, turn), true);
