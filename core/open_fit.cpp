@@ -13,6 +13,10 @@ constexpr int kSamples = 64, kWindow = 7, kSamplesPerSegment = 8, kIterations = 
 // Each vertex is also held where it was with this weight (against the unit weight of all the
 // stroke's and all the path's matches): it keeps a vertex no match reaches in place.
 constexpr double kHold = 0.02;
+// A vertex passed twice (an arrow's tip) is also bent as two (fit_open_outline): how far apart
+// the two may end (of the mark's length), and the least share of the first fit's error the
+// second fit may claim.
+constexpr double kMaxReturnGap = 0.2, kReturnShare = 0.6;
 
 struct Nearest {
   Point2 point;
@@ -205,6 +209,42 @@ void start_at_corners(Polyline& vertices, const Polyline& corners) {
   }
 }
 
+// Moves the vertices (least squares, kIterations times) so that the path through them in
+// `order` and the stroke match both ways.
+void bend_vertices(Polyline& vertices, const std::vector<int>& order, const Polyline& stroke,
+                   const SegmentIndex& stroke_index) {
+  const int n = static_cast<int>(vertices.size());
+  for (int it = 0; it < kIterations; ++it) {
+    const Polyline path = path_of(vertices, order);
+    // Each match says: the point at s along segment (a, b) should be at `target`.
+    std::vector<double> A(static_cast<std::size_t>(n) * n, 0.0);
+    std::vector<Point2> rhs(n);
+    for (int k = 0; k < n; ++k) A[k * n + k] = kHold, rhs[k] = {kHold * vertices[k].x, kHold * vertices[k].y};
+    auto add = [&](int segment, double s, Point2 target, double w) {
+      const int a = order[segment], b = order[segment + 1];
+      const double ca = 1 - s, cb = s;
+      A[a * n + a] += w * ca * ca, A[b * n + b] += w * cb * cb, A[a * n + b] += w * ca * cb, A[b * n + a] += w * ca * cb;
+      rhs[a].x += w * ca * target.x, rhs[a].y += w * ca * target.y;
+      rhs[b].x += w * cb * target.x, rhs[b].y += w * cb * target.y;
+    };
+    for (const Point2& q : stroke) {
+      const Nearest m = nearest_on(path, q);
+      add(m.segment, m.s, q, 1.0 / stroke.size());
+    }
+    const int segments = static_cast<int>(path.size()) - 1;
+    int hint = -1;
+    for (int e = 0; e < segments; ++e)
+      for (int i = 0; i < kSamplesPerSegment; ++i) {
+        const double s = (i + 0.5) / kSamplesPerSegment;
+        add(e, s, stroke_index.nearest(lerp(path[e], path[e + 1], s), hint).point,
+            1.0 / (segments * kSamplesPerSegment));
+      }
+    if (!solve_spd(std::move(A), rhs)) return;
+    if (!std::all_of(rhs.begin(), rhs.end(), [](Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); })) return;
+    vertices = rhs;
+  }
+}
+
 // Both ways: the stroke's distance to the path, the path's distance to the stroke.
 double fit_error(const Polyline& path, const Polyline& stroke, const SegmentIndex& stroke_index) {
   std::vector<double> to_path, to_stroke;
@@ -243,41 +283,36 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   const std::vector<int> mirror = mirror_pairs(vertices);  // before the vertices move
 
   OpenFit fit;
-  if (bend && n <= kMaxBentVertices && outline.size() >= 2) {
+  const bool bends = bend && n <= kMaxBentVertices && outline.size() >= 2;
+  if (bends) {
     start_at_corners(vertices, corners_of(stroke));
-    for (int it = 0; it < kIterations; ++it) {
-      const Polyline path = path_of(vertices, order);
-      // Each match says: the point at s along segment (a, b) should be at `target`.
-      std::vector<double> A(static_cast<std::size_t>(n) * n, 0.0);
-      std::vector<Point2> rhs(n);
-      for (int k = 0; k < n; ++k) A[k * n + k] = kHold, rhs[k] = {kHold * vertices[k].x, kHold * vertices[k].y};
-      auto add = [&](int segment, double s, Point2 target, double w) {
-        const int a = order[segment], b = order[segment + 1];
-        const double ca = 1 - s, cb = s;
-        A[a * n + a] += w * ca * ca, A[b * n + b] += w * cb * cb, A[a * n + b] += w * ca * cb, A[b * n + a] += w * ca * cb;
-        rhs[a].x += w * ca * target.x, rhs[a].y += w * ca * target.y;
-        rhs[b].x += w * cb * target.x, rhs[b].y += w * cb * target.y;
-      };
-      for (const Point2& q : stroke) {
-        const Nearest m = nearest_on(path, q);
-        add(m.segment, m.s, q, 1.0 / stroke.size());
-      }
-      const int segments = static_cast<int>(path.size()) - 1;
-      int hint = -1;
-      for (int e = 0; e < segments; ++e)
-        for (int i = 0; i < kSamplesPerSegment; ++i) {
-          const double s = (i + 0.5) / kSamplesPerSegment;
-          add(e, s, stroke_index.nearest(lerp(path[e], path[e + 1], s), hint).point,
-              1.0 / (segments * kSamplesPerSegment));
-        }
-      if (!solve_spd(std::move(A), rhs)) break;
-      if (!std::all_of(rhs.begin(), rhs.end(), [](Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); })) break;
-      vertices = rhs;
-    }
+    bend_vertices(vertices, order, stroke, stroke_index);
   }
   fit.bent = path_of(vertices, order);
   fit.ink = path_length(stroke) / std::max(path_length(fit.bent), 1e-12);
   if (bend) fit.error = fit_error(fit.bent, stroke, stroke_index);  // unbent, a mark is judged by its envelope
+  // A vertex the outline passes twice (an arrow's tip: out along one barb and back for the
+  // other) is drawn twice, and people come back near it, not onto it: a one-stroke head's
+  // return curls past the tip or short of it, its barbs swing out. Bent again with each pass
+  // its own vertex (from where the first fit put them), such a head fits as well as a straight
+  // one, while a brace, a zigzag or a check mark, which come back to no point, gain little. The
+  // error is that fit's, but at least kReturnShare of the first (a v's or a caret's arms, bent
+  // freely, fit an arrow's shaft and barbs better than a curled head does) and only when the
+  // passes stay within kMaxReturnGap of each other. On the real drawings: one-stroke arrows
+  // named rightly 81.7 -> 86.7%; nothing to leave alone changed, also stretched twice as wide
+  // (taking that fit freely, six v's, four checks and three carets stretched became arrows).
+  if (bends && static_cast<int>(order.size()) > n) {
+    Polyline passes;
+    std::vector<int> each;
+    for (int k : order) each.push_back(static_cast<int>(passes.size())), passes.push_back(vertices[k]);
+    bend_vertices(passes, each, stroke, stroke_index);
+    double apart = 0;
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (std::size_t j = i + 1; j < order.size(); ++j)
+        if (order[i] == order[j]) apart = std::max(apart, distance(passes[i], passes[j]));
+    if (apart <= kMaxReturnGap)
+      fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, stroke_index), kReturnShare * fit.error));
+  }
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror
   // image (an arrow's tail and tip); each other vertex and its partner are averaged across it.

@@ -17,7 +17,8 @@ struct OpenFit {
   Polyline bent;   // the outline's vertices moved onto the stroke, in the outline's order
   Polyline clean;  // `bent` made as symmetric as the outline (mirror pairs averaged about its axis)
   double error = 0;  // the worst stretch of distance between stroke and bent path, both ways
-                     // (in the frame's units: an open mark's frame makes its length 1)
+                     // (in the frame's units: an open mark's frame makes its length 1); a
+                     // vertex the outline passes twice may be bent as two for it (open_fit.cpp)
   double asymmetry = 0;  // the farthest a vertex of `bent` is from its place in `clean`
   // How far apart each mirror pair of `bent` stays: the smaller distance of the two from the
   // axis over their mean, 0 when a pair lies on one side (a barb folded onto the other or laid

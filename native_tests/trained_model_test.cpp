@@ -377,6 +377,33 @@ TEST_P(ShippedModel, NeverStraightensAZigzagOfSteepTeethIntoALine) {
   EXPECT_GE(line.confidence, 0.5);
 }
 
+// A one-stroke arrow's head as many people draw it: out along one barb in a curve, then back
+// in one curve that swings past the tip and on down to the other barb. Judged with the tip's
+// two passes at one point, such a head was 0.05-0.06 of the length off the bent outline
+// (confidence 0.44-0.52 here), and 7 of the 60 real one-stroke arrows were left as drawn.
+TEST_P(ShippedModel, CorrectsAnArrowWhoseHeadCurlsPastTheTip) {
+  auto curve = [](Stroke& s, Point2 a, Point2 via, Point2 b, int n) {  // a quadratic one, a excluded
+    for (int i = 1; i <= n; ++i) {
+      const double u = static_cast<double>(i) / n, ca = (1 - u) * (1 - u), cv = 2 * u * (1 - u), cb = u * u;
+      s.push_back({ca * a.x + cv * via.x + cb * b.x, ca * a.y + cv * via.y + cb * b.y, NAN});
+    }
+  };
+  for (const double past : {10.0, 20.0})
+    for (const bool mirrored : {false, true}) {
+      Stroke s = straight({100, 200}, {400, 200});
+      curve(s, {400, 200}, {390, 145}, {320, 150}, 20);                 // the first barb, swung out
+      curve(s, {320, 150}, {400 + 2 * past, 200}, {320, 250}, 30);      // back past the tip, the second
+      for (StrokePoint& p : s) {
+        p.t = NAN;  // (pieces joined: no times)
+        if (mirrored) p.x = 500 - p.x;
+      }
+      const ShapeResult r = correct(model(), s);
+      EXPECT_EQ(r.shape, "arrow") << past << (mirrored ? " mirrored" : "");
+      EXPECT_GE(r.confidence, 0.5) << past << (mirrored ? " mirrored" : "");
+      EXPECT_NEAR(std::remainder(r.angle_deg - (mirrored ? 180 : 0), 360.0), 0, 1) << past;
+    }
+}
+
 // Core bugs (enable when fixed; measured confidences, both models):
 //  - a spiral of two or more turns is a confident circle (0.99 for 2 turns from radius 30 to
 //    70; 0.57 for 3 turns from 10): the closed frame keeps only the outermost crossing of each
