@@ -68,8 +68,41 @@ std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {
   return outline;
 }
 
-Stroke join_strokes(const std::vector<Stroke>& strokes) {
+std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes) {
   check_group(strokes);
+  const double near = kRetraceDistance * extent(bounding_corners(strokes));
+  std::vector<Polyline> even(strokes.size());
+  std::vector<std::size_t> longest_first(strokes.size());
+  for (std::size_t i = 0; i < strokes.size(); ++i) even[i] = resample_open(positions(strokes[i]), kRetraceSamples), longest_first[i] = i;
+  std::stable_sort(longest_first.begin(), longest_first.end(),
+                   [&](std::size_t a, std::size_t b) { return path_length(even[a]) > path_length(even[b]); });
+  // The longer strokes first: of a line drawn twice over, the fuller one stays. A stroke is
+  // measured against the strokes kept, never against one left out (two retraces of each other
+  // both left out would leave nothing).
+  std::vector<char> retraced(strokes.size(), 0);
+  std::vector<std::size_t> kept;
+  const int may_miss = static_cast<int>((1 - kRetraceShare) * kRetraceSamples);
+  for (std::size_t i : longest_first) {
+    int missed = 0;  // points away from every stroke kept; past may_miss it is no retrace
+    for (const Point2& p : even[i]) {
+      bool along = false;
+      for (std::size_t k = 0; k < kept.size() && !along; ++k) along = distance_to_polyline(p, even[kept[k]]) <= near;
+      if (!along && ++missed > may_miss) break;
+    }
+    if (!kept.empty() && missed <= may_miss)
+      retraced[i] = 1;
+    else
+      kept.push_back(i);
+  }
+  return retraced;
+}
+
+Stroke join_strokes(const std::vector<Stroke>& all) {
+  // A stroke drawn over the others adds no outline: joined, it would go back along it.
+  const std::vector<char> retraced = retraced_strokes(all);
+  std::vector<Stroke> strokes;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (!retraced[i]) strokes.push_back(all[i]);
   // People draw a shape's sides in any order (a square's two horizontal sides, then the two
   // vertical ones): each next stroke is the one whose end is nearest to the chain's end, turned
   // round as needed; the chain itself may be turned round once, for its second stroke.

@@ -25,9 +25,19 @@ struct GroupingRule {
 // The strokes joined into one stroke in the order that connects them best: from the first
 // stroke, each next one is the stroke whose end is nearest to the chain's end, turned round as
 // needed (the first one too, when the second fits its start better); pen-up gaps become
-// straight segments. Times are dropped (NaN).
+// straight segments. Strokes that retrace others (retraced_strokes) are left out. Times are
+// dropped (NaN).
 // Throws InputError for an empty group, too many strokes, or a bad stroke.
 Stroke join_strokes(const std::vector<Stroke>& strokes);
+
+// Which strokes of a group go over others already drawn (a line drawn twice over, a side gone
+// over again): kRetraceShare of the stroke (at kRetraceSamples even steps) within
+// kRetraceDistance of the group's extent of a longer stroke kept. Joined in, such a stroke
+// sends the chain back along the shape: as much ink again as an open mark's path, and a closed
+// outline doubled back on itself.
+std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes);
+constexpr double kRetraceDistance = 0.05, kRetraceShare = 0.9;
+constexpr int kRetraceSamples = 32;
 
 // The strokes of a group that draw its outline (indices, in order): all but the marks that
 // decorate it, which people add to a shape they draw (a gem's facets, a face's eyes, a dot):

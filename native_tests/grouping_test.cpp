@@ -1,6 +1,8 @@
 // Shapes drawn in several strokes: joining, grouping, and bad groups.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "errors.hpp"
 #include "grouping.hpp"
 #include "shapes.hpp"
@@ -181,6 +183,82 @@ TEST(Grouping, DISABLED_AnArrowDrawnAsAShaftAndAOneStrokeHeadIsOneShape) {
     EXPECT_GE(grouped_whole(builtin, arrow, style, 10, 50 + styles), 9) << "a head of " << style.strokes[1].size() << " points";
   }
   EXPECT_GE(styles, 1);
+}
+
+// A human-like drawing of `name`, upright, its strokes; the generator's own.
+std::vector<Stroke> drawn(const char* name, std::uint64_t seed, double roughness = 0.7) {
+  const Vocabulary builtin = builtin_vocabulary();
+  Vocabulary one = builtin;
+  const int shape = builtin.find(name);
+  one.shapes[shape].drawn.clear();  // its clean outline in one stroke
+  Rng rng(seed);
+  HumanStrokeOptions o;
+  o.roughness = roughness, o.turn_probability = -1, o.turn_deg = 0;
+  return human_like_drawing(one, shape, rng, o).strokes;
+}
+
+// The stroke drawn back the other way, `shift` of its extent across, later.
+Stroke drawn_over(const Stroke& s, double shift) {
+  Stroke back(s.rbegin(), s.rend());
+  const double d = shift * extent(positions(s));
+  for (StrokePoint& p : back) p.x += d, p.y += d, p.t = s.back().t + 400;
+  return back;
+}
+
+TEST(Joining, ALineDrawnTwiceOverIsOneLine) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  int lines = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Stroke line = drawn("line", seed)[0];
+    const std::vector<Stroke> twice = {line, drawn_over(line, 0.015)};
+    const std::vector<char> retraced = retraced_strokes(twice);
+    EXPECT_EQ(retraced[0] + retraced[1], 1);  // one of them, the other kept
+    // Joined back and forth it would draw twice a line's ink, which no line does (kMaxInk).
+    EXPECT_EQ(join_strokes(twice).size(), line.size());
+    const ShapeResult r = correct_group(model, twice);
+    lines += r.shape == "line" && r.confidence >= kConfident;
+  }
+  EXPECT_GE(lines, 9);  // measured: 10 of 10
+  // A square's sides, a diamond's two V's and an x's two strokes go over nothing drawn.
+  const Stroke a = segment_stroke({{0, 0}, {100, 100}}, 0), b = segment_stroke({{0, 100}, {100, 0}}, 300);
+  EXPECT_EQ(retraced_strokes({a, b}), (std::vector<char>{0, 0}));
+  const Stroke top = segment_stroke({{0, 50}, {50, 0}, {100, 50}}, 0);
+  const Stroke bottom = segment_stroke({{0, 50}, {50, 100}, {100, 50}}, 500);
+  EXPECT_EQ(retraced_strokes({top, bottom}), (std::vector<char>{0, 0}));
+  // A square drawn once, then gone over again: one square.
+  const Stroke square = drawn("square", 3)[0];
+  const ShapeResult r = correct_group(model, {square, drawn_over(square, 0.01)});
+  EXPECT_EQ(r.shape, "square");
+  EXPECT_GE(r.confidence, kConfident);
+}
+
+// A human-like square cut into its four sides at a quarter of its length each, given in the
+// order top, bottom, right, left with every other one turned round.
+TEST(Joining, ASquareDrawnAsFourSidesInMixedOrderAndDirectionsIsOneSquare) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  int squares = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Stroke whole = drawn("square", 20 + seed)[0];
+    const Polyline line = positions(whole);
+    std::vector<double> along{0};
+    for (std::size_t i = 1; i < line.size(); ++i) along.push_back(along.back() + distance(line[i - 1], line[i]));
+    std::vector<Stroke> sides(4);
+    for (std::size_t i = 0; i < whole.size(); ++i)
+      sides[std::min<std::size_t>(3, static_cast<std::size_t>(4 * along[i] / along.back()))].push_back(whole[i]);
+    std::vector<Stroke> mixed = {sides[0], sides[2], sides[1], sides[3]};
+    for (const int k : {1, 3}) {  // turned round, its times still in order
+      const Stroke forth = mixed[k];
+      for (std::size_t i = 0; i < forth.size(); ++i) mixed[k][i].x = forth[forth.size() - 1 - i].x, mixed[k][i].y = forth[forth.size() - 1 - i].y;
+    }
+    // Joined, the pen-up jumps are the gaps between the sides, not jumps across the square.
+    const Polyline joined = positions(join_strokes(mixed));
+    double longest = 0;
+    for (std::size_t i = 1; i < joined.size(); ++i) longest = std::max(longest, distance(joined[i - 1], joined[i]));
+    EXPECT_LT(longest, 0.2 * extent(joined)) << "seed " << seed;
+    const ShapeResult r = correct_group(model, mixed);
+    squares += r.shape == "square" && r.confidence >= kConfident;
+  }
+  EXPECT_GE(squares, 9);
 }
 
 TEST(Grouping, ALongPauseStartsANewShape) {
