@@ -72,10 +72,14 @@ std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes) {
   check_group(strokes);
   const double near = kRetraceDistance * extent(bounding_corners(strokes));
   std::vector<Polyline> even(strokes.size());
+  std::vector<double> length(strokes.size());
   std::vector<std::size_t> longest_first(strokes.size());
-  for (std::size_t i = 0; i < strokes.size(); ++i) even[i] = resample_open(positions(strokes[i]), kRetraceSamples), longest_first[i] = i;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    even[i] = resample_open(positions(strokes[i]), kRetraceSamples);
+    length[i] = path_length(even[i]), longest_first[i] = i;
+  }
   std::stable_sort(longest_first.begin(), longest_first.end(),
-                   [&](std::size_t a, std::size_t b) { return path_length(even[a]) > path_length(even[b]); });
+                   [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
   // The longer strokes first: of a line drawn twice over, the fuller one stays. A stroke is
   // measured against the strokes kept, never against one left out (two retraces of each other
   // both left out would leave nothing).

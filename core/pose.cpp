@@ -287,15 +287,16 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       const double cost = outline_cost(shape, targets[s][k]);  // whatever the turn: its crossings and corners
       Pose b, n;
       b.score = n.distance = INFINITY;
-      const CanonicalLoop *b_loop = nullptr, *n_loop = nullptr;
+      const CanonicalLoop* b_loop = nullptr;
       for (double t : turns) {
         const auto [p, loop] = coarse_pose(s, k, t, cost);
         if (p.score < b.score) b = p, b_loop = loop;
-        if (p.distance < n.distance) n = p, n_loop = loop;
+        if (p.distance < n.distance) n = p;
       }
       b.loop = *b_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
       Candidate c{b, std::nullopt};
-      if (shape.closed && shape.turns && n.turn_deg != b.turn_deg) n.loop = *n_loop, c.nearest = n;
+      // (no loop: the nearest is only ever refined, and refining frames it anew)
+      if (shape.closed && shape.turns && n.turn_deg != b.turn_deg) c.nearest = n;
       best.push_back(std::move(c));
     }
   }
