@@ -18,9 +18,12 @@ namespace {
 // and the refining steps (each tried either way).
 constexpr double kCoarseStep = 15;
 constexpr int kRefined = 6;
-// Of those, how many also refine their shape's turn nearest the stroke (fit(): the result is
-// nearly always one of the best two).
+// Of those, how many also refine their shape's turns nearest the stroke (fit(): the result is
+// nearly always one of the best two), and how many such turns (turned real shapes closer than
+// the stroke: one, the grid's nearest, 85.1%; the two lowest local minima 88.7%, three 88.4%;
+// 79-80 -> 89% at two other seeds).
 constexpr int kRefinedNearest = 2;
+constexpr std::size_t kNearestTurns = 2;
 // (The 1.25 step: at 2.5-degree steps a square turned 36 degrees was found at 35 with twice its
 // distance at 36, and lost to a diamond tilted 9; turned real shapes' right class 91.8 -> 92.4%.)
 constexpr double kRefineSteps[] = {5, 2.5, 1.25};
@@ -269,7 +272,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
   // is that triangle, though an upright one of its turns scores a little lower.
   struct Candidate {
     Pose pose;
-    std::optional<Pose> nearest;
+    std::vector<Pose> nearest;  // the turns nearest the stroke, other than pose's
   };
   std::vector<Candidate> best;
   for (int s = 0; s < static_cast<int>(vocabulary.shapes.size()); ++s) {
@@ -285,18 +288,33 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     }
     for (int k = 0; k < static_cast<int>(shape.outlines.size()); ++k) {
       const double cost = outline_cost(shape, targets[s][k]);  // whatever the turn: its crossings and corners
-      Pose b, n;
-      b.score = n.distance = INFINITY;
+      Pose b;
+      b.score = INFINITY;
       const CanonicalLoop* b_loop = nullptr;
+      std::vector<Pose> at_turn;
       for (double t : turns) {
         const auto [p, loop] = coarse_pose(s, k, t, cost);
         if (p.score < b.score) b = p, b_loop = loop;
-        if (p.distance < n.distance) n = p;
+        at_turn.push_back(p);
       }
       b.loop = *b_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
-      Candidate c{b, std::nullopt};
-      // (no loop: the nearest is only ever refined, and refining frames it anew)
-      if (shape.closed && shape.turns && n.turn_deg != b.turn_deg) c.nearest = n;
+      Candidate c{b, {}};
+      // The nearest turns are the grid's two lowest local minima of the distance: a triangle
+      // framed a third of the grid's step off its turn can be nearer another turn's triangle
+      // (the frame's stretch makes another of it) than its own, which refining then finds.
+      // (no loops: the nearest are only ever refined, and refining frames them anew)
+      if (shape.closed && shape.turns) {
+        const std::size_t n = at_turn.size();
+        for (std::size_t j = 0; j < n; ++j) {
+          const double d = at_turn[j].distance;
+          if (d <= at_turn[(j + n - 1) % n].distance && d < at_turn[(j + 1) % n].distance &&
+              at_turn[j].turn_deg != b.turn_deg)
+            c.nearest.push_back(at_turn[j]);
+        }
+        std::sort(c.nearest.begin(), c.nearest.end(),
+                  [](const Pose& x, const Pose& y) { return x.distance < y.distance; });
+        if (c.nearest.size() > kNearestTurns) c.nearest.resize(kNearestTurns);
+      }
       best.push_back(std::move(c));
     }
   }
@@ -316,7 +334,11 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
         double turn = b.turn_deg + dir * step;
         if (shape.closed && !shape.turns && std::fabs(wrap(turn, period_of(shape))) > kUprightTolerance) continue;
         const Pose p = coarse_pose(b.shape, b.outline, turn, cost).first;
-        if (p.score < b.score) b = p;  // (its loop: the fine framing below)
+        // A shape that turns steps to the turn that fits best: the turn prior weighs which shape
+        // (the score, kept), not how far it is turned (stepping by score pulled turned strokes'
+        // results towards upright: closer than the stroke 84.0 -> 85.1% by distance). One that
+        // does not turn pays its tilt.
+        if (shape.turns ? p.distance < b.distance : p.score < b.score) b = p;  // (its loop: the fine framing below)
       }
     const CanonicalLoop& fine = framed_at(shape, b.turn_deg, false);
     const double d = 0.5 * (windowed_curve_distance(fine.points, target, kMatchWindow) +
@@ -335,15 +357,16 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       continue;
     }
     Pose b = refine(best[i].pose);
-    if (best[i].nearest && i < kRefinedNearest) {
-      // The turn that fits better is the result; the shape keeps the better of the two scores.
-      const Pose n = refine(*best[i].nearest);
-      if (n.distance < b.distance) {
-        const double score = std::min(b.score, n.score);
-        b = n;
-        b.score = score;
+    if (i < kRefinedNearest)
+      for (const Pose& nearest : best[i].nearest) {
+        // The turn that fits better is the result; the shape keeps the better of the two scores.
+        const Pose n = refine(nearest);
+        if (n.distance < b.distance) {
+          const double score = std::min(b.score, n.score);
+          b = n;
+          b.score = score;
+        }
       }
-    }
     out.push_back(b);
   }
   std::sort(out.begin(), out.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });

@@ -221,13 +221,14 @@ TEST(PoseSearch, AnOpenStrokeIsNoClosedShapeAndAClosedOneNoOpenMark) {
     if (vocabulary().shapes[p.shape].closed) EXPECT_GE(p.score, 0.1) << vocabulary().shapes[p.shape].name;
 }
 
-// A core bug (enable when fixed): the coarse search keeps one turn per outline, from a 15
-// degree grid. A sharp triangle's distance has a basin narrower than the grid around its true
-// turn, and one nearly as deep 120 degrees away, so a clean isosceles triangle at 200 degrees
-// is posed at 77.5 (distance 0.03 instead of ~0; at 202: 80, at 205: 327.5): the corrected
-// triangle points another way than the one drawn. (A clean rhombus tilted by 4-8 degrees was
-// named a square at about 50 with the core of 4433cf8; fixed since, in the table above.)
-TEST(PoseSearch, DISABLED_ASharpTriangleBetweenTheGridTurnsIsFoundAtItsTurn) {
+// The coarse search samples turns on a 15 degree grid. A sharp triangle's distance has a basin
+// narrower than the grid around its true turn, and one nearly as deep 120 degrees away, so a
+// clean isosceles triangle at 200 degrees was posed at 77.5 (distance 0.03 instead of ~0; at
+// 202: 78.75, at 205: 328.75) while one turn per outline was kept: the corrected triangle
+// pointed another way than the one drawn. The two lowest local minima of the grid's distance
+// are refined too (pose.cpp, kNearestTurns). (A clean rhombus tilted by 4-8 degrees was named
+// a square at about 50 with the core of 4433cf8; fixed since, in the table above.)
+TEST(PoseSearch, ASharpTriangleBetweenTheGridTurnsIsFoundAtItsTurn) {
   for (double turn : {200.0, 202.0, 205.0, 320.0}) {
     const StrokePoser poser(drawn("triangle", 0, turn), true);
     const Pose best = poser.fit(vocabulary(), targets(), M).front();

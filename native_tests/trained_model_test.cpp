@@ -229,6 +229,39 @@ TEST_P(ShippedModel, GivesAbout180ForATrianglePointingDown) {
   EXPECT_GE(near, n - 2);  // measured: 11/12
 }
 
+// A shape drawn at any turn comes out as the same shape turned: the stroke turned by a random
+// angle about its box's centre, its result turned back, lies where the unturned stroke's result
+// lies. A triangle framed a few degrees off the pose search's coarse turns could fit another of
+// its turns better there (the frame's per-axis stretch makes another triangle of it), and the
+// turn refined by the score was pulled towards upright by the turn prior. Rough triangles
+// (roughness 1-1.5), within 2% of the size: 44 of 60 with the grid's nearest turn refined by
+// score, 48 with the two nearest local minima refined by distance (pose.cpp, kNearestTurns; on
+// real shapes turned, closer than the stroke 84.0 -> 88.7%).
+TEST_P(ShippedModel, ATriangleTurnedAnyWayComesOutAsTheSameTriangleTurned) {
+  SKIP_UNLESS_KNOWN(triangle, "triangle");
+  if (!model().vocabulary.shapes[triangle].turns) GTEST_SKIP() << GetParam() << ": its triangles do not turn";
+  Rng rng(120);
+  int same = 0;
+  const int n = 60;
+  for (int i = 0; i < n; ++i) {
+    const Stroke stroke = drawing_at(model().vocabulary, triangle, 0, rng.uniform(1.0, 1.5), rng).joined();
+    const double deg = rng.uniform(0, 360);
+    const Point2 centre = box_of(positions(stroke)).centre();
+    Stroke turned = stroke;
+    for (StrokePoint& p : turned) {
+      const Point2 q = turned_about({p.x, p.y}, centre, deg * kPi / 180);
+      p.x = q.x, p.y = q.y;
+    }
+    const ShapeResult upright = correct(model(), stroke), r = correct(model(), turned);
+    expect_sane(r, model());
+    Polyline back;
+    for (const Point2& p : r.points) back.push_back(turned_about(p, centre, -deg * kPi / 180));
+    same += r.shape == "triangle" && upright.shape == "triangle" && shape_error(back, upright.points) < 0.02;
+  }
+  std::printf("[ turns    ] %s triangles turned by a random angle: %d/%d as the upright one turned\n", GetParam(), same, n);
+  EXPECT_GE(same, 47);
+}
+
 // The direction a stroke was drawn in, from its first point to its last, counter-clockwise as
 // seen on a screen (y down).
 double drawn_direction(const Stroke& s) {
