@@ -5,8 +5,17 @@
 
 namespace gancnmp {
 
-template <class S> Discriminator<S>::Discriminator(int points) : window_points(points) {
-  const std::size_t n = layout_dense_stack({2 * points, 16, 16, 4, 1}, layers);
+template <class S>
+Discriminator<S>::Discriminator(int window_points)
+    : Discriminator(DiscriminatorShape{DiscriminatorInput::window, window_points, 0}) {}
+
+template <class S> Discriminator<S>::Discriminator(const DiscriminatorShape& s) : shape(s) {
+  // The outline's input is ten times the window's and a facet can sit anywhere along it: wider
+  // layers than the window's 16, still a small part of a step beside the generator's decoder.
+  const std::vector<int> widths = s.input == DiscriminatorInput::outline
+                                      ? std::vector<int>{s.input_width(), 128, 64, 16, 1}
+                                      : std::vector<int>{s.input_width(), 16, 16, 4, 1};
+  const std::size_t n = layout_dense_stack(widths, layers);
   params.assign(n, S(0));
   grads.assign(n, S(0));
 }
@@ -21,15 +30,15 @@ template <class S> void Discriminator<S>::init(Rng& rng) {
 template <class S> void Discriminator<S>::zero_grad() { std::fill(grads.begin(), grads.end(), S(0)); }
 
 template <class S>
-void discriminator_forward(const Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache) {
-  mlp_forward(d.params, d.layers, windows, cache.mlp, /*act_on_last=*/false);
+void discriminator_forward(const Discriminator<S>& d, const Mat<S>& inputs, DiscriminatorCache<S>& cache) {
+  mlp_forward(d.params, d.layers, inputs, cache.mlp, /*act_on_last=*/false);
 }
 
 template <class S>
-void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache,
-                            const Mat<S>& d_logits, Mat<S>* d_windows) {
+void discriminator_backward(Discriminator<S>& d, const Mat<S>& inputs, DiscriminatorCache<S>& cache,
+                            const Mat<S>& d_logits, Mat<S>* d_inputs) {
   cache.d_logits = d_logits;
-  mlp_backward(d.params, d.grads, d.layers, windows, cache.mlp, cache.d_logits, d_windows, /*act_on_last=*/false);
+  mlp_backward(d.params, d.grads, d.layers, inputs, cache.mlp, cache.d_logits, d_inputs, /*act_on_last=*/false);
 }
 
 template struct Discriminator<float>;

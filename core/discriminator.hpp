@@ -1,8 +1,20 @@
-// The discriminator D_c of GAN-CNMP: judges an 11-step window of (x, y) points.
-//   input  : [x0, y0, x1, y1, ..., x10, y10] (22 values)
-//   layers : 22 -> 16 -> ReLU -> 16 -> ReLU -> 4 -> ReLU -> 1 (a logit; D = sigmoid(logit))
+// The discriminator D_c of GAN-CNMP, in one of two kinds (DiscriminatorShape, data of the model file):
+//  * window (the paper's, and the default): judges an 11-step window of (x, y) points
+//      input  : [x0, y0, x1, y1, ..., x10, y10] (22 values)
+//      layers : 22 -> 16 -> ReLU -> 16 -> ReLU -> 4 -> ReLU -> 1
+//    It sees a tenth of an outline at a time, so a side's bow or a facet pattern that spans
+//    the loop is out of its sight.
+//  * outline: judges a whole outline, all M timesteps, given the shape it should be
+//      input  : [x0, y0, ..., x_{M-1}, y_{M-1}, one-hot class over the vocabulary's shapes]
+//      layers : (2M + C) -> 128 -> ReLU -> 64 -> ReLU -> 16 -> ReLU -> 1
+//    The class is a one-hot rather than a learned embedding: one-hot times the first layer's
+//    weights is a row of them, so the first layer already holds a learned embedding of each
+//    class (added to its units), and a separate one would be the same maths with one more matrix.
+// Both output a logit (D = sigmoid(logit)).
 #pragma once
 
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "layers.hpp"
@@ -11,13 +23,33 @@
 
 namespace gancnmp {
 
+enum class DiscriminatorInput { window, outline };
+
+inline const char* discriminator_input_name(DiscriminatorInput i) {
+  return i == DiscriminatorInput::outline ? "outline" : "window";
+}
+inline std::optional<DiscriminatorInput> discriminator_input_from_name(std::string_view name) {
+  for (DiscriminatorInput i : {DiscriminatorInput::window, DiscriminatorInput::outline})
+    if (name == discriminator_input_name(i)) return i;
+  return std::nullopt;
+}
+constexpr const char* kDiscriminatorInputNames = "\"window\" or \"outline\"";
+
+struct DiscriminatorShape {
+  DiscriminatorInput input = DiscriminatorInput::window;
+  int points = 11;  // window: 2 * half_window + 1; outline: the model's M timesteps
+  int classes = 0;  // outline: the one-hot's width (the vocabulary's shapes); window: none
+  int input_width() const { return 2 * points + classes; }
+};
+
 template <class S> struct Discriminator {
-  int window_points = 11;
+  DiscriminatorShape shape;
   std::vector<DenseLayout> layers;
   std::vector<S> params;
   std::vector<S> grads;
 
-  explicit Discriminator(int window_points = 11);
+  explicit Discriminator(int window_points = 11);  // the paper's window discriminator
+  explicit Discriminator(const DiscriminatorShape& shape);
   void init(Rng& rng);  // PyTorch nn.Linear default init
   void zero_grad();
 };
@@ -28,13 +60,14 @@ template <class S> struct DiscriminatorCache {
   const Mat<S>& logits() const { return mlp.acts.back(); }
 };
 
-// windows [N, 22] -> cache.logits() [N, 1]
+// inputs [N, shape.input_width()] -> cache.logits() [N, 1]
 template <class S>
-void discriminator_forward(const Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache);
-// Adds dL/dparams to d.grads; writes dL/dwindows into d_windows if given.
+void discriminator_forward(const Discriminator<S>& d, const Mat<S>& inputs, DiscriminatorCache<S>& cache);
+// Adds dL/dparams to d.grads; writes dL/dinputs into d_inputs if given (the one-hot's
+// columns included: the caller reads the points' columns only).
 template <class S>
-void discriminator_backward(Discriminator<S>& d, const Mat<S>& windows, DiscriminatorCache<S>& cache,
-                            const Mat<S>& d_logits, Mat<S>* d_windows);
+void discriminator_backward(Discriminator<S>& d, const Mat<S>& inputs, DiscriminatorCache<S>& cache,
+                            const Mat<S>& d_logits, Mat<S>* d_inputs);
 
 extern template struct Discriminator<float>;
 extern template struct Discriminator<double>;

@@ -22,8 +22,17 @@ struct ModelConfig {
   int timesteps = 100;  // M: every drawing is resampled to M points, t = j / (M - 1)
   int max_obs = 25;     // training: 1..max_obs observations per drawing
   int half_window = 5;  // training: target windows of 2 * half_window + 1 steps
+  // What the GAN's discriminator judges: the paper's windows (the default: files without the
+  // field are such models) or whole outlines given their class.
+  DiscriminatorInput discriminator_input = DiscriminatorInput::window;
   CnmpShape cnmp;
 };
+
+// The discriminator a model of this config and a vocabulary of `classes` shapes trains with.
+inline DiscriminatorShape discriminator_shape(const ModelConfig& c, int classes) {
+  if (c.discriminator_input == DiscriminatorInput::outline) return {DiscriminatorInput::outline, c.timesteps, classes};
+  return {DiscriminatorInput::window, 2 * c.half_window + 1, 0};
+}
 
 // How the model was trained (stored in the file so that a run can be reproduced).
 struct TrainingInfo {

@@ -318,6 +318,7 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint, Weig
                        {"time_features", m.config.cnmp.time_features},
                        {"max_obs", m.config.max_obs},
                        {"half_window", m.config.half_window},
+                       {"discriminator_input", discriminator_input_name(m.config.discriminator_input)},
                        {"encoder", widths(m.cnmp.encoder)},
                        {"decoder", widths(m.cnmp.decoder)},
                        {"discriminator", m.discriminator ? json(widths(m.discriminator->layers)) : json()}};
@@ -386,6 +387,13 @@ LoadedModel model_from_json(const std::string& text) {
     m.config.cnmp.time_features = static_cast<int>(integer(a, "architecture", "time_features", 0, kMaxTimeFeatures));
   m.config.max_obs = static_cast<int>(integer(a, "architecture", "max_obs", 1, 1000));
   m.config.half_window = static_cast<int>(integer(a, "architecture", "half_window", 0, 100));
+  // Added with the outline discriminator: files without it have the paper's window one.
+  if (const auto di = a.find("discriminator_input")) {
+    const std::optional<DiscriminatorInput> known =
+        di->is_string() ? discriminator_input_from_name(di->as_string()) : std::nullopt;
+    if (!known) fail("architecture.discriminator_input", std::string("must be ") + kDiscriminatorInputNames);
+    m.config.discriminator_input = *known;
+  }
   // The CNMP has 5 matrices of about hidden x hidden weights, each weight at least two bytes
   // of JSON ("0,"): refuse a width the file cannot hold before allocating memory for it (a
   // 1 KB file claiming hidden 2048 would otherwise cost 200 MB and a second).
@@ -422,16 +430,17 @@ LoadedModel model_from_json(const std::string& text) {
   const Value c = field(w, "weights", "cnmp");
   read_layers(field(c, "weights.cnmp", "encoder"), "weights.cnmp.encoder", m.cnmp.params, m.cnmp.encoder);
   read_layers(field(c, "weights.cnmp", "decoder"), "weights.cnmp.decoder", m.cnmp.params, m.cnmp.decoder);
+  // Version 1 files knew the paper's four shapes and did not store them.
+  m.vocabulary = version == 1 ? paper_vocabulary() : read_vocabulary(field(j, "top level", "vocabulary"));
+
+  // After the vocabulary: an outline discriminator's input holds a one-hot over its shapes.
   const Value dwidths = field(a, "architecture", "discriminator");
   if (!dwidths.is_null()) {
-    Discriminator<float> d(2 * m.config.half_window + 1);
+    Discriminator<float> d(discriminator_shape(m.config, static_cast<int>(m.vocabulary.shapes.size())));
     expect_widths(dwidths, "architecture.discriminator", widths(d.layers));
     read_layers(field(w, "weights", "discriminator"), "weights.discriminator", d.params, d.layers);
     m.discriminator = std::move(d);
   }
-
-  // Version 1 files knew the paper's four shapes and did not store them.
-  m.vocabulary = version == 1 ? paper_vocabulary() : read_vocabulary(field(j, "top level", "vocabulary"));
 
   if (const auto checkpoint = j.find("checkpoint")) {
     const Value cp = *checkpoint;

@@ -33,17 +33,22 @@ void keep_freed_memory() {
 #endif
 }
 
-// Windows [B*T, 2] -> [B, 2T] into a kept buffer (as to_windows).
-void to_windows_into(const Mat<float>& points, int T, Mat<float>& w) {
+// Windows [B*T, 2] -> [B, 2T] into a kept buffer (as to_windows), followed by each drawing's
+// class as a one-hot over `classes` columns when classes > 0 (an outline discriminator's input).
+void to_windows_into(const Mat<float>& points, int T, Mat<float>& w, int classes = 0,
+                     const std::vector<int>* shape = nullptr) {
   const int B = static_cast<int>(points.rows()) / T;
-  w.resize(B, 2 * T);
-  for (int b = 0; b < B; ++b)
+  w.resize(B, 2 * T + classes);
+  for (int b = 0; b < B; ++b) {
     for (int j = 0; j < T; ++j) {
       w(b, 2 * j) = points(b * T + j, 0);
       w(b, 2 * j + 1) = points(b * T + j, 1);
     }
+    for (int c = 0; c < classes; ++c) w(b, 2 * T + c) = (*shape)[b] == c ? 1.0f : 0.0f;
+  }
 }
-// Adds dL/dwindows [B, 2T] into dL/dpoints [B*T, 2] (the inverse of to_windows).
+// Adds dL/dwindows [B, 2T (+ classes)] into dL/dpoints [B*T, 2] (the inverse of to_windows;
+// a class's column has no point to go to).
 void add_from_windows(const Mat<float>& d_windows, int T, Mat<float>& d_points) {
   for (Eigen::Index b = 0; b < d_windows.rows(); ++b)
     for (int j = 0; j < T; ++j) {
@@ -72,7 +77,7 @@ Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training, const 
     : config_(config),
       training_(training),
       G_(config.cnmp),
-      D_(2 * config.half_window + 1),
+      D_(discriminator_shape(config, static_cast<int>(vocabulary.shapes.size()))),
       rng_(training.seed),
       vocabulary_(vocabulary) {
   validate_vocabulary(vocabulary_);
@@ -96,6 +101,7 @@ Trainer::Trainer(const ModelConfig& config, const TrainingInfo& training, const 
       const HumanDrawing h = human_like_drawing(vocabulary_, s, data_rng, o);
       pool_obs_.push_back(canonical_observation(vocabulary_, targets_, positions(h.joined()), o.y_down, s, h.outline, M));
       pool_target_.push_back(&targets_[s][h.outline]);
+      pool_shape_.push_back(s);
     }
 }
 
@@ -103,13 +109,15 @@ Trainer::Trainer(const Model& start, const TrainingInfo& training, std::vector<P
     : config_(start.config),
       training_(training),
       G_(start.cnmp),
-      D_(2 * start.config.half_window + 1),
+      D_(discriminator_shape(start.config, static_cast<int>(start.vocabulary.shapes.size()))),
       rng_(training.seed),
       vocabulary_(start.vocabulary) {
   validate_vocabulary(vocabulary_);
   keep_freed_memory();
   if (pool.empty()) throw Error("fine-tuning needs at least one drawing");
-  if (start.discriminator) {
+  // An outline discriminator of a smaller vocabulary (a shape just taught) has no input for
+  // the new class: it starts afresh, as for a model without one.
+  if (start.discriminator && start.discriminator->params.size() == D_.params.size()) {
     D_ = *start.discriminator;
   } else {
     Rng init_rng(training.seed * 7919 + 1);
@@ -124,6 +132,7 @@ Trainer::Trainer(const Model& start, const TrainingInfo& training, std::vector<P
       throw Error("fine-tuning: a pool drawing names no outline of the vocabulary or has the wrong length");
     pool_obs_.push_back(std::move(d.obs));
     pool_target_.push_back(&targets_[d.shape][d.outline]);
+    pool_shape_.push_back(d.shape);
   }
 }
 
@@ -134,8 +143,14 @@ double Trainer::current_lr() const {
   return training_.lr_final + 0.5 * (training_.lr - training_.lr_final) * (1 + std::cos(3.14159265358979 * p));
 }
 
+int Trainer::queries_per_drawing() const {
+  return config_.discriminator_input == DiscriminatorInput::outline ? config_.timesteps : 2 * config_.half_window + 1;
+}
+
 void Trainer::sample_batch() {
-  const int B = training_.batch, M = config_.timesteps, w = config_.half_window, T = 2 * w + 1;
+  const int B = training_.batch, M = config_.timesteps, w = config_.half_window, T = queries_per_drawing();
+  const bool outline = config_.discriminator_input == DiscriminatorInput::outline;
+  batch_shape_.resize(B);
   batch_.obs_count.assign(B, 0);
   batch_.queries_per_drawing = T;
   batch_.query_t.resize(B * T, 1);
@@ -174,7 +189,17 @@ void Trainer::sample_batch() {
       ++row;
     }
     batch_.obs_count[b] = n;
+    batch_shape_[b] = pool_shape_[drawings[b]];
     const Polyline& target = *pool_target_[drawings[b]];
+    if (outline) {
+      // Every timestep, the last (the first again) included: D sees whether the ends meet.
+      for (int j = 0; j < M; ++j) {
+        batch_.query_t(b * T + j, 0) = static_cast<float>(j) / (M - 1);
+        target_(b * T + j, 0) = static_cast<float>(target[j].x);
+        target_(b * T + j, 1) = static_cast<float>(target[j].y);
+      }
+      continue;
+    }
     // The loops are closed (timestep M-1 is timestep 0), so windows wrap round instead of
     // being clamped at the ends: the seam at the top is judged like any other stretch.
     const int c = rng_.integer(0, M - 2);
@@ -188,7 +213,7 @@ void Trainer::sample_batch() {
 }
 
 StepLosses Trainer::step() {
-  const int T = 2 * config_.half_window + 1;
+  const int T = queries_per_drawing();
   const double lr = current_lr();
   state_.generator.lr = lr;
   state_.discriminator.lr = training_.d_lr;
@@ -207,8 +232,9 @@ StepLosses Trainer::step() {
   }
 
   if (training_.mode == "gan") {
-    to_windows_into(gcache_.mu, T, fake_);
-    to_windows_into(target_, T, real_);
+    const int classes = D_.shape.classes;
+    to_windows_into(gcache_.mu, T, fake_, classes, &batch_shape_);
+    to_windows_into(target_, T, real_, classes, &batch_shape_);
     // Discriminator step on L_D = BCE(D(fake), 0) + BCE(D(real), 1); fake is treated as constant.
     D_.zero_grad();
     discriminator_forward(D_, fake_, dcache_);

@@ -11,6 +11,10 @@
 //   2. L_rec = Gaussian NLL of the clean target under (mu, sigma);
 //   3. gan mode: D is stepped on L_D (generated means vs real windows), then the generator
 //      on L_rec + gan_weight * L_G through D (D's own gradients from that pass are dropped).
+// With an outline discriminator (ModelConfig::discriminator_input) the queries of step 1 are
+// all M timesteps of each drawing instead of a window, and D judges the whole generated
+// outline against the drawing's clean target, each given the drawing's class: the real
+// examples are exactly what L_rec pulls towards, paired with the same sloppy observations.
 #pragma once
 
 #include <functional>
@@ -63,6 +67,7 @@ class Trainer {
 
  private:
   void sample_batch();
+  int queries_per_drawing() const;  // T: the window's 2 * half_window + 1, or all M timesteps
 
   ModelConfig config_;
   TrainingInfo training_;
@@ -73,6 +78,7 @@ class Trainer {
 
   std::vector<Polyline> pool_obs_;  // canonical human-like strokes, M points each
   std::vector<const Polyline*> pool_target_;  // the clean canonical outline each was meant to be
+  std::vector<int> pool_shape_;               // and its shape (an outline discriminator's class)
   Vocabulary vocabulary_;
   Targets targets_;
 
@@ -85,8 +91,9 @@ class Trainer {
   DiscriminatorCache<float> dcache_;
   Mat<float> d_mu_, d_sigma_;           // dL/dmu, dL/dsigma [B*T, 2]
   Mat<float> d_curv_;                   // dL_curv/dmu [B*T, 2], with a curvature weight
-  Mat<float> fake_, real_;              // windows [B, 2T] of generated means and of targets
-  Mat<float> d_logits_, d_windows_;     // dL/dlogits [B, 1], dL/dwindows [B, 2T]
+  Mat<float> fake_, real_;              // D's inputs [B, 2T (+ classes)] of generated means and of targets
+  Mat<float> d_logits_, d_windows_;     // dL/dlogits [B, 1], dL/dinputs [B, 2T (+ classes)]
+  std::vector<int> batch_shape_;        // [B] each drawing's shape
   std::vector<int> scratch_counts_, scratch_drawings_, scratch_idx_;  // sample_batch's
 };
 

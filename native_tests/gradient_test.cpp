@@ -343,5 +343,32 @@ TEST(Gradients, DiscriminatorAndGeneratorLossThroughItMatchFiniteDifferences) {
                   "discriminator input");
 }
 
+TEST(Gradients, OutlineDiscriminatorGivenItsClassMatchesFiniteDifferences) {
+  // 4 points and 3 classes: input [x0, y0, ..., x3, y3, one-hot of 3].
+  Discriminator<double> d(DiscriminatorShape{DiscriminatorInput::outline, 4, 3});
+  EXPECT_EQ(d.layers.front().in, 11);
+  Rng rng(8);
+  d.init(rng);
+  MatD w = MatD::Random(5, 11);
+  for (int b = 0; b < 5; ++b)
+    for (int c = 0; c < 3; ++c) w(b, 8 + c) = (b % 3 == c) ? 1.0 : 0.0;
+  for (const double label : {0.0, 1.0}) {  // L_D's fake and real terms, and L_G
+    auto loss = [&] {
+      DiscriminatorCache<double> c;
+      discriminator_forward(d, w, c);
+      return bce_with_logits(c.logits(), label, nullptr);
+    };
+    DiscriminatorCache<double> cache;
+    discriminator_forward(d, w, cache);
+    MatD dz, dw;
+    bce_with_logits(cache.logits(), label, &dz);
+    d.zero_grad();
+    discriminator_backward(d, w, cache, dz, &dw);
+    expect_gradient(loss, d.params.data(), d.params.size(), d.grads, 1e-4, "outline discriminator params");
+    expect_gradient(loss, w.data(), w.size(), std::vector<double>(dw.data(), dw.data() + dw.size()), 1e-4,
+                    "outline discriminator input");
+  }
+}
+
 }  // namespace
 }  // namespace gancnmp

@@ -96,6 +96,52 @@ TEST(ModelFile, CheckpointKeepsTheOptimiserState) {
   }
 }
 
+TEST(ModelFile, AnOutlineDiscriminatorIsStoredAndResumesExactlyAndWindowIsTheDefault) {
+  ModelConfig config;
+  config.discriminator_input = DiscriminatorInput::outline;
+  TrainingInfo info;
+  info.steps = 8;
+  info.pool_per_class = 2;
+  info.batch = 4;
+  Trainer t(config, info);
+  for (int i = 0; i < 4; ++i) t.step();
+  const Model m = t.snapshot();
+  ASSERT_TRUE(m.discriminator.has_value());
+  // All M timesteps and a one-hot over the vocabulary's shapes.
+  EXPECT_EQ(m.discriminator->layers.front().in, 2 * config.timesteps + static_cast<int>(m.vocabulary.shapes.size()));
+  const LoadedModel cp = model_from_json(model_to_json(m, &t.optimizer_state()));
+  EXPECT_EQ(cp.model.config.discriminator_input, DiscriminatorInput::outline);
+  EXPECT_EQ(cp.model.discriminator->params, m.discriminator->params);
+  EXPECT_EQ(model_to_json(cp.model), model_to_json(m));
+  ASSERT_TRUE(cp.checkpoint.has_value());
+  Trainer resumed(config, info);
+  resumed.restore(cp.model, *cp.checkpoint);
+  for (int i = 0; i < 4; ++i) {
+    const StepLosses a = t.step(), b = resumed.step();
+    EXPECT_EQ(a.rec, b.rec);
+    EXPECT_EQ(a.d, b.d);
+    EXPECT_EQ(a.g, b.g);
+  }
+  EXPECT_EQ(t.snapshot().discriminator->params, resumed.snapshot().discriminator->params);
+
+  // A file without the field is the paper's window discriminator; an unknown kind is refused,
+  // and so is an outline kind the stored window weights do not fit.
+  json j = json::parse(model_to_json(tiny_trained_model("gan")));
+  j["architecture"].erase("discriminator_input");
+  const Model old = model_from_json(j.dump()).model;
+  EXPECT_EQ(old.config.discriminator_input, DiscriminatorInput::window);
+  EXPECT_EQ(old.discriminator->layers.front().in, 22);
+  for (const char* kind : {"whole", "outline"}) {
+    j["architecture"]["discriminator_input"] = kind;
+    try {
+      model_from_json(j.dump());
+      ADD_FAILURE() << kind << ": accepted";
+    } catch (const ModelFileError& e) {
+      EXPECT_NE(std::string(e.what()).find("architecture.discriminator"), std::string::npos) << e.what();
+    }
+  }
+}
+
 struct BrokenCase {
   const char* name;
   std::function<void(json&)> breakit;

@@ -132,5 +132,45 @@ TEST(TrainCrash, KillNineLosesOnlyTheWorkSinceTheLastCheckpointAndResumeFinishes
   fs::remove_all(dir);
 }
 
+TEST(TrainResume, AnOutlineDiscriminatorRunStoppedAndResumedEndsAsTheRunStraightThrough) {
+  std::string tmpl = (fs::temp_directory_path() / "gancnmp-outline-XXXXXX").string();
+  const fs::path dir = ::mkdtemp(tmpl.data());
+  const fs::path straight = dir / "straight.json", out = dir / "m.json", ckpt = dir / "m.json.ckpt.json";
+  auto args = [](const fs::path& file) {
+    return std::vector<std::string>{"train", "--discriminator", "outline", "--steps", "3000", "--checkpoint-every",
+                                    "100", "--pool", "4", "--batch", "4", "--quiet", "--out", file.string()};
+  };
+  ASSERT_EQ(wait_exit(spawn(args(straight), dir / "err0.txt")), 0) << slurp(dir / "err0.txt");
+
+  // Ctrl-C once a checkpoint is there: the run saves where it stopped.
+  const pid_t pid = spawn(args(out), dir / "err1.txt");
+  ASSERT_GT(pid, 0);
+  const auto deadline = std::chrono::steady_clock::now() + 600s;
+  while (!fs::exists(ckpt) && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  ::kill(pid, SIGINT);
+  const int rc = wait_exit(pid);
+  ASSERT_EQ(rc, 130) << "the run ended before it was stopped: " << slurp(dir / "err1.txt");
+  const LoadedModel cp = model_from_json(slurp(ckpt));
+  ASSERT_TRUE(cp.checkpoint.has_value());
+  EXPECT_LT(cp.checkpoint->step, 3000);
+  EXPECT_EQ(cp.model.config.discriminator_input, DiscriminatorInput::outline);
+
+  // Resuming with the window discriminator is refused; with the same flags it ends exactly
+  // where the run straight through ended.
+  std::vector<std::string> wrong = args(out);
+  wrong[2] = "window";
+  wrong.push_back("--resume");
+  EXPECT_NE(wait_exit(spawn(wrong, dir / "err2.txt")), 0);
+  EXPECT_NE(slurp(dir / "err2.txt").find("discriminator outline"), std::string::npos) << slurp(dir / "err2.txt");
+  std::vector<std::string> resume = args(out);
+  resume.push_back("--resume");
+  ASSERT_EQ(wait_exit(spawn(resume, dir / "err3.txt")), 0) << slurp(dir / "err3.txt");
+  const Model a = model_from_json(slurp(straight)).model, b = model_from_json(slurp(out)).model;
+  EXPECT_EQ(a.cnmp.params, b.cnmp.params);
+  ASSERT_TRUE(a.discriminator && b.discriminator);
+  EXPECT_EQ(a.discriminator->params, b.discriminator->params);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gancnmp

@@ -40,6 +40,8 @@ const char* kHelp =
     "                         (smooth: the output is no polygon in t)\n"
     "  --time-features K      t fed to the CNMP as K (sin, cos) pairs of 2 pi k t, k = 1..K, which meet\n"
     "                         at t = 0 and 1 as the closed loops do (default 0: t itself, the paper's)\n"
+    "  --discriminator KIND   what the GAN's discriminator judges: window (default, the paper's 11-step\n"
+    "                         windows) or outline (whole outlines, all M timesteps, given the class)\n"
     "  --out FILE             the trained model (JSON), written atomically\n"
     "  --log FILE.csv         loss log: step,rec,d,g,lr,steps_per_s,elapsed_s\n"
     "  --checkpoint-every N   steps between checkpoints to OUT.ckpt.json (default 2000)\n"
@@ -60,7 +62,7 @@ std::string format_eta(double seconds) {
 int cmd_train(const Argv& argv) {
   const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--d-lr", "--gan-weight",
                       "--curvature-weight", "--partial-prob", "--pool", "--max-obs", "--roughness", "--activation",
-                      "--time-features", "--out", "--log", "--checkpoint-every"},
+                      "--time-features", "--discriminator", "--out", "--log", "--checkpoint-every"},
                {"--resume", "--quiet"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
@@ -92,6 +94,14 @@ int cmd_train(const Argv& argv) {
     config.cnmp.activation = *act;
   }
   config.cnmp.time_features = static_cast<int>(a.integer("--time-features", 0, 0, kMaxTimeFeatures));
+  if (a.has("--discriminator")) {
+    const std::optional<DiscriminatorInput> d = discriminator_input_from_name(a.str("--discriminator"));
+    if (!d)
+      throw UsageError(std::string("--discriminator must be ") + kDiscriminatorInputNames + ", got '" +
+                       a.str("--discriminator") + "'");
+    if (info.mode != "gan") throw UsageError("--discriminator needs --mode gan (a CNMP has no discriminator)");
+    config.discriminator_input = *d;
+  }
   const long long every = a.integer("--checkpoint-every", 2000, 1, 100000000);
   const bool quiet = a.has("--quiet");
 
@@ -106,11 +116,13 @@ int cmd_train(const Argv& argv) {
     if (was.mode != info.mode || was.seed != info.seed || was.batch != info.batch || was.steps != info.steps ||
         was.pool_per_class != info.pool_per_class || loaded.model.config.max_obs != config.max_obs ||
         was.curvature_weight != info.curvature_weight || net.activation != config.cnmp.activation ||
-        net.time_features != config.cnmp.time_features)
+        net.time_features != config.cnmp.time_features ||
+        loaded.model.config.discriminator_input != config.discriminator_input)
       throw std::runtime_error("--resume: " + ckpt + " was made with other settings (mode " + was.mode + ", steps " +
                                std::to_string(was.steps) + ", seed " + std::to_string(was.seed) + ", activation " +
                                activation_name(net.activation) + ", time features " +
-                               std::to_string(net.time_features) +
+                               std::to_string(net.time_features) + ", discriminator " +
+                               discriminator_input_name(loaded.model.config.discriminator_input) +
                                "); pass the same flags");
     trainer.restore(loaded.model, *loaded.checkpoint);
     elapsed_before = was.wall_seconds;
