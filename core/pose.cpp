@@ -140,25 +140,30 @@ double closure_prior(const ShapeSpec& shape, double gap) {
 
 namespace {
 // A target's dent and corner share, the same for every stroke: worked out once per outline and
-// kept by the outline's bits (so that a model loaded at another address, or a taught shape,
-// never finds another's). A vocabulary has at most a few hundred outlines.
+// kept with a copy of the outline, found again by its bits (so that a model loaded at another
+// address, or a taught shape, never finds another's). Looked up first by where it was last
+// asked for (the model's targets stay put), and the copy's bits decide: hashing the 100
+// points on every prior call was 1.4% of `correct`'s time. A vocabulary has at most a few
+// hundred outlines.
 struct OutlineFeatures {
-  std::uint64_t key;
+  const Point2* at;  // where it was last asked for: a hint, the bits decide
+  Polyline outline;
   double dent, corners, extra_corners;
 };
+bool same_bits(const Polyline& a, const Polyline& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)) == 0);
+}
 const OutlineFeatures& features_of(const Polyline& target) {
-  std::uint64_t key = 1469598103934665603ull;  // FNV-1a over the coordinates' bits
-  for (const Point2& p : target)
-    for (double v : {p.x, p.y}) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &v, sizeof bits);
-      key = (key ^ bits) * 1099511628211ull;
-    }
   thread_local std::vector<OutlineFeatures> known;
   for (const OutlineFeatures& f : known)
-    if (f.key == key) return f;
+    if (f.at == target.data() && same_bits(f.outline, target)) return f;
+  for (OutlineFeatures& f : known)
+    if (same_bits(f.outline, target)) {
+      f.at = target.data();
+      return f;
+    }
   if (known.size() >= 1024) known.clear();
-  known.push_back({key, concavity_depth(target), corner_share(target), extra_corner_share(target)});
+  known.push_back({target.data(), target, concavity_depth(target), corner_share(target), extra_corner_share(target)});
   return known.back();
 }
 }  // namespace
