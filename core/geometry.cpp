@@ -304,6 +304,53 @@ namespace {
 double orientation(Point2 a, Point2 b, Point2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
 }  // namespace
 
+double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>& ink, double reach) {
+  constexpr int kSteps = 100;
+  if (!(reach > 0) || loop.size() < 2) return 0.0;
+  // Ink points binned in cells of the reach: a loop point is covered when a point in its own
+  // or a neighbouring cell lies within the reach (the ink's steps are a quarter of the reach,
+  // so a segment passing within the reach has a point within 1.03 of it).
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const Point2& p : loop) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  const int nx = static_cast<int>(std::min(256.0, std::floor((x1 - x0) / reach))) + 1;
+  const int ny = static_cast<int>(std::min(256.0, std::floor((y1 - y0) / reach))) + 1;
+  std::vector<std::vector<Point2>> cells(static_cast<std::size_t>(nx) * ny);
+  auto cell_of = [&](Point2 p, int& cx, int& cy) {
+    cx = static_cast<int>(std::floor((p.x - x0) / reach)), cy = static_cast<int>(std::floor((p.y - y0) / reach));
+  };
+  for (const Polyline& stroke : ink) {
+    if (stroke.empty()) continue;
+    const int n = std::max(2, static_cast<int>(std::min(1e5, std::ceil(4 * path_length(stroke) / reach))) + 1);
+    for (const Point2& p : stroke.size() == 1 ? stroke : resample_open(stroke, n)) {
+      int cx, cy;
+      cell_of(p, cx, cy);
+      if (cx < -1 || cy < -1 || cx > nx || cy > ny) continue;  // farther than the reach from the loop's box
+      cells[static_cast<std::size_t>(std::clamp(cy, 0, ny - 1)) * nx + std::clamp(cx, 0, nx - 1)].push_back(p);
+    }
+  }
+  const Polyline steps = resample_closed(loop, kSteps + 1);
+  std::vector<char> far(kSteps);
+  for (int i = 0; i < kSteps; ++i) {
+    int cx, cy;
+    cell_of(steps[i], cx, cy);
+    bool covered = false;
+    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1) && !covered; ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1) && !covered; ++x)
+        for (const Point2& q : cells[static_cast<std::size_t>(y) * nx + x])
+          if (distance(q, steps[i]) <= reach) {
+            covered = true;
+            break;
+          }
+    far[i] = !covered;
+  }
+  int longest = 0, run = 0;
+  for (int i = 0; i < 2 * kSteps; ++i) {  // twice round: a stretch may span the loop's start
+    run = far[i % kSteps] ? run + 1 : 0;
+    longest = std::max(longest, std::min(run, kSteps));
+  }
+  return static_cast<double>(longest) / kSteps;
+}
+
 int self_crossings(const Polyline& line) {
   // Each segment's box, and one box per block of kBlock segments: most pairs of a stroke are
   // far apart, and a block whose box misses a segment's is passed over at once (each of its

@@ -80,6 +80,12 @@ double corner_share(const Polyline& loop);
 // a point, 5 corners) 0.30, 0.21, 0.21, 0.14, 0.14.
 std::vector<double> corner_turnings(const Polyline& loop, int corners);
 
+// The longest stretch of a loop (last point == first) that lies farther than `reach` from
+// every stroke of `ink`, as a share of the loop's length (0 when ink lies along all of it): a
+// side of a result that no ink was drawn along. The loop is taken at 100 equal arc-length
+// steps, the ink at steps of a quarter of the reach.
+double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>& ink, double reach);
+
 // How many times a line crosses itself: pairs of its segments, not neighbours, that cross
 // properly (touching and overlapping count not). A pentagram drawn in one stroke crosses 5
 // times, a circle drawn past its start once, a clean outline never.

@@ -17,6 +17,14 @@ namespace {
 
 // How far (in timesteps) a stroke may run ahead of or behind its result when measuring the fit.
 constexpr int kFitWindow = 6;
+// A closed result must lie along the ink: a stretch of its outline longer than
+// kMaxUncoveredRun of it with no ink within kUncoveredReach of the drawing's size (a side
+// nobody drew) costs confidence: a factor exp(-(excess / kUncoveredScale)^2), 0.37 at 0.22.
+// Over the real drawings' results of the right class the longest such stretch is at most
+// 0.15 (a sloppy star's), 0.13 for squares and triangles; an arrow whose lower barb runs
+// back along its shaft to its start (a closed loop) fitted a hexagon or a square 0.22-0.30 of
+// whose outline no ink was near (the shaft ran through the inside).
+constexpr double kUncoveredReach = 0.1, kMaxUncoveredRun = 0.18, kUncoveredScale = 0.04;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
@@ -378,6 +386,27 @@ Polyline clean_style_path(const ShapeSpec& spec, int outline, const Polyline& ta
   return best;
 }
 
+// The result becomes the open mark (of the best-scored open shape among `poses`) that bends
+// best onto the stroke, when that fits confidently judged as an open stroke and better than
+// the result so far. (One more decode, for the mark's sigma: this is rare.)
+void take_open_mark_drawn_closed(const Model& model, const StrokePoser& poser, const std::vector<Pose>& poses,
+                                 ShapeResult& r) {
+  const auto first_open = std::find_if(poses.begin(), poses.end(),
+                                       [&](const Pose& q) { return !model.vocabulary.shapes[q.shape].closed; });
+  if (first_open == poses.end()) return;
+  const OpenChoice open = best_open(model, poser, poses, *first_open);
+  const double confidence = confidence_from_fit(open.error, /*closure_gap: as an open stroke's*/ 1.0, false);
+  if (!(confidence >= kConfident && confidence > r.confidence)) return;
+  Polyline mu, sigma;
+  decode(model, model_times(model.config.timesteps), open.pose.loop.points, mu, sigma);
+  ShapeResult mark;
+  mark.shape = model.vocabulary.shapes[open.pose.shape].name;
+  mark.closed = false;
+  open_to_user(model.vocabulary.shapes[open.pose.shape], open, sigma, mark);
+  mark.confidence = confidence;
+  r = std::move(mark);
+}
+
 struct Choice {
   Pose pose;
   Polyline mu, sigma;
@@ -537,6 +566,18 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
                      : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);
+  if (spec.closed && r.confidence > 0) {
+    std::vector<Polyline> ink;
+    for (const Stroke& s : parts) ink.push_back(positions(s));
+    if (ink.empty()) ink.push_back(line);
+    const double run = longest_uncovered_share(r.points, ink, kUncoveredReach * extent(line));
+    if (run > kMaxUncoveredRun) {
+      r.confidence *= std::exp(-std::pow((run - kMaxUncoveredRun) / kUncoveredScale, 2));
+      // Drawn back to its start, an open mark makes a closed loop whose closed result has
+      // sides nobody drew: its bent fit decides, without the cost of the ends having met.
+      if (o.decisive && r.confidence < kConfident) take_open_mark_drawn_closed(model, poser, poses, r);
+    }
+  }
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   return r;
 }

@@ -160,6 +160,20 @@ TEST(Canonical, OvershootPastTheStartIsTrimmed) {
   EXPECT_LT(distance(t.front(), t.back()), 0.05);
 }
 
+// A unit square drawn along three sides: the fourth, less the reach at either end, has no ink
+// near it (0.8 of a side, 0.2 of the loop); drawn all round, none; drawn elsewhere, all of it.
+TEST(Geometry, TheLongestUncoveredStretchIsTheSideNobodyDrew) {
+  const Polyline square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  const Polyline three_sides = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_NEAR(longest_uncovered_share(square, {three_sides}, 0.1), 0.2, 0.011);
+  EXPECT_EQ(longest_uncovered_share(square, {square}, 0.1), 0.0);
+  // In two strokes (the right side, the upper half of the left): the stretch across the loop's
+  // start is one, 0.4 up the left side and 0.9 along the bottom (1.3 of 4).
+  EXPECT_NEAR(longest_uncovered_share(square, {{{1, 0}, {1, 1}}, {{0, 1}, {0, 0.5}}}, 0.1), 0.325, 0.011);
+  EXPECT_EQ(longest_uncovered_share(square, {{{5, 5}, {6, 6}}}, 0.1), 1.0);
+  EXPECT_EQ(longest_uncovered_share(square, {three_sides}, 0.0), 0.0);  // no reach: nothing to judge
+}
+
 TEST(OpenFrame, TheAxisPointsTheWayThePenWent) {
   struct Case {
     Point2 from, to;

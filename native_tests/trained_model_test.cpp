@@ -437,6 +437,34 @@ TEST_P(ShippedModel, CorrectsAnArrowWhoseHeadCurlsPastTheTip) {
     }
 }
 
+// An arrow whose second barb runs back along the shaft to near where the pen started is a
+// closed loop (its ends 0.1 of its size apart), and was corrected as a confident hexagon or
+// square, through whose inside the shaft ran (real unistroke arrows: 4 of 60). A closed result
+// with a stretch of outline no ink lies near is no longer confident, and the stroke is the
+// open mark that bends onto it when that fits (core/shape_ops.cpp, kMaxUncoveredRun).
+TEST_P(ShippedModel, AnArrowWhoseBarbRunsBackToItsStartIsNoClosedShape) {
+  int arrows = 0, n = 0;
+  for (const double drop : {20.0, 30.0, 40.0})
+    for (const double back : {110.0, 130.0})
+      for (const bool mirrored : {false, true}) {
+        Stroke s = straight({100, 200}, {400, 200});
+        const Stroke up = straight({400, 200}, {330, 150}, 15), down = straight({330, 150}, {400, 200}, 15),
+                     barb = straight({400, 200}, {back, 200 + drop}, 60);
+        for (const Stroke* piece : {&up, &down, &barb}) s.insert(s.end(), piece->begin() + 1, piece->end());
+        for (StrokePoint& p : s) {
+          p.t = NAN;  // (pieces joined: no times)
+          if (mirrored) p.x = 500 - p.x;
+        }
+        const ShapeResult r = correct(model(), s);
+        ++n;
+        arrows += r.shape == "arrow" && r.confidence >= 0.5;
+        const int index = model().vocabulary.find(r.shape);
+        if (index >= 0 && model().vocabulary.shapes[index].closed)
+          EXPECT_LT(r.confidence, 0.5) << r.shape << " drop " << drop << " back to " << back << (mirrored ? " mirrored" : "");
+      }
+  std::printf("[ arrows   ] %s arrows drawn back to their start: %d/%d confident arrows\n", GetParam(), arrows, n);
+}
+
 // Core bugs (enable when fixed; measured confidences, both models):
 //  - a spiral of two or more turns is a confident circle (0.99 for 2 turns from radius 30 to
 //    70; 0.57 for 3 turns from 10): the closed frame keeps only the outermost crossing of each
