@@ -86,6 +86,9 @@ set(GANCNMP_WEB_WASM_DIR ${PROJECT_SOURCE_DIR}/web/wasm)
 
 function(gancnmp_wasm_module name)
   add_executable(${name} adapters.cpp bindings.cpp)
+  # The bindings convert a call's arguments and results once per call: for size, as the core's
+  # once-per-drawing code.
+  set_source_files_properties(adapters.cpp bindings.cpp PROPERTIES COMPILE_OPTIONS -Os)
   target_link_libraries(${name} PRIVATE gancnmp_core)
   if(GANCNMP_WASM_FAST_STRTOD AND GANCNMP_FAST_FLOAT_DIR)
     target_sources(${name} PRIVATE compat/fast_strtod.cpp)
