@@ -158,6 +158,66 @@ double banded_distance(const Polyline& a, const Polyline& t, int band) {
   return previous[n - 1] / (2 * n);
 }
 
+MarkFeatures mark_features(const Polyline& drawn) {
+  MarkFeatures f{};
+  const Polyline p = resample_open(drawn, kOrderedPoints);
+  const int n = static_cast<int>(p.size());
+  int low = 0, high = 0, left = 0, right = 0;
+  double length = 0;
+  for (int i = 0; i < n; ++i) {
+    if (p[i].y < p[low].y) low = i;
+    if (p[i].y > p[high].y) high = i;
+    if (p[i].x < p[left].x) left = i;
+    if (p[i].x > p[right].x) right = i;
+    if (i > 0) length += distance(p[i - 1], p[i]);
+  }
+  const double along = 1.0 / std::max(n - 1, 1);
+  f[0] = low * along, f[1] = high * along, f[2] = left * along, f[3] = right * along;
+  // Turning, along a coarser path: a hand's jitter turns a fine one everywhere a little.
+  constexpr int kCoarse = 32;
+  const Polyline q = resample_open(drawn, kCoarse);
+  std::vector<double> turns;
+  for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+    const double a = std::atan2(q[i].y - q[i - 1].y, q[i].x - q[i - 1].x);
+    const double b = std::atan2(q[i + 1].y - q[i].y, q[i + 1].x - q[i].x);
+    turns.push_back(std::remainder(b - a, 2 * 3.14159265358979323846));
+  }
+  double total = 0, net = 0, sharpest = -1;
+  int corner = 0;
+  for (std::size_t i = 0; i < turns.size(); ++i) {
+    total += std::fabs(turns[i]), net += turns[i];
+    // A corner drawn round spreads its turn over a few points.
+    double around = turns[i];
+    if (i > 0) around += turns[i - 1];
+    if (i + 1 < turns.size()) around += turns[i + 1];
+    if (std::fabs(around) > sharpest) sharpest = std::fabs(around), corner = static_cast<int>(i) + 1;
+  }
+  const double half_turn = 3.14159265358979323846;
+  f[4] = static_cast<double>(corner) / (q.size() - 1);
+  f[5] = total / half_turn, f[6] = net / half_turn;
+  f[7] = length > 0 ? distance(p.front(), p.back()) / length : 0;
+  return f;
+}
+
+double twin_log_odds(const std::vector<MarkFeatures>& a, const std::vector<MarkFeatures>& b, const MarkFeatures& x) {
+  if (a.size() < 2 || b.size() < 2) return 0;
+  double odds = 0;
+  for (int k = 0; k < kMarkFeatures; ++k) {
+    auto moments = [k](const std::vector<MarkFeatures>& s, double& mean, double& squares) {
+      mean = 0, squares = 0;
+      for (const MarkFeatures& f : s) mean += f[k] / s.size();
+      for (const MarkFeatures& f : s) squares += (f[k] - mean) * (f[k] - mean);
+    };
+    double ma, sa, mb, sb;
+    moments(a, ma, sa);
+    moments(b, mb, sb);
+    const double spread = std::max(std::sqrt((sa + sb) / (a.size() + b.size() - 2)), kTwinSpreadFloor);
+    if (std::fabs(ma - mb) < kTwinSeparation * spread) continue;
+    odds += (ma - mb) / (spread * spread) * (x[k] - 0.5 * (ma + mb));
+  }
+  return odds;
+}
+
 Polyline ordered_signature(const Polyline& path, double* scale, Point2* centre) {
   Normalised n = normalise(path);
   if (scale) *scale = n.scale;
@@ -179,18 +239,21 @@ OrderedTemplates ordered_templates(const Vocabulary& vocabulary) {
     bool known = false;
     for (const DrawnStyle& style : spec.drawn) {
       const double turn = style.turn_deg.value_or(0) * kDegree;
-      templates.push_back({ordered_signature(joined(style, turn)), turn, style.turn_deg ? kMaxOrderedTurn : 180});
+      const Polyline drawn = joined(style, turn);
+      std::optional<MarkFeatures> features;
+      if (style.strokes.size() == 1 && style.turn_deg) features = mark_features(drawn);
+      templates.push_back({ordered_signature(drawn), turn, style.turn_deg ? kMaxOrderedTurn : 180, features});
       if (style.turn_deg) s += std::sin(turn), c += std::cos(turn), known = true;
     }
     const double mean = known ? std::atan2(s, c) : 0;
-    templates.push_back({ordered_signature(turned_all(spec.outlines[0], mean)), mean, known ? kMaxOrderedTurn : 180});
+    templates.push_back({ordered_signature(turned_all(spec.outlines[0], mean)), mean, known ? kMaxOrderedTurn : 180, std::nullopt});
   }
   return out;
 }
 
 OrderedFit match_taught_marks(const Vocabulary& vocabulary, const OrderedTemplates& templates, const Polyline& stroke,
                               const std::vector<Polyline>& strokes) {
-  OrderedFit best;
+  OrderedFit best, runner_up;
   if (templates.size() != vocabulary.shapes.size())
     throw std::logic_error("match_taught_marks: the templates are not this vocabulary's");
   std::vector<Normalised> orders;
@@ -219,7 +282,19 @@ OrderedFit match_taught_marks(const Vocabulary& vocabulary, const OrderedTemplat
       }
     }
     nearest.distance = 0.5 * (nearest.distance + second);  // every taught mark has its outline and a drawing
-    if (nearest.distance < best.distance) best = nearest, best.shape = k;
+    nearest.shape = k;
+    if (nearest.distance < best.distance) runner_up = best, best = nearest;
+    else if (nearest.distance < runner_up.distance) runner_up = nearest;
+  }
+  // Near twins: the person's own drawings of the two say which measures tell them apart.
+  if (runner_up.shape >= 0 && strokes.size() <= 1 && runner_up.distance < kTwinRatio * best.distance) {
+    auto features_of = [&](int shape) {
+      std::vector<MarkFeatures> out;
+      for (const OrderedTemplate& t : templates[shape])
+        if (t.features) out.push_back(*t.features);
+      return out;
+    };
+    if (twin_log_odds(features_of(best.shape), features_of(runner_up.shape), mark_features(stroke)) < 0) best = runner_up;
   }
   return best;
 }

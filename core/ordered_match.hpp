@@ -24,6 +24,8 @@
 // order drawn: a caret drawn left to right is no v turned over. Otherwise both ways.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <cmath>
 #include <vector>
 
@@ -79,6 +81,30 @@ double banded_distance(const Polyline& a, const Polyline& t, int band);
 OrderedFit fit_in_order(const Polyline& stroke, const Polyline& signature, bool either_way,
                         double max_turn_deg = kMaxOrderedTurn);
 
+// Near twins: two taught marks that a stroke lies on almost equally well (a check and a v,
+// whose drawings differ in the arms' ratio more than in where their points lie) are told apart
+// by what tells the person's own drawings of the one from the other. A few measures of a
+// one-stroke drawing as drawn (y up), each in units where a hand's spread is about 0.05-0.2:
+// where along its length its lowest, highest, leftmost and rightmost points and its sharpest
+// turn lie (fractions of the length), how much it turns in all and net (in half turns), and how
+// far its end lies from its start (of the length). Not its width against its height: that is
+// how one person draws (a teacher's tall checks), and with it others' checks went to the
+// teacher's v's (docs/RESULTS.md, "Teaching a shape of your own").
+constexpr int kMarkFeatures = 8;
+using MarkFeatures = std::array<double, kMarkFeatures>;
+MarkFeatures mark_features(const Polyline& drawn);
+// The twins step applies when the second taught mark's distance is within this factor of the
+// nearest's; a measure takes part when the two marks' drawings lie at least kTwinSeparation
+// pooled spreads apart on it (each spread at least kTwinSpreadFloor: five drawings can agree by
+// chance). Chosen on the real unistroke gestures (five drawings taught, the others' named):
+// 1.3 / 1.5 / 2 spreads and a factor of 1.3 / 1.5 tried (docs/RESULTS.md).
+constexpr double kTwinRatio = 1.5, kTwinSeparation = 1.5, kTwinSpreadFloor = 0.05;
+// Which of two taught marks the measures `x` of a stroke are nearer, by the drawings' measures
+// of each (`a`, `b`, at least 2 of each): the equal-spread Gaussian log odds (a diagonal linear
+// discriminant) over the measures that set them apart; > 0 for a, < 0 for b, 0 when no measure
+// sets them apart.
+double twin_log_odds(const std::vector<MarkFeatures>& a, const std::vector<MarkFeatures>& b, const MarkFeatures& x);
+
 // A template of a taught open mark: the ordered_signature of its clean outline or of one of
 // the person's drawings, as drawn when the turns are known (the outline at the drawings' mean
 // turn), else in the reference pose and turned freely.
@@ -86,6 +112,9 @@ struct OrderedTemplate {
   Polyline signature;
   double turn = 0;            // radians: its turn from the shape's reference pose
   double max_turn_deg = 180;  // how far a stroke may be turned onto it
+  // A one-stroke drawing's measures as the person drew it (the twins step); absent for the
+  // clean outline and for drawings of several strokes or of unknown turn.
+  std::optional<MarkFeatures> features;
 };
 // Per shape of a vocabulary: a taught open mark's templates, none for any other shape. Made
 // once per model (prepare(), model.hpp), not for every stroke.
@@ -94,7 +123,8 @@ OrderedTemplates ordered_templates(const Vocabulary& vocabulary);
 
 // The taught open mark of the vocabulary whose templates (`templates`, made from that
 // vocabulary) a stroke (y up) lies on best in drawing order, by the mean distance of its two
-// nearest; shape -1 when the vocabulary has none. `strokes`: the strokes (y up, as drawn)
+// nearest, the nearest two told apart by the twins step when they are near twins; shape -1
+// when the vocabulary has none. `strokes`: the strokes (y up, as drawn)
 // `stroke` was joined from, if it was.
 OrderedFit match_taught_marks(const Vocabulary& vocabulary, const OrderedTemplates& templates, const Polyline& stroke,
                               const std::vector<Polyline>& strokes = {});

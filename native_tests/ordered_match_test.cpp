@@ -3,12 +3,14 @@
 // order counts (a mark drawn backwards is not its template unless the shape is drawn either
 // way); the turn is held within kMaxOrderedTurn of the way the template was drawn; hand-worked
 // distances; a mark paced differently still lies on its template; the banded distance kept between
-// calls is the whole table's; and a taught mark of a vocabulary is found among several.
+// calls is the whole table's; a taught mark of a vocabulary is found among several; and near
+// twins (a check and a v) are told apart by what tells the teacher's own drawings of them apart.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "ordered_match.hpp"
+#include "teach.hpp"
 #include "test_support.hpp"
 
 namespace gancnmp {
@@ -147,6 +149,61 @@ TEST(OrderedMatch, FindsTheTaughtMarkAmongSeveralAndIgnoresBuiltInShapes) {
   const Vocabulary builtin = builtin_vocabulary();
   EXPECT_EQ(match_taught_marks(builtin, ordered_templates(builtin), zigzag()).shape, -1);  // nothing taught
   EXPECT_NEAR(ordered_confidence(kOrderedHalf), 0.5, 1e-12);
+}
+
+// A mark of two arms in one stroke, y up, about 100 units: down the left arm (`ratio` of the
+// right one's length, `left_deg` above the horizontal) to the lowest point, then up the right
+// arm (`right_deg`), with a little wobble.
+Stroke two_arms(double ratio, double left_deg, double right_deg, double wobble_phase) {
+  const double a = left_deg * kPi / 180, b = right_deg * kPi / 180;
+  const Point2 s{-ratio * std::cos(a), ratio * std::sin(a)}, e{std::cos(b), std::sin(b)};
+  const int n1 = std::max(4, static_cast<int>(std::round(24 * ratio))), n2 = 24;
+  Stroke out;
+  for (int i = 0; i <= n1 + n2; ++i) {
+    const double u = i <= n1 ? 1 - static_cast<double>(i) / n1 : static_cast<double>(i - n1) / n2;
+    const Point2 p = i <= n1 ? Point2{s.x * u, s.y * u} : Point2{e.x * u, e.y * u};
+    const double w = 0.01 * std::sin(0.7 * i + wobble_phase);
+    out.push_back({100 * (p.x + w) + 300, 100 * (p.y - w) + 200, 10.0 * i});
+  }
+  return out;
+}
+
+// The twins step (ordered_match.hpp). A teacher's checks have a short first arm (0.3 of the long
+// one; arms at 60 and 50 degrees), the same teacher's v's even arms at 70 degrees. Another
+// person's checks, arms 0.7 and at 40 and 60 degrees, lie nearer the teacher's v's in drawing
+// order (asserted: each mark taught alone); but their ends lie as far apart as the teacher's
+// checks' (of the length), and they turn as little: named check. Without the step, 2 of 10.
+TEST(OrderedMatch, NearTwinsAreToldApartByWhatTellsTheTeachersDrawingsApart) {
+  std::vector<Drawing> checks, vs;
+  for (int i = 0; i < 5; ++i) {
+    const double j = (i - 2) * 0.5;
+    checks.push_back({two_arms(0.3 * (1 + 0.08 * j), 60 + 3 * j, 50 - 2 * j, i)});
+    vs.push_back({two_arms(1 + 0.06 * j, 70 - 2 * j, 70 + 3 * j, 2 * i)});
+  }
+  Vocabulary both, check_only, v_only;
+  check_only.shapes = {shape_from_drawings("check", checks, /*y_down=*/false)};
+  v_only.shapes = {shape_from_drawings("v", vs, /*y_down=*/false)};
+  both.shapes = {check_only.shapes[0], v_only.shapes[0]};
+  const OrderedTemplates both_t = ordered_templates(both), check_t = ordered_templates(check_only),
+                         v_t = ordered_templates(v_only);
+  int nearer_v = 0, named_check = 0;
+  for (int i = 0; i < 10; ++i) {
+    const double j = (i - 4.5) / 4.5;
+    const Polyline other = positions(two_arms(0.7 * (1 + 0.1 * j), 40 + 4 * j, 60 - 3 * j, 3 * i));
+    nearer_v += match_taught_marks(v_only, v_t, other).distance < match_taught_marks(check_only, check_t, other).distance;
+    named_check += match_taught_marks(both, both_t, other).shape == 0;
+  }
+  EXPECT_GE(nearer_v, 7);
+  EXPECT_GE(named_check, 9);
+  // The teacher's own drawings are named as what they are.
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(match_taught_marks(both, both_t, positions(checks[i][0])).shape, 0) << i;
+    EXPECT_EQ(match_taught_marks(both, both_t, positions(vs[i][0])).shape, 1) << i;
+  }
+  // The measures: where the lowest point lies along the stroke, and how far its ends are apart.
+  const MarkFeatures f = mark_features({{-1, 1}, {0, 0}, {3, 3}});
+  EXPECT_NEAR(f[0], 0.25, 1.0 / kOrderedPoints);
+  EXPECT_NEAR(f[7], std::hypot(4, 2) / (std::sqrt(2.0) + std::sqrt(18.0)), 0.005);  // (resampled: the corner cut)
 }
 
 }  // namespace
