@@ -161,57 +161,55 @@ double banded_distance(const Polyline& a, const Polyline& t, int band) {
 MarkFeatures mark_features(const Polyline& drawn) {
   MarkFeatures f{};
   const Polyline p = resample_open(drawn, kOrderedPoints);
-  const int n = static_cast<int>(p.size());
-  int low = 0, high = 0, left = 0, right = 0;
-  double length = 0;
-  for (int i = 0; i < n; ++i) {
-    if (p[i].y < p[low].y) low = i;
-    if (p[i].y > p[high].y) high = i;
-    if (p[i].x < p[left].x) left = i;
-    if (p[i].x > p[right].x) right = i;
-    if (i > 0) length += distance(p[i - 1], p[i]);
+  // Where along the length the path goes farthest down, up, left and right.
+  const Point2 ways[4] = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}};
+  for (int w = 0; w < 4; ++w) {
+    int at = 0;
+    for (int i = 1; i < kOrderedPoints; ++i)
+      if (p[i].x * ways[w].x + p[i].y * ways[w].y > p[at].x * ways[w].x + p[at].y * ways[w].y) at = i;
+    f[w] = static_cast<double>(at) / (kOrderedPoints - 1);
   }
-  const double along = 1.0 / std::max(n - 1, 1);
-  f[0] = low * along, f[1] = high * along, f[2] = left * along, f[3] = right * along;
-  // Turning, along a coarser path: a hand's jitter turns a fine one everywhere a little.
+  // Turning, along a coarser path: a hand's jitter turns a fine one everywhere a little. A
+  // corner drawn round spreads its turn over a few points: the sharpest is the largest turn of
+  // three in a row.
   constexpr int kCoarse = 32;
   const Polyline q = resample_open(drawn, kCoarse);
-  std::vector<double> turns;
-  for (std::size_t i = 1; i + 1 < q.size(); ++i) {
-    const double a = std::atan2(q[i].y - q[i - 1].y, q[i].x - q[i - 1].x);
-    const double b = std::atan2(q[i + 1].y - q[i].y, q[i + 1].x - q[i].x);
-    turns.push_back(std::remainder(b - a, 2 * 3.14159265358979323846));
+  double turns[kCoarse] = {};  // turns[i]: at point i (none at the ends)
+  for (int i = 1; i + 1 < kCoarse; ++i) {
+    const Point2 u{q[i].x - q[i - 1].x, q[i].y - q[i - 1].y}, v{q[i + 1].x - q[i].x, q[i + 1].y - q[i].y};
+    turns[i] = std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y);
   }
-  double total = 0, net = 0, sharpest = -1;
+  double total = 0, net = 0, sharpest = -1, length = 0;
   int corner = 0;
-  for (std::size_t i = 0; i < turns.size(); ++i) {
+  for (int i = 1; i + 1 < kCoarse; ++i) {
     total += std::fabs(turns[i]), net += turns[i];
-    // A corner drawn round spreads its turn over a few points.
-    double around = turns[i];
-    if (i > 0) around += turns[i - 1];
-    if (i + 1 < turns.size()) around += turns[i + 1];
-    if (std::fabs(around) > sharpest) sharpest = std::fabs(around), corner = static_cast<int>(i) + 1;
+    const double around = std::fabs(turns[i] + turns[i - 1] + turns[i + 1]);
+    if (around > sharpest) sharpest = around, corner = i;
   }
+  for (int i = 1; i < kOrderedPoints; ++i) length += distance(p[i - 1], p[i]);
   const double half_turn = 3.14159265358979323846;
-  f[4] = static_cast<double>(corner) / (q.size() - 1);
+  f[4] = static_cast<double>(corner) / (kCoarse - 1);
   f[5] = total / half_turn, f[6] = net / half_turn;
   f[7] = length > 0 ? distance(p.front(), p.back()) / length : 0;
   return f;
 }
 
-double twin_log_odds(const std::vector<MarkFeatures>& a, const std::vector<MarkFeatures>& b, const MarkFeatures& x) {
-  if (a.size() < 2 || b.size() < 2) return 0;
+double twin_log_odds(const std::vector<OrderedTemplate>& a, const std::vector<OrderedTemplate>& b, const MarkFeatures& x) {
+  // Per measure: the means of the two marks' measured drawings and their pooled spread.
+  MarkFeatures sum[2] = {}, squares[2] = {};
+  int n[2] = {0, 0};
+  for (int side = 0; side < 2; ++side)
+    for (const OrderedTemplate& t : side ? b : a)
+      if (t.features) {
+        ++n[side];
+        for (int k = 0; k < kMarkFeatures; ++k) sum[side][k] += (*t.features)[k], squares[side][k] += (*t.features)[k] * (*t.features)[k];
+      }
+  if (n[0] < 2 || n[1] < 2) return 0;
   double odds = 0;
   for (int k = 0; k < kMarkFeatures; ++k) {
-    auto moments = [k](const std::vector<MarkFeatures>& s, double& mean, double& squares) {
-      mean = 0, squares = 0;
-      for (const MarkFeatures& f : s) mean += f[k] / s.size();
-      for (const MarkFeatures& f : s) squares += (f[k] - mean) * (f[k] - mean);
-    };
-    double ma, sa, mb, sb;
-    moments(a, ma, sa);
-    moments(b, mb, sb);
-    const double spread = std::max(std::sqrt((sa + sb) / (a.size() + b.size() - 2)), kTwinSpreadFloor);
+    const double ma = sum[0][k] / n[0], mb = sum[1][k] / n[1];
+    const double within = squares[0][k] - n[0] * ma * ma + squares[1][k] - n[1] * mb * mb;
+    const double spread = std::max(std::sqrt(std::max(within, 0.0) / (n[0] + n[1] - 2)), kTwinSpreadFloor);
     if (std::fabs(ma - mb) < kTwinSeparation * spread) continue;
     odds += (ma - mb) / (spread * spread) * (x[k] - 0.5 * (ma + mb));
   }
@@ -288,13 +286,7 @@ OrderedFit match_taught_marks(const Vocabulary& vocabulary, const OrderedTemplat
   }
   // Near twins: the person's own drawings of the two say which measures tell them apart.
   if (runner_up.shape >= 0 && strokes.size() <= 1 && runner_up.distance < kTwinRatio * best.distance) {
-    auto features_of = [&](int shape) {
-      std::vector<MarkFeatures> out;
-      for (const OrderedTemplate& t : templates[shape])
-        if (t.features) out.push_back(*t.features);
-      return out;
-    };
-    if (twin_log_odds(features_of(best.shape), features_of(runner_up.shape), mark_features(stroke)) < 0) best = runner_up;
+    if (twin_log_odds(templates[best.shape], templates[runner_up.shape], mark_features(stroke)) < 0) best = runner_up;
   }
   return best;
 }

@@ -99,12 +99,6 @@ MarkFeatures mark_features(const Polyline& drawn);
 // chance). Chosen on the real unistroke gestures (five drawings taught, the others' named):
 // 1.3 / 1.5 / 2 spreads and a factor of 1.3 / 1.5 tried (docs/RESULTS.md).
 constexpr double kTwinRatio = 1.5, kTwinSeparation = 1.5, kTwinSpreadFloor = 0.05;
-// Which of two taught marks the measures `x` of a stroke are nearer, by the drawings' measures
-// of each (`a`, `b`, at least 2 of each): the equal-spread Gaussian log odds (a diagonal linear
-// discriminant) over the measures that set them apart; > 0 for a, < 0 for b, 0 when no measure
-// sets them apart.
-double twin_log_odds(const std::vector<MarkFeatures>& a, const std::vector<MarkFeatures>& b, const MarkFeatures& x);
-
 // A template of a taught open mark: the ordered_signature of its clean outline or of one of
 // the person's drawings, as drawn when the turns are known (the outline at the drawings' mean
 // turn), else in the reference pose and turned freely.
@@ -116,6 +110,12 @@ struct OrderedTemplate {
   // clean outline and for drawings of several strokes or of unknown turn.
   std::optional<MarkFeatures> features;
 };
+// Which of two taught marks the measures `x` of a stroke are nearer, by the measures of each
+// one's drawings (the templates `a` and `b` that have them, at least 2 of each): the
+// equal-spread Gaussian log odds (a diagonal linear discriminant) over the measures that set
+// them apart; > 0 for a, < 0 for b, 0 when no measure sets them apart.
+double twin_log_odds(const std::vector<OrderedTemplate>& a, const std::vector<OrderedTemplate>& b, const MarkFeatures& x);
+
 // Per shape of a vocabulary: a taught open mark's templates, none for any other shape. Made
 // once per model (prepare(), model.hpp), not for every stroke.
 using OrderedTemplates = std::vector<std::vector<OrderedTemplate>>;
