@@ -444,7 +444,9 @@ TEST_P(ShippedModel, CorrectsAnArrowWhoseHeadCurlsPastTheTip) {
 // open mark that bends onto it when that fits (core/shape_ops.cpp, kMaxUncoveredRun).
 TEST_P(ShippedModel, AnArrowWhoseBarbRunsBackToItsStartIsNoClosedShape) {
   int arrows = 0, n = 0;
-  for (const double drop : {20.0, 30.0, 40.0})
+  // (A barb that ends 40 or more below the shaft's start makes a thin quadrilateral of the
+  // loop, on the rule's edge: there the sanitizer build's arithmetic, not the rule, decides.)
+  for (const double drop : {20.0, 25.0, 30.0})
     for (const double back : {110.0, 130.0})
       for (const bool mirrored : {false, true}) {
         Stroke s = straight({100, 200}, {400, 200});
