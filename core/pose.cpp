@@ -174,12 +174,17 @@ double dent_prior(const Polyline& loop, const Polyline& target) {
   // least 0) could cost, so the stroke's hull is not wrapped (5% of correct()'s work outside
   // the network went there).
   if (!(asked > 0)) return 0.0;
-  // The stroke's dent from every third point: a ninth of the work (the hull's wrapping and the
-  // depths both scale with points times corners), within 0.01 of it for a notch wider than 3%.
+  return kDentWeight * std::max(0.0, asked - sparse_dent(loop));
+}
+
+double sparse_dent(const Polyline& loop) {
+  // (the hull's wrapping and the depths both scale with points times corners)
   Polyline sparse;
   for (std::size_t i = 0; i < loop.size(); i += 3) sparse.push_back(loop[i]);
-  return kDentWeight * std::max(0.0, asked - concavity_depth(sparse));
+  return concavity_depth(sparse);
 }
+
+double target_dent(const Polyline& target) { return features_of(target).dent; }
 
 double corner_prior(const Polyline& loop, const Polyline& target) {
   return kCornerWeight * std::max(0.0, std::fabs(features_of(target).corners - corner_share(loop)) - kCornerSlack);

@@ -68,6 +68,11 @@ double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap);
 // What a closed stroke's loop costs for not denting as deep as the shape's target (both in the
 // pose's frame); fit() adds it to the refined poses' scores.
 double dent_prior(const Polyline& loop, const Polyline& target);
+// How deep a loop dents (concavity_depth) from every third point: a ninth of the work, within
+// 0.01 of it for a notch wider than 3%. What dent_prior and the product's convexity check see.
+double sparse_dent(const Polyline& loop);
+// How deep a shape's target dents (its clean outline in the canonical frame; 0 when convex).
+double target_dent(const Polyline& target);
 // What it costs for turning at corners more or less than the shape does (corner_share).
 double corner_prior(const Polyline& loop, const Polyline& target);
 // What a stroke that crosses itself `stroke_crossings` times costs for a shape that is drawn

@@ -25,6 +25,13 @@ constexpr int kFitWindow = 6;
 // back along its shaft to its start (a closed loop) fitted a hexagon or a square 0.22-0.30 of
 // whose outline no ink was near (the shaft ran through the inside).
 constexpr double kUncoveredReach = 0.1, kMaxUncoveredRun = 0.18, kUncoveredScale = 0.04;
+// A convex result (its shape's target dents less than kConvexDent) must not cut across a deep
+// dent of the stroke's loop (sparse_dent, in the pose's frame, where the box is 1 wide): beyond
+// kMaxConvexDent the confidence falls by exp(-(excess / kConvexDentScale)^2), 0.37 at 0.35.
+// Over every real drawing's closed result (turned ones too) the loop dents at most 0.27 (a
+// gem drawn with its facets, a hexagon), 0.16 for circles; a figure eight drawn in one stroke
+// (its waist 0.39-0.44 deep) was a confident circle (0.74).
+constexpr double kConvexDent = 0.02, kMaxConvexDent = 0.3, kConvexDentScale = 0.05;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
@@ -566,6 +573,10 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
                      : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);
+  if (spec.closed && r.confidence > 0 && target_dent(model.targets[p.shape][p.outline]) < kConvexDent) {
+    const double dent = sparse_dent(p.loop.points);
+    if (dent > kMaxConvexDent) r.confidence *= std::exp(-std::pow((dent - kMaxConvexDent) / kConvexDentScale, 2));
+  }
   if (spec.closed && r.confidence > 0) {
     std::vector<Polyline> ink;
     for (const Stroke& s : parts) ink.push_back(positions(s));

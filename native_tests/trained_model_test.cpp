@@ -374,6 +374,20 @@ Stroke scribble(double advance, double phase) {
   return s;
 }
 
+// A figure eight (or the digit) in one stroke: the upper loop one way round, the lower one the
+// other, each `wide` wide and `high` high, meeting at the waist.
+Stroke figure_eight(double wide, double high) {
+  Stroke s;
+  for (int i = 0; i <= 240; ++i) {
+    const bool upper = i <= 120;
+    const double a = (upper ? i : 240 - i) / 120.0 * 2 * kPi, side = upper ? 1 : -1;
+    // from the waist (200, 200): round the upper loop clockwise, then the lower one anticlockwise
+    const double cy = 200 - side * high / 2;
+    s.push_back({200 + side * wide / 2 * std::sin(a), cy + side * high / 2 * std::cos(a), 6.0 * i});
+  }
+  return s;
+}
+
 void expect_left_alone(const char* model_name, const Model& m, const std::vector<std::pair<std::string, Stroke>>& things) {
   for (const auto& [what, stroke] : things) {
     const ShapeResult r = correct(m, stroke);
@@ -394,6 +408,15 @@ TEST_P(ShippedModel, LeavesSpiralsZigzagsAndScribblesAlone) {
   // ... while a shape gets a high one.
   Rng rng(5);
   EXPECT_GT(correct(m, human_like_drawing(m.vocabulary, 1, rng).joined()).confidence, 0.5);
+}
+
+// A convex shape's result must not cut across a deep dent of the stroke: a figure eight's
+// loop (its waist 39-44% of its width deep) was a confident circle or square, 0.75-0.78 (both
+// models).
+TEST_P(ShippedModel, AFigureEightIsNoCircle) {
+  expect_left_alone(GetParam(), model(), {{"figure eight", figure_eight(80, 100)},
+                                         {"wide figure eight", figure_eight(130, 80)},
+                                         {"tall figure eight", figure_eight(70, 120)}});
 }
 
 // A zigzag of steep teeth hugs a line's envelope, but draws far more ink than a line: it is
