@@ -226,14 +226,16 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
 
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {
   ShapeResult whole = correct_joined(model, join_strokes(strokes), strokes, o);
-  if (whole.confidence >= kConfident || strokes.size() < 2) return whole;
-  // Not a shape as a whole: maybe its outline is one, drawn with marks inside or beside it.
+  if (strokes.size() < 2) return whole;
+  // Its outline may be a shape drawn with marks inside or beside it (a face's eyes, a dot): the
+  // shape then, with the marks left as drawn; also when the whole is that shape already, which
+  // drew the marks into it (an exclamation mark's dot lengthened its line).
   const std::vector<int> outline = outline_strokes(strokes);
   if (outline.empty() || outline.size() == strokes.size()) return whole;
   std::vector<Stroke> kept;
   for (int i : outline) kept.push_back(strokes[static_cast<std::size_t>(i)]);
   ShapeResult r = correct_joined(model, join_strokes(kept), kept, o);
-  if (r.confidence < kConfident) return whole;
+  if (r.confidence < kConfident || (whole.confidence >= kConfident && r.shape != whole.shape)) return whole;
   r.strokes = outline;
   return r;
 }

@@ -64,9 +64,10 @@ struct DrawingShape {
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes,
                                           const ShapeOptions& o = {}, const GroupingRule& rule = {});
 
-// Correct / complete a group of strokes as one shape. correct_group: when the whole group is
-// no confident shape but its outline strokes (outline_strokes) are one, that shape, with
-// ShapeResult::strokes naming them (the others stay as drawn).
+// Correct / complete a group of strokes as one shape. correct_group: when its outline strokes
+// (outline_strokes, fewer than all) are confidently a shape, and the whole group is no
+// confident shape or the same one, that shape, with ShapeResult::strokes naming them (the
+// others stay as drawn, not drawn into the shape: an exclamation mark's dot).
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o = {});
 ShapeResult complete_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o = {});
 

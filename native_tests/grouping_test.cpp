@@ -116,6 +116,30 @@ TEST(Outline, AShapeDrawnWithMarksInsideIsCorrectedByItsOutlineAlone) {
   EXPECT_TRUE(correct_group(model, {top, bottom}, o).strokes.empty());
 }
 
+// A mark beside a shape is not drawn into it, even when the shape with it is that shape still:
+// an exclamation mark's dot (a small stroke just below its line) lengthened the line by the
+// pen-up gap and the dot (a confident line of both strokes, 0.84).
+TEST(Outline, AnExclamationMarksDotIsNotDrawnIntoItsLine) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  const Stroke line = segment_stroke({{50, 0}, {50, 150}}, 0);
+  const Stroke dot = segment_stroke({{48, 178}, {52, 180}, {50, 183}, {48, 178}}, 600);
+  ShapeOptions o;
+  ASSERT_EQ(group_strokes({line, dot}).size(), 1u);  // the dot starts near the line's end
+  const ShapeResult r = correct_group(model, {line, dot}, o);
+  EXPECT_EQ(r.shape, "line");
+  EXPECT_GE(r.confidence, kConfident);
+  EXPECT_EQ(r.strokes, (std::vector<int>{0}));
+  // The line ends where its stroke does, not at the dot.
+  double lowest = -INFINITY;
+  for (const Point2& p : r.points) lowest = std::max(lowest, p.y);
+  EXPECT_NEAR(lowest, 150, 3);
+  // In a drawing, the dot is a stroke of its own.
+  const std::vector<DrawingShape> d = correct_drawing(model, {line, dot}, o);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].strokes, (std::vector<int>{0}));
+  EXPECT_EQ(d[1].strokes, (std::vector<int>{1}));
+}
+
 // Whether each stroke of a drawn style after the first starts or ends where an earlier one
 // starts or ends (in the outline's units): what the grouping rule looks for.
 bool end_to_end(const DrawnStyle& style) {
