@@ -24,101 +24,58 @@ struct Nearest {
   double s = 0;  // along the segment, 0..1
 };
 
-Nearest nearest_on(const Polyline& line, Point2 p) {
-  Nearest best;
-  double best_d2 = INFINITY;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Point2 a = line[i], b = line[i + 1];
-    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-    const double s = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-    const Point2 q{a.x + s * dx, a.y + s * dy};
-    const double d2 = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
-    if (d2 < best_d2) best_d2 = d2, best = {q, static_cast<int>(i), s};
+// For each of n points (x, y): the nearest point of segment `seg` (from (ax, ay) along (dx, dy),
+// len2 its squared length), kept where it is nearer than the best so far. Written whether
+// nearer or not (selects, no branch) and on plain arrays: what lets the compiler vectorise.
+// (__restrict: the arrays never overlap, and without it the compiler's checks for overlap
+// exceed its limit. Not inlined: inlined, the restriction is lost.)
+[[gnu::noinline]] void keep_nearer_on_segment(const double* __restrict x, const double* __restrict y, std::size_t n,
+                                               double ax, double ay, double dx, double dy, double len2, int seg,
+                                               double* __restrict best_d2, double* __restrict best_s,
+                                               double* __restrict best_qx, double* __restrict best_qy,
+                                               int* __restrict best_segment) {
+  const auto keep = [&](std::size_t i, double si) {
+    const double qxi = ax + si * dx, qyi = ay + si * dy;
+    const double di = (x[i] - qxi) * (x[i] - qxi) + (y[i] - qyi) * (y[i] - qyi);
+    const bool nearer = di < best_d2[i];
+    best_d2[i] = nearer ? di : best_d2[i], best_s[i] = nearer ? si : best_s[i];
+    best_qx[i] = nearer ? qxi : best_qx[i], best_qy[i] = nearer ? qyi : best_qy[i];
+    best_segment[i] = nearer ? seg : best_segment[i];
+  };
+  if (len2 > 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = ((x[i] - ax) * dx + (y[i] - ay) * dy) / len2;
+      keep(i, t < 0.0 ? 0.0 : 1.0 < t ? 1.0 : t);  // std::clamp(t, 0.0, 1.0)
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) keep(i, 0.0);
   }
-  return best;
 }
 
-// The stroke's segments, prepared once per fit: the fit asks for the nearest point of the same
-// stroke some 2,000 times (a tenth of correct()'s work went there). Answers are exactly
-// nearest_on's: the same arithmetic on each segment tried, and a segment is skipped only when
-// its bounding box is (with a margin for rounding) no nearer than a segment already found.
-class SegmentIndex {
- public:
-  explicit SegmentIndex(const Polyline& line) : line_(line) {
-    double extent = 0;
-    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-      const Point2 a = line[i], b = line[i + 1];
-      boxes_.push_back({std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)});
-      extent = std::max({extent, std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
-    }
-    extent_ = extent;
-    // Each block's box holds its segments' boxes (min of the mins, max of the maxes, exactly).
-    for (std::size_t first = 0; first < boxes_.size(); first += kBlock) {
-      Box b = boxes_[first];
-      for (std::size_t i = first + 1; i < std::min(first + kBlock, boxes_.size()); ++i)
-        b = {std::min(b.x0, boxes_[i].x0), std::max(b.x1, boxes_[i].x1), std::min(b.y0, boxes_[i].y0),
-             std::max(b.y1, boxes_[i].y1)};
-      blocks_.push_back(b);
+// The nearest point of a short path (a bent outline's few segments) for every point of the
+// stroke, the first segment of the least distance, segment by segment over all the points: the
+// bend asks this for 64 points 8 times per bend, and point by point (the same arithmetic per
+// pair) it was a tenth of correct()'s time.
+struct PathMatches {
+  std::vector<double> px, py;  // the stroke's points, one array per coordinate
+  std::vector<double> d2, s, qx, qy;
+  std::vector<int> segment;
+  PathMatches() = default;
+  explicit PathMatches(const Polyline& points) { set_points(points); }
+  void set_points(const Polyline& points) {
+    px.resize(points.size()), py.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) px[i] = points[i].x, py[i] = points[i].y;
+  }
+  Nearest operator[](std::size_t i) const { return {{qx[i], qy[i]}, segment[i], s[i]}; }
+  void match(const Polyline& line) {
+    const std::size_t n = px.size();
+    d2.assign(n, INFINITY), s.assign(n, 0.0), qx.assign(n, 0.0), qy.assign(n, 0.0), segment.assign(n, 0);
+    for (std::size_t e = 0; e + 1 < line.size(); ++e) {
+      const double ax = line[e].x, ay = line[e].y, dx = line[e + 1].x - ax, dy = line[e + 1].y - ay;
+      keep_nearer_on_segment(px.data(), py.data(), n, ax, ay, dx, dy, dx * dx + dy * dy, static_cast<int>(e), d2.data(),
+                             s.data(), qx.data(), qy.data(), segment.data());
     }
   }
-
-  // `hint`: a segment likely to be near (the previous answer for a neighbouring point), tried
-  // first for a bound; set to this answer's segment.
-  Nearest nearest(Point2 p, int& hint) const {
-    const int n = static_cast<int>(boxes_.size());
-    // Far more than the rounding of any coordinate here (about 1e-16 of its size).
-    const double tol = 1e-9 * (extent_ + std::fabs(p.x) + std::fabs(p.y));
-    const auto lower_bound = [&](const Box& b) {
-      const double ex = std::max(std::max(b.x0 - p.x, p.x - b.x1) - tol, 0.0);
-      const double ey = std::max(std::max(b.y0 - p.y, p.y - b.y1) - tol, 0.0);
-      return (ex * ex + ey * ey) * (1 - 1e-12);
-    };
-    double bound = INFINITY;
-    if (hint >= 0 && hint < n) bound = at(p, hint).d2;
-    Nearest best;
-    double best_d2 = INFINITY;
-    // A block is passed over when its box could not be nearer: lower_bound is monotonic in the
-    // box (a larger box gives a bound no larger, in floating point too: each step is a
-    // subtraction, max, square or sum of the coordinates), so then each of its segments' boxes
-    // would have been passed over too (best_d2 does not change while they are), and the answer
-    // is the one segment by segment gives.
-    for (int first = 0; first < n; first += kBlock) {
-      const double block_lb = lower_bound(blocks_[first / kBlock]);
-      if (block_lb > bound || block_lb >= best_d2) continue;
-      for (int i = first; i < std::min(first + kBlock, n); ++i) {
-        const double lb = lower_bound(boxes_[i]);
-        if (lb > bound || lb >= best_d2) continue;  // cannot be nearer than what is known
-        const Candidate c = at(p, i);
-        if (c.d2 < best_d2) best_d2 = c.d2, best = c.nearest;
-      }
-    }
-    hint = best.segment;
-    return best;
-  }
-
- private:
-  struct Box {
-    double x0, x1, y0, y1;
-  };
-  struct Candidate {
-    Nearest nearest;
-    double d2;
-  };
-  // nearest_on's arithmetic for one segment.
-  Candidate at(Point2 p, int i) const {
-    const Point2 a = line_[i], b = line_[i + 1];
-    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-    const double s = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-    const Point2 q{a.x + s * dx, a.y + s * dy};
-    return {{q, i, s}, (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y)};
-  }
-
-  // Segments in blocks of kBlock with one box each: most of a 63-segment stroke is far from
-  // any one point, and is passed over a block at a time.
-  static constexpr int kBlock = 8;
-  const Polyline& line_;
-  std::vector<Box> boxes_, blocks_;
-  double extent_ = 0;
 };
 
 double worst_window(const std::vector<double>& d) {
@@ -212,10 +169,11 @@ void start_at_corners(Polyline& vertices, const Polyline& corners) {
 // Moves the vertices (least squares, kIterations times) so that the path through them in
 // `order` and the stroke match both ways.
 void bend_vertices(Polyline& vertices, const std::vector<int>& order, const Polyline& stroke,
-                   const SegmentIndex& stroke_index) {
+                   PathMatches& matches, PathMatches& on_stroke) {
   const int n = static_cast<int>(vertices.size());
   for (int it = 0; it < kIterations; ++it) {
     const Polyline path = path_of(vertices, order);
+    matches.match(path);
     // Each match says: the point at s along segment (a, b) should be at `target`.
     std::vector<double> A(static_cast<std::size_t>(n) * n, 0.0);
     std::vector<Point2> rhs(n);
@@ -227,18 +185,19 @@ void bend_vertices(Polyline& vertices, const std::vector<int>& order, const Poly
       rhs[a].x += w * ca * target.x, rhs[a].y += w * ca * target.y;
       rhs[b].x += w * cb * target.x, rhs[b].y += w * cb * target.y;
     };
-    for (const Point2& q : stroke) {
-      const Nearest m = nearest_on(path, q);
-      add(m.segment, m.s, q, 1.0 / stroke.size());
+    for (std::size_t i = 0; i < stroke.size(); ++i) {
+      const Nearest m = matches[i];
+      add(m.segment, m.s, stroke[i], 1.0 / stroke.size());
     }
     const int segments = static_cast<int>(path.size()) - 1;
-    int hint = -1;
+    Polyline samples;
     for (int e = 0; e < segments; ++e)
-      for (int i = 0; i < kSamplesPerSegment; ++i) {
-        const double s = (i + 0.5) / kSamplesPerSegment;
-        add(e, s, stroke_index.nearest(lerp(path[e], path[e + 1], s), hint).point,
-            1.0 / (segments * kSamplesPerSegment));
-      }
+      for (int i = 0; i < kSamplesPerSegment; ++i) samples.push_back(lerp(path[e], path[e + 1], (i + 0.5) / kSamplesPerSegment));
+    on_stroke.set_points(samples);
+    on_stroke.match(stroke);
+    for (int e = 0, k = 0; e < segments; ++e)
+      for (int i = 0; i < kSamplesPerSegment; ++i, ++k)
+        add(e, (i + 0.5) / kSamplesPerSegment, on_stroke[k].point, 1.0 / (segments * kSamplesPerSegment));
     if (!solve_spd(std::move(A), rhs)) return;
     if (!std::all_of(rhs.begin(), rhs.end(), [](Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); })) return;
     vertices = rhs;
@@ -246,12 +205,14 @@ void bend_vertices(Polyline& vertices, const std::vector<int>& order, const Poly
 }
 
 // Both ways: the stroke's distance to the path, the path's distance to the stroke.
-double fit_error(const Polyline& path, const Polyline& stroke, const SegmentIndex& stroke_index) {
+double fit_error(const Polyline& path, const Polyline& stroke, PathMatches& on_path, PathMatches& on_stroke) {
   std::vector<double> to_path, to_stroke;
-  for (const Point2& q : stroke) to_path.push_back(distance(q, nearest_on(path, q).point));
-  int hint = -1;
-  for (const Point2& q : resample_open(path, kSamples))
-    to_stroke.push_back(distance(q, stroke_index.nearest(q, hint).point));
+  on_path.match(path);
+  for (std::size_t i = 0; i < stroke.size(); ++i) to_path.push_back(distance(stroke[i], on_path[i].point));
+  const Polyline samples = resample_open(path, kSamples);
+  on_stroke.set_points(samples);
+  on_stroke.match(stroke);
+  for (std::size_t i = 0; i < samples.size(); ++i) to_stroke.push_back(distance(samples[i], on_stroke[i].point));
   return std::max(worst_window(to_path), worst_window(to_stroke));
 }
 }  // namespace
@@ -269,7 +230,8 @@ std::vector<int> mirror_pairs(const Polyline& vertices) {
 
 OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bool bend) {
   const Polyline stroke = resample_open(raw_stroke, kSamples);
-  const SegmentIndex stroke_index(stroke);
+  // The stroke's points matched onto a bent path, and points along a path onto the stroke.
+  PathMatches matches(stroke), on_stroke;
   // The distinct vertices (an arrow's tip appears twice in its outline: one vertex).
   Polyline vertices;
   std::vector<int> order;
@@ -286,11 +248,11 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   const bool bends = bend && n <= kMaxBentVertices && outline.size() >= 2;
   if (bends) {
     start_at_corners(vertices, corners_of(stroke));
-    bend_vertices(vertices, order, stroke, stroke_index);
+    bend_vertices(vertices, order, stroke, matches, on_stroke);
   }
   fit.bent = path_of(vertices, order);
   fit.ink = path_length(stroke) / std::max(path_length(fit.bent), 1e-12);
-  if (bend) fit.error = fit_error(fit.bent, stroke, stroke_index);  // unbent, a mark is judged by its envelope
+  if (bend) fit.error = fit_error(fit.bent, stroke, matches, on_stroke);  // unbent, a mark is judged by its envelope
   // A vertex the outline passes twice (an arrow's tip: out along one barb and back for the
   // other) is drawn twice, and people come back near it, not onto it: a one-stroke head's
   // return curls past the tip or short of it, its barbs swing out. Bent again with each pass
@@ -305,13 +267,13 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
     Polyline passes;
     std::vector<int> each;
     for (int k : order) each.push_back(static_cast<int>(passes.size())), passes.push_back(vertices[k]);
-    bend_vertices(passes, each, stroke, stroke_index);
+    bend_vertices(passes, each, stroke, matches, on_stroke);
     double apart = 0;
     for (std::size_t i = 0; i < order.size(); ++i)
       for (std::size_t j = i + 1; j < order.size(); ++j)
         if (order[i] == order[j]) apart = std::max(apart, distance(passes[i], passes[j]));
     if (apart <= kMaxReturnGap)
-      fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, stroke_index), kReturnShare * fit.error));
+      fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, matches, on_stroke), kReturnShare * fit.error));
   }
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror
