@@ -3,6 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__GNUC__) && !defined(__clang__)
+#define GANCNMP_VECTORISED __attribute__((noinline, optimize("no-trapping-math")))
+#else
+#define GANCNMP_VECTORISED __attribute__((noinline))
+#endif
+
 namespace gancnmp {
 
 Point2 to_model(const Frame& f, Point2 p) {
@@ -92,6 +98,43 @@ double pseudo_angle(double x, double y) {
 }
 }  // namespace
 
+// pseudo_angle of n points, without a branch: the same quotient of the same quadrant, chosen
+// by selects (the loop vectorises; a quadrant's own branch was a fifth of resample_by_angle).
+// (__restrict: the arrays never overlap. Not inlined: inlined, the restriction is lost. GCC
+// computes every quadrant's comparisons and sums only when it may ignore floating-point traps,
+// which nothing here reads: asked of this function alone, where it changes no value.)
+GANCNMP_VECTORISED void pseudo_angles(const Point2* __restrict p, std::size_t n, double* __restrict angle) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = p[i].x, y = p[i].y;
+    const bool q1 = (x >= 0) & (y > 0), q2 = (x > 0) & (y <= 0), q3 = (x <= 0) & (y < 0), q4 = (x < 0) & (y >= 0);
+    const double sum = x + y, diff = x - y, neg_sum = -x - y, neg_diff = y - x;  // (all, then chosen)
+    const double num = q1 ? x : q2 ? -y : q3 ? -x : y;
+    const double den = q1 ? sum : q2 ? diff : q3 ? neg_sum : neg_diff;
+    const double v = num / den, shifted = (q2 ? 1.0 : q3 ? 2.0 : 3.0) + v;
+    const double a = q1 ? v : shifted;
+    angle[i] = q1 | q2 | q3 | q4 ? a : 0.0;  // (0: the centre itself)
+  }
+}
+
+// Rays::count for n pseudo-angles: the bucket of v (buckets of 1 / scale over [0, 4): at most one
+// ray each), the rays below it, and that bucket's ray when it is below v too (pseudo ends with
+// +infinity). Without a branch, as pseudo_angles.
+GANCNMP_VECTORISED void ray_counts(const double* __restrict angle, std::size_t n, double eps,
+                                   const int* __restrict below, const double* __restrict pseudo, int buckets,
+                                   double scale, int* __restrict F, int* __restrict G) {
+  const double top = buckets;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double lo = angle[i] - eps, hi = angle[i] + eps;
+    const double xl = lo * scale, xh = hi * scale;
+    // (past the top: the top bucket; below 0 or NaN: bucket 0)
+    const int bl = static_cast<int>(xl >= 0 ? (xl < top ? xl : top) : 0.0);
+    const int bh = static_cast<int>(xh >= 0 ? (xh < top ? xh : top) : 0.0);
+    const int kl = below[bl], kh = below[bh];
+    F[i] = kl + (pseudo[kl] < lo);
+    G[i] = kh + (pseudo[kh] <= hi);
+  }
+}
+
 // The M - 1 rays' directions and pseudo-angles, computed once per M (per thread). The pose
 // search alternates between two M (its coarse and fine loops): a few are kept, not one.
 // `below[b]` counts the rays whose pseudo-angle is below b / scale: the buckets (`buckets` of
@@ -104,13 +147,11 @@ struct Rays {
   Polyline direction;
   std::vector<double> pseudo;
   std::vector<int> below;
-  // How many rays have a pseudo-angle below v (at most v when `or_equal`): exactly what
-  // walking the sorted pseudo-angles to v would count. (v * scale is exact: a power of 2.)
-  int count(double v, bool or_equal) const {
-    const double x = v * scale;
-    const int b = x >= buckets ? buckets : x >= 0 ? static_cast<int>(x) : 0;  // (0 for NaN too)
-    const int k = below[b];
-    return k + (or_equal ? pseudo[k] <= v : pseudo[k] < v);
+  // For each of n pseudo-angles a: F, how many rays lie below a - eps, and G, how many at or
+  // below a + eps: exactly what walking the sorted pseudo-angles would count. (v * scale is
+  // exact: a power of 2.)
+  void count(const double* angle, std::size_t n, double eps, int* F, int* G) const {
+    ray_counts(angle, n, eps, below.data(), pseudo.data(), buckets, scale, F, G);
   }
 };
 const Rays& rays_for(int M) {
@@ -166,11 +207,8 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time) {
   // step that the processor could not foresee).
   angle.resize(K);
   F.resize(K), G.resize(K);
-  constexpr double eps = 1e-12;
-  for (std::size_t i = 0; i < K; ++i) {
-    const double a = angle[i] = pseudo_angle(loop[i].x, loop[i].y);
-    F[i] = R.count(a - eps, false), G[i] = R.count(a + eps, true);
-  }
+  pseudo_angles(loop.data(), K, angle.data());
+  R.count(angle.data(), K, 1e-12, F.data(), G.data());
   for (std::size_t i = 0; i + 1 < K; ++i) {
     const Point2 a = loop[i], b = loop[i + 1];
     double span = angle[i + 1] - angle[i];
