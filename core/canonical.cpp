@@ -3,11 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__GNUC__) && !defined(__clang__)
-#define GANCNMP_VECTORISED __attribute__((noinline, optimize("no-trapping-math")))
-#else
-#define GANCNMP_VECTORISED __attribute__((noinline))
-#endif
+#include "vectorised.hpp"
 
 namespace gancnmp {
 
@@ -99,10 +95,7 @@ double pseudo_angle(double x, double y) {
 }  // namespace
 
 // pseudo_angle of n points, without a branch: the same quotient of the same quadrant, chosen
-// by selects (the loop vectorises; a quadrant's own branch was a fifth of resample_by_angle).
-// (__restrict: the arrays never overlap. Not inlined: inlined, the restriction is lost. GCC
-// computes every quadrant's comparisons and sums only when it may ignore floating-point traps,
-// which nothing here reads: asked of this function alone, where it changes no value.)
+// by selects (the loop vectorises, vectorised.hpp; the arrays never overlap).
 GANCNMP_VECTORISED void pseudo_angles(const Point2* __restrict p, std::size_t n, double* __restrict angle) {
   for (std::size_t i = 0; i < n; ++i) {
     const double x = p[i].x, y = p[i].y;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "errors.hpp"
+#include "vectorised.hpp"
 
 namespace gancnmp {
 
@@ -180,10 +181,45 @@ double distance_to_polyline(Point2 p, const Polyline& line) {
   return std::sqrt(best);
 }
 
+namespace {
+// For each of n points (x, y): best = the smaller of best and its squared distance to the
+// segment from (ax, ay) along (dx, dy), segment_distance2's arithmetic (vectorised.hpp).
+GANCNMP_VECTORISED void keep_nearer_segment(const double* __restrict x, const double* __restrict y, std::size_t n,
+                                            double ax, double ay, double dx, double dy, double* __restrict best) {
+  const double len2 = dx * dx + dy * dy;
+  const auto keep = [&](std::size_t i, double u) {
+    const double ex = x[i] - (ax + u * dx), ey = y[i] - (ay + u * dy);
+    const double d2 = ex * ex + ey * ey;
+    best[i] = d2 < best[i] ? d2 : best[i];  // std::min(best[i], d2) (std's are not inlined here)
+  };
+  if (len2 > 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = ((x[i] - ax) * dx + (y[i] - ay) * dy) / len2;
+      keep(i, t < 0.0 ? 0.0 : 1.0 < t ? 1.0 : t);  // std::clamp(t, 0.0, 1.0)
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) keep(i, 0.0);
+  }
+}
+}  // namespace
+
 double mean_distance_to_curve(const Polyline& a, const Polyline& b) {
   if (a.empty() || b.empty()) return INFINITY;
   double sum = 0;
-  for (const Point2& p : a) sum += distance_to_polyline(p, b);
+  if (b.size() == 1) {
+    for (const Point2& p : a) sum += distance_to_polyline(p, b);
+    return sum / static_cast<double>(a.size());
+  }
+  // distance_to_polyline of every point, segment by segment over all the points (each point
+  // meets the segments in the same order, so its minimum is the same). Kept per thread.
+  static thread_local std::vector<double> x, y, best;
+  x.resize(a.size()), y.resize(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) x[i] = a[i].x, y[i] = a[i].y;
+  best.assign(a.size(), INFINITY);
+  for (std::size_t i = 1; i < b.size(); ++i)
+    keep_nearer_segment(x.data(), y.data(), a.size(), b[i - 1].x, b[i - 1].y, b[i].x - b[i - 1].x,
+                        b[i].y - b[i - 1].y, best.data());
+  for (const double d2 : best) sum += std::sqrt(d2);
   return sum / static_cast<double>(a.size());
 }
 

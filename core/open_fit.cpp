@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vectorised.hpp"
+
 namespace gancnmp {
 
 namespace {
@@ -27,9 +29,8 @@ struct Nearest {
 // For each of n points (x, y): the nearest point of segment `seg` (from (ax, ay) along (dx, dy),
 // len2 its squared length), kept where it is nearer than the best so far. Written whether
 // nearer or not (selects, no branch) and on plain arrays: what lets the compiler vectorise.
-// (__restrict: the arrays never overlap, and without it the compiler's checks for overlap
-// exceed its limit. Not inlined: inlined, the restriction is lost.)
-[[gnu::noinline]] void keep_nearer_on_segment(const double* __restrict x, const double* __restrict y, std::size_t n,
+// (vectorised.hpp; the arrays never overlap)
+GANCNMP_VECTORISED void keep_nearer_on_segment(const double* __restrict x, const double* __restrict y, std::size_t n,
                                                double ax, double ay, double dx, double dy, double len2, int seg,
                                                double* __restrict best_d2, double* __restrict best_s,
                                                double* __restrict best_qx, double* __restrict best_qy,
