@@ -167,8 +167,9 @@ double windowed_curve_distance(const Polyline& a, const Polyline& b, int window)
       bst[i] = std::min(bst[i], ex * ex + ey * ey);
     }
   }
+  square_roots(best.data(), best.size());
   double sum = 0;
-  for (int i = 0; i < m; ++i) sum += std::sqrt(best[i]);
+  for (int i = 0; i < m; ++i) sum += best[i];
   return sum / static_cast<double>(m);
 }
 
@@ -219,7 +220,8 @@ double mean_distance_to_curve(const Polyline& a, const Polyline& b) {
   for (std::size_t i = 1; i < b.size(); ++i)
     keep_nearer_segment(x.data(), y.data(), a.size(), b[i - 1].x, b[i - 1].y, b[i].x - b[i - 1].x,
                         b[i].y - b[i - 1].y, best.data());
-  for (const double d2 : best) sum += std::sqrt(d2);
+  square_roots(best.data(), best.size());
+  for (const double d : best) sum += d;
   return sum / static_cast<double>(a.size());
 }
 

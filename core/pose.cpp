@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "shapes.hpp"
+#include "vectorised.hpp"
 
 namespace gancnmp {
 
@@ -97,12 +98,17 @@ std::size_t coarse_stride(int M) { return (M - 1) % 3 == 0 && M > 30 ? 3 : 1; }
 // Mean distance of loop a to loop b point by point; b may have `stride` times the steps of a
 // (the coarse search's loops are sampled at every stride-th timestep).
 double mean_pointwise(const Polyline& a, const Polyline& b, std::size_t stride = 1) {
-  double d = 0;
-  for (std::size_t j = 0; j + 1 < a.size(); ++j) {  // the last point repeats the first
+  const std::size_t n = a.size() - 1;  // the last point repeats the first
+  static thread_local std::vector<double> each;  // (kept: written in full below)
+  each.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
     const double dx = a[j].x - b[j * stride].x, dy = a[j].y - b[j * stride].y;
-    d += std::sqrt(dx * dx + dy * dy);
+    each[j] = dx * dx + dy * dy;
   }
-  return d / static_cast<double>(a.size() - 1);
+  square_roots(each.data(), n);
+  double d = 0;
+  for (const double e : each) d += e;  // (in order, as one at a time)
+  return d / static_cast<double>(n);
 }
 }  // namespace
 

@@ -14,3 +14,28 @@
 #else
 #define GANCNMP_VECTORISED __attribute__((noinline))
 #endif
+
+#include <cmath>
+#include <cstddef>
+
+#if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace gancnmp {
+// The square roots of n values in place, as std::sqrt gives them (correctly rounded), several
+// to an instruction: the compiler takes them one at a time (errno). The processor's own
+// square root, not Eigen's (whose AVX-512 double one is an approximation under
+// EIGEN_FAST_MATH, the default).
+inline void square_roots(double* values, std::size_t n) {
+  std::size_t i = 0;
+#if defined(__AVX512F__)
+  for (; i + 8 <= n; i += 8) _mm512_storeu_pd(values + i, _mm512_sqrt_pd(_mm512_loadu_pd(values + i)));
+#elif defined(__AVX__)
+  for (; i + 4 <= n; i += 4) _mm256_storeu_pd(values + i, _mm256_sqrt_pd(_mm256_loadu_pd(values + i)));
+#elif defined(__SSE2__)
+  for (; i + 2 <= n; i += 2) _mm_storeu_pd(values + i, _mm_sqrt_pd(_mm_loadu_pd(values + i)));
+#endif
+  for (; i < n; ++i) values[i] = std::sqrt(values[i]);
+}
+}  // namespace gancnmp

@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 #include "canonical.hpp"
 #include "classify.hpp"
 #include "model.hpp"
 #include "shapes.hpp"
+#include "rng.hpp"
 #include "test_support.hpp"
+#include "vectorised.hpp"
 
 namespace gancnmp {
 namespace {
@@ -172,6 +176,41 @@ TEST(Geometry, TheLongestUncoveredStretchIsTheSideNobodyDrew) {
   EXPECT_NEAR(longest_uncovered_share(square, {{{1, 0}, {1, 1}}, {{0, 1}, {0, 0.5}}}, 0.1), 0.325, 0.011);
   EXPECT_EQ(longest_uncovered_share(square, {{{5, 5}, {6, 6}}}, 0.1), 1.0);
   EXPECT_EQ(longest_uncovered_share(square, {three_sides}, 0.0), 0.0);  // no reach: nothing to judge
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Geometry, SquareRootsTakenTogetherAreStdSqrtsBitForBit) {
+  // Eigen's vector square root of doubles is an approximation on AVX-512 (EIGEN_FAST_MATH):
+  // it differed in the last bit, and the pose search's distances with it.
+  Rng rng(3);
+  std::vector<double> values = {0.0, -0.0, 1.0, 2.0, std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::max(), -1.0};
+  for (int i = 0; i < 2000; ++i) values.push_back(std::ldexp(rng.uniform(0.5, 1.0), static_cast<int>(rng.uniform(-60, 60))));
+  for (std::size_t n : {values.size(), std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{9}, std::size_t{17}}) {
+    std::vector<double> roots(values.begin(), values.begin() + static_cast<long>(n));
+    square_roots(roots.data(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      SCOPED_TRACE(values[i]);
+      if (std::isnan(std::sqrt(values[i]))) EXPECT_TRUE(std::isnan(roots[i]));
+      else EXPECT_TRUE(same_bits(roots[i], std::sqrt(values[i]))) << roots[i] << " vs " << std::sqrt(values[i]);
+    }
+  }
+}
+
+TEST(Geometry, MeanDistanceToACurveIsTheMeanOfEachPointsDistanceBitForBit) {
+  // (worked out segment by segment over all the points: the same minimum for each point)
+  Rng rng(4);
+  for (int trial = 0; trial < 50; ++trial) {
+    Polyline a, b;
+    for (int i = 0; i < 1 + trial % 37; ++i) a.push_back({rng.uniform(-1, 1), rng.uniform(-1, 1)});
+    for (int i = 0; i < 1 + trial % 13; ++i) b.push_back({rng.uniform(-1, 1), rng.uniform(-1, 1)});
+    if (trial % 5 == 0) b.push_back(b.back());  // a segment of no length
+    double sum = 0;
+    for (const Point2& p : a) sum += distance_to_polyline(p, b);
+    EXPECT_TRUE(same_bits(mean_distance_to_curve(a, b), sum / static_cast<double>(a.size()))) << trial;
+  }
 }
 
 TEST(OpenFrame, TheAxisPointsTheWayThePenWent) {
