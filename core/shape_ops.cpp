@@ -109,7 +109,9 @@ void decode_network(const Model& model, const std::vector<float>& t, const Polyl
                     Polyline& sigma) {
   const int M = model.config.timesteps;
   const CnmpBatch<float> batch = observation_batch(t, uv, M);
-  CnmpCache<float> cache;
+  // The network's working matrices (some 300 KB) kept per thread: every one is sized and
+  // written in full by the forward pass before it is read.
+  static thread_local CnmpCache<float> cache;
   cnmp_forward(model.cnmp, batch, cache);
   // Loading checks that a model's outputs for its own shapes are finite; any other input
   // stays in the model frame, but never hand NaN to a user.
