@@ -182,16 +182,20 @@ double distance_to_polyline(Point2 p, const Polyline& line) {
   return std::sqrt(best);
 }
 
-namespace {
-// For each of n points (x, y): best = the smaller of best and its squared distance to the
-// segment from (ax, ay) along (dx, dy), segment_distance2's arithmetic (vectorised.hpp).
-GANCNMP_VECTORISED void keep_nearer_segment(const double* __restrict x, const double* __restrict y, std::size_t n,
-                                            double ax, double ay, double dx, double dy, double* __restrict best) {
-  const double len2 = dx * dx + dy * dy;
-  const auto keep = [&](std::size_t i, double u) {
-    const double ex = x[i] - (ax + u * dx), ey = y[i] - (ay + u * dy);
-    const double d2 = ex * ex + ey * ey;
-    best[i] = d2 < best[i] ? d2 : best[i];  // std::min(best[i], d2) (std's are not inlined here)
+// Written whether nearer or not (selects, no branch), on plain arrays: what lets the compiler
+// vectorise (vectorised.hpp).
+GANCNMP_VECTORISED void keep_nearer_on_segment(const double* __restrict x, const double* __restrict y, std::size_t n,
+                                               double ax, double ay, double dx, double dy, double len2, int seg,
+                                               double* __restrict best_d2, double* __restrict best_s,
+                                               double* __restrict best_qx, double* __restrict best_qy,
+                                               int* __restrict best_segment) {
+  const auto keep = [&](std::size_t i, double si) {
+    const double qxi = ax + si * dx, qyi = ay + si * dy;
+    const double di = (x[i] - qxi) * (x[i] - qxi) + (y[i] - qyi) * (y[i] - qyi);
+    const bool nearer = di < best_d2[i];
+    best_d2[i] = nearer ? di : best_d2[i], best_s[i] = nearer ? si : best_s[i];
+    best_qx[i] = nearer ? qxi : best_qx[i], best_qy[i] = nearer ? qyi : best_qy[i];
+    best_segment[i] = nearer ? seg : best_segment[i];
   };
   if (len2 > 0) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -202,7 +206,7 @@ GANCNMP_VECTORISED void keep_nearer_segment(const double* __restrict x, const do
     for (std::size_t i = 0; i < n; ++i) keep(i, 0.0);
   }
 }
-}  // namespace
+
 
 double mean_distance_to_curve(const Polyline& a, const Polyline& b) {
   if (a.empty() || b.empty()) return INFINITY;
@@ -213,13 +217,18 @@ double mean_distance_to_curve(const Polyline& a, const Polyline& b) {
   }
   // distance_to_polyline of every point, segment by segment over all the points (each point
   // meets the segments in the same order, so its minimum is the same). Kept per thread.
-  static thread_local std::vector<double> x, y, best;
-  x.resize(a.size()), y.resize(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) x[i] = a[i].x, y[i] = a[i].y;
-  best.assign(a.size(), INFINITY);
-  for (std::size_t i = 1; i < b.size(); ++i)
-    keep_nearer_segment(x.data(), y.data(), a.size(), b[i - 1].x, b[i - 1].y, b[i].x - b[i - 1].x,
-                        b[i].y - b[i - 1].y, best.data());
+  // (segment_distance2's arithmetic; where the nearest points lie is not needed here)
+  static thread_local std::vector<double> x, y, best, s, qx, qy;
+  static thread_local std::vector<int> segment;
+  const std::size_t n = a.size();
+  x.resize(n), y.resize(n), s.resize(n), qx.resize(n), qy.resize(n), segment.resize(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = a[i].x, y[i] = a[i].y;
+  best.assign(n, INFINITY);
+  for (std::size_t i = 1; i < b.size(); ++i) {
+    const double dx = b[i].x - b[i - 1].x, dy = b[i].y - b[i - 1].y;
+    keep_nearer_on_segment(x.data(), y.data(), n, b[i - 1].x, b[i - 1].y, dx, dy, dx * dx + dy * dy,
+                           static_cast<int>(i - 1), best.data(), s.data(), qx.data(), qy.data(), segment.data());
+  }
   square_roots(best.data(), best.size());
   for (const double d : best) sum += d;
   return sum / static_cast<double>(a.size());

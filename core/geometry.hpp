@@ -53,6 +53,14 @@ double windowed_curve_distance(const Polyline& a, const Polyline& b, int window)
 
 // Distance from p to the nearest point of the polyline's segments.
 double distance_to_polyline(Point2 p, const Polyline& line);
+// For each of n points (x[i], y[i]) and the segment from (ax, ay) along (dx, dy), len2 its
+// squared length (dx * dx + dy * dy): the point's nearest point on it (s along it, 0..1, and q)
+// and their squared distance, kept in best_* (with `seg`) where nearer than best_d2[i]. Over
+// all the points at once (vectorised); the arrays must not overlap.
+void keep_nearer_on_segment(const double* __restrict x, const double* __restrict y, std::size_t n, double ax,
+                            double ay, double dx, double dy, double len2, int seg, double* __restrict best_d2,
+                            double* __restrict best_s, double* __restrict best_qx, double* __restrict best_qy,
+                            int* __restrict best_segment);
 // Mean over a's points of their distance to polyline b (not symmetric).
 double mean_distance_to_curve(const Polyline& a, const Polyline& b);
 // Signed area (shoelace), positive for counter-clockwise in a y-up frame.

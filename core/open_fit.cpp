@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vectorised.hpp"
 
 namespace gancnmp {
 
@@ -25,33 +24,6 @@ struct Nearest {
   int segment = 0;
   double s = 0;  // along the segment, 0..1
 };
-
-// For each of n points (x, y): the nearest point of segment `seg` (from (ax, ay) along (dx, dy),
-// len2 its squared length), kept where it is nearer than the best so far. Written whether
-// nearer or not (selects, no branch) and on plain arrays: what lets the compiler vectorise.
-// (vectorised.hpp; the arrays never overlap)
-GANCNMP_VECTORISED void keep_nearer_on_segment(const double* __restrict x, const double* __restrict y, std::size_t n,
-                                               double ax, double ay, double dx, double dy, double len2, int seg,
-                                               double* __restrict best_d2, double* __restrict best_s,
-                                               double* __restrict best_qx, double* __restrict best_qy,
-                                               int* __restrict best_segment) {
-  const auto keep = [&](std::size_t i, double si) {
-    const double qxi = ax + si * dx, qyi = ay + si * dy;
-    const double di = (x[i] - qxi) * (x[i] - qxi) + (y[i] - qyi) * (y[i] - qyi);
-    const bool nearer = di < best_d2[i];
-    best_d2[i] = nearer ? di : best_d2[i], best_s[i] = nearer ? si : best_s[i];
-    best_qx[i] = nearer ? qxi : best_qx[i], best_qy[i] = nearer ? qyi : best_qy[i];
-    best_segment[i] = nearer ? seg : best_segment[i];
-  };
-  if (len2 > 0) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double t = ((x[i] - ax) * dx + (y[i] - ay) * dy) / len2;
-      keep(i, t < 0.0 ? 0.0 : 1.0 < t ? 1.0 : t);  // std::clamp(t, 0.0, 1.0)
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) keep(i, 0.0);
-  }
-}
 
 // The nearest point of a short path (a bent outline's few segments) for every point of the
 // stroke, the first segment of the least distance, segment by segment over all the points: the
