@@ -189,21 +189,16 @@ GANCNMP_VECTORISED void keep_nearer_on_segment(const double* __restrict x, const
                                                double* __restrict best_d2, double* __restrict best_s,
                                                double* __restrict best_qx, double* __restrict best_qy,
                                                int* __restrict best_segment) {
-  const auto keep = [&](std::size_t i, double si) {
+  const bool has_length = len2 > 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = ((x[i] - ax) * dx + (y[i] - ay) * dy) / len2;  // (not used when of no length)
+    const double si = !has_length ? 0.0 : t < 0.0 ? 0.0 : 1.0 < t ? 1.0 : t;  // std::clamp(t, 0.0, 1.0)
     const double qxi = ax + si * dx, qyi = ay + si * dy;
     const double di = (x[i] - qxi) * (x[i] - qxi) + (y[i] - qyi) * (y[i] - qyi);
     const bool nearer = di < best_d2[i];
     best_d2[i] = nearer ? di : best_d2[i], best_s[i] = nearer ? si : best_s[i];
     best_qx[i] = nearer ? qxi : best_qx[i], best_qy[i] = nearer ? qyi : best_qy[i];
     best_segment[i] = nearer ? seg : best_segment[i];
-  };
-  if (len2 > 0) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double t = ((x[i] - ax) * dx + (y[i] - ay) * dy) / len2;
-      keep(i, t < 0.0 ? 0.0 : 1.0 < t ? 1.0 : t);  // std::clamp(t, 0.0, 1.0)
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) keep(i, 0.0);
   }
 }
 
@@ -211,26 +206,7 @@ GANCNMP_VECTORISED void keep_nearer_on_segment(const double* __restrict x, const
 double mean_distance_to_curve(const Polyline& a, const Polyline& b) {
   if (a.empty() || b.empty()) return INFINITY;
   double sum = 0;
-  if (b.size() == 1) {
-    for (const Point2& p : a) sum += distance_to_polyline(p, b);
-    return sum / static_cast<double>(a.size());
-  }
-  // distance_to_polyline of every point, segment by segment over all the points (each point
-  // meets the segments in the same order, so its minimum is the same). Kept per thread.
-  // (segment_distance2's arithmetic; where the nearest points lie is not needed here)
-  static thread_local std::vector<double> x, y, best, s, qx, qy;
-  static thread_local std::vector<int> segment;
-  const std::size_t n = a.size();
-  x.resize(n), y.resize(n), s.resize(n), qx.resize(n), qy.resize(n), segment.resize(n);
-  for (std::size_t i = 0; i < n; ++i) x[i] = a[i].x, y[i] = a[i].y;
-  best.assign(n, INFINITY);
-  for (std::size_t i = 1; i < b.size(); ++i) {
-    const double dx = b[i].x - b[i - 1].x, dy = b[i].y - b[i - 1].y;
-    keep_nearer_on_segment(x.data(), y.data(), n, b[i - 1].x, b[i - 1].y, dx, dy, dx * dx + dy * dy,
-                           static_cast<int>(i - 1), best.data(), s.data(), qx.data(), qy.data(), segment.data());
-  }
-  square_roots(best.data(), best.size());
-  for (const double d : best) sum += d;
+  for (const Point2& p : a) sum += distance_to_polyline(p, b);
   return sum / static_cast<double>(a.size());
 }
 
