@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace gancnmp {
 
 namespace {
@@ -25,12 +24,12 @@ struct Nearest {
   double s = 0;  // along the segment, 0..1
 };
 
-// The nearest point of a short path (a bent outline's few segments) for every point of the
-// stroke, the first segment of the least distance, segment by segment over all the points: the
-// bend asks this for 64 points 8 times per bend, and point by point (the same arithmetic per
-// pair) it was a tenth of correct()'s time.
+// The nearest point of a line for each of a set of points (the stroke's onto a bent path, points
+// along the path onto the stroke), the first segment of the least distance, worked out segment
+// by segment over all the points (keep_nearer_on_segment, vectorised): the bend asks this 8
+// times per bend, and point by point (the same arithmetic per pair) it was a tenth of correct().
 struct PathMatches {
-  std::vector<double> px, py;  // the stroke's points, one array per coordinate
+  std::vector<double> px, py;  // the points, one array per coordinate
   std::vector<double> d2, s, qx, qy;
   std::vector<int> segment;
   PathMatches() = default;

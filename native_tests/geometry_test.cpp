@@ -200,7 +200,8 @@ TEST(Geometry, SquareRootsTakenTogetherAreStdSqrtsBitForBit) {
 }
 
 TEST(Geometry, MeanDistanceToACurveIsTheMeanOfEachPointsDistanceBitForBit) {
-  // (worked out segment by segment over all the points: the same minimum for each point)
+  // (however it is worked out, e.g. segment by segment over all the points, each point's
+  // minimum must be the one distance_to_polyline finds)
   Rng rng(4);
   for (int trial = 0; trial < 50; ++trial) {
     Polyline a, b;
