@@ -105,7 +105,7 @@ GANCNMP_VECTORISED void pseudo_angles(const Point2* __restrict p, std::size_t n,
     const double den = q1 ? sum : q2 ? diff : q3 ? neg_sum : neg_diff;
     const double v = num / den, shifted = (q2 ? 1.0 : q3 ? 2.0 : 3.0) + v;
     const double a = q1 ? v : shifted;
-    angle[i] = q1 | q2 | q3 | q4 ? a : 0.0;  // (0: the centre itself)
+    angle[i] = (q1 | q2 | q3 | q4) ? a : 0.0;  // (0: the centre itself)
   }
 }
 
