@@ -20,6 +20,7 @@ add_library(gancnmp_core STATIC
   stroke_json.cpp
   classify.cpp
   smoothness.cpp
+  clean_outline.cpp
   teach.cpp
 )
 target_include_directories(gancnmp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,12 +14,14 @@
 //   grouping.hpp    shapes drawn in several strokes
 //   classify.hpp    model-free measures (nearest ideal shape, shape error)
 //   smoothness.hpp  how clean an outline looks: turning, sharpest turn, straight sides
+//   clean_outline.hpp  the network's trajectory cleaned: straight sides, sharp corners, smooth curves
 //   stroke_json.hpp the JSON Lines stroke format of the tools
 //   teach.hpp       a shape of one's own taught from a few drawings; forgetting it
 #pragma once
 
 #include "canonical.hpp"
 #include "classify.hpp"
+#include "clean_outline.hpp"
 #include "errors.hpp"
 #include "geometry.hpp"
 #include "grouping.hpp"

@@ -17,6 +17,10 @@ struct ShapeOptions {
   // own output for that class's ideal shape) on the stroke's frame; false gives the network's
   // output for the stroke itself, which blends classes when the stroke is between them.
   bool decisive = true;
+  // The network's own output (correct() with decisive false, complete()'s ghost) cleaned by
+  // clean_outline (clean_outline.hpp): straight sides, sharp corners, smooth curves, the same
+  // points. Its confidence, fit error and class are the raw output's.
+  bool clean_network_output = false;
 };
 
 // A result is applied (the drawing changed) at and above this confidence; below, the stroke is

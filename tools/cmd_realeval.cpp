@@ -2,6 +2,7 @@
 // unistroke gestures): shapes named rightly, everything else left as drawn, and shapes drawn at
 // any angle. Written against correct / correct_group and ShapeResult's points, shape (a name),
 // confidence and closed only, so that it measures new shapes as the core learns them.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,7 +25,7 @@ namespace {
 
 const char* kHelp =
     "usage: gancnmp realeval --model FILE [--quickdraw DIR] [--unistroke FILE] [--seed S] [--json FILE]\n"
-    "                        [--misses DIR] [--network-output]\n"
+    "                        [--misses DIR] [--network-output] [--clean-network-output]\n"
     "  measures the product on every real drawing: Quick, Draw! DIR/*.ndjson (default\n"
     "  ../shared/data/quickdraw) and the unistroke gestures (default ../shared/data/unistroke/gestures.jsonl)\n"
     "  shapes (circle, square, triangle, diamond, hexagon, star, line; arrow, circle, rectangle = square,\n"
@@ -41,12 +42,16 @@ const char* kHelp =
     "  the outline resampled at 1% steps): the sharpest turn between neighbouring steps (a smooth circle\n"
     "  3.6 degrees; a polygon its corner), the total turning over the true shape's, and for shapes whose\n"
     "  outlines are rectangles the sides' largest bow from their chords (% of the size; the tenth of a\n"
-    "  side next to a corner left out). Bars: smooth shapes' sharpest turn <= 5, turning over <= 10,\n"
+    "  side next to a corner left out), and its corners (turning 45 degrees or more over 3% of its length\n"
+    "  either side; medians). Bars: smooth shapes' sharpest turn <= 5, turning over <= 10,\n"
     "  bow <= 0.5%. Then the network's own outlines: its output for each closed shape's clean outline\n"
     "  (its template), decoded at M and 4M query times, in the model frame (off: mean distance to the\n"
     "  outline)\n"
     "  --json FILE: every number; --misses DIR: DIR/<collection>-<label>.svg with the drawings missed\n"
-    "  --network-output: the network's own output for each stroke, not the decisive result\n";
+    "  --network-output: the network's own output for each stroke, not the decisive result\n"
+    "  --clean-network-output: the network's own output cleaned (core/clean_outline.hpp: straight sides,\n"
+    "  sharp corners, smooth curves); also how far it moved the output (mean over its points, of the\n"
+    "  drawing's extent) and its cost per stroke. The templates are cleaned too.\n";
 
 using nlohmann::json;
 
@@ -153,10 +158,11 @@ CleanTotals clean_totals(const Vocabulary& vocabulary, const std::vector<RealSet
 
 void print_clean(const CleanTotals& t) {
   std::printf("clean shapes (results of the right class, both collections; medians at 1%% steps)\n");
-  std::printf("%-20s %6s %10s %10s %8s\n", "shape", "n", "sharpest", "turn_over", "side_bow");
+  std::printf("%-20s %6s %10s %10s %8s %8s\n", "shape", "n", "sharpest", "turn_over", "side_bow", "corners");
   const auto row = [](const std::string& title, const Stats& s) {
-    std::printf("%-20s %6zu %10s %10s %8s\n", title.c_str(), s.sharpest_turn.size(), num(median(s.sharpest_turn), 1).c_str(),
-                num(median(s.excess_turning), 1).c_str(), s.side_bow.empty() ? "-" : pct(median(s.side_bow)).c_str());
+    std::printf("%-20s %6zu %10s %10s %8s %8s\n", title.c_str(), s.sharpest_turn.size(), num(median(s.sharpest_turn), 1).c_str(),
+                num(median(s.excess_turning), 1).c_str(), s.side_bow.empty() ? "-" : pct(median(s.side_bow)).c_str(),
+                num(median(s.corners), 1).c_str());
   };
   for (const auto& [name, s] : t.shapes) row(name, s);
   row("smooth shapes", t.smooth);
@@ -180,9 +186,10 @@ Polyline template_at(const Model& model, const Polyline& target, int queries) {
   return template_at(dense, target, queries);
 }
 
-json templates_clean(const Model& model) {
+json templates_clean(const Model& model, bool cleaned) {
   json j = json::array();
-  std::printf("the network's own outlines (templates, model frame; M = %d)\n", model.config.timesteps);
+  std::printf("the network's own outlines (templates, model frame; M = %d%s)\n", model.config.timesteps,
+              cleaned ? "; cleaned by clean_outline" : "");
   std::printf("%-12s %-7s %10s %10s %8s %8s\n", "outline", "queries", "sharpest", "turn_over", "side_bow", "off");
   for (std::size_t s = 0; s < model.vocabulary.shapes.size(); ++s) {
     const ShapeSpec& spec = model.vocabulary.shapes[s];
@@ -190,7 +197,8 @@ json templates_clean(const Model& model) {
     for (std::size_t k = 0; k < spec.outlines.size(); ++k) {
       const Polyline& target = model.targets[s][k];
       for (const int queries : {model.config.timesteps, 4 * model.config.timesteps}) {
-        const Polyline tpl = template_at(model, target, queries);
+        const Polyline decoded = template_at(model, target, queries);
+        const Polyline tpl = cleaned ? clean_outline(decoded, true) : decoded;
         const double sharpest = sharpest_step_turn_deg(tpl), over = outline_turning_deg(tpl) - outline_turning_deg(target);
         const double bow = is_rectangle(spec.outlines[k]) ? rectangle_side_bow(tpl) : NAN;
         const double off = 0.5 * (mean_distance_to_curve(tpl, target) + mean_distance_to_curve(target, tpl));
@@ -209,7 +217,8 @@ json templates_clean(const Model& model) {
 }  // namespace
 
 int cmd_realeval(const Argv& argv) {
-  const Args a(argv, {"--model", "--quickdraw", "--unistroke", "--seed", "--json", "--misses"}, {"--network-output"});
+  const Args a(argv, {"--model", "--quickdraw", "--unistroke", "--seed", "--json", "--misses"},
+               {"--network-output", "--clean-network-output"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -224,14 +233,32 @@ int cmd_realeval(const Argv& argv) {
   if (!misses_dir.empty()) std::filesystem::create_directories(misses_dir);
   const std::vector<RealSet> sets = read_real_sets(qd_dir, uni_file);
   ShapeOptions options;
-  options.decisive = !a.has("--network-output");
+  options.clean_network_output = a.has("--clean-network-output");
+  options.decisive = !a.has("--network-output") && !options.clean_network_output;
 
+  // Cleaned: how far the cleaning moved each result (mean over its points, of the drawing's
+  // extent), from the same drawing's raw network output; and what it cost.
+  std::vector<double> moved, clean_us;
+  ShapeOptions raw = options;
+  raw.clean_network_output = false;
   std::vector<Stats> stats;
   for (const RealSet& set : sets) {
     std::vector<Miss> missed;
     stats.push_back(measure_real_set(model, set, rng, options, [&](const Drawing& d, const std::optional<ShapeResult>& r,
                                                               const std::string& why) {
       if (!why.empty() && !misses_dir.empty()) missed.push_back({d, r, why});
+      if (!options.clean_network_output || !r) return;
+      const std::optional<ShapeResult> before = product_result(model, d, raw);
+      if (!before || before->points.size() != r->points.size()) return;
+      const auto start = std::chrono::steady_clock::now();
+      const Polyline again = clean_outline(before->points, before->closed);
+      clean_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+      double sum = 0;
+      for (std::size_t i = 0; i < again.size(); ++i) sum += distance(again[i], before->points[i]);
+      Polyline ink;
+      for (const Stroke& st : d)
+        for (const StrokePoint& p : st) ink.push_back({p.x, p.y});
+      moved.push_back(sum / again.size() / std::max(extent(ink), 1e-12));
     }));
     if (!misses_dir.empty()) write_misses(misses_dir, set, missed);
   }
@@ -258,7 +285,7 @@ int cmd_realeval(const Argv& argv) {
 
   const CleanTotals clean = clean_totals(model.vocabulary, sets, stats);
   print_clean(clean);
-  const json templates = templates_clean(model);
+  const json templates = templates_clean(model, options.clean_network_output);
 
   const Stats& all_shapes = totals.shapes;
   std::printf("overall\n");
@@ -279,7 +306,14 @@ int cmd_realeval(const Argv& argv) {
               "rectangles' side bow %s (medians)\n",
               num(median(clean.smooth.sharpest_turn), 1).c_str(), num(median(clean.all.excess_turning), 1).c_str(),
               pct(median(clean.all.side_bow)).c_str());
+  if (options.clean_network_output)
+    std::printf("  cleaning: moved the network's output by %s of the drawing's extent (mean over its points, median over\n"
+                "  %zu drawings; 90th percentile %s), %s us a result (median)\n",
+                pct(median(moved)).c_str(), moved.size(), pct(quantile(moved, 0.9)).c_str(), num(median(clean_us), 1).c_str());
   json report = real_eval_json(sets, stats, totals);
+  report["clean_network_output"] = options.clean_network_output;
+  if (options.clean_network_output)
+    report["cleaning"] = {{"moved_median", median(moved)}, {"moved_p90", quantile(moved, 0.9)}, {"us_median", median(clean_us)}};
   for (const auto& [name, st] : clean.shapes) report["clean"]["shapes"][name] = clean_json(st);
   report["clean"]["smooth_shapes"] = clean_json(clean.smooth);
   report["clean"]["all_shapes"] = clean_json(clean.all);

@@ -54,6 +54,9 @@ struct Stats {
   // the sharpest turn between 1% steps, the turning over the true shape's, and (rectangles)
   // the sides' largest bow from their chords, of the size.
   std::vector<double> sharpest_turn, excess_turning, side_bow;
+  // And how many corners it has (trajectory_corners, clean_outline.hpp: turning 45 degrees or
+  // more over 3% of its length either side).
+  std::vector<double> corners;
 
   Tally all() const { return Tally(single) += grouped; }
   Stats& operator+=(const Stats& o) {
@@ -61,7 +64,8 @@ struct Stats {
     for (const auto& [k, v] : o.missed) missed[k] += v;
     for (const auto& [k, v] : o.named) named[k] += v;
     for (auto [to, from] : {std::pair{&turned_error, &o.turned_error}, std::pair{&sharpest_turn, &o.sharpest_turn},
-                            std::pair{&excess_turning, &o.excess_turning}, std::pair{&side_bow, &o.side_bow}})
+                            std::pair{&excess_turning, &o.excess_turning}, std::pair{&side_bow, &o.side_bow},
+                            std::pair{&corners, &o.corners}})
       to->insert(to->end(), from->begin(), from->end());
     return *this;
   }
@@ -123,6 +127,7 @@ inline void measure_clean(const Vocabulary& vocabulary, const ShapeResult& r, co
   const Polyline drawn = positions(d.size() == 1 ? d[0] : join_strokes(d));
   const std::optional<Polyline> truth = true_shape(vocabulary, r.shape, drawn);
   st.sharpest_turn.push_back(sharpest_step_turn_deg(r.points, r.closed));
+  st.corners.push_back(static_cast<double>(trajectory_corners(r.points, r.closed).size()));
   if (truth && !truth->empty()) st.excess_turning.push_back(turning(r.points, r.closed) - turning(*truth, r.closed));
   const std::vector<Polyline>& outlines = vocabulary.shapes[index].outlines;
   if (r.closed && std::all_of(outlines.begin(), outlines.end(), [](const Polyline& o) { return is_rectangle(o); }))
@@ -240,6 +245,7 @@ inline nlohmann::json clean_json(const Stats& s) {
   return {{"n", s.sharpest_turn.size()},
           {"sharpest_step_turn_deg", median(s.sharpest_turn)},
           {"excess_turning_deg", median(s.excess_turning)},
+          {"corners", median(s.corners)},
           {"side_bow", {{"n", s.side_bow.size()}, {"median", median(s.side_bow)}}}};
 }
 inline nlohmann::json tally_json(const Tally& t) { return {{"n", t.n}, {"rate", t.rate()}}; }
