@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 #include "errors.hpp"
 
@@ -14,28 +13,23 @@ constexpr double kPi = 3.14159265358979323846;
 
 // The trajectory is worked on at 200 equal arc-length steps (0.5% of its length): fine enough
 // that a corner is placed within 0.25% of the length, coarse enough that a sloppy polyline's
-// pixel steps are averaged out by the 3% chords.
+// pixel steps are averaged out by the 3% chords. Everything is held in arrays of this size (the
+// page's WASM module has a size budget, and vectors' code is most of a small file's).
 constexpr int kFine = 200;
-// The corner scale. A ReLU decoder's circle is a polygon of facets 5-10% of the loop long
-// turning about 25 degrees each (median over real circles; up to 35), and the 3% chords either
-// side of a point see at most one facet's kink plus a circle's own 11 degrees; a square's
-// corner, rounded over a few timesteps, turns its whole 90 degrees between them, a hexagon's
-// 60, a triangle's 120, a star's inner corners 72. 45 degrees lies between.
-// A closed loop without corners is a low-order Fourier series: 5 harmonics keep an ellipse, a
-// rounded square or an egg as the network drew it, and drop facet patterns (a 14-facet polygon
-// is harmonics 13-15). A curved piece between corners is its chord plus a polynomial bulge of
+// The corner scales: see corner_scores.
+// A closed loop without corners is a low-order Fourier series: 3 harmonics keep an ellipse or
+// an egg as the network drew it and drop facet patterns (a 14-facet polygon is harmonics
+// 13-15); 4 and 5 kept the network's rounded-square wobble on real circles (sharpest step 5.1
+// and 4.9 -> 5.1 and 7.0 degrees; docs/RESULTS.md). A curved piece between corners is its chord plus a polynomial bulge of
 // degree 6 at most that vanishes at its ends (fixed at the corners): an arc, a bulge, an S,
 // not a facet pattern.
 constexpr int kLoopHarmonics = 3;
 constexpr int kPieceBulges = 5;
 // Two straight pieces meet where their lines cross, unless the lines are within 15 degrees of
-// parallel (a reversal: an arrow's barb drawn out and back) or cross farther than 10% of the
-// length from the corner found; then half way between the corner's places on the two lines.
-constexpr double kMinMeetDeg = 15;
+// parallel (kMinMeetSine: a reversal, an arrow's barb drawn out and back) or cross farther than
+// 10% of the length from the corner found; then half way between the corner's places on the
+// two lines.
 constexpr double kMaxMeetReach = 0.1;
-// A piece that runs 1.5 times its chord or more is no straight side, however close to a line
-// it stays (a zigzag folded onto itself).
-constexpr double kMaxStraightRun = 1.5;
 
 Point2 operator+(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
 Point2 operator-(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
@@ -44,114 +38,109 @@ double dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
 double cross(Point2 a, Point2 b) { return a.x * b.y - a.y * b.x; }
 
 void check_finite(const Polyline& line) {
-  for (std::size_t i = 0; i < line.size(); ++i)
-    if (!std::isfinite(line[i].x) || !std::isfinite(line[i].y))
-      throw InputError("clean_outline: point " + std::to_string(i) + " of the trajectory is not a finite number");
+  for (const Point2& p : line)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      throw InputError("clean_outline: a point of the trajectory is not a finite number");
 }
 
-// Fewer than three points, or no length, or no extent: nothing to clean.
-bool degenerate(const Polyline& line) { return line.size() < 3 || !(extent(line) > 0) || !(path_length(line) > 0); }
+// Fewer than three points, or no length: nothing to clean.
+bool degenerate(const Polyline& line) { return line.size() < 3 || !(path_length(line) > 0); }
+
+constexpr int reach_samples() { return static_cast<int>(kCleanCornerReach * kFine + 0.5); }
 
 // The trajectory at kFine equal arc-length steps; closed: without the repeat of the first.
 struct Samples {
-  Polyline p;
+  // The samples from index -n to 2n: around the loop again either side (closed), the end
+  // repeated (open), so that taking one is one load (the page's module has a size budget).
+  Point2 padded[3 * kFine];
   bool closed = true;
-  int n() const { return static_cast<int>(p.size()); }
-  // Sample i (closed: any integer, taken around the loop).
-  Point2 at(int i) const { return closed ? p[((i % n()) + n()) % n()] : p[std::clamp(i, 0, n() - 1)]; }
+  static constexpr int n = kFine;
+  int wrap(int i) const { return ((i % n) + n) % n; }
+  bool inside(int i) const { return closed || (i >= 0 && i < n); }
+  // Sample i, -n <= i < 2n (closed: taken around the loop; open: the nearest end beyond it).
+  Point2 at(int i) const { return padded[i + n]; }
   // The sample index at arc fraction s, and back.
-  double index_of(double s) const { return closed ? s * n() : s * (n() - 1); }
-  double fraction_of(double i) const { return closed ? i / n() : i / (n() - 1); }
-};
+  double index_of(double s) const { return closed ? s * n : s * (n - 1); }
+  double fraction_of(double i) const { return closed ? i / n : i / (n - 1); }
 
-Samples sampled(const Polyline& line, bool closed) {
-  Samples s;
-  s.closed = closed;
-  if (closed) {
-    s.p = resample_closed(line, kFine + 1);
-    s.p.pop_back();
-  } else {
-    s.p = resample_open(line, kFine);
+  Samples(const Polyline& line, bool is_closed) : closed(is_closed) {
+    const Polyline q = closed ? resample_closed(line, kFine + 1) : resample_open(line, kFine);
+    for (int i = -n; i < 2 * n; ++i) padded[i + n] = q[closed ? wrap(i) : std::clamp(i, 0, n - 1)];
   }
-  return s;
-}
-
-int reach_samples() { return static_cast<int>(std::lround(kCleanCornerReach * kFine)); }
+};
 
 // The turn between the chords `k` samples before and after sample i, in degrees (unsigned, up
 // to 180 for a reversal). Open: 0 within half of k of an end (too little either side to tell a
 // corner from the end's own wobble).
 double chord_turn_deg(const Samples& s, int i, int k) {
-  if (!s.closed) {
-    const int room = std::min({k, i, s.n() - 1 - i});
-    if (room < (k + 1) / 2) return 0;
-    k = room;
-  }
-  const Point2 before = s.at(i) - s.at(i - k), after = s.at(i + k) - s.at(i);
-  if (!(dot(before, before) > 0 && dot(after, after) > 0)) return 0;
+  if (!s.closed && std::min(i, s.n - 1 - i) < (k + 1) / 2) return 0;
+  const Point2 before = s.at(i) - s.at(i - k), after = s.at(i + k) - s.at(i);  // (none: atan2 gives 0)
   return std::fabs(std::atan2(cross(before, after), dot(before, after))) * 180 / kPi;
 }
 
-// How much sharper sample i turns than the trajectory about it, at one scale: its turn between
-// the chords `k` samples either side less the smaller of the same turns `away` samples before
-// and after it. A corner turns where its sides do not; a faceted circle turns about as much at
-// one facet as at the next, an ellipse's end about as much a little along as at its tip.
-std::vector<double> excess_turns_deg(const Samples& s, int k, int away) {
-  const int n = s.n();
-  std::vector<double> turn(n), excess(n);
-  for (int i = 0; i < n; ++i) turn[i] = chord_turn_deg(s, i, k);
-  const auto around = [&](int j) { return s.closed ? turn[((j % n) + n) % n] : (j < 0 || j >= n ? 0.0 : turn[j]); };
-  for (int i = 0; i < n; ++i) excess[i] = turn[i] - std::min(around(i - away), around(i + away));
-  return excess;
+// How much sharper each sample turns than the trajectory about it, at one scale: its turn
+// between the chords `k` samples either side less the smaller of the same turns `away` samples
+// before and after it. A corner turns where its sides do not; a faceted circle turns about as
+// much at one facet as at the next, an ellipse's end about as much a little along as at its tip.
+void excess_turns_deg(const Samples& s, int k, int away, double excess[kFine]) {
+  double turn[kFine];
+  for (int i = 0; i < s.n; ++i) turn[i] = chord_turn_deg(s, i, k);
+  for (int i = 0; i < s.n; ++i) {
+    const double before = s.inside(i - away) ? turn[s.wrap(i - away)] : 0.0;
+    const double after = s.inside(i + away) ? turn[s.wrap(i + away)] : 0.0;
+    excess[i] = turn[i] - std::min(before, after);
+  }
 }
 
-// How much of a corner each sample is, in degrees: the larger of its excess turn at two scales,
-// the short one less kShortScaleMargin. The short scale (3% chords, their sides 6% away) finds
-// sharp corners close together (an arrow's barbs, a star's points) but sees a ReLU circle's
-// facets at up to 50 degrees; the long one (5% chords, sides 9% away, inside a hexagon's side)
-// sees a corner rounded over several timesteps, as the network rounds a square's, whole, and a
-// circle's facets averaged out (at most 35-40 degrees on real circles).
+// How much of a corner each sample is, in degrees: its excess turn between chords 5% of the
+// length either side, their sides 9% away (inside a hexagon's side, an arrow's barb). It sees a
+// corner rounded over several timesteps, as the network rounds a square's, whole (about 90; a
+// triangle's 120, a star's inner corners 72), and a ReLU circle's facets (5-10% of the loop
+// long, about 25 degrees each) averaged out: at most 35-40 on real circles. kCleanCornerDeg
+// (45) lies between. (With 3% chords, their sides 6% away, as well, less 15 degrees, nothing
+// measured changed: see docs/RESULTS.md.)
 constexpr int kLongReach = 10, kLongAway = 18;
-constexpr double kShortScaleMargin = 15;
-std::vector<double> corner_scores(const Samples& s) {
-  const int k = reach_samples();
-  std::vector<double> score = excess_turns_deg(s, k, 2 * k);
-  const std::vector<double> long_scale = excess_turns_deg(s, kLongReach, kLongAway);
-  for (std::size_t i = 0; i < score.size(); ++i) score[i] = std::max(score[i] - kShortScaleMargin, long_scale[i]);
-  return score;
-}
+void corner_scores(const Samples& s, double score[kFine]) { excess_turns_deg(s, kLongReach, kLongAway, score); }
 
-// Sample indices of the corners, increasing: the points scoring at least kCleanCornerDeg
-// (corner_scores) that score the most within the reach either side, each placed where the
-// short chords turn most within the reach (the long scale's peak can lie a few samples off
-// when another corner is near); of a run of nearly equal turns there (a reversal turns 180
-// degrees wherever the chords straddle its far end), the middle one.
-std::vector<int> corner_indices(const Samples& s) {
-  const int n = s.n(), k = reach_samples();
-  const std::vector<double> score = corner_scores(s);
-  std::vector<double> turn(n);
+// The corners' sample indices, increasing. Peaks are more than the reach apart, so there are
+// never more than this many.
+constexpr int kMaxCorners = kFine / 6 + 2;
+struct Corners {
+  int at[kMaxCorners];
+  int count = 0;
+};
+
+// The corners: the points scoring at least kCleanCornerDeg (corner_scores) that score the most
+// within the reach either side, each placed where the short chords turn most within the reach
+// (the long scale's peak can lie a few samples off when another corner is near); of a run of
+// nearly equal turns there (a reversal turns 180 degrees wherever the chords straddle its far
+// end), the middle one.
+Corners corner_indices(const Samples& s) {
+  const int n = s.n, k = reach_samples();
+  double score[kFine], turn[kFine];
+  corner_scores(s, score);
   for (int i = 0; i < n; ++i) turn[i] = chord_turn_deg(s, i, k);
-  const auto wrap = [&](int j) { return ((j % n) + n) % n; };
-  const auto inside = [&](int j) { return s.closed || (j >= 0 && j < n); };
-  std::vector<int> corners;
+  Corners corners;
   for (int i = 0; i < n; ++i) {
     if (score[i] < kCleanCornerDeg) continue;
     bool peak = true;
-    for (int d = 1; d <= k && peak; ++d)
-      for (const int j : {i - d, i + d})
-        if (inside(j) && (score[wrap(j)] > score[i] || (score[wrap(j)] == score[i] && j < i))) peak = false;
+    double top = 0;
+    for (int j = i - k; j <= i + k; ++j) {
+      if (!s.inside(j)) continue;
+      const double other = score[s.wrap(j)];
+      if (other > score[i] || (other == score[i] && j < i)) peak = false;
+      top = std::max(top, turn[s.wrap(j)]);
+    }
     if (!peak) continue;
-    int sharpest = i;
+    int lo = i + k, hi = i - k;  // the first and last nearly as sharp (within half a degree)
     for (int j = i - k; j <= i + k; ++j)
-      if (inside(j) && turn[wrap(j)] > turn[wrap(sharpest)]) sharpest = j;
-    const double top = turn[wrap(sharpest)] - 0.5;  // nearly equal: within half a degree
-    int lo = sharpest, hi = sharpest;
-    while (sharpest - lo < k && inside(lo - 1) && turn[wrap(lo - 1)] >= top) --lo;
-    while (hi - sharpest < k && inside(hi + 1) && turn[wrap(hi + 1)] >= top) ++hi;
-    corners.push_back(wrap((lo + hi) / 2));
+      if (s.inside(j) && turn[s.wrap(j)] >= top - 0.5) lo = std::min(lo, j), hi = std::max(hi, j);
+    // In order along the trajectory, once (a run's middle can lie past the end of a loop).
+    // (Two peaks may land on one sample: a piece of no length, which nothing lands on.)
+    const int at = s.wrap((lo + hi) / 2);
+    int slot = corners.count++;
+    for (corners.at[slot] = at; slot > 0 && corners.at[slot - 1] > at; --slot) std::swap(corners.at[slot - 1], corners.at[slot]);
   }
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   return corners;
 }
 
@@ -183,203 +172,135 @@ struct Piece {
   int a = 0, b = 0;
   bool straight = false;
   Line line;
-  std::vector<Point2> bulges;  // curved: the coefficients of its bulges over its chord
+  Point2 bulges[kPieceBulges] = {};  // curved: the coefficients of its bulges over its chord
+  int count = 0;                      // how many of them
 };
 
 // Whether the piece is straight, judged on its samples beyond the reach of a corner at either
 // end (a corner rounded by a few timesteps is the corner's, not a bow of the side).
-Piece judged_piece(const Samples& s, int a, int b, bool corner_at_a, bool corner_at_b, double length) {
+Piece judged_piece(const Samples& s, int a, int b, bool corner_at_a, bool corner_at_b) {
   Piece piece;
   piece.a = a, piece.b = b;
   const int k = reach_samples();
   int trim_a = corner_at_a ? k : 0, trim_b = corner_at_b ? k : 0;
-  while (b - a - trim_a - trim_b < 2 && (trim_a > 0 || trim_b > 0)) trim_a = std::max(0, trim_a - 1), trim_b = std::max(0, trim_b - 1);
+  if (b - a - trim_a - trim_b < 2) trim_a = trim_b = 0;  // too short to leave the corners out
   piece.line = fit_line(s, a + trim_a, b - trim_b);
   const double chord = distance(s.at(a), s.at(b));
-  const double run = length * (b - a) / (s.closed ? s.n() : s.n() - 1);
-  piece.straight = chord > 1e-9 * length && piece.line.worst <= kCleanStraightness * chord && run < kMaxStraightRun * chord;
+  piece.straight = piece.line.worst <= kCleanStraightness * chord;
   return piece;
 }
 
-// Where a corner goes (`at`: its sample) between the piece before it and the piece after.
+// Where a corner goes (`at`: its sample) between the piece before it and the piece after: where
+// their lines cross when both are straight, else onto the straight one's line, else `at`.
+constexpr double kMinMeetSine = 0.2588;  // sin 15 degrees
 Point2 corner_vertex(Point2 at, const Piece& before, const Piece& after, double length) {
-  if (before.straight && after.straight) {
-    const double sine = cross(before.line.along, after.line.along);
-    if (std::fabs(sine) >= std::sin(kMinMeetDeg * kPi / 180)) {
-      // before.centre + t * before.along on after's line
-      const double t = cross(after.line.centre - before.line.centre, after.line.along) / sine;
-      const Point2 meet = before.line.centre + t * before.line.along;
-      if (distance(meet, at) <= kMaxMeetReach * length) return meet;
-    }
-    return 0.5 * (before.line.projected(at) + after.line.projected(at));
+  const Point2 on_before = before.straight ? before.line.projected(at) : at;
+  const Point2 on_after = after.straight ? after.line.projected(at) : at;
+  if (!before.straight || !after.straight) return before.straight ? on_before : on_after;
+  const double sine = cross(before.line.along, after.line.along);
+  if (std::fabs(sine) >= kMinMeetSine) {
+    const double t = cross(after.line.centre - before.line.centre, after.line.along) / sine;
+    const Point2 meet = before.line.centre + t * before.line.along;
+    if (distance(meet, at) <= kMaxMeetReach * length) return meet;
   }
-  if (before.straight) return before.line.projected(at);
-  if (after.straight) return after.line.projected(at);
-  return at;
+  return 0.5 * (on_before + on_after);
 }
 
-// Solves the small symmetric system g x = r (Gaussian elimination with partial pivoting); a
-// pivot that vanishes leaves its unknown 0 (a harmonic the samples cannot tell).
-std::vector<Point2> solve(std::vector<std::vector<double>> g, std::vector<Point2> r) {
-  const int h = static_cast<int>(r.size());
-  for (int c = 0; c < h; ++c) {
-    int pivot = c;
-    for (int i = c + 1; i < h; ++i)
-      if (std::fabs(g[i][c]) > std::fabs(g[pivot][c])) pivot = i;
-    std::swap(g[c], g[pivot]), std::swap(r[c], r[pivot]);
-    if (!(std::fabs(g[c][c]) > 1e-12)) continue;
-    for (int i = c + 1; i < h; ++i) {
-      const double f = g[i][c] / g[c][c];
-      for (int j = c; j < h; ++j) g[i][j] -= f * g[c][j];
-      r[i] = r[i] - f * r[c];
-    }
-  }
-  std::vector<Point2> x(h);
-  for (int c = h - 1; c >= 0; --c) {
-    if (!(std::fabs(g[c][c]) > 1e-12)) continue;
-    Point2 v = r[c];
-    for (int j = c + 1; j < h; ++j) v = v - g[c][j] * x[j];
-    x[c] = (1 / g[c][c]) * v;
-  }
-  return x;
-}
-
-// The shape functions of a curved piece over its chord, at u in [0, 1]: u (1 - u) times the
-// Legendre polynomials in 2u - 1 (0 at both ends, so its ends stay at the corners).
-double bulge(int j, double u) {
-  const double x = 2 * u - 1;
-  double p0 = 1, p1 = x;
-  if (j == 0) return u * (1 - u);
-  for (int m = 1; m < j; ++m) {
-    const double p2 = ((2 * m + 1) * x * p1 - m * p0) / (m + 1);
-    p0 = p1, p1 = p2;
-  }
-  return u * (1 - u) * p1;
-}
-
-// A curved piece's bulges: its samples less the chord from `from` to `to`, fitted by least
-// squares.
+// A curved piece's bulge over its chord from `from` to `to`: the half-sine series of its
+// samples less the chord (0 at both ends, so the ends stay at the corners). Its samples are at
+// equal steps, so the harmonics are orthogonal and each coefficient is its own sum.
 void fit_bulges(const Samples& s, Point2 from, Point2 to, Piece& piece) {
-  const int inner = piece.b - piece.a - 1;
-  const int h = std::min(kPieceBulges, inner / 2);
-  std::vector<std::vector<double>> g(h, std::vector<double>(h, 0.0));
-  std::vector<Point2> r(h);
-  for (int i = piece.a + 1; i < piece.b; ++i) {
-    const double u = static_cast<double>(i - piece.a) / (piece.b - piece.a);
-    const Point2 off = s.at(i) - (from + u * (to - from));
-    for (int p = 0; p < h; ++p) {
-      const double bp = bulge(p, u);
-      r[p] = r[p] + bp * off;
-      for (int q = 0; q < h; ++q) g[p][q] += bp * bulge(q, u);
+  const int steps = piece.b - piece.a;
+  piece.count = std::min(kPieceBulges, (steps - 1) / 2);
+  for (int h = 0; h < piece.count; ++h) {
+    Point2 c;
+    for (int i = 1; i < steps; ++i) {
+      const double u = static_cast<double>(i) / steps;
+      c = c + (2.0 / steps * std::sin((h + 1) * kPi * u)) * (s.at(piece.a + i) - (from + u * (to - from)));
     }
+    piece.bulges[h] = c;
   }
-  piece.bulges = solve(std::move(g), std::move(r));
 }
 
 Point2 piece_point(const Piece& piece, Point2 from, Point2 to, double u) {
   if (u <= 0) return from;
   if (u >= 1) return to;
   Point2 p = from + u * (to - from);
-  if (!piece.straight)
-    for (std::size_t j = 0; j < piece.bulges.size(); ++j) p = p + bulge(static_cast<int>(j), u) * piece.bulges[j];
+  for (int h = 0; h < piece.count; ++h)  // none for a straight piece
+    p = p + std::sin((h + 1) * kPi * u) * piece.bulges[h];
   return p;
 }
 
-// A closed loop without corners: its low-order Fourier series over the arc fraction.
-struct Loop {
-  Point2 mean;
-  std::vector<Point2> cosines, sines;
-  Point2 at(double s) const {
-    Point2 p = mean;
-    for (std::size_t h = 0; h < cosines.size(); ++h) {
-      const double w = 2 * kPi * (h + 1) * s;
-      p = p + std::cos(w) * cosines[h] + std::sin(w) * sines[h];
-    }
-    return p;
-  }
-};
-
-Loop fit_loop(const Samples& s) {
-  const int n = s.n();
-  Loop loop;
-  for (int i = 0; i < n; ++i) loop.mean = loop.mean + (1.0 / n) * s.p[i];
-  for (int h = 1; h <= kLoopHarmonics; ++h) {
-    Point2 c, sn;  // equal steps around the loop: the harmonics are orthogonal
-    for (int i = 0; i < n; ++i) {
-      const double w = 2 * kPi * h * i / n;
-      c = c + (2.0 / n * std::cos(w)) * s.p[i];
-      sn = sn + (2.0 / n * std::sin(w)) * s.p[i];
-    }
-    loop.cosines.push_back(c), loop.sines.push_back(sn);
-  }
-  return loop;
-}
-
-// The arc fraction of each point of `line` along it (closed: of the loop back to its first).
-std::vector<double> arc_fractions(const Polyline& line, bool closed) {
-  std::vector<double> f(line.size(), 0.0);
-  for (std::size_t i = 1; i < line.size(); ++i) f[i] = f[i - 1] + distance(line[i - 1], line[i]);
-  const double total = f.back() + (closed ? distance(line.back(), line.front()) : 0.0);
-  for (double& v : f) v /= total;
-  return f;
-}
-
-// The cleaned trajectory as a function of the arc fraction.
+// The cleaned trajectory as a function of the arc fraction: a closed loop without corners its
+// low-order Fourier series; otherwise its pieces between boundaries (the corners; an open
+// trajectory's ends too; a closed loop's last piece runs from its last corner around to its
+// first, one loop on), each from its vertex to the next.
 class Cleaned {
  public:
   Cleaned(const Samples& s, double length) : s_(s), corners_(corner_indices(s)) {
-    if (s.closed && corners_.empty()) {
-      loop_ = fit_loop(s);
+    if (s.closed && corners_.count == 0) {
+      fit_loop();
       return;
     }
-    // Boundaries: the corners; an open trajectory's ends too. A closed loop's last piece runs
-    // from its last corner around to its first, one loop on.
-    bounds_ = corners_;
-    if (!s.closed) {
-      bounds_.insert(bounds_.begin(), 0);
-      bounds_.push_back(s.n() - 1);
-    } else {
-      bounds_.push_back(corners_.front() + s.n());
+    bounds_count_ = 0;
+    if (!s.closed) bounds_[bounds_count_++] = 0;
+    for (int c = 0; c < corners_.count; ++c) bounds_[bounds_count_++] = corners_.at[c];
+    bounds_[bounds_count_++] = s.closed ? corners_.at[0] + s.n : s.n - 1;
+    pieces_count_ = bounds_count_ - 1;
+    const int m = pieces_count_;
+    for (int j = 0; j < m; ++j)
+      pieces_[j] = judged_piece(s, bounds_[j], bounds_[j + 1], s.closed || j > 0, s.closed || j + 1 < m);
+    // Closed: vertex j is corner j, and the last bound repeats the first. Open: its ends lie
+    // beside a piece on one side only (as beside a curved one on the other).
+    const Piece none;
+    for (int j = 0; j <= m; ++j) {
+      const Piece& before = s.closed ? pieces_[(j + m - 1) % m] : j == 0 ? none : pieces_[j - 1];
+      const Piece& after = s.closed ? pieces_[j % m] : j == m ? none : pieces_[j];
+      vertices_[j] = corner_vertex(s.at(bounds_[j]), before, after, length);
     }
-    const auto is_corner = [&](std::size_t b) { return s.closed || (b > 0 && b + 1 < bounds_.size()); };
-    for (std::size_t j = 0; j + 1 < bounds_.size(); ++j)
-      pieces_.push_back(judged_piece(s, bounds_[j], bounds_[j + 1], is_corner(j), is_corner(j + 1), length));
-    // Vertices at the boundaries (closed: vertex j is corner j, and the last bound repeats the first).
-    const std::size_t m = pieces_.size();
-    for (std::size_t j = 0; j < bounds_.size(); ++j) {
-      const Point2 at = s.at(bounds_[j]);
-      if (s.closed) {
-        const Piece& before = pieces_[(j + m - 1) % m];
-        vertices_.push_back(corner_vertex(at, before, pieces_[j % m], length));
-      } else if (j == 0 || j + 1 == bounds_.size()) {
-        const Piece& end = pieces_[j == 0 ? 0 : m - 1];
-        vertices_.push_back(end.straight ? end.line.projected(at) : at);
-      } else {
-        vertices_.push_back(corner_vertex(at, pieces_[j - 1], pieces_[j], length));
-      }
-    }
-    for (std::size_t j = 0; j < m; ++j)
+    for (int j = 0; j < m; ++j)
       if (!pieces_[j].straight) fit_bulges(s, vertices_[j], vertices_[j + 1], pieces_[j]);
   }
 
-  const std::vector<int>& corners() const { return corners_; }
+  const Corners& corners() const { return corners_; }
 
   Point2 at(double fraction) const {
-    if (pieces_.empty()) return loop_.at(fraction);
+    if (pieces_count_ == 0) return loop_at(fraction);
     double x = s_.index_of(fraction);
-    if (s_.closed && x < bounds_.front()) x += s_.n();
-    std::size_t j = 0;
-    while (j + 1 < pieces_.size() && x >= bounds_[j + 1]) ++j;
-    const double u = std::clamp((x - bounds_[j]) / (bounds_[j + 1] - bounds_[j]), 0.0, 1.0);
+    if (s_.closed && x < bounds_[0]) x += s_.n;
+    int j = 0;
+    while (j + 1 < pieces_count_ && x >= bounds_[j + 1]) ++j;
+    const double u = std::clamp((x - bounds_[j]) / std::max(bounds_[j + 1] - bounds_[j], 1), 0.0, 1.0);
     return piece_point(pieces_[j], vertices_[j], vertices_[j + 1], u);
   }
 
  private:
+  // Equal steps around the loop: the harmonics are orthogonal, each its own sum.
+  void fit_loop() {
+    const int n = s_.n;
+    for (int i = 0; i < n; ++i) mean_ = mean_ + (1.0 / n) * s_.at(i);
+    for (int h = 0; h < kLoopHarmonics; ++h)
+      for (int i = 0; i < n; ++i) {
+        const double w = 2 * kPi * (h + 1) * i / n;
+        cosines_[h] = cosines_[h] + (2.0 / n * std::cos(w)) * s_.at(i);
+        sines_[h] = sines_[h] + (2.0 / n * std::sin(w)) * s_.at(i);
+      }
+  }
+  Point2 loop_at(double fraction) const {
+    Point2 p = mean_;
+    for (int h = 0; h < kLoopHarmonics; ++h) {
+      const double w = 2 * kPi * (h + 1) * fraction;
+      p = p + std::cos(w) * cosines_[h] + std::sin(w) * sines_[h];
+    }
+    return p;
+  }
+
   const Samples& s_;
-  std::vector<int> corners_, bounds_;
-  std::vector<Piece> pieces_;
-  Polyline vertices_;
-  Loop loop_;
+  Corners corners_;
+  int bounds_[kMaxCorners + 2] = {}, bounds_count_ = 0, pieces_count_ = 0;
+  Piece pieces_[kMaxCorners + 1];
+  Point2 vertices_[kMaxCorners + 2];
+  Point2 mean_, cosines_[kLoopHarmonics] = {}, sines_[kLoopHarmonics] = {};
 };
 
 }  // namespace
@@ -387,39 +308,44 @@ class Cleaned {
 std::vector<double> trajectory_corners(const Polyline& line, bool closed) {
   check_finite(line);
   if (degenerate(line)) return {};
-  const Samples s = sampled(line, closed);
+  const Samples s(line, closed);
+  const Corners corners = corner_indices(s);
   std::vector<double> fractions;
-  for (const int i : corner_indices(s)) fractions.push_back(s.fraction_of(i));
+  for (int c = 0; c < corners.count; ++c) fractions.push_back(s.fraction_of(corners.at[c]));
   return fractions;
 }
 
 Polyline clean_outline(const Polyline& line, bool closed) {
   check_finite(line);
   if (degenerate(line)) return line;
-  const Samples s = sampled(line, closed);
+  const Samples s(line, closed);
   const double length = path_length(line) + (closed ? distance(line.back(), line.front()) : 0.0);
   const Cleaned cleaned(s, length);
 
-  // Each point at its own arc fraction, but the point nearest each corner on the corner, so
-  // that the corner is drawn, not cut (an open trajectory's ends and a closed loop's repeat of
-  // its first point stay ends and repeat).
-  std::vector<double> at = arc_fractions(line, closed);
-  const bool repeats_first = closed && distance(line.front(), line.back()) <= 1e-12 * extent(line);
+  // Each point at its own arc fraction (held in x while the points are made), but the point
+  // nearest each corner on the corner (held in y), so that the corner is drawn, not cut (an
+  // open trajectory's ends and a closed loop's repeat of its first point stay ends and repeat).
+  const bool repeats_first = closed && line.front().x == line.back().x && line.front().y == line.back().y;
   const std::size_t first = closed ? 0 : 1, last = line.size() - (closed && !repeats_first ? 0 : 1);
-  std::vector<bool> moved(line.size(), false);
-  for (const int c : cleaned.corners()) {
-    const double corner = s.fraction_of(c);
-    std::size_t nearest = line.size();
+  Polyline out(line.size());
+  double run = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (i > 0) run += distance(line[i - 1], line[i]);
+    out[i] = {run / length, -1};
+  }
+  const Corners& corners = cleaned.corners();
+  for (int c = 0; c < corners.count; ++c) {
+    const double corner = s.fraction_of(corners.at[c]);
+    std::size_t nearest = first;
     double best = INFINITY;
     for (std::size_t i = first; i < last; ++i) {
-      double d = std::fabs(at[i] - corner);
+      double d = std::fabs(out[i].x - corner);
       if (closed) d = std::min(d, 1 - d);
-      if (!moved[i] && d < best) best = d, nearest = i;
+      if (d < best) best = d, nearest = i;
     }
-    if (nearest < line.size()) at[nearest] = corner, moved[nearest] = true;
+    if (nearest < last) out[nearest].y = corner;
   }
-  Polyline out(line.size());
-  for (std::size_t i = 0; i < line.size(); ++i) out[i] = cleaned.at(at[i]);
+  for (Point2& p : out) p = cleaned.at(p.y >= 0 ? p.y : p.x);
   if (repeats_first) out.back() = out.front();
   return out;
 }

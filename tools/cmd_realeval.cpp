@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -46,7 +47,9 @@ const char* kHelp =
     "  either side; medians). Bars: smooth shapes' sharpest turn <= 5, turning over <= 10,\n"
     "  bow <= 0.5%. Then the network's own outlines: its output for each closed shape's clean outline\n"
     "  (its template), decoded at M and 4M query times, in the model frame (off: mean distance to the\n"
-    "  outline)\n"
+    "  outline). With --network-output or --clean-network-output, then the auto-complete ghost: each\n"
+    "  single-stroke closed shape's first 60% completed, as the network draws it and cleaned, with\n"
+    "  complete()'s cost each way\n"
     "  --json FILE: every number; --misses DIR: DIR/<collection>-<label>.svg with the drawings missed\n"
     "  --network-output: the network's own output for each stroke, not the decisive result\n"
     "  --clean-network-output: the network's own output cleaned (core/clean_outline.hpp: straight sides,\n"
@@ -214,6 +217,92 @@ json templates_clean(const Model& model, bool cleaned) {
   return j;
 }
 
+// The auto-complete ghost, the network's own output the page shows: each single-stroke drawing
+// of a closed shape cut to the first kGhostPart of its length and completed, as drawn and
+// cleaned (clean_outline), measured as the results above (right class only, against the whole
+// drawing's true shape), with the cost of complete() each way.
+constexpr double kGhostPart = 0.6;
+
+Stroke first_part(const Stroke& stroke, double part) {
+  const Polyline line = positions(stroke);
+  const double keep = part * path_length(line);
+  Stroke out{stroke.front()};
+  double run = 0;
+  for (std::size_t i = 1; i < stroke.size(); ++i) {
+    run += distance({stroke[i - 1].x, stroke[i - 1].y}, {stroke[i].x, stroke[i].y});
+    if (run > keep) break;
+    out.push_back(stroke[i]);
+  }
+  return out;
+}
+
+json ghosts_clean(const Model& model, const std::vector<RealSet>& sets) {
+  Stats raw, cleaned, raw_smooth, cleaned_smooth;
+  std::vector<double> raw_us, cleaned_us, step_us, moved;
+  int tried = 0;
+  ShapeOptions o_raw, o_clean;
+  o_clean.clean_network_output = true;
+  for (const RealSet& set : sets) {
+    const int index = model.vocabulary.find(set.shape);
+    if (set.expect != Expect::shape || index < 0 || !model.vocabulary.shapes[index].closed) continue;
+    const bool smooth = smooth_shape(model.vocabulary.shapes[index]);
+    for (const Drawing& d : set.drawings) {
+      if (d.size() != 1) continue;
+      const Stroke part = first_part(d[0], kGhostPart);
+      if (part.size() < 2) continue;
+      ++tried;
+      ShapeResult a, b;
+      try {
+        auto t0 = std::chrono::steady_clock::now();
+        a = complete(model, part, o_raw);
+        auto t1 = std::chrono::steady_clock::now();
+        b = complete(model, part, o_clean);
+        auto t2 = std::chrono::steady_clock::now();
+        raw_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+        cleaned_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+      } catch (const InputError&) {
+        continue;
+      }
+      if (a.shape != set.shape) continue;
+      measure_clean(model.vocabulary, a, d, smooth ? raw_smooth : raw);
+      measure_clean(model.vocabulary, b, d, smooth ? cleaned_smooth : cleaned);
+      const auto t0 = std::chrono::steady_clock::now();
+      const Polyline again = clean_outline(a.points, a.closed);
+      step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      double sum = 0;
+      for (std::size_t i = 0; i < a.points.size(); ++i) sum += distance(a.points[i], again[i]);
+      moved.push_back(sum / a.points.size() / std::max(extent(positions(d[0])), 1e-12));
+    }
+  }
+  raw += raw_smooth, cleaned += cleaned_smooth;
+  std::printf("auto-complete ghost (each single-stroke closed shape's first %.0f%% completed, %d tried; right class;\n"
+              "medians at 1%% steps; the smooth shapes' sharpest step, every closed shape's turning over the true shape)\n",
+              100 * kGhostPart, tried);
+  std::printf("%-10s %6s %10s %10s %8s %8s %10s\n", "ghost", "n", "sharpest", "turn_over", "side_bow", "corners", "us/stroke");
+  const auto row = [](const char* title, const Stats& smooth, const Stats& all, const std::vector<double>& us) {
+    std::printf("%-10s %6zu %10s %10s %8s %8s %10s\n", title, all.sharpest_turn.size(),
+                num(median(smooth.sharpest_turn), 1).c_str(), num(median(all.excess_turning), 1).c_str(),
+                all.side_bow.empty() ? "-" : pct(median(all.side_bow)).c_str(), num(median(all.corners), 1).c_str(),
+                num(median(us), 0).c_str());
+  };
+  row("as drawn", raw_smooth, raw, raw_us);
+  row("cleaned", cleaned_smooth, cleaned, cleaned_us);
+  std::printf("  cleaning moved the ghost by %s of the drawing's extent (median; 90th percentile %s); clean_outline\n"
+              "  itself %s us a ghost (median)\n\n",
+              pct(median(moved)).c_str(), pct(quantile(moved, 0.9)).c_str(), num(median(step_us), 1).c_str());
+  json j;
+  for (const auto& [name, smooth, all, us] :
+       {std::tuple{"raw", &raw_smooth, &raw, &raw_us}, std::tuple{"cleaned", &cleaned_smooth, &cleaned, &cleaned_us}}) {
+    j[name] = clean_json(*all);
+    j[name]["smooth_sharpest_step_turn_deg"] = median(smooth->sharpest_turn);
+    j[name]["us_median"] = median(*us);
+  }
+  j["moved_median"] = median(moved);
+  j["clean_outline_us_median"] = median(step_us);
+  j["part"] = kGhostPart;
+  return j;
+}
+
 }  // namespace
 
 int cmd_realeval(const Argv& argv) {
@@ -286,6 +375,8 @@ int cmd_realeval(const Argv& argv) {
   const CleanTotals clean = clean_totals(model.vocabulary, sets, stats);
   print_clean(clean);
   const json templates = templates_clean(model, options.clean_network_output);
+  // The ghost only with the network's output measures (it doubles the run's time).
+  const json ghosts = options.decisive ? json() : ghosts_clean(model, sets);
 
   const Stats& all_shapes = totals.shapes;
   std::printf("overall\n");
@@ -318,6 +409,7 @@ int cmd_realeval(const Argv& argv) {
   report["clean"]["smooth_shapes"] = clean_json(clean.smooth);
   report["clean"]["all_shapes"] = clean_json(clean.all);
   report["clean"]["templates"] = templates;
+  if (!ghosts.is_null()) report["clean"]["ghosts"] = ghosts;
   report["bars"]["clean"] = {{"smooth_sharpest_step_turn_deg", 5}, {"excess_turning_deg", 10}, {"side_bow", 0.005}};
   report["model"] = a.str("--model");
   report["seed"] = seed;

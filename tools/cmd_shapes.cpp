@@ -25,12 +25,15 @@ const char* kStrokeHelp =
     "  --model FILE   model file (e.g. web/models/gan-cnmp.json)\n"
     "  --y-up         input y axis points up (default: y down, as on screens)\n"
     "  --network-output  correct: the network's own output for the stroke, which blends classes\n"
-    "                 for a stroke between them (default: the model's clean shape of the nearest class)\n";
+    "                 for a stroke between them (default: the model's clean shape of the nearest class)\n"
+    "  --raw-network-output  the network's own output (complete; correct --network-output) as decoded;\n"
+    "                 default: cleaned as the page shows it (core/clean_outline.hpp: straight sides, sharp\n"
+    "                 corners, smooth curves, the same points)\n";
 
 enum class Op { correct, complete, group, latent };
 
 int run(const Argv& argv, Op op, const char* usage) {
-  const Args a(argv, {"--model"}, {"--y-up", "--network-output"});
+  const Args a(argv, {"--model"}, {"--y-up", "--network-output", "--raw-network-output"});
   if (a.help()) {
     std::printf("%s%s", usage, kStrokeHelp);
     return 0;
@@ -40,6 +43,7 @@ int run(const Argv& argv, Op op, const char* usage) {
   ShapeOptions o;
   o.y_down = !a.has("--y-up");
   o.decisive = !a.has("--network-output");
+  o.clean_network_output = !a.has("--raw-network-output");
 
   std::ios::sync_with_stdio(false);
   std::string line;

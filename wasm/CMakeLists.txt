@@ -47,9 +47,10 @@ target_compile_options(gancnmp_core PUBLIC ${_gancnmp_eh})
 # page's module stays under its 400 KB budget (the network and the pose search stay -O3; the
 # whole core at -Os made auto-correct ten times slower in node).
 set(_gancnmp_for_size model_file vocabulary shapes stroke_json json_reader json_tree json_writer grouping classify
-    smoothness clean_outline teach training ordered_match)
+    smoothness teach training ordered_match)
 list(TRANSFORM _gancnmp_for_size REPLACE "(.+)" "${PROJECT_SOURCE_DIR}/core/\\1.cpp")
 set_source_files_properties(${_gancnmp_for_size} DIRECTORY ${PROJECT_SOURCE_DIR}/core PROPERTIES COMPILE_OPTIONS -Os)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/core/clean_outline.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/core PROPERTIES COMPILE_OPTIONS -Oz)
 
 # libc++ 13 (Emscripten 3.1.6) has no std::to_chars(float), used by core/model_file.cpp
 # when writing models. See wasm/compat/libcxx_float_to_chars.hpp (a no-op on newer libc++).
