@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "errors.hpp"
 
 namespace gancnmp {
 
@@ -37,14 +36,12 @@ Point2 operator*(double s, Point2 a) { return {s * a.x, s * a.y}; }
 double dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
 double cross(Point2 a, Point2 b) { return a.x * b.y - a.y * b.x; }
 
-void check_finite(const Polyline& line) {
-  for (const Point2& p : line)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      throw InputError("clean_outline: a point of the trajectory is not a finite number");
+// Fewer than three points, no length, or a point that is not finite (its length is not):
+// nothing to clean.
+bool degenerate(const Polyline& line) {
+  const double length = path_length(line);
+  return line.size() < 3 || !(length > 0 && length < INFINITY);
 }
-
-// Fewer than three points, or no length: nothing to clean.
-bool degenerate(const Polyline& line) { return line.size() < 3 || !(path_length(line) > 0); }
 
 constexpr int reach_samples() { return static_cast<int>(kCleanCornerReach * kFine + 0.5); }
 
@@ -306,7 +303,6 @@ class Cleaned {
 }  // namespace
 
 std::vector<double> trajectory_corners(const Polyline& line, bool closed) {
-  check_finite(line);
   if (degenerate(line)) return {};
   const Samples s(line, closed);
   const Corners corners = corner_indices(s);
@@ -316,7 +312,6 @@ std::vector<double> trajectory_corners(const Polyline& line, bool closed) {
 }
 
 Polyline clean_outline(const Polyline& line, bool closed) {
-  check_finite(line);
   if (degenerate(line)) return line;
   const Samples s(line, closed);
   const double length = path_length(line) + (closed ? distance(line.back(), line.front()) : 0.0);

@@ -27,8 +27,9 @@ std::vector<double> trajectory_corners(const Polyline& line, bool closed);
 // fraction of point i in `line` (the point nearest each corner moved onto it), so a closed
 // loop whose last point repeats its first still does. An open one's ends stay where they are
 // when the piece at that end is curved, and move onto its line when it is straight. Fewer
-// than three points, or all of them at one place, come back unchanged. Throws InputError for a
-// point that is not finite. About 20 us for 100 points.
+// than three points, all of them at one place, or a point that is not finite (a bug upstream:
+// decode() refuses such network outputs) come back unchanged, never cleaned into NaN; the page's
+// WASM module has no room for an exception's code here. About 20 us for 100 points.
 Polyline clean_outline(const Polyline& line, bool closed);
 
 // The scales it works at (clean_outline.cpp says why these values).

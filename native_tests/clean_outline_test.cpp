@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "clean_outline.hpp"
-#include "errors.hpp"
 #include "rng.hpp"
 #include "smoothness.hpp"
 
@@ -192,8 +191,15 @@ TEST(CleanOutline, DegenerateInputComesBackAsItWasAndNeverAsNaN) {
                             Polyline{{0, 0}, {0, 0}, {1, 0}, {1, 0}, {1, 1}, {1, 1}, {0, 0}}})
     for (const bool closed : {true, false})
       for (const Point2& q : clean_outline(p, closed)) EXPECT_TRUE(std::isfinite(q.x) && std::isfinite(q.y));
-  EXPECT_THROW(clean_outline({{0, 0}, {NAN, 1}, {1, 1}}, true), InputError);
-  EXPECT_THROW(trajectory_corners({{0, 0}, {1, INFINITY}, {1, 1}}, false), InputError);
+  // A point that is not finite: as it was, no corners (never NaN spread over the others).
+  for (const Polyline& p : {Polyline{{0, 0}, {NAN, 1}, {1, 1}, {2, 0}}, Polyline{{0, 0}, {1, INFINITY}, {1, 1}, {2, 0}}})
+    for (const bool closed : {true, false}) {
+      const Polyline out = clean_outline(p, closed);
+      ASSERT_EQ(out.size(), p.size());
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (i != 1) EXPECT_TRUE(out[i].x == p[i].x && out[i].y == p[i].y);
+      EXPECT_TRUE(trajectory_corners(p, closed).empty());
+    }
 }
 
 }  // namespace

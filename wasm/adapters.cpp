@@ -118,7 +118,7 @@ namespace {
 // What the page shows: the decisive results, and the network's own output (the auto-complete
 // ghost) cleaned by clean_outline: straight sides, sharp corners, smooth curves (docs/RESULTS.md,
 // "Clean shapes": on real drawings the ghost's circles turn 4.8 degrees at their sharpest 1% step
-// instead of 29.5, for about 50 us of a 3 ms complete()).
+// instead of 29.5, for about 20 us of a 3 ms complete()).
 ShapeOptions shown(bool y_down) {
   ShapeOptions o;
   o.y_down = y_down;
