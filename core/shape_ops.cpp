@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "canonical.hpp"
-#include "clean_outline.hpp"
 #include "errors.hpp"
 #include "open_fit.hpp"
 #include "ordered_match.hpp"
@@ -593,7 +592,7 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     }
   }
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
-  else if (o.clean_network_output) r.points = clean_outline(r.points, r.closed);
+  else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;
 }
 
@@ -743,7 +742,7 @@ ShapeResult complete(const Model& model, const Stroke& raw, const ShapeOptions& 
   r.angle_deg = normal_deg(std::atan2(m.c, m.a) * 180 / 3.14159265358979323846);
   r.fit_error = mean_distance_to_curve(uv, mu);
   r.confidence = confidence_from_fit(r.fit_error, 0.0);
-  if (o.clean_network_output) r.points = clean_outline(r.points, r.closed);
+  if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;
 }
 

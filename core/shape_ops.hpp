@@ -18,9 +18,11 @@ struct ShapeOptions {
   // output for the stroke itself, which blends classes when the stroke is between them.
   bool decisive = true;
   // The network's own output (correct() with decisive false, complete()'s ghost) cleaned by
-  // clean_outline (clean_outline.hpp): straight sides, sharp corners, smooth curves, the same
-  // points. Its confidence, fit error and class are the raw output's.
-  bool clean_network_output = false;
+  // this, when set: clean_outline (clean_outline.hpp) gives straight sides, sharp corners,
+  // smooth curves, the same points. Its confidence, fit error and class are the raw output's.
+  // (A function to call rather than a switch, so that a build that never cleans, the page's
+  // WASM module with its 400 KB budget, does not link the cleaning.)
+  Polyline (*clean_network_output)(const Polyline& points, bool closed) = nullptr;
 };
 
 // A result is applied (the drawing changed) at and above this confidence; below, the stroke is

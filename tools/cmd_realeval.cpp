@@ -241,7 +241,7 @@ json ghosts_clean(const Model& model, const std::vector<RealSet>& sets) {
   std::vector<double> raw_us, cleaned_us, step_us, moved;
   int tried = 0;
   ShapeOptions o_raw, o_clean;
-  o_clean.clean_network_output = true;
+  o_clean.clean_network_output = clean_outline;
   for (const RealSet& set : sets) {
     const int index = model.vocabulary.find(set.shape);
     if (set.expect != Expect::shape || index < 0 || !model.vocabulary.shapes[index].closed) continue;
@@ -322,14 +322,14 @@ int cmd_realeval(const Argv& argv) {
   if (!misses_dir.empty()) std::filesystem::create_directories(misses_dir);
   const std::vector<RealSet> sets = read_real_sets(qd_dir, uni_file);
   ShapeOptions options;
-  options.clean_network_output = a.has("--clean-network-output");
+  if (a.has("--clean-network-output")) options.clean_network_output = clean_outline;
   options.decisive = !a.has("--network-output") && !options.clean_network_output;
 
   // Cleaned: how far the cleaning moved each result (mean over its points, of the drawing's
   // extent), from the same drawing's raw network output; and what it cost.
   std::vector<double> moved, clean_us;
   ShapeOptions raw = options;
-  raw.clean_network_output = false;
+  raw.clean_network_output = nullptr;
   std::vector<Stats> stats;
   for (const RealSet& set : sets) {
     std::vector<Miss> missed;
@@ -374,7 +374,7 @@ int cmd_realeval(const Argv& argv) {
 
   const CleanTotals clean = clean_totals(model.vocabulary, sets, stats);
   print_clean(clean);
-  const json templates = templates_clean(model, options.clean_network_output);
+  const json templates = templates_clean(model, options.clean_network_output != nullptr);
   // The ghost only with the network's output measures (it doubles the run's time).
   const json ghosts = options.decisive ? json() : ghosts_clean(model, sets);
 
@@ -402,7 +402,7 @@ int cmd_realeval(const Argv& argv) {
                 "  %zu drawings; 90th percentile %s), %s us a result (median)\n",
                 pct(median(moved)).c_str(), moved.size(), pct(quantile(moved, 0.9)).c_str(), num(median(clean_us), 1).c_str());
   json report = real_eval_json(sets, stats, totals);
-  report["clean_network_output"] = options.clean_network_output;
+  report["clean_network_output"] = options.clean_network_output != nullptr;
   if (options.clean_network_output)
     report["cleaning"] = {{"moved_median", median(moved)}, {"moved_p90", quantile(moved, 0.9)}, {"us_median", median(clean_us)}};
   for (const auto& [name, st] : clean.shapes) report["clean"]["shapes"][name] = clean_json(st);

@@ -26,14 +26,14 @@ const char* kStrokeHelp =
     "  --y-up         input y axis points up (default: y down, as on screens)\n"
     "  --network-output  correct: the network's own output for the stroke, which blends classes\n"
     "                 for a stroke between them (default: the model's clean shape of the nearest class)\n"
-    "  --raw-network-output  the network's own output (complete; correct --network-output) as decoded;\n"
-    "                 default: cleaned as the page shows it (core/clean_outline.hpp: straight sides, sharp\n"
-    "                 corners, smooth curves, the same points)\n";
+    "  --clean-network-output  the network's own output (complete; correct --network-output)\n"
+    "                 cleaned (core/clean_outline.hpp: straight sides, sharp corners, smooth curves, the\n"
+    "                 same points); default: as decoded, as the page shows it\n";
 
 enum class Op { correct, complete, group, latent };
 
 int run(const Argv& argv, Op op, const char* usage) {
-  const Args a(argv, {"--model"}, {"--y-up", "--network-output", "--raw-network-output"});
+  const Args a(argv, {"--model"}, {"--y-up", "--network-output", "--clean-network-output"});
   if (a.help()) {
     std::printf("%s%s", usage, kStrokeHelp);
     return 0;
@@ -43,7 +43,7 @@ int run(const Argv& argv, Op op, const char* usage) {
   ShapeOptions o;
   o.y_down = !a.has("--y-up");
   o.decisive = !a.has("--network-output");
-  o.clean_network_output = !a.has("--raw-network-output");
+  if (a.has("--clean-network-output")) o.clean_network_output = clean_outline;
 
   std::ios::sync_with_stdio(false);
   std::string line;

@@ -50,9 +50,6 @@ set(_gancnmp_for_size model_file vocabulary shapes stroke_json json_reader json_
     smoothness teach training ordered_match)
 list(TRANSFORM _gancnmp_for_size REPLACE "(.+)" "${PROJECT_SOURCE_DIR}/core/\\1.cpp")
 set_source_files_properties(${_gancnmp_for_size} DIRECTORY ${PROJECT_SOURCE_DIR}/core PROPERTIES COMPILE_OPTIONS -Os)
-# The ghost's cleaning (core/clean_outline.cpp) runs once per ghost, about 20 us natively: at its
-# smallest (-Oz: 124 bytes fewer than -Os; the page's module has about 100 bytes to spare).
-set_source_files_properties(${PROJECT_SOURCE_DIR}/core/clean_outline.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/core PROPERTIES COMPILE_OPTIONS -Oz)
 
 # libc++ 13 (Emscripten 3.1.6) has no std::to_chars(float), used by core/model_file.cpp
 # when writing models. See wasm/compat/libcxx_float_to_chars.hpp (a no-op on newer libc++).

@@ -114,19 +114,6 @@ const Model& WasmModel::model() const {
   return model_;
 }
 
-namespace {
-// What the page shows: the decisive results, and the network's own output (the auto-complete
-// ghost) cleaned by clean_outline: straight sides, sharp corners, smooth curves (docs/RESULTS.md,
-// "Clean shapes": on real drawings the ghost's circles turn 4.8 degrees at their sharpest 1% step
-// instead of 29.5, for about 20 us of a 3 ms complete()).
-ShapeOptions shown(bool y_down) {
-  ShapeOptions o;
-  o.y_down = y_down;
-  o.clean_network_output = true;
-  return o;
-}
-}  // namespace
-
 val WasmModel::to_js(const ShapeResult& r) {
   points_.resize(2 * r.points.size());
   for (std::size_t i = 0; i < r.points.size(); ++i) {
@@ -158,26 +145,26 @@ val WasmModel::to_js(const ShapeResult& r) {
 }
 
 val WasmModel::correct(const val& flat, bool y_down) {
-  return guarded([&] { return to_js(gancnmp::correct(model(), stroke_from_js(flat), shown(y_down))); });
+  return guarded([&] { return to_js(gancnmp::correct(model(), stroke_from_js(flat), ShapeOptions{y_down})); });
 }
 
 val WasmModel::complete(const val& flat, bool y_down) {
-  return guarded([&] { return to_js(gancnmp::complete(model(), stroke_from_js(flat), shown(y_down))); });
+  return guarded([&] { return to_js(gancnmp::complete(model(), stroke_from_js(flat), ShapeOptions{y_down})); });
 }
 
 val WasmModel::correct_group(const val& flat, const val& counts, bool y_down) {
   return guarded(
-      [&] { return to_js(gancnmp::correct_group(model(), strokes_from_js(flat, counts), shown(y_down))); });
+      [&] { return to_js(gancnmp::correct_group(model(), strokes_from_js(flat, counts), ShapeOptions{y_down})); });
 }
 
 val WasmModel::complete_group(const val& flat, const val& counts, bool y_down) {
   return guarded(
-      [&] { return to_js(gancnmp::complete_group(model(), strokes_from_js(flat, counts), shown(y_down))); });
+      [&] { return to_js(gancnmp::complete_group(model(), strokes_from_js(flat, counts), ShapeOptions{y_down})); });
 }
 
 val WasmModel::latent(const val& flat, bool y_down) {
   return guarded([&] {
-    latent_ = gancnmp::latent(model(), stroke_from_js(flat), shown(y_down));
+    latent_ = gancnmp::latent(model(), stroke_from_js(flat), ShapeOptions{y_down});
     val o = val::object();
     o.set("latent", val(emscripten::typed_memory_view(latent_.size(), latent_.data())));
     return o;
