@@ -82,20 +82,12 @@ Point2 ray_hit(Point2 a, Point2 b, Point2 d) {
 
 double clock_time(Point2 p) { return clock_angle(p) / kTwoPi; }
 
-namespace {
-// A cheap stand-in for the clockwise angle from straight up: monotonic in it, in [0, 4), one
-// unit per quadrant, and a half turn is exactly 2 (no atan2 in the hot loop).
-double pseudo_angle(double x, double y) {
-  if (x >= 0 && y > 0) return x / (x + y);
-  if (x > 0 && y <= 0) return 1 + (-y) / (x - y);
-  if (x <= 0 && y < 0) return 2 + (-x) / (-x - y);
-  if (x < 0 && y >= 0) return 3 + y / (y - x);
-  return 0;  // the centre itself
-}
-}  // namespace
-
-// pseudo_angle of n points, without a branch: the same quotient of the same quadrant, chosen
-// by selects (the loop vectorises, vectorised.hpp; the arrays never overlap).
+// A cheap stand-in for the clockwise angle from straight up of n points: monotonic in it, in
+// [0, 4), one unit per quadrant, and a half turn is exactly 2 (no atan2 in the hot loop). In
+// quadrant q (from the top, clockwise) it is q plus the quadrant's quotient; 0 at the centre
+// itself. Without a branch, the quadrant chosen by selects (the loop vectorises,
+// vectorised.hpp; the arrays never overlap). The rays' pseudo-angles and the points' come from
+// this one function, so a point on a ray has the ray's.
 GANCNMP_VECTORISED void pseudo_angles(const Point2* __restrict p, std::size_t n, double* __restrict angle) {
   for (std::size_t i = 0; i < n; ++i) {
     const double x = p[i].x, y = p[i].y;
@@ -158,10 +150,8 @@ const Rays& rays_for(int M) {
   r.M = M;
   r.direction.resize(n);
   r.pseudo.resize(n + 1);
-  for (int j = 0; j < n; ++j) {
-    r.direction[j] = {std::sin(j * kTwoPi / n), std::cos(j * kTwoPi / n)};
-    r.pseudo[j] = j == 0 ? 0.0 : pseudo_angle(r.direction[j].x, r.direction[j].y);
-  }
+  for (int j = 0; j < n; ++j) r.direction[j] = {std::sin(j * kTwoPi / n), std::cos(j * kTwoPi / n)};
+  pseudo_angles(r.direction.data(), n, r.pseudo.data());
   r.pseudo[n] = INFINITY;
   // Rays are pi / n apart or more in pseudo-angle (it grows at least half as fast as the
   // angle); buckets of 4 / (2 n) or less are narrower. Checked, not assumed: doubled until no
