@@ -4,9 +4,11 @@
 // the real `gancnmp` binary.
 #include <gtest/gtest.h>
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +18,8 @@
 #include <string>
 
 #include "gancnmp.hpp"
+#include "shapes.hpp"
+#include "test_support.hpp"
 
 namespace gancnmp {
 namespace {
@@ -229,6 +233,87 @@ TEST(Limits, CliRefusesAnOverlongLineAndGoesOn) {
   ASSERT_NE(nl, std::string::npos) << r.out;
   EXPECT_NE(r.out.substr(0, nl).find("longer than the limit of 16777216 bytes"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"points\"", nl), std::string::npos) << "the next line was not answered: " << r.out;
+}
+
+// Several threads answer the lines of a batch: the same bytes in the same order as one thread,
+// refusals included, whatever order the threads finish in.
+TEST(Limits, CliAnswersOnSeveralThreadsAsOnOne) {
+  TempDir d;
+  const std::string in = (d.path / "in.jsonl").string();
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  {
+    std::ofstream f(in);
+    Rng rng(7);
+    const int shapes = static_cast<int>(model.vocabulary.shapes.size());
+    for (int i = 0; i < 60; ++i) {
+      if (i % 9 == 4) {
+        f << (i % 2 ? "{\"points\": []}\n" : "not json\n");
+        continue;
+      }
+      const HumanDrawing h = human_like_drawing(model.vocabulary, i % shapes, rng);
+      f << "{\"strokes\": [";
+      for (std::size_t k = 0; k < h.strokes.size(); ++k) {
+        f << (k ? ", [" : "[");
+        for (std::size_t j = 0; j < h.strokes[k].size(); ++j)
+          f << (j ? ", [" : "[") << h.strokes[k][j].x << ", " << h.strokes[k][j].y << "]";
+        f << "]";
+      }
+      f << "]}\n";
+    }
+  }
+  const std::string shipped = std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json";
+  const CliRun one = run_cli("correct --jobs 1 --model '" + shipped + "'", d.path, in);
+  const CliRun four = run_cli("correct --jobs 4 --model '" + shipped + "'", d.path, in);
+  EXPECT_EQ(one.status, 1) << one.err;  // the refused lines
+  EXPECT_EQ(four.status, 1) << four.err;
+  EXPECT_EQ(std::count(one.out.begin(), one.out.end(), '\n'), 60);
+  EXPECT_EQ(one.out, four.out);
+  EXPECT_NE(one.out.find("\"shape\":\"heart\""), std::string::npos) << "no line was corrected";
+
+  const CliRun bad = run_cli("correct --jobs 0 --model '" + shipped + "'", d.path, in);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--jobs must be in [1, 256]"), std::string::npos) << bad.err;
+}
+
+// A program that sends a line and waits for its answer before sending the next gets it at once,
+// while the CLI's input is still open.
+TEST(Limits, CliAnswersALineBeforeItsInputEnds) {
+  const std::string shipped = std::string(GANCNMP_SOURCE_DIR) + "/web/models/gan-cnmp.json";
+  int to_cli[2], from_cli[2];
+  ASSERT_EQ(::pipe(to_cli), 0);
+  ASSERT_EQ(::pipe(from_cli), 0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::dup2(to_cli[0], 0);
+    ::dup2(from_cli[1], 1);
+    for (int fd : {to_cli[0], to_cli[1], from_cli[0], from_cli[1]}) ::close(fd);
+    ::execl(GANCNMP_CLI, GANCNMP_CLI, "correct", "--model", shipped.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(to_cli[0]);
+  ::close(from_cli[1]);
+  std::string answers;
+  for (int i = 0; i < 2; ++i) {
+    const std::string line = "{\"points\": [[10, 10], [60, 12], [62, 60], [12, 58], [10, 12]]}\n";
+    ASSERT_EQ(::write(to_cli[1], line.data(), line.size()), static_cast<ssize_t>(line.size()));
+    // Wait (at most 20 s: the model loads first) for the answer's newline, input still open.
+    while (std::count(answers.begin(), answers.end(), '\n') <= i) {
+      pollfd pfd{from_cli[0], POLLIN, 0};
+      ASSERT_GT(::poll(&pfd, 1, 20000), 0) << "no answer to line " << i + 1 << " while the input was open";
+      char buf[4096];
+      const ssize_t got = ::read(from_cli[0], buf, sizeof buf);
+      ASSERT_GT(got, 0) << "the CLI closed its output";
+      answers.append(buf, static_cast<std::size_t>(got));
+    }
+  }
+  ::close(to_cli[1]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ::close(from_cli[0]);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(std::count(answers.begin(), answers.end(), '\n'), 2);
+  EXPECT_NE(answers.find("\"shape\":\"square\""), std::string::npos) << answers;
 }
 
 TEST(Limits, CliRefusesAnOversizedModelFile) {

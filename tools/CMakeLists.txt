@@ -3,6 +3,7 @@ add_executable(gancnmp
   atomic_file.cpp
   cmd_train.cpp
   cmd_shapes.cpp
+  answer_lines.cpp
   cmd_eval.cpp
   cmd_bench.cpp
   cmd_figure.cpp
@@ -15,7 +16,8 @@ add_executable(gancnmp
   child_process.cpp
   torch_reference.cpp
 )
-target_link_libraries(gancnmp PRIVATE gancnmp_core)
+find_package(Threads REQUIRED)  # gancnmp correct|complete|group|latent --jobs
+target_link_libraries(gancnmp PRIVATE gancnmp_core Threads::Threads)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)
 
 # The PyTorch reference's bench script (gancnmp bench --torch), carried inside the binary so that

@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <sstream>
 
 #include <Eigen/Core>
 
+#include "answer_lines.hpp"
 #include "args.hpp"
 #include "child_process.hpp"
 #include "commands.hpp"
@@ -202,27 +204,38 @@ void cli_bench(const std::string& model_path, int n, const std::string& strokes_
   for (const ShapeResult& r : results) bytes += result_to_json(r).size();
   const double print_us = seconds_since(t0) / n * 1e6;
 
-  // The command end to end, and its start-up alone (no input).
+  // The command end to end on one thread and on the default --jobs (which must answer the same
+  // bytes), and its start-up alone (no input).
   const std::string self = self_executable();
   const std::vector<std::string> env = environment_with({}, {});
   const ChildRun empty = run_child({self, "correct", "--model", model_path}, env, "", "");
-  const ChildRun run = run_child({self, "correct", "--model", model_path}, env, in_path, out_tmp.path());
-  std::ifstream answers(out_tmp.path());
+  const int jobs = default_jobs();
+  TempFile out_jobs_tmp("gancnmp_bench_out_jobs_");
+  const ChildRun one = run_child({self, "correct", "--jobs", "1", "--model", model_path}, env, in_path, out_tmp.path());
+  const ChildRun many =
+      run_child({self, "correct", "--jobs", std::to_string(jobs), "--model", model_path}, env, in_path, out_jobs_tmp.path());
+  const std::string answers = read_file(out_tmp.path(), std::size_t{1} << 30);
   int answered = 0;
-  for (std::string l; std::getline(answers, l);) answered += l.rfind("{\"error\"", 0) != 0;
-  if (empty.status != 0 || answered != n)
+  std::istringstream answer_lines(answers);
+  for (std::string l; std::getline(answer_lines, l);) answered += l.rfind("{\"error\"", 0) != 0;
+  if (empty.status != 0 || one.status != 0 || answered != n)
     throw std::runtime_error("gancnmp correct answered " + std::to_string(answered) + " of " + std::to_string(n) +
-                             " strokes (exit status " + std::to_string(run.status) + ")");
-  const double cli_us = run.seconds / n * 1e6;
+                             " strokes (exit status " + std::to_string(one.status) + ")");
+  if (many.status != 0 || read_file(out_jobs_tmp.path(), std::size_t{1} << 30) != answers)
+    throw std::runtime_error("gancnmp correct --jobs " + std::to_string(jobs) + " did not answer as --jobs 1 did");
+  const double cli_us = one.seconds / n * 1e6;
   std::printf("cli: gancnmp correct over %d strokes of %.0f points on average (%s), end to end:\n", n,
               static_cast<double>(points) / n, model_path.c_str());
-  std::printf("  %.1f us per stroke (%.2f s; %.1f us CPU per stroke); its start-up alone %.0f ms (model load in "
-              "process %.0f ms)\n",
-              cli_us, run.seconds, run.cpu_seconds / n * 1e6, empty.seconds * 1e3, load_s * 1e3);
+  std::printf("  one thread (--jobs 1): %.1f us per stroke (%.2f s; %.1f us CPU per stroke)\n", cli_us, one.seconds,
+              one.cpu_seconds / n * 1e6);
+  std::printf("  the default, --jobs %d (this machine's threads): %.1f us per stroke (%.2f s; %.1f us CPU per "
+              "stroke), the same answers\n",
+              jobs, many.seconds / n * 1e6, many.seconds, many.cpu_seconds / n * 1e6);
+  std::printf("  its start-up alone %.0f ms (model load in process %.0f ms)\n", empty.seconds * 1e3, load_s * 1e3);
   std::printf("  core on the same strokes, per stroke: correct() %.1f us, parse %.1f us, answer %.1f us (%.0f bytes)\n",
               core_us, parse_us, print_us, static_cast<double>(bytes) / n);
-  std::printf("  ratios: cli / core correct() %.2fx; cli / auto-correct latency figure %.2fx\n", cli_us / core_us,
-              cli_us / latency_us);
+  std::printf("  ratios: cli (one thread) / core correct() %.2fx; cli (one thread) / auto-correct latency figure %.2fx\n",
+              cli_us / core_us, cli_us / latency_us);
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // gancnmp correct | complete | group | latent: JSON Lines in, one JSON line out per input line,
-// in order. A bad line is answered with {"error": "..."} and the others still are; the exit
+// in order (on several threads: tools/answer_lines.hpp). A bad line is answered with {"error": "..."} and the others still are; the exit
 // status is 1 when any line failed.
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "answer_lines.hpp"
 #include "args.hpp"
 #include "commands.hpp"
 #include "model_loader.hpp"
@@ -24,6 +26,8 @@ const char* kStrokeHelp =
     "options:\n"
     "  --model FILE   model file (e.g. web/models/gan-cnmp.json)\n"
     "  --y-up         input y axis points up (default: y down, as on screens)\n"
+    "  --jobs N       answer on N threads (default: this machine's, at most 8); the answers are the\n"
+    "                 same, in the same order, and each is written as soon as those before it are\n"
     "  --network-output  correct: the network's own output for the stroke, which blends classes\n"
     "                 for a stroke between them (default: the model's clean shape of the nearest class)\n"
     "  --clean-network-output  the network's own output (complete; correct --network-output)\n"
@@ -33,7 +37,7 @@ const char* kStrokeHelp =
 enum class Op { correct, complete, group, latent };
 
 int run(const Argv& argv, Op op, const char* usage) {
-  const Args a(argv, {"--model"}, {"--y-up", "--network-output", "--clean-network-output"});
+  const Args a(argv, {"--model", "--jobs"}, {"--y-up", "--network-output", "--clean-network-output"});
   if (a.help()) {
     std::printf("%s%s", usage, kStrokeHelp);
     return 0;
@@ -46,25 +50,20 @@ int run(const Argv& argv, Op op, const char* usage) {
   if (a.has("--clean-network-output")) o.clean_network_output = clean_outline;
 
   std::ios::sync_with_stdio(false);
-  std::string line;
-  bool too_long = false, any_failed = false;
-  while (read_line_limited(std::cin, line, kMaxLineBytes, too_long)) {
-    std::string answer;
+  const int jobs = static_cast<int>(a.integer("--jobs", default_jobs(), 1, 256));
+  const AnswerLine answer_line = [&](const std::string& line, bool too_long) -> LineAnswer {
     try {
       if (too_long)
         throw InputError("input line is longer than the limit of " + std::to_string(kMaxLineBytes) + " bytes");
       const StrokeRequest req = parse_stroke_request(line);
       switch (op) {
         case Op::correct:
-          answer = result_to_json(req.is_group ? correct_group(model, req.strokes, o) : correct(model, req.strokes[0], o));
-          break;
+          return {result_to_json(req.is_group ? correct_group(model, req.strokes, o) : correct(model, req.strokes[0], o))};
         case Op::complete:
-          answer = result_to_json(req.is_group ? complete_group(model, req.strokes, o) : complete(model, req.strokes[0], o));
-          break;
+          return {result_to_json(req.is_group ? complete_group(model, req.strokes, o) : complete(model, req.strokes[0], o))};
         case Op::latent: {
           const Stroke s = req.is_group ? join_strokes(req.strokes) : req.strokes[0];
-          answer = nlohmann::json{{"latent", latent(model, s, o)}}.dump();
-          break;
+          return {nlohmann::json{{"latent", latent(model, s, o)}}.dump()};
         }
         case Op::group: {
           nlohmann::json shapes = nlohmann::json::array();
@@ -73,17 +72,15 @@ int run(const Argv& argv, Op op, const char* usage) {
             item["strokes"] = d.strokes;
             shapes.push_back(item);
           }
-          answer = nlohmann::json{{"shapes", shapes}}.dump();
-          break;
+          return {nlohmann::json{{"shapes", shapes}}.dump()};
         }
       }
+      throw std::logic_error("unknown operation");
     } catch (const Error& e) {
-      answer = error_to_json(e.what());
-      any_failed = true;
+      return {error_to_json(e.what()), true};
     }
-    std::cout << answer << '\n';
-  }
-  std::cout.flush();
+  };
+  const bool any_failed = answer_lines_in_order(std::cin, std::cout, jobs, answer_line);
   return any_failed ? 1 : 0;
 }
 
