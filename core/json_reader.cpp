@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -15,11 +14,13 @@ namespace {
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
+// A character for an error message: itself when printable, else its byte in hex ("0x0a"; not
+// through snprintf, which would link printf into the page's WASM module for this alone).
 std::string shown(char c) {
   if (c >= 0x20 && c < 0x7f) return std::string("'") + c + "'";
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "0x%02x", static_cast<unsigned char>(c));
-  return buf;
+  const char* hex = "0123456789abcdef";
+  const unsigned char b = static_cast<unsigned char>(c);
+  return std::string("0x") + hex[b >> 4] + hex[b & 15];
 }
 
 void append_utf8(std::string& out, unsigned cp) {

@@ -138,12 +138,35 @@ long long integer(const Value& obj, const std::string& where, const char* key, l
   return x;
 }
 
+// A bound of a number field for an error message, as printf's %g writes it (6 significant
+// digits, trailing zeros dropped, an exponent below 1e-4 or from 1e6: "1e-09", "0.001", "360"),
+// by hand: std::to_string(double) would link printf into the page's WASM module for this alone
+// (and writes 1e-9 as "0.000000"). The bounds are the reader's own finite constants.
+std::string bound_text(double v) {
+  if (v == 0) return "0";
+  const std::string sign = v < 0 ? "-" : "";
+  const double a = std::fabs(v);
+  int e = static_cast<int>(std::floor(std::log10(a)));
+  long long digits = std::llround(a * std::pow(10.0, 5 - e));  // 6 significant digits
+  if (digits >= 1000000) digits = std::llround(digits / 10.0), ++e;
+  std::string d = std::to_string(digits);
+  while (d.size() > 1 && d.back() == '0') d.pop_back();
+  if (e < -4 || e >= 6) {
+    const std::string exponent = std::to_string(std::abs(e));
+    return sign + d.substr(0, 1) + (d.size() > 1 ? "." + d.substr(1) : "") + (e < 0 ? "e-" : "e+") +
+           (exponent.size() < 2 ? "0" : "") + exponent;
+  }
+  if (e < 0) return sign + "0." + std::string(-e - 1, '0') + d;
+  if (d.size() <= static_cast<std::size_t>(e) + 1) return sign + d + std::string(e + 1 - d.size(), '0');
+  return sign + d.substr(0, e + 1) + "." + d.substr(e + 1);
+}
+
 double number(const Value& obj, const std::string& where, const char* key, double lo, double hi) {
   const Value v = field(obj, where, key);
   if (!v.is_number()) fail(where + "." + key, "must be a number");
   const double x = v.as_double();
   if (!std::isfinite(x) || x < lo || x > hi)
-    fail(where + "." + key, "must be a finite number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(where + "." + key, "must be a finite number in [" + bound_text(lo) + ", " + bound_text(hi) + "]");
   return x;
 }
 
