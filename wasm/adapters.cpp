@@ -148,8 +148,19 @@ val WasmModel::correct(const val& flat, bool y_down) {
   return guarded([&] { return to_js(gancnmp::correct(model(), stroke_from_js(flat), ShapeOptions{y_down})); });
 }
 
+// The auto-complete ghost is the network's own output: the page shows it cleaned (straight
+// sides, sharp corners, smooth curves; clean_outline.hpp), as `gancnmp complete
+// --clean-network-output` gives it. correct()'s decisive results are clean already.
+namespace {
+ShapeOptions ghost_options(bool y_down) {
+  ShapeOptions o{y_down};
+  o.clean_network_output = clean_outline;
+  return o;
+}
+}  // namespace
+
 val WasmModel::complete(const val& flat, bool y_down) {
-  return guarded([&] { return to_js(gancnmp::complete(model(), stroke_from_js(flat), ShapeOptions{y_down})); });
+  return guarded([&] { return to_js(gancnmp::complete(model(), stroke_from_js(flat), ghost_options(y_down))); });
 }
 
 val WasmModel::correct_group(const val& flat, const val& counts, bool y_down) {
@@ -159,7 +170,7 @@ val WasmModel::correct_group(const val& flat, const val& counts, bool y_down) {
 
 val WasmModel::complete_group(const val& flat, const val& counts, bool y_down) {
   return guarded(
-      [&] { return to_js(gancnmp::complete_group(model(), strokes_from_js(flat, counts), ShapeOptions{y_down})); });
+      [&] { return to_js(gancnmp::complete_group(model(), strokes_from_js(flat, counts), ghost_options(y_down))); });
 }
 
 val WasmModel::latent(const val& flat, bool y_down) {

@@ -10,7 +10,7 @@ import path from 'node:path';
 
 import {
   BUILTIN, MODEL_FILE, NATIVE_CLI, OPEN_SHAPES, ROOT, SHAPES, WASM_DIR, angleDiff, extent, loadEngine, makeStroke,
-  nativeAvailable, readModel, runNative, runNativeWithModel, wasmBuilt,
+  nativeAvailable, readModel, runNative, runNativeWithModel, sharpestStepTurnDeg, wasmBuilt,
 } from './helpers.mjs';
 
 if (!wasmBuilt()) {
@@ -76,6 +76,7 @@ describe('broken model files', () => {
     ['wrong format', '{"format": "something-else", "version": 1}'],
     ['no architecture', '{"format": "gan-cnmp-model", "version": 1}'],
     ['future version', '{"format": "gan-cnmp-model", "version": 99}'],
+    ['a control character', '{"format"\u0001: 1}'],
   ];
   for (const [name, text] of cases) {
     test(`${name}: Error with a message, same as the native CLI`, { skip: false }, (t) => {
@@ -106,6 +107,35 @@ describe('broken model files', () => {
     const layer = j.weights.cnmp.encoder[0];
     layer.W = Array.isArray(layer.W) ? layer.W.slice(0, -1) : layer.W.slice(0, -8); // numbers, or base64 float32 bytes
     throwsError(() => engine.loadModel(JSON.stringify(j)), /^model file: weights/);
+  });
+  // The WASM build reads every decimal through fast_float (wasm/compat/fast_strtod.cpp), libc's
+  // strtod not linked: zero, underflow to zero, subnormal and overflowing numbers as natively.
+  test('numbers at the ends of a double read as natively', { skip: noModel }, (t) => {
+    const j = JSON.parse(readModel());
+    j.vocabulary[0].prior = 12345.678;  // a place holder, replaced by the text of each number
+    const withPrior = (text) => JSON.stringify(j).replace('12345.678', text);
+    const stroke = makeStroke('circle', 11);
+    const zero = engine.loadModel(withPrior('0'));
+    try {
+      for (const text of ['0.0', '-0', '-0.0e5', '1e-400', '-2.5e-330', '4.9e-324', '2.2e-310']) {
+        const m = engine.loadModel(withPrior(text));
+        assert.deepEqual(m.correct(stroke), zero.correct(stroke), text);
+        m.dispose();
+      }
+    } finally {
+      zero.dispose();
+    }
+    for (const text of ['1e999', '-1.5e400']) {
+      const message = 'model file: vocabulary[0].prior: must be a finite number in [-0.1, 0.1]';
+      throwsError(() => engine.loadModel(withPrior(text)), message);
+      if (!nativeAvailable()) {
+        t.diagnostic('native CLI not built: message not compared');
+        continue;
+      }
+      const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'gancnmp-')), 'edge.json');
+      fs.writeFileSync(file, withPrior(text));
+      assert.equal(runNativeWithModel('correct', file).stderr.trim(), `gancnmp correct: ${message}`);
+    }
   });
   test('not a string', () => {
     throwsError(() => engine.loadModel(42), 'model file: must be JSON text (a string) or its UTF-8 bytes (a Uint8Array)');
@@ -194,6 +224,22 @@ describe('shipped model', { skip: noModel }, () => {
       assert.ok(SHAPES.includes(r.shape));
     });
   }
+
+  // The page's ghost is the network's output cleaned (clean_outline): a circle's is smooth. As
+  // decoded, the shipped GAN-CNMP's ghosts of these 12 turn 20.8-43.5 degrees at their sharpest
+  // 1% step (real drawings' median 29.5, docs/RESULTS.md); cleaned 4.2-5.4, but for one (27.6)
+  // whose decode has a kink that the cleaning keeps as a corner (as for 11 of 103 real circles).
+  test('complete: the ghost of a partial circle is cleaned, not faceted', () => {
+    const sharpest = [];
+    for (let seed = 0; seed < 12; ++seed) {
+      const r = model.complete(makeStroke('circle', 1300 + seed, { fraction: 0.6, n: 60 }));
+      assert.equal(r.shape, 'circle', `seed ${seed}`);
+      sharpest.push(sharpestStepTurnDeg(r.points));
+    }
+    const shown = sharpest.map((d) => d.toFixed(1)).join(', ');
+    assert.ok(sharpest.filter((d) => d < 8).length >= 10, `the ghosts' sharpest 1% steps: ${shown} degrees`);
+    assert.ok([...sharpest].sort((a, b) => a - b)[6] < 6, `the ghosts' sharpest 1% steps: ${shown} degrees`);
+  });
 
   test('vocabulary(): the nine built-in shapes, from the file', () => {
     const v = model.vocabulary();
@@ -506,15 +552,30 @@ describe('native vs WASM', { skip: noNative }, () => {
     t.diagnostic(`largest difference: ${worst.toExponential(2)} of the stroke size`);
   });
 
-  test('complete', (t) => {
+  // The page's ghost is the native one cleaned (`gancnmp complete --clean-network-output`), and
+  // not the decode as it is (the native default): cleaning moves a ghost by about 2% of its size.
+  test('complete: the ghost, cleaned', (t) => {
     const partial = SHAPES.flatMap((shape, k) =>
       [0.5, 0.7].map((f) => [`${shape} ${f}`, makeStroke(shape, 900 + k * 7 + f * 10, { fraction: f, n: 70 })]));
-    const { answers } = runNative('complete', partial.map(([, s]) => ({ points: s })));
-    let worst = 0;
+    const requests = partial.map(([, s]) => ({ points: s }));
+    const { answers } = runNative('complete', requests, ['--clean-network-output']);
+    const raw = runNative('complete', requests).answers;
+    let worst = 0, movedMost = 0;
     partial.forEach(([label, s], i) => {
-      worst = Math.max(worst, compare(model.complete(s), answers[i], s, label));
+      const w = model.complete(s);
+      worst = Math.max(worst, compare(w, answers[i], s, label));
+      const moved = Math.max(...w.points.map((p, j) => Math.hypot(p[0] - raw[i].points[j][0], p[1] - raw[i].points[j][1])));
+      movedMost = Math.max(movedMost, moved / extent(s));
     });
-    t.diagnostic(`largest difference: ${worst.toExponential(2)} of the stroke size`);
+    assert.ok(movedMost > 0.01, `the ghosts are within ${movedMost} of the stroke size of the uncleaned ones`);
+    t.diagnostic(`largest difference: ${worst.toExponential(2)} of the stroke size; cleaning moved a ghost by up to ${movedMost.toFixed(3)}`);
+  });
+
+  test('completeGroup: the ghost, cleaned', () => {
+    const l1 = Array.from({ length: 21 }, (_, i) => [100 + 5 * i, 100, 10 * i]);
+    const l2 = Array.from({ length: 12 }, (_, i) => [200, 105 + 5 * i, 300 + 10 * i]);
+    const { answers } = runNative('complete', [{ strokes: [l1, l2] }], ['--clean-network-output']);
+    compare(model.completeGroup([l1, l2]), answers[0], [...l1, ...l2], 'an L in two strokes');
   });
 
   test('correct group', () => {

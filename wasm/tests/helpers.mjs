@@ -5,9 +5,9 @@ import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 // The deterministic PRNG and the check mark come from the JS tests' one stroke module.
-import { rng, checkMark } from '../../web/tests/strokes.mjs';
+import { rng, checkMark, sharpestStepTurnDeg } from '../../web/tests/strokes.mjs';
 
-export { rng, checkMark };
+export { rng, checkMark, sharpestStepTurnDeg };
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 // The wasm build directory (gancnmp.js + gancnmp_wasm.js + gancnmp_wasm.wasm).

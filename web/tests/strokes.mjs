@@ -145,3 +145,33 @@ export function checkMark(seed, { cx, cy, size } = {}) {
   }
   return out;
 }
+
+// How faceted an outline looks, as the core measures it (core/smoothness.cpp,
+// sharpest_step_turn_deg): the outline ([[x, y], ...], a closed one's last point may repeat its
+// first) resampled at 100 equal steps of its length, and the largest turn (degrees) between
+// neighbouring steps. A smooth circle turns 3.6 degrees at each; a polygon its corners' turns.
+export function sharpestStepTurnDeg(points, { closed = true, steps = 100 } = {}) {
+  const pts = points.map((p) => [p[0], p[1]]);
+  if (closed && pts.length > 1) pts.push(pts[0]);
+  const cum = [0];
+  for (let i = 1; i < pts.length; ++i) cum.push(cum[i - 1] + Math.hypot(pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1]));
+  const total = cum[cum.length - 1];
+  if (!(total > 0)) return 0;
+  const at = [];
+  for (let k = 0, i = 1; k < (closed ? steps : steps + 1); ++k) {
+    const d = (total * k) / steps;
+    while (i < pts.length - 1 && cum[i] < d) ++i;
+    const a = cum[i] > cum[i - 1] ? (d - cum[i - 1]) / (cum[i] - cum[i - 1]) : 0;
+    at.push([pts[i - 1][0] + a * (pts[i][0] - pts[i - 1][0]), pts[i - 1][1] + a * (pts[i][1] - pts[i - 1][1])]);
+  }
+  let sharpest = 0;
+  const n = at.length;
+  for (let i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
+    const p = at[(i + n - 1) % n], q = at[i], r = at[(i + 1) % n];
+    let d = Math.atan2(r[1] - q[1], r[0] - q[0]) - Math.atan2(q[1] - p[1], q[0] - p[0]);
+    while (d > Math.PI) d -= 2 * Math.PI;
+    while (d < -Math.PI) d += 2 * Math.PI;
+    sharpest = Math.max(sharpest, (Math.abs(d) * 180) / Math.PI);
+  }
+  return sharpest;
+}
