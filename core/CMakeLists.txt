@@ -13,6 +13,7 @@ add_library(gancnmp_core STATIC
   model_file.cpp
   ordered_match.cpp
   shape_ops.cpp
+  completion_fit.cpp
   grouping.cpp
   json_reader.cpp
   json_tree.cpp

@@ -28,6 +28,9 @@
 // and turn.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "geometry.hpp"
 
 namespace gancnmp {
@@ -54,6 +57,17 @@ struct CanonicalLoop {
 
 // The model time of a model-frame point: its clockwise angle from straight up / 2 pi, in [0, 1).
 double clock_time(Point2 p);
+
+// The point of an M-point loop at time tau (in [0, 1), wrapping), by index interpolation:
+// the model's output at time t belongs to the input at time t, whatever its arc length.
+inline Point2 point_at_time(const Polyline& loop, double tau) {
+  const int M = static_cast<int>(loop.size());
+  tau -= std::floor(tau);
+  const double x = tau * (M - 1);
+  const int i = std::min(static_cast<int>(x), M - 2);
+  const double a = x - i;
+  return {loop[i].x + a * (loop[i + 1].x - loop[i].x), loop[i].y + a * (loop[i + 1].y - loop[i].y)};
+}
 
 // A clockwise closed loop around the origin (model frame) -> M points at the clockwise angles
 // 2 pi j / (M - 1) from straight up (the last point repeats the first). start_time receives

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "canonical.hpp"
+#include "completion_fit.hpp"
 #include "errors.hpp"
 #include "open_fit.hpp"
 #include "ordered_match.hpp"
@@ -50,17 +50,6 @@ CnmpBatch<float> observation_batch(const std::vector<float>& t, const Polyline& 
   batch.query_t.resize(queries, 1);
   for (int j = 0; j < queries; ++j) batch.query_t(j, 0) = static_cast<float>(j) / (queries - 1);
   return batch;
-}
-
-// The point of an M-point loop at time tau (in [0, 1), wrapping), by index interpolation:
-// the model's output at time t belongs to the input at time t, whatever its arc length.
-Point2 point_at_time(const Polyline& loop, double tau) {
-  const int M = static_cast<int>(loop.size());
-  tau -= std::floor(tau);
-  const double x = tau * (M - 1);
-  const int i = std::min(static_cast<int>(x), M - 2);
-  const double a = x - i;
-  return {loop[i].x + a * (loop[i + 1].x - loop[i].x), loop[i].y + a * (loop[i + 1].y - loop[i].y)};
 }
 
 // mu/sigma loops in the model frame -> result in user coordinates, from the user's start.
@@ -609,94 +598,6 @@ std::vector<float> latent(const Model& model, const Stroke& raw, const ShapeOpti
 }
 
 namespace {
-
-// A map from the model frame into the drawing (y up): p = A q + c. Fitting a partial stroke
-// to a template this way finds its place, size, aspect and turn at once.
-struct Affine {
-  double a = 1, b = 0, c = 0, d = 1, tx = 0, ty = 0;
-  Point2 operator()(Point2 q) const { return {a * q.x + b * q.y + tx, c * q.x + d * q.y + ty}; }
-  Point2 inverse(Point2 p) const {
-    const double det = a * d - b * c, x = p.x - tx, y = p.y - ty;
-    return {(d * x - b * y) / det, (-c * x + a * y) / det};
-  }
-};
-
-// One hypothesis for a partial stroke: which template, where on it the stroke began (phase,
-// in time), which way it goes and how much of it is drawn; and the map that best puts the
-// template onto the stroke.
-struct CompletionFit {
-  int shape = 0, outline = 0;
-  double phase = 0, fraction = 1;
-  bool reversed = false;
-  Affine map;
-  double error = std::numeric_limits<double>::infinity();  // rms distance / stroke size
-};
-
-// Least squares p ~= A q + c over matched points; false when q spans no area.
-bool fit_affine(const std::vector<Point2>& q, const std::vector<Point2>& p, Affine& m) {
-  const double n = static_cast<double>(q.size());
-  Point2 qm{0, 0}, pm{0, 0};
-  for (std::size_t i = 0; i < q.size(); ++i) qm.x += q[i].x / n, qm.y += q[i].y / n, pm.x += p[i].x / n, pm.y += p[i].y / n;
-  double sxx = 0, sxy = 0, syy = 0, px_x = 0, px_y = 0, py_x = 0, py_y = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const double x = q[i].x - qm.x, y = q[i].y - qm.y, u = p[i].x - pm.x, v = p[i].y - pm.y;
-    sxx += x * x, sxy += x * y, syy += y * y;
-    px_x += u * x, px_y += u * y, py_x += v * x, py_y += v * y;
-  }
-  const double det = sxx * syy - sxy * sxy;
-  if (det <= 1e-12 * (sxx + syy) * (sxx + syy)) return false;
-  m.a = (px_x * syy - px_y * sxy) / det, m.b = (px_y * sxx - px_x * sxy) / det;
-  m.c = (py_x * syy - py_y * sxy) / det, m.d = (py_y * sxx - py_x * sxy) / det;
-  m.tx = pm.x - m.a * qm.x - m.b * qm.y, m.ty = pm.y - m.c * qm.x - m.d * qm.y;
-  return true;
-}
-
-// A map that only turns and stretches along the shape's axes (no mirror, no strong shear or
-// squash), and turns only as much as the shape may.
-bool plausible(const Affine& m, const ShapeSpec& spec) {
-  const double det = m.a * m.d - m.b * m.c;
-  if (det <= 0) return false;  // mirror images are not the same shape
-  const double sx = std::hypot(m.a, m.c), sy = std::hypot(m.b, m.d);
-  if (sx > 6 * sy || sy > 6 * sx) return false;
-  const double shear = std::fabs(m.a * m.b + m.c * m.d) / (sx * sy);  // cosine between the axes
-  if (shear > 0.35) return false;
-  return spec.turns || std::fabs(std::atan2(m.c, m.a)) * 180 / 3.14159265358979323846 <= kUprightTolerance;
-}
-
-CompletionFit best_completion_fit(const Model& model, const Polyline& partial, double y_sign) {
-  constexpr int K = 32;
-  const Polyline pts = resample_open(partial, K);
-  const double size = std::max(extent(pts), 1e-12);
-  std::vector<Point2> p(K), q(K);
-  for (int i = 0; i < K; ++i) p[i] = {pts[i].x, y_sign * pts[i].y};  // y up, like the model frame
-
-  CompletionFit best;
-  constexpr int kPhases = 48;
-  for (int s = 0; s < static_cast<int>(model.vocabulary.shapes.size()); ++s) {
-    const ShapeSpec& spec = model.vocabulary.shapes[s];
-    if (!spec.closed) continue;  // open marks are completed by correcting them (complete())
-    for (int k = 0; k < static_cast<int>(spec.outlines.size()); ++k)
-      for (int ph = 0; ph < kPhases; ++ph)
-        for (int fr = 0; fr <= 15; ++fr)
-          for (int dir = 0; dir < 2; ++dir) {
-            const double phase = static_cast<double>(ph) / kPhases, fraction = 0.25 + 0.05 * fr;
-            for (int i = 0; i < K; ++i) {
-              const double step = fraction * i / (K - 1);
-              q[i] = point_at_time(model.templates_by_arc[s][k], dir ? phase - step : phase + step);
-            }
-            Affine m;
-            if (!fit_affine(q, p, m) || !plausible(m, spec)) continue;
-            double sse = 0;
-            for (int i = 0; i < K; ++i) {
-              const Point2 e = m(q[i]);
-              sse += (e.x - p[i].x) * (e.x - p[i].x) + (e.y - p[i].y) * (e.y - p[i].y);
-            }
-            const double err = std::sqrt(sse / K) / size;
-            if (err < best.error) best = {s, k, phase, fraction, dir == 1, m, err};
-          }
-  }
-  return best;
-}
 
 // Open marks drawn so far (a shaft) are completed by correcting them: the ghost is the clean
 // line or arrow. A partial stroke straighter than this (its best open pose's distance) is one.
