@@ -20,8 +20,8 @@ struct ShapeOptions {
   // The network's own output (correct() with decisive false, complete()'s ghost) cleaned by
   // this, when set: clean_outline (clean_outline.hpp) gives straight sides, sharp corners,
   // smooth curves, the same points. Its confidence, fit error and class are the raw output's.
-  // (A function to call rather than a switch, so that a build that never cleans, the page's
-  // WASM module with its 400 KB budget, does not link the cleaning.)
+  // (A function to call rather than a switch, so that a build that never cleans does not link
+  // the cleaning; the page's WASM module sets it for its ghost, wasm/adapters.cpp.)
   Polyline (*clean_network_output)(const Polyline& points, bool closed) = nullptr;
 };
 

@@ -32,7 +32,7 @@ const char* kStrokeHelp =
     "                 for a stroke between them (default: the model's clean shape of the nearest class)\n"
     "  --clean-network-output  the network's own output (complete; correct --network-output)\n"
     "                 cleaned (core/clean_outline.hpp: straight sides, sharp corners, smooth curves, the\n"
-    "                 same points); default: as decoded, as the page shows it\n";
+    "                 same points), as the page shows its auto-complete ghost; default: as decoded\n";
 
 enum class Op { correct, complete, group, latent };
 

@@ -10,8 +10,8 @@
 // Every decimal number goes through fast_float, zero, subnormal and out-of-range ones too
 // (fast_float rounds them correctly: 0 below the smallest subnormal, infinity above DBL_MAX;
 // errno is set to ERANGE then, as libc does), and so do inf and nan. musl's strtod is not linked
-// at all: with the 128-bit float arithmetic it needs, about 10 KB of the page's module, which is
-// kept under its 400 KB budget. What libc reads and this does not: hexadecimal floats ("0x1p3"),
+// at all: with the 128-bit float arithmetic it needs (printf, which needs it too, is not linked
+// either), 14.9 KB of the page's module, which is kept under its 400 KB budget. What libc reads and this does not: hexadecimal floats ("0x1p3"),
 // which no JSON number is (the only caller's input: JsonReader checks a number's syntax first):
 // "0x1p3" reads as the 0 it starts with. Text that is no number gives 0 with *end = s, as libc's.
 #include <cerrno>
