@@ -28,6 +28,17 @@ constexpr std::size_t kNearestTurns = 2;
 // (The 1.25 step: at 2.5-degree steps a square turned 36 degrees was found at 35 with twice its
 // distance at 36, and lost to a diamond tilted 9; turned real shapes' right class 91.8 -> 92.4%.)
 constexpr double kRefineSteps[] = {5, 2.5, 1.25};
+// When only the best shape matters (PoseScope::best_shape), a closed shape is refined only if
+// it could still win: refining keeps its priors (but the turn's, which can only fall a little)
+// and its outline's cost, replaces the coarse distance by the refined one and adds the dent
+// and corner priors (at least 0). Its refined score is taken to be at least its priors plus
+// kRefinedShare of its coarse distance; a shape whose bound is above the best refined score so
+// far is not refined. With 0 the bound is exact; over the bench's 2,000 strokes the refined
+// score less those priors was 0.08 of the coarse distance at the least, 0.29 at the 1st
+// percentile, 0.94 at the median. At 0.25 (55% of the refinements passed over) the 2,000 answers and `realeval` at
+// seeds 1-3 are unchanged; 0.3 changes 2 answers and one median error (seed 2, 0.011 ->
+// 0.012), 0.5 turned shapes closer 88.7 -> 88.4%, 0.7 named rightly 89.7 -> 89.4%.
+constexpr double kRefinedShare = 0.25;
 constexpr int kMatchWindow = 3;
 // Priors, in the units of the distance (model frame; a good fit is 0.01-0.03, another shape
 // 0.05 and more): a full half-period away from upright costs kTurnPrior; an open stroke
@@ -247,7 +258,7 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
   return p;
 }
 
-std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& targets, int M) const {
+std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& targets, int M, PoseScope scope) const {
   const std::size_t stride = coarse_stride(M);
   const int coarse_M = static_cast<int>((M - 1) / stride) + 1;
   // Framings are shared by every shape tried at the same turn: the coarse grid's by all closed
@@ -366,9 +377,19 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     b.coarse = false;
     return b;
   };
+  // The least score a closed shape's coarse pose could reach refined (kRefinedShare). Open
+  // marks are always refined: their poses are where the bent fit starts (best_open), whichever
+  // shape is decided.
+  auto could_reach = [&](const Pose& coarse) {
+    const ShapeSpec& shape = vocabulary.shapes[coarse.shape];
+    return coarse.score - turn_prior(shape, coarse.turn_deg) - (1 - kRefinedShare) * coarse.distance;
+  };
+  double best_refined = INFINITY;
   std::vector<Pose> out;
   for (int i = 0; i < static_cast<int>(best.size()); ++i) {
-    if (i >= kRefined) {
+    const bool cannot_win = scope == PoseScope::best_shape && vocabulary.shapes[best[i].pose.shape].closed &&
+                            could_reach(best[i].pose) > best_refined;
+    if (i >= kRefined || cannot_win) {
       out.push_back(best[i].pose);
       continue;
     }
@@ -383,6 +404,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
           b.score = score;
         }
       }
+    best_refined = std::min(best_refined, b.score);
     out.push_back(b);
   }
   std::sort(out.begin(), out.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });

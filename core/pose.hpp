@@ -35,12 +35,19 @@ struct Pose {
   bool coarse = false;    // loop is the search's cheaper framing (fewer points), not frame()'s
 };
 
+// What fit() must get right: every shape's best pose (the measures, training, classification
+// read them all), or only the best one (correct(): a closed shape whose coarse pose cannot win
+// once refined is left at its coarse pose, unrefined, and ranked by that score).
+enum class PoseScope { every_shape, best_shape };
+
 class StrokePoser {
  public:
   // `line`: at least 2 distinct points, non-zero size (validate_stroke checks).
   StrokePoser(const Polyline& line, bool y_down);
-  // The best pose of every shape, best first.
-  std::vector<Pose> fit(const Vocabulary& vocabulary, const Targets& targets, int M) const;
+  // The best pose of every shape, best first; with PoseScope::best_shape only the first is
+  // sure to be refined (the others may be coarse poses that could not have won).
+  std::vector<Pose> fit(const Vocabulary& vocabulary, const Targets& targets, int M,
+                        PoseScope scope = PoseScope::every_shape) const;
   // The stroke framed for `shape` at a turn.
   CanonicalLoop frame(const ShapeSpec& shape, double turn_deg, int M) const;
   // A closed stroke's own points in a frame (ClosedFramer::points_in).

@@ -219,6 +219,8 @@ namespace {
 // evidence helped (95-96% of Quick, Draw! single strokes against 94%); with nine, whose
 // templates blend their neighbours, it hurt on every real set (shapes named rightly 70.7%
 // without, 68.3% at 0.012, 67.8% at 0.03): the pose search alone decides, and one decode runs.
+// (A runner-up within kAmbiguous > 0 would have to be refined: correct_joined asks fit() for
+// PoseScope::best_shape, which leaves shapes that cannot beat the best unrefined.)
 constexpr double kStrokeEvidence = 4.0;
 constexpr double kAmbiguous = 0.0;
 
@@ -492,7 +494,9 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   const Stroke stroke = checked(raw);
   const Polyline line = positions(stroke);
   const StrokePoser poser(line, o.y_down);
-  const std::vector<Pose> poses = poser.fit(model.vocabulary, model.targets, model.config.timesteps);
+  // (choose() weighs a runner-up only when it ties the best, and the open marks' poses, which
+  // best_open starts from, are always refined: no other closed shape need be)
+  const std::vector<Pose> poses = poser.fit(model.vocabulary, model.targets, model.config.timesteps, PoseScope::best_shape);
   Choice c = choose(model, poser, poses);
   std::optional<OpenChoice> open;
   if (o.decisive && !model.vocabulary.shapes[c.pose.shape].closed) {

@@ -7,6 +7,7 @@
 
 #include "geometry.hpp"
 #include "pose.hpp"
+#include "rng.hpp"
 #include "shapes.hpp"
 #include "test_support.hpp"
 
@@ -414,6 +415,40 @@ TEST(PoseSearch, AStrokeMustCrossItselfAsTheShapeIsDrawn) {
   }
   EXPECT_GE(crossed, 18);
   EXPECT_GE(stars, 18);
+}
+
+// fit(..., PoseScope::best_shape) leaves closed shapes that cannot win unrefined: the best pose
+// is the one every_shape gives (bit for bit), and far fewer shapes are refined (on the bench's
+// strokes 55% of the refinements are passed over; lines and arrows pass over every closed one
+// that the closure prior puts out of reach).
+TEST(PoseSearch, OnlyShapesThatCouldWinAreRefinedForTheBestShape) {
+  Rng rng(21);
+  int refined_every = 0, refined_best = 0;
+  for (int s = 0; s < static_cast<int>(vocabulary().shapes.size()); ++s)
+    for (int i = 0; i < 8; ++i) {
+      const HumanDrawing h = human_like_drawing(vocabulary(), s, rng);
+      const StrokePoser poser(positions(h.joined()), true);
+      const std::vector<Pose> every = poser.fit(vocabulary(), targets(), M);
+      const std::vector<Pose> best = poser.fit(vocabulary(), targets(), M, PoseScope::best_shape);
+      ASSERT_EQ(best.size(), every.size());
+      EXPECT_EQ(best[0].shape, every[0].shape) << vocabulary().shapes[s].name << " " << i;
+      EXPECT_EQ(best[0].outline, every[0].outline);
+      EXPECT_EQ(best[0].turn_deg, every[0].turn_deg);
+      EXPECT_EQ(best[0].score, every[0].score);
+      ASSERT_EQ(best[0].loop.points.size(), every[0].loop.points.size());
+      for (std::size_t k = 0; k < best[0].loop.points.size(); ++k) {
+        EXPECT_EQ(best[0].loop.points[k].x, every[0].loop.points[k].x);
+        EXPECT_EQ(best[0].loop.points[k].y, every[0].loop.points[k].y);
+      }
+      for (std::size_t k = 1; k < best.size(); ++k) EXPECT_LE(best[k - 1].score, best[k].score);
+      auto refined = [](const std::vector<Pose>& poses) {
+        int n = 0;
+        for (const Pose& p : poses) n += vocabulary().shapes[p.shape].closed && !p.coarse;
+        return n;
+      };
+      refined_every += refined(every), refined_best += refined(best);
+    }
+  EXPECT_LT(refined_best, 0.7 * refined_every) << refined_best << " of " << refined_every;
 }
 
 }  // namespace
