@@ -25,17 +25,32 @@ struct Request {
   bool too_long = false;
 };
 
-// What the reader, the workers and the writer share, under one mutex.
+// What the reader and the workers share, under one mutex.
 struct Pipeline {
   std::mutex m;
-  std::condition_variable work_ready, answer_ready, room;
+  std::condition_variable work_ready, room;
   std::deque<Request> todo;
   std::map<std::size_t, LineAnswer> answered;  // answered but not yet written, by input index
-  std::size_t read = 0, written = 0;
-  bool input_done = false;
+  std::size_t read = 0, written = 0, max_in_flight = 1;
+  bool input_done = false, reader_waiting = false, any_failed = false;
 };
 
-void work(Pipeline& p, const AnswerLine& answer) {
+// Writes (under the lock) every answer whose turn it is. Flushes when no answer is waiting to
+// be worked on, so an answer never waits in the buffer for input that may not come; while
+// lines are queued, their answers follow soon and one write carries many.
+void write_ready(Pipeline& p, std::ostream& out) {
+  for (auto it = p.answered.find(p.written); it != p.answered.end(); it = p.answered.find(p.written)) {
+    out << it->second.text << '\n';
+    p.any_failed = p.any_failed || it->second.failed;
+    p.answered.erase(it);
+    ++p.written;
+  }
+  if (p.todo.empty()) out.flush();
+}
+
+// The worker that finishes the answer whose turn it is writes it (and those after it that are
+// done): no thread of its own waits on each answer.
+void work(Pipeline& p, std::ostream& out, const AnswerLine& answer) {
   for (;;) {
     Request r;
     {
@@ -53,70 +68,43 @@ void work(Pipeline& p, const AnswerLine& answer) {
       // running out of memory: this line is answered with it and the others still are.
       a = {error_to_json(std::string("internal error: ") + e.what()), true};
     }
+    bool wake_reader = false;
     {
       std::lock_guard<std::mutex> lock(p.m);
       p.answered.emplace(r.index, std::move(a));
+      write_ready(p, out);
+      // The reader waits for room: wake it when half the lines in flight are written, not at
+      // every line.
+      wake_reader = p.reader_waiting && p.read - p.written <= p.max_in_flight / 2;
     }
-    p.answer_ready.notify_all();
+    if (wake_reader) p.room.notify_one();
   }
-}
-
-// Writes the answers in input order; flushes whenever the next one is not ready yet, so that
-// an answer never waits in the buffer for work still being done.
-bool write_in_order(Pipeline& p, std::ostream& out) {
-  bool any_failed = false;
-  for (;;) {
-    LineAnswer a;
-    {
-      std::unique_lock<std::mutex> lock(p.m);
-      const auto next_or_end = [&] { return p.answered.count(p.written) || (p.input_done && p.written == p.read); };
-      if (!next_or_end()) {
-        lock.unlock();
-        out.flush();
-        lock.lock();
-        p.answer_ready.wait(lock, next_or_end);
-      }
-      const auto it = p.answered.find(p.written);
-      if (it == p.answered.end()) break;  // every line read is written
-      a = std::move(it->second);
-      p.answered.erase(it);
-    }
-    out << a.text << '\n';
-    any_failed = any_failed || a.failed;
-    {
-      std::lock_guard<std::mutex> lock(p.m);
-      ++p.written;
-    }
-    p.room.notify_one();
-  }
-  out.flush();
-  return any_failed;
 }
 
 }  // namespace
 
 bool answer_lines_in_order(std::istream& in, std::ostream& out, int jobs, const AnswerLine& answer) {
   jobs = std::max(jobs, 1);
-  // Lines read but not yet written: enough to keep every worker busy while the writer waits for
-  // a slow line, few enough that memory does not grow with the input.
-  const std::size_t max_in_flight = 4 * static_cast<std::size_t>(jobs);
-  // Reading must not flush `out` (std::cin is tied to std::cout): the writer thread owns it.
-  std::ostream* const tied = in.tie(nullptr);
-
   Pipeline p;
+  // Lines read but not yet written: enough to keep every worker busy while one line is slow,
+  // few enough that memory does not grow with the input.
+  p.max_in_flight = 4 * static_cast<std::size_t>(jobs);
+  // Reading must not flush `out` (std::cin is tied to std::cout): the workers write it.
+  std::ostream* const tied = in.tie(nullptr);
   std::vector<std::thread> workers;
-  for (int i = 0; i < jobs; ++i) workers.emplace_back(work, std::ref(p), std::cref(answer));
-  bool any_failed = false;
-  std::thread writer([&] { any_failed = write_in_order(p, out); });
+  for (int i = 0; i < jobs; ++i) workers.emplace_back(work, std::ref(p), std::ref(out), std::cref(answer));
 
   std::string line;
   bool too_long = false;
   while (read_line_limited(in, line, kMaxLineBytes, too_long)) {
-    std::unique_lock<std::mutex> lock(p.m);
-    p.room.wait(lock, [&] { return p.read - p.written < max_in_flight; });
-    p.todo.push_back({p.read++, std::move(line), too_long});
+    {
+      std::unique_lock<std::mutex> lock(p.m);
+      p.reader_waiting = true;
+      p.room.wait(lock, [&] { return p.read - p.written < p.max_in_flight; });
+      p.reader_waiting = false;
+      p.todo.push_back({p.read++, std::move(line), too_long});
+    }
     line.clear();
-    lock.unlock();
     p.work_ready.notify_one();
   }
   {
@@ -124,11 +112,10 @@ bool answer_lines_in_order(std::istream& in, std::ostream& out, int jobs, const 
     p.input_done = true;
   }
   p.work_ready.notify_all();
-  p.answer_ready.notify_all();
   for (std::thread& w : workers) w.join();
-  writer.join();
+  out.flush();
   in.tie(tied);
-  return any_failed;
+  return p.any_failed;
 }
 
 int default_jobs() {
