@@ -45,10 +45,20 @@ export function makeStroke(kind, seed, n = 100) {
 class TfCnmp {
   constructor(cnmpWeights, { timesteps, sigmaFloor }) {
     // The file's W is in x out column-major: (i, o) at W[i + in * o]. tf wants row-major.
+    // Version 3 files hold each array as base64 of its little-endian float32s (version 2: numbers).
+    const floats = (v, n) => {
+      if (typeof v !== 'string') return Float32Array.from(v);
+      const bytes = Uint8Array.from(atob(v), (c) => c.charCodeAt(0));
+      const view = new DataView(bytes.buffer);
+      const out = new Float32Array(n);
+      for (let k = 0; k < n; ++k) out[k] = view.getFloat32(4 * k, true);
+      return out;
+    };
     const dense = (l) => {
+      const W = floats(l.W, l.in * l.out);
       const w = new Float32Array(l.in * l.out);
-      for (let i = 0; i < l.in; ++i) for (let o = 0; o < l.out; ++o) w[i * l.out + o] = l.W[i + l.in * o];
-      return { W: tf.tensor2d(w, [l.in, l.out]), b: tf.tensor1d(Float32Array.from(l.b)) };
+      for (let i = 0; i < l.in; ++i) for (let o = 0; o < l.out; ++o) w[i * l.out + o] = W[i + l.in * o];
+      return { W: tf.tensor2d(w, [l.in, l.out]), b: tf.tensor1d(floats(l.b, l.out)) };
     };
     this.enc = cnmpWeights.encoder.map(dense);
     this.dec = cnmpWeights.decoder.map(dense);
