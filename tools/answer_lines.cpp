@@ -32,7 +32,7 @@ struct Pipeline {
   std::deque<Request> todo;
   std::map<std::size_t, LineAnswer> answered;  // answered but not yet written, by input index
   std::size_t read = 0, written = 0, max_in_flight = 1;
-  bool input_done = false, reader_waiting = false, any_failed = false;
+  bool input_done = false, any_failed = false;
 };
 
 // Writes (under the lock) every answer whose turn it is. Flushes when no answer is waiting to
@@ -68,16 +68,16 @@ void work(Pipeline& p, std::ostream& out, const AnswerLine& answer) {
       // running out of memory: this line is answered with it and the others still are.
       a = {error_to_json(std::string("internal error: ") + e.what()), true};
     }
-    bool wake_reader = false;
+    bool room_made = false;
     {
       std::lock_guard<std::mutex> lock(p.m);
       p.answered.emplace(r.index, std::move(a));
       write_ready(p, out);
-      // The reader waits for room: wake it when half the lines in flight are written, not at
+      // The reader may wait for room: wake it when half the lines in flight are written, not at
       // every line.
-      wake_reader = p.reader_waiting && p.read - p.written <= p.max_in_flight / 2;
+      room_made = p.read - p.written <= p.max_in_flight / 2;
     }
-    if (wake_reader) p.room.notify_one();
+    if (room_made) p.room.notify_one();
   }
 }
 
@@ -89,8 +89,6 @@ bool answer_lines_in_order(std::istream& in, std::ostream& out, int jobs, const 
   // Lines read but not yet written: enough to keep every worker busy while one line is slow,
   // few enough that memory does not grow with the input.
   p.max_in_flight = 4 * static_cast<std::size_t>(jobs);
-  // Reading must not flush `out` (std::cin is tied to std::cout): the workers write it.
-  std::ostream* const tied = in.tie(nullptr);
   std::vector<std::thread> workers;
   for (int i = 0; i < jobs; ++i) workers.emplace_back(work, std::ref(p), std::ref(out), std::cref(answer));
 
@@ -99,12 +97,9 @@ bool answer_lines_in_order(std::istream& in, std::ostream& out, int jobs, const 
   while (read_line_limited(in, line, kMaxLineBytes, too_long)) {
     {
       std::unique_lock<std::mutex> lock(p.m);
-      p.reader_waiting = true;
       p.room.wait(lock, [&] { return p.read - p.written < p.max_in_flight; });
-      p.reader_waiting = false;
       p.todo.push_back({p.read++, std::move(line), too_long});
     }
-    line.clear();
     p.work_ready.notify_one();
   }
   {
@@ -114,7 +109,6 @@ bool answer_lines_in_order(std::istream& in, std::ostream& out, int jobs, const 
   p.work_ready.notify_all();
   for (std::thread& w : workers) w.join();
   out.flush();
-  in.tie(tied);
   return p.any_failed;
 }
 
