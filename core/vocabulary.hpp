@@ -32,7 +32,7 @@ struct DrawnStyle {
   // A taught shape's drawing: the turn (degrees, counter-clockwise) that takes it from the
   // shape's reference pose back to how the person drew it, so that a mark is known by the way
   // it was drawn (ordered_match.hpp). Absent for built-in styles and in files written before.
-  std::optional<double> turn_deg;
+  std::optional<double> turn_deg = std::nullopt;  // initialised, so brace lists may leave it out
 };
 
 struct ShapeSpec {
