@@ -6,6 +6,9 @@
 namespace gancnmp {
 
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
 // The stroke and the path are compared at kSamples points each; the error is the worst mean
 // over kWindow neighbouring samples (about a tenth of either: a missing barb, a hook, a
 // brace's point show there, one stray sample does not).
@@ -107,7 +110,7 @@ Polyline corners_of(const Polyline& stroke) {
   for (int i = kCornerReach; i + kCornerReach < n; ++i) {
     const Point2 a = stroke[i - kCornerReach], b = stroke[i], c = stroke[i + kCornerReach];
     const double t1 = std::atan2(b.y - a.y, b.x - a.x), t2 = std::atan2(c.y - b.y, c.x - b.x);
-    turn[i] = std::fabs(std::remainder(t2 - t1, 2 * 3.14159265358979323846)) * 180 / 3.14159265358979323846;
+    turn[i] = std::fabs(std::remainder(t2 - t1, 2 * kPi)) * 180 / kPi;
   }
   Polyline out{stroke.front(), stroke.back()};
   for (int i = kCornerReach; i + kCornerReach < n; ++i) {
@@ -187,6 +190,22 @@ double fit_error(const Polyline& path, const Polyline& stroke, PathMatches& on_p
   for (std::size_t i = 0; i < samples.size(); ++i) to_stroke.push_back(distance(samples[i], on_stroke[i].point));
   return std::max(worst_window(to_path), worst_window(to_stroke));
 }
+// OpenFit::turn_from_outline_deg. The outline's axis is its reference pose's x axis (its
+// mirror line, mirror_pairs), the path's from axis_from to axis_to; a segment of either that has
+// no length (a vertex passed twice in a row) has no direction and is skipped.
+double turn_from_outline_deg(const Polyline& outline, const Polyline& path, Point2 axis_from, Point2 axis_to) {
+  const double axis_turn = std::atan2(axis_to.y - axis_from.y, axis_to.x - axis_from.x);
+  double worst = 0;
+  for (std::size_t k = 0; k + 1 < outline.size() && k + 1 < path.size(); ++k) {
+    const Point2 o{outline[k + 1].x - outline[k].x, outline[k + 1].y - outline[k].y};
+    const Point2 p{path[k + 1].x - path[k].x, path[k + 1].y - path[k].y};
+    if (std::hypot(o.x, o.y) < 1e-9 || std::hypot(p.x, p.y) < 1e-9) continue;
+    const double turn = std::atan2(p.y, p.x) - axis_turn - std::atan2(o.y, o.x);
+    worst = std::max(worst, std::fabs(std::remainder(turn, 2 * kPi)) * 180 / kPi);
+  }
+  return worst;
+}
+
 }  // namespace
 
 std::vector<int> mirror_pairs(const Polyline& vertices) {
@@ -283,6 +302,7 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   for (int k = 0; k < n; ++k) fit.asymmetry = std::max(fit.asymmetry, distance(clean[k], vertices[k]));
   fit.axis_from = on_axis.size() >= 2 ? clean[on_axis.front()] : fit.clean.front();
   fit.axis_to = on_axis.size() >= 2 ? clean[on_axis.back()] : fit.clean.back();
+  fit.turn_from_outline_deg = turn_from_outline_deg(outline, fit.clean, fit.axis_from, fit.axis_to);
   return fit;
 }
 

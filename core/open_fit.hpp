@@ -28,6 +28,10 @@ struct OpenFit {
   // would lengthen it) over `bent`'s: how much ink was drawn for the path.
   double ink = 1;
   Point2 axis_from, axis_to;  // `clean`'s axis (an arrow: tail to tip; a line: its ends)
+  // The most a segment of `clean` points away from the same segment of the outline, each
+  // measured from its own axis (degrees, 0-180): bending moves vertices, and a barb swung out
+  // square to the shaft (a T's bar) is no longer the outline's shape however well it fits.
+  double turn_from_outline_deg = 0;
 };
 
 // `outline` and `stroke` in the same frame (the model frame of the stroke's pose, where the

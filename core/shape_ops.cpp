@@ -256,6 +256,7 @@ struct OpenChoice {
 
 constexpr double kMinSpread = 0.25;
 constexpr double kMinInk = 0.8, kMaxInk = 1.3;
+constexpr double kMaxTurnFromOutlineDeg = 45;
 // A mark that does not bend is judged by its envelope's worst stretch (timesteps, as the
 // network sees it), on the bent fit's scale: confidence 0.5 at 7% of the length, as before
 // marks bent.
@@ -285,6 +286,11 @@ OpenChoice bend_open(const Model& model, const Pose& pose, const StrokePoser& po
   // stretched twice as wide), arrows 0.88-1.21; the marks to leave alone that were given as
   // lines 1.13-1.48, as arrows 0.45-0.68.
   if (c.fit.ink < kMinInk || c.fit.ink > kMaxInk) c.error = 1.0;
+  // Bent no further from the outline's shape than kMaxTurnFromOutlineDeg (OpenFit::
+  // turn_from_outline_deg): a T drawn as a bar and a stem fits an arrow whose barbs stand
+  // square to the shaft (88 degrees from it, the outline's 28-29). Real arrows' heads, made
+  // symmetric, stand 24-59 degrees from their shafts.
+  if (c.fit.turn_from_outline_deg > kMaxTurnFromOutlineDeg) c.error = 1.0;
   return c;
 }
 

@@ -410,6 +410,30 @@ TEST_P(ShippedModel, LeavesSpiralsZigzagsAndScribblesAlone) {
   EXPECT_GT(correct(m, human_like_drawing(m.vocabulary, 1, rng).joined()).confidence, 0.5);
 }
 
+// A T, drawn as a bar and then a stem (both ways round, upright and on its side), is a letter:
+// joined, it fitted an arrow whose barbs stand square to the shaft (arrow 0.91 before the bent
+// head had to keep the outline's shape, OpenFit::turn_from_outline_deg). An arrow drawn as a
+// shaft and a head of one stroke, the same size, stays an arrow.
+TEST_P(ShippedModel, ATDrawnAsBarAndStemIsNoArrow) {
+  const Model& m = model();
+  for (const double turn : {0.0, 90.0, 180.0}) {
+    const double c = std::cos(turn * kPi / 180), s = std::sin(turn * kPi / 180);
+    auto at = [&](double x, double y) { return Point2{300 + c * x - s * y, 300 + s * x + c * y}; };
+    for (const bool stem_first : {false, true}) {
+      const Stroke bar = straight(at(-60, -70), at(60, -70)), stem = straight(at(0, -70), at(0, 70));
+      const ShapeResult r = correct_group(m, stem_first ? std::vector<Stroke>{stem, bar} : std::vector<Stroke>{bar, stem});
+      expect_sane(r, m);
+      EXPECT_LT(r.confidence, 0.5) << "a T turned " << turn << (stem_first ? ", stem first," : ",") << " named " << r.shape;
+    }
+    Stroke head = straight(at(-40, 40), at(0, 70), 12);
+    const Stroke barb = straight(at(0, 70), at(40, 40), 12);
+    for (std::size_t k = 1; k < barb.size(); ++k) head.push_back({barb[k].x, barb[k].y, head.back().t + 10});
+    const ShapeResult arrow = correct_group(m, {straight(at(0, -70), at(0, 70)), head});
+    EXPECT_EQ(arrow.shape, "arrow") << "turned " << turn;
+    EXPECT_GT(arrow.confidence, 0.5) << "turned " << turn;
+  }
+}
+
 // A convex shape's result must not cut across a deep dent of the stroke: a figure eight's
 // loop (its waist 39-44% of its width deep) was a confident circle or square, 0.75-0.78 (both
 // models).
