@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "errors.hpp"
 
@@ -60,10 +61,13 @@ std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {
     for (std::size_t j = 0; j < strokes.size(); ++j)
       if (j != i && !small[j])
         for (const StrokePoint& p : strokes[j]) others.push_back({p.x, p.y});
+    // A share of the stroke's length, at even steps: a device's samples bunch where the pen
+    // slowed (and a simplified stroke keeps only its corners), which says nothing of where the
+    // stroke lies.
+    const Polyline even = resample_open(positions(strokes[i]), kInsideSamples);
     std::size_t inside = 0;
-    for (double d : depths_inside(convex_hull(others), bounding_corners({strokes[i]}))) inside += d >= kInsideMargin * size;
-    if (static_cast<double>(inside) < kInsideShare * static_cast<double>(strokes[i].size()))
-      outline.push_back(static_cast<int>(i));
+    for (double d : depths_inside(convex_hull(others), even)) inside += d >= kInsideMargin * size;
+    if (static_cast<double>(inside) < kInsideShare * static_cast<double>(even.size())) outline.push_back(static_cast<int>(i));
   }
   return outline;
 }
@@ -101,16 +105,62 @@ std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes) {
   return retraced;
 }
 
-Stroke join_strokes(const std::vector<Stroke>& all) {
-  // A stroke drawn over the others adds no outline: joined, it would go back along it.
-  const std::vector<char> retraced = retraced_strokes(all);
-  std::vector<Stroke> strokes;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (!retraced[i]) strokes.push_back(all[i]);
-  // People draw a shape's sides in any order (a square's two horizontal sides, then the two
-  // vertical ones): each next stroke is the one whose end is nearest to the chain's end, turned
-  // round as needed; the chain itself may be turned round once, for its second stroke.
-  Stroke chain = strokes[0];
+namespace {
+
+// A stroke of the chain: which one, and whether it is run backwards.
+struct ChainLink {
+  std::size_t stroke;
+  bool reversed;
+};
+
+Point2 start_of(const Stroke& s, bool reversed) { return reversed ? last(s) : first(s); }
+Point2 end_of(const Stroke& s, bool reversed) { return reversed ? first(s) : last(s); }
+
+// The order and directions that draw all strokes with the least pen-up travel (the sum of the
+// jumps between one stroke's end and the next one's start), and that travel: exact over every
+// order and direction (dynamic programming over the sets of strokes used), from any stroke or
+// (from_first) from the first one, run either way (forwards when that is as short).
+std::pair<std::vector<ChainLink>, double> shortest_chain(const std::vector<Stroke>& strokes, bool from_first) {
+  const std::size_t n = strokes.size(), states = (std::size_t{1} << n) * n * 2;
+  // cost[(set * n + stroke) * 2 + reversed]: the least travel drawing `set`, ending with `stroke`
+  std::vector<double> cost(states, INFINITY);
+  std::vector<std::size_t> from(states, states);
+  const auto at = [n](std::size_t set, std::size_t i, bool rev) { return (set * n + i) * 2 + rev; };
+  // Of chains as short, the one that runs its first stroke as it was drawn: turning it round
+  // costs a hair.
+  const double hair = 1e-9 * extent(bounding_corners(strokes));
+  for (std::size_t i = 0; i < (from_first ? 1 : n); ++i)
+    for (const bool rev : {false, true}) cost[at(std::size_t{1} << i, i, rev)] = rev ? hair : 0;
+  for (std::size_t set = 1; set < (std::size_t{1} << n); ++set)
+    for (std::size_t i = 0; i < n; ++i)
+      for (const bool rev : {false, true}) {
+        const double c = cost[at(set, i, rev)];
+        if (!std::isfinite(c)) continue;
+        const Point2 end = end_of(strokes[i], rev);
+        for (std::size_t j = 0; j < n; ++j) {
+          if (set >> j & 1) continue;
+          for (const bool rj : {false, true}) {
+            const std::size_t to = at(set | std::size_t{1} << j, j, rj);
+            const double d = c + distance(end, start_of(strokes[j], rj));
+            if (d < cost[to]) cost[to] = d, from[to] = at(set, i, rev);
+          }
+        }
+      }
+  const std::size_t all = (std::size_t{1} << n) - 1;
+  std::size_t best = at(all, 0, false);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const bool rev : {false, true})
+      if (cost[at(all, i, rev)] < cost[best]) best = at(all, i, rev);
+  std::vector<ChainLink> chain;
+  for (std::size_t s = best; s < states; s = from[s]) chain.push_back({s / 2 % n, (s & 1) != 0});
+  std::reverse(chain.begin(), chain.end());
+  return {chain, cost[best]};
+}
+
+// Many strokes: each next stroke is the one whose end is nearest to the chain's end, turned
+// round as needed; the chain itself may be turned round once, for its second stroke.
+std::vector<ChainLink> nearest_next_chain(const std::vector<Stroke>& strokes) {
+  std::vector<ChainLink> chain{{0, false}};
   std::vector<char> used(strokes.size(), 0);
   used[0] = 1;
   for (std::size_t step = 1; step < strokes.size(); ++step) {
@@ -120,21 +170,54 @@ Stroke join_strokes(const std::vector<Stroke>& all) {
     for (std::size_t j = 0; j < strokes.size(); ++j) {
       if (used[j]) continue;
       for (int side = 0; side < (step == 1 ? 2 : 1); ++side) {
-        const Point2 end = side ? first(chain) : last(chain);
-        for (int e = 0; e < 2; ++e) {
-          const double d = distance(end, e ? last(strokes[j]) : first(strokes[j]));
-          if (d < best) best = d, best_j = j, flip_chain = side == 1, flip_next = e == 1;
+        const Point2 end = side ? start_of(strokes[0], chain[0].reversed) : end_of(strokes[chain.back().stroke], chain.back().reversed);
+        for (const bool rev : {false, true}) {
+          const double d = distance(end, start_of(strokes[j], rev));
+          if (d < best) best = d, best_j = j, flip_chain = side == 1, flip_next = rev;
         }
       }
     }
-    if (flip_chain) std::reverse(chain.begin(), chain.end());
-    Stroke next = strokes[best_j];
-    if (flip_next) std::reverse(next.begin(), next.end());
-    chain.insert(chain.end(), next.begin(), next.end());
+    if (flip_chain) chain[0].reversed = !chain[0].reversed;
+    chain.push_back({best_j, flip_next});
     used[best_j] = 1;
   }
-  for (StrokePoint& p : chain) p.t = NAN;
   return chain;
+}
+
+}  // namespace
+
+Stroke join_strokes(const std::vector<Stroke>& all) {
+  // A stroke drawn over the others adds no outline: joined, it would go back along it.
+  const std::vector<char> retraced = retraced_strokes(all);
+  std::vector<Stroke> strokes;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (!retraced[i]) strokes.push_back(all[i]);
+  // People draw a shape's sides in any order and direction (a square's two horizontal sides,
+  // then the two vertical ones; a hexagon's left half from the top, then its right half): the
+  // strokes are chained in the order and directions with the least pen-up travel, which a
+  // chain built stroke by stroke from the first can miss (it takes whichever end is nearest
+  // now, and is left with long jumps across the shape to the strokes it passed by).
+  // The chain starts where the pen did, with the first stroke (turned round if the next one
+  // fits its start), unless that costs more than kChainStartSlack of the group's extent in
+  // pen-up travel.
+  std::vector<ChainLink> chain;
+  if (strokes.size() <= kExactChainStrokes) {
+    const auto [from_first, first_travel] = shortest_chain(strokes, true);
+    const auto [from_any, any_travel] = shortest_chain(strokes, false);
+    chain = first_travel <= any_travel + kChainStartSlack * extent(bounding_corners(strokes)) ? from_first : from_any;
+  } else {
+    chain = nearest_next_chain(strokes);
+  }
+  Stroke joined;
+  for (const ChainLink& link : chain) {
+    const Stroke& s = strokes[link.stroke];
+    if (link.reversed)
+      joined.insert(joined.end(), s.rbegin(), s.rend());
+    else
+      joined.insert(joined.end(), s.begin(), s.end());
+  }
+  for (StrokePoint& p : joined) p.t = NAN;
+  return joined;
 }
 
 bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule) {
@@ -235,7 +318,8 @@ ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes
   std::vector<Stroke> kept;
   for (int i : outline) kept.push_back(strokes[static_cast<std::size_t>(i)]);
   ShapeResult r = correct_joined(model, join_strokes(kept), kept, o);
-  if (r.confidence < kConfident || (whole.confidence >= kConfident && r.shape != whole.shape)) return whole;
+  if (r.confidence < kConfident || (whole.confidence >= kConfident && r.shape != whole.shape && r.confidence < whole.confidence))
+    return whole;
   r.strokes = outline;
   return r;
 }

@@ -22,13 +22,17 @@ struct GroupingRule {
   double closed_gap = 0.2;     // a trajectory whose ends are this close (of its extent) is closed
 };
 
-// The strokes joined into one stroke in the order that connects them best: from the first
-// stroke, each next one is the stroke whose end is nearest to the chain's end, turned round as
-// needed (the first one too, when the second fits its start better); pen-up gaps become
-// straight segments. Strokes that retrace others (retraced_strokes) are left out. Times are
-// dropped (NaN).
+// The strokes joined into one stroke in the order and directions that connect them best: the
+// least pen-up travel over every order and direction for up to kExactChainStrokes strokes,
+// from the first stroke (turned round as needed) unless another start saves more than
+// kChainStartSlack of the group's extent (more strokes: from the first stroke, each next one
+// the stroke whose end is nearest to the chain's end, turned round as needed, the first one too
+// when the second fits its start better); pen-up gaps become straight segments. Strokes that
+// retrace others (retraced_strokes) are left out. Times are dropped (NaN).
 // Throws InputError for an empty group, too many strokes, or a bad stroke.
 Stroke join_strokes(const std::vector<Stroke>& strokes);
+constexpr std::size_t kExactChainStrokes = 8;
+constexpr double kChainStartSlack = 0.01;
 
 // Which strokes of a group go over others already drawn (a line drawn twice over, a side gone
 // over again): kRetraceShare of the stroke (at kRetraceSamples even steps) within
@@ -36,15 +40,17 @@ Stroke join_strokes(const std::vector<Stroke>& strokes);
 // sends the chain back along the shape: as much ink again as an open mark's path, and a closed
 // outline doubled back on itself.
 std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes);
-constexpr double kRetraceDistance = 0.05, kRetraceShare = 0.9;
+constexpr double kRetraceDistance = 0.08, kRetraceShare = 0.9;
 constexpr int kRetraceSamples = 32;
 
 // The strokes of a group that draw its outline (indices, in order): all but the marks that
 // decorate it, which people add to a shape they draw (a gem's facets, a face's eyes, a dot):
 // strokes smaller than kDecorationSize of the group's extent, and strokes with kInsideShare of
-// their points at least kInsideMargin of the extent inside the convex hull of the others.
+// their length (at kInsideSamples even steps) at least kInsideMargin of the extent inside the
+// convex hull of the others.
 std::vector<int> outline_strokes(const std::vector<Stroke>& strokes);
 constexpr double kDecorationSize = 0.15, kInsideMargin = 0.04, kInsideShare = 0.75;
+constexpr int kInsideSamples = 32;
 
 bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule = {});
 bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule = {});

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "errors.hpp"
 #include "grouping.hpp"
@@ -283,6 +285,142 @@ TEST(Joining, ASquareDrawnAsFourSidesInMixedOrderAndDirectionsIsOneSquare) {
     squares += r.shape == "square" && r.confidence >= kConfident;
   }
   EXPECT_GE(squares, 9);
+}
+
+// A human-like one-stroke drawing cut into `pieces` strokes at uneven places, each cut point
+// in both pieces (the pen lifted and put down again there).
+std::vector<Stroke> cut_into(const Stroke& whole, int pieces, Rng& rng) {
+  std::vector<std::size_t> cuts{0};
+  for (int c = 1; c < pieces; ++c)
+    cuts.push_back(static_cast<std::size_t>(whole.size() * (c + rng.uniform(-0.3, 0.3)) / pieces));
+  cuts.push_back(whole.size() - 1);
+  std::vector<Stroke> out;
+  for (int c = 0; c < pieces; ++c) out.emplace_back(whole.begin() + cuts[c], whole.begin() + cuts[c + 1] + 1);
+  return out;
+}
+
+// Points a piece drawn the other way: its positions reversed, its times still in order.
+Stroke turned_round(const Stroke& s) {
+  Stroke back = s;
+  for (std::size_t i = 0; i < s.size(); ++i) back[i].x = s[s.size() - 1 - i].x, back[i].y = s[s.size() - 1 - i].y;
+  return back;
+}
+
+// People draw a shape's sides in any order: each shape of the vocabulary drawn in one stroke,
+// cut into 2-4 pieces given in a random order and direction, is one shape. The chain built
+// stroke by stroke from the first piece jumped across the shape when the first piece lay in
+// the middle of the path (a line drawn middle first, then extended at both ends: back and
+// forth, twice a line's ink).
+TEST(Joining, AShapeCutIntoPiecesInAnyOrderAndDirectionIsOneShape) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  Rng rng(31);
+  for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "heart", "line"}) {
+    int right = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      std::vector<Stroke> pieces = cut_into(drawn(name, 40 + seed)[0], std::string(name) == "line" ? 3 : rng.integer(2, 4), rng);
+      for (std::size_t i = pieces.size() - 1; i > 0; --i) std::swap(pieces[i], pieces[rng.integer(0, static_cast<int>(i))]);
+      for (Stroke& p : pieces)
+        if (rng.uniform(0, 1) < 0.5) p = turned_round(p);
+      const ShapeResult r = correct_group(model, pieces);
+      right += r.shape == name && r.confidence >= kConfident;
+    }
+    EXPECT_GE(right, 9) << name;
+  }
+  // A line drawn middle first, then extended to the left and to the right: joined with no
+  // pen-up jump longer than the gaps between the pieces, and a line.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const std::vector<Stroke> thirds = cut_into(drawn("line", 60 + seed)[0], 3, rng);
+    const std::vector<Stroke> middle_first = {thirds[1], turned_round(thirds[0]), thirds[2]};
+    const Polyline joined = positions(join_strokes(middle_first));
+    double longest = 0;
+    for (std::size_t i = 1; i < joined.size(); ++i) longest = std::max(longest, distance(joined[i - 1], joined[i]));
+    EXPECT_LT(longest, 0.2 * extent(joined)) << "seed " << seed;
+    const ShapeResult r = correct_group(model, middle_first);
+    EXPECT_EQ(r.shape, "line") << "seed " << seed;
+    EXPECT_GE(r.confidence, kConfident) << "seed " << seed;
+  }
+}
+
+// The chain starts with the pen's first stroke, unless another start saves pen-up travel.
+TEST(Joining, TheChainStartsWithTheFirstStrokeUnlessAnotherStartIsShorter) {
+  // A line's middle, then its left and right ends: starting from the middle would jump.
+  const Stroke middle = segment_stroke({{40, 0}, {60, 0}}, 0), left = segment_stroke({{38, 0}, {0, 0}}, 300),
+               right = segment_stroke({{62, 0}, {100, 0}}, 600);
+  const Stroke j = join_strokes({middle, left, right});
+  EXPECT_EQ(std::min(j.front().x, j.back().x), 0);
+  EXPECT_EQ(std::max(j.front().x, j.back().x), 100);
+  // A square's sides from the top, the last one nearly closing it: from the first stroke.
+  const Stroke top = segment_stroke({{0, 0}, {100, 0}}, 0), right_side = segment_stroke({{100, 2}, {100, 100}}, 300),
+               bottom = segment_stroke({{100, 100}, {0, 100}}, 600), left_side = segment_stroke({{0, 100}, {0, 3}}, 900);
+  const Stroke sq = join_strokes({top, right_side, bottom, left_side});
+  EXPECT_EQ(sq.front().x, 0);
+  EXPECT_EQ(sq.front().y, 0);
+}
+
+// A stroke that goes over another a little aside (6% of the drawing's size: a side gone over
+// again by a hand, a finger) is left out of the join; at 5% it was joined in, back along the
+// side, and (chained where it costs least travel) most shapes with it were no shape.
+TEST(Joining, AStrokeGoneOverAgainALittleAsideIsLeftOut) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  Rng rng(5);
+  int right = 0, tried = 0;
+  for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "line"})
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      std::vector<Stroke> pieces = cut_into(drawn(name, 80 + seed)[0], 2, rng);
+      pieces.push_back(drawn_over(pieces[0], 0.06 / std::sqrt(2.0)));  // moved 6% of its extent
+      const std::vector<char> retraced = retraced_strokes(pieces);
+      EXPECT_EQ(retraced[0] + retraced[2], 1) << name << " seed " << seed;
+      const ShapeResult r = correct_group(model, pieces);
+      right += r.shape == name && r.confidence >= kConfident, ++tried;
+    }
+  EXPECT_GE(right, tried - 2);
+}
+
+// A stroke's samples say nothing of where it lies: a facet whose device samples crowd where
+// it meets the outline (the pen slowed there, or the stroke was simplified to its corners)
+// is still inside the outline.
+TEST(Outline, AStrokeIsInsideByItsLengthNotByWhereItsSamplesCrowd) {
+  const Stroke top = segment_stroke({{0, 50}, {50, 0}, {100, 50}}, 0);
+  const Stroke bottom = segment_stroke({{100, 50}, {50, 110}, {0, 50}}, 400);
+  Stroke facet = segment_stroke({{50, 40}, {50, 104}}, 800);  // from the middle to the bottom corner
+  const Stroke slowed = segment_stroke({{50, 100}, {50, 104}}, 900);
+  for (int k = 0; k < 4; ++k) facet.insert(facet.end(), slowed.begin(), slowed.end());
+  for (StrokePoint& p : facet) p.t = NAN;  // (its times would run back)
+  EXPECT_EQ(outline_strokes({top, bottom, facet}), (std::vector<int>{0, 1}));
+}
+
+// Detail inside a shape (a gem's facets, a face's features) does not stop its outline being
+// the shape, also when the whole group with them is confidently some other shape: each shape
+// of the vocabulary cut into 2-4 pieces with two chords across it is corrected by its outline,
+// the chords left as drawn.
+TEST(Outline, DetailStrokesInsideAnyShapeLeaveItsOutlineTheShape) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  Rng rng(17);
+  for (const char* name : {"circle", "square", "triangle", "diamond", "hexagon", "star", "heart"}) {
+    int right = 0, as_outline = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const Stroke whole = drawn(name, 100 + seed)[0];
+      std::vector<Stroke> strokes = cut_into(whole, rng.integer(2, 4), rng);
+      const std::size_t outline = strokes.size();
+      const Polyline line = positions(whole);
+      for (int c = 0; c < 2; ++c) {  // across it, between two points of the outline, 8% short of each
+        const int n = static_cast<int>(line.size()), i = rng.integer(0, n - 1);
+        const Point2 a = line[i], b = line[(i + static_cast<int>(rng.uniform(0.3, 0.7) * n)) % n];
+        const Point2 m{(a.x + b.x) / 2, (a.y + b.y) / 2};
+        strokes.push_back(segment_stroke({{a.x + 0.08 * (m.x - a.x), a.y + 0.08 * (m.y - a.y)},
+                                          {b.x + 0.08 * (m.x - b.x), b.y + 0.08 * (m.y - b.y)}},
+                                         whole.back().t + 500 * (c + 1)));
+      }
+      const ShapeResult r = correct_group(model, strokes);
+      right += r.shape == name && r.confidence >= kConfident;
+      std::vector<int> first(outline);
+      for (std::size_t i = 0; i < outline; ++i) first[i] = static_cast<int>(i);
+      as_outline += r.strokes == first;
+    }
+    // measured: named rightly 9-10 of 10 each, standing for the outline's strokes alone 7-10
+    EXPECT_GE(right, 8) << name;
+    EXPECT_GE(as_outline, 6) << name;
+  }
 }
 
 TEST(Grouping, ALongPauseStartsANewShape) {

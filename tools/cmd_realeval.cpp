@@ -84,7 +84,7 @@ void write_misses(const std::string& dir, const RealSet& set, const std::vector<
   svg.text({8, 20},
            set.collection + " " + set.label + ": " + std::to_string(misses.size()) + " of " +
                std::to_string(set.drawings.size()) +
-               " missed (grey: drawn; blue: result, orange dashed: confidence below 0.5)",
+               " missed (grey: drawn; thin red: several strokes as joined; blue: result, orange dashed: confidence below 0.5)",
            13);
   for (std::size_t k = 0; k < misses.size(); ++k) {
     const double x0 = (k % cols) * cell, y0 = 30 + (k / cols) * (cell + caption);
@@ -95,6 +95,8 @@ void write_misses(const std::string& dir, const RealSet& set, const std::vector<
     if (m.result) all.insert(all.end(), m.result->points.begin(), m.result->points.end());
     const CellMap map = fit_cell(all, x0, y0, cell, 10);
     for (const Stroke& s : m.drawing) svg.polyline(map(positions(s)), "#9a9a9a", 2.2);
+    // Several strokes: the one trajectory they were joined into, pen-up jumps and all.
+    if (m.drawing.size() > 1) svg.polyline(map(positions(join_strokes(m.drawing))), "#d02020", 0.8, 0.8);
     std::string name = "refused";
     if (m.result) {
       const bool sure = m.result->confidence >= kMinConfidence;
