@@ -50,7 +50,8 @@ const char* kHelp =
     "  outline). With --network-output or --clean-network-output, then the auto-complete ghost: each\n"
     "  single-stroke closed shape's first 60% completed, as the network draws it and cleaned, with\n"
     "  complete()'s cost each way\n"
-    "  --json FILE: every number; --misses DIR: DIR/<collection>-<label>.svg with the drawings missed\n"
+    "  --json FILE: every number; --misses DIR: DIR/<collection>-<label>.svg with the drawings missed,\n"
+    "  and for shapes DIR/<collection>-<label>-turned.svg with the turned strokes missed (as turned)\n"
     "  --network-output: the network's own output for each stroke, not the decisive result\n"
     "  --clean-network-output: the network's own output cleaned (core/clean_outline.hpp: straight sides,\n"
     "  sharp corners, smooth curves); also how far it moved the output (mean over its points, of the\n"
@@ -75,38 +76,77 @@ struct Miss {
   std::string why;
 };
 
+// One picture of a grid of drawings, kCols a row, each cell fitted to what it shows.
+constexpr int kCols = 8;
+constexpr double kCell = 130, kCaption = 30;
+struct MissCell {
+  std::vector<Polyline> drawn;  // grey
+  Polyline joined;              // thin red: several strokes as joined (join_strokes)
+  const ShapeResult* result;    // blue, orange dashed when unsure; none: refused
+  Polyline truth;               // green dotted: the true shape (turned misses)
+  std::string why;
+};
+void write_miss_grid(const std::string& path, const std::string& title, const std::vector<MissCell>& cells) {
+  const int rows = (static_cast<int>(cells.size()) + kCols - 1) / kCols;
+  Svg svg(kCols * kCell, 40 + rows * (kCell + kCaption));
+  svg.text({8, 20}, title, 13);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const double x0 = (k % kCols) * kCell, y0 = 30 + (k / kCols) * (kCell + kCaption);
+    const MissCell& c = cells[k];
+    Polyline all = c.truth;
+    for (const Polyline& s : c.drawn) all.insert(all.end(), s.begin(), s.end());
+    if (c.result) all.insert(all.end(), c.result->points.begin(), c.result->points.end());
+    const CellMap map = fit_cell(all, x0, y0, kCell, 10);
+    if (!c.truth.empty()) svg.polyline(map(c.truth), "#2e9b4a", 1.4, 0.9, "2,3");
+    for (const Polyline& s : c.drawn) svg.polyline(map(s), "#9a9a9a", 2.2);
+    if (!c.joined.empty()) svg.polyline(map(c.joined), "#d02020", 0.8, 0.8);
+    std::string name = "refused";
+    if (c.result) {
+      const bool sure = c.result->confidence >= kMinConfidence;
+      svg.polyline(map(c.result->points), sure ? "#1f5fd1" : "#e08a1e", 1.6, 1.0, sure ? "" : "3,3");
+      name = c.result->shape + " " + num(c.result->confidence, 2);
+    }
+    svg.text({x0 + kCell / 2, y0 + kCell + 8}, name, 11, "middle");
+    svg.text({x0 + kCell / 2, y0 + kCell + 21}, c.why, 10, "middle", "#a33");
+  }
+  write_file_atomic(path, svg.str());
+}
+
 // One SVG per label, also when nothing was missed (no stale picture from an earlier run).
 void write_misses(const std::string& dir, const RealSet& set, const std::vector<Miss>& misses) {
-  const int cols = 8;
-  const double cell = 130, caption = 30;
-  const int rows = (static_cast<int>(misses.size()) + cols - 1) / cols;
-  Svg svg(cols * cell, 40 + rows * (cell + caption));
-  svg.text({8, 20},
-           set.collection + " " + set.label + ": " + std::to_string(misses.size()) + " of " +
-               std::to_string(set.drawings.size()) +
-               " missed (grey: drawn; thin red: several strokes as joined; blue: result, orange dashed: confidence below 0.5)",
-           13);
-  for (std::size_t k = 0; k < misses.size(); ++k) {
-    const double x0 = (k % cols) * cell, y0 = 30 + (k / cols) * (cell + caption);
-    const Miss& m = misses[k];
-    Polyline all;
-    for (const Stroke& s : m.drawing)
-      for (const StrokePoint& p : s) all.push_back({p.x, p.y});
-    if (m.result) all.insert(all.end(), m.result->points.begin(), m.result->points.end());
-    const CellMap map = fit_cell(all, x0, y0, cell, 10);
-    for (const Stroke& s : m.drawing) svg.polyline(map(positions(s)), "#9a9a9a", 2.2);
+  std::vector<MissCell> cells;
+  for (const Miss& m : misses) {
+    MissCell c{{}, {}, m.result ? &*m.result : nullptr, {}, m.why};
+    for (const Stroke& s : m.drawing) c.drawn.push_back(positions(s));
     // Several strokes: the one trajectory they were joined into, pen-up jumps and all.
-    if (m.drawing.size() > 1) svg.polyline(map(positions(join_strokes(m.drawing))), "#d02020", 0.8, 0.8);
-    std::string name = "refused";
-    if (m.result) {
-      const bool sure = m.result->confidence >= kMinConfidence;
-      svg.polyline(map(m.result->points), sure ? "#1f5fd1" : "#e08a1e", 1.6, 1.0, sure ? "" : "3,3");
-      name = m.result->shape + " " + num(m.result->confidence, 2);
-    }
-    svg.text({x0 + cell / 2, y0 + cell + 8}, name, 11, "middle");
-    svg.text({x0 + cell / 2, y0 + cell + 21}, m.why, 10, "middle", "#a33");
+    if (m.drawing.size() > 1) c.joined = positions(join_strokes(m.drawing));
+    cells.push_back(std::move(c));
   }
-  write_file_atomic(dir + "/" + set.collection + "-" + set.label + ".svg", svg.str());
+  write_miss_grid(dir + "/" + set.collection + "-" + set.label + ".svg",
+                  set.collection + " " + set.label + ": " + std::to_string(misses.size()) + " of " +
+                      std::to_string(set.drawings.size()) +
+                      " missed (grey: drawn; thin red: several strokes as joined; blue: result, orange dashed: confidence below 0.5)",
+                  cells);
+}
+
+// The turned strokes of a shape's set that missed a turned bar (class or closer), as turned:
+// DIR/<collection>-<label>-turned.svg, with the true shape they are judged against.
+void write_turned_misses(const std::string& dir, const RealSet& set, const std::vector<TurnedOutcome>& turned) {
+  std::vector<MissCell> cells;
+  for (const TurnedOutcome& t : turned) {
+    if (t.right_class && (t.closer || t.truth.empty())) continue;
+    // "158 deg class 0.068/0.054": the turn, the bars missed, the result's and the stroke's errors
+    std::string why = num(t.deg, 0) + " deg";
+    if (!t.right_class) why += " class";
+    if (!t.truth.empty() && !t.closer) why += " " + num(t.error, 3) + "/" + num(t.stroke_error, 3);
+    cells.push_back({{positions(t.turned)}, {}, t.result ? &*t.result : nullptr, t.truth, why});
+  }
+  const std::size_t missed = cells.size();
+  write_miss_grid(dir + "/" + set.collection + "-" + set.label + "-turned.svg",
+                  set.collection + " " + set.label + " turned: " + std::to_string(missed) + " of " +
+                      std::to_string(turned.size()) +
+                      " missed (grey: turned stroke; blue: result; green dotted: true shape)",
+                  cells);
 }
 
 int count(const std::map<std::string, int>& m, const std::string& k) { return m.count(k) ? m.at(k) : 0; }
@@ -335,6 +375,10 @@ int cmd_realeval(const Argv& argv) {
   std::vector<Stats> stats;
   for (const RealSet& set : sets) {
     std::vector<Miss> missed;
+    std::vector<TurnedOutcome> turned;
+    const TurnedHook keep_turned = [&](const TurnedOutcome& t) {
+      if (!misses_dir.empty()) turned.push_back(t);
+    };
     stats.push_back(measure_real_set(model, set, rng, options, [&](const Drawing& d, const std::optional<ShapeResult>& r,
                                                               const std::string& why) {
       if (!why.empty() && !misses_dir.empty()) missed.push_back({d, r, why});
@@ -350,8 +394,9 @@ int cmd_realeval(const Argv& argv) {
       for (const Stroke& st : d)
         for (const StrokePoint& p : st) ink.push_back({p.x, p.y});
       moved.push_back(sum / again.size() / std::max(extent(ink), 1e-12));
-    }));
+    }, keep_turned));
     if (!misses_dir.empty()) write_misses(misses_dir, set, missed);
+    if (!misses_dir.empty() && set.expect == Expect::shape) write_turned_misses(misses_dir, set, turned);
   }
 
   const RealTotals totals = real_totals(sets, stats);

@@ -134,31 +134,41 @@ inline void measure_clean(const Vocabulary& vocabulary, const ShapeResult& r, co
     st.side_bow.push_back(rectangle_side_bow(r.points));
 }
 
+// What one turned stroke came to (measure_turned), for a caller that shows the misses: the
+// stroke as turned, the product's result on it, and the true shape in the turned frame (as the
+// result is judged: snapped alike; empty for a shape without one), with both errors.
+struct TurnedOutcome {
+  Stroke turned;
+  std::optional<ShapeResult> result;
+  double deg = 0;
+  bool right_class = false, closer = false;
+  Polyline truth;                        // turned as the stroke, snapped as the result is judged
+  double error = NAN, stroke_error = NAN;  // result and stroke to the true shape (shape_error)
+};
+
 // People draw shapes at any angle: the stroke turned by `deg` about its box centre, corrected,
 // the result turned back and compared with the true shape of the stroke as drawn.
-inline void measure_turned(const Model& model, const Stroke& stroke, const std::string& shape, double deg, Stats& st,
-                           const ShapeOptions& o = {}) {
+inline TurnedOutcome measure_turned(const Model& model, const Stroke& stroke, const std::string& shape, double deg,
+                                    Stats& st, const ShapeOptions& o = {}) {
   const Polyline drawn = positions(stroke);
   double x0 = drawn[0].x, x1 = x0, y0 = drawn[0].y, y1 = y0;
   for (const Point2& p : drawn)
     x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   const Point2 centre{(x0 + x1) / 2, (y0 + y1) / 2};
-  Stroke turned_stroke = stroke;
-  for (StrokePoint& p : turned_stroke) {
+  TurnedOutcome out;
+  out.deg = deg;
+  out.turned = stroke;
+  for (StrokePoint& p : out.turned) {
     const Point2 q = turned_about({p.x, p.y}, centre, deg * M_PI / 180);
     p.x = q.x, p.y = q.y;
   }
-  const std::optional<ShapeResult> r = product_result(model, {turned_stroke}, o);
-  st.turned_class.add(r && r->shape == shape);
+  out.result = product_result(model, {out.turned}, o);
+  const std::optional<ShapeResult>& r = out.result;
+  out.right_class = r && r->shape == shape;
+  st.turned_class.add(out.right_class);
   const int index = model.vocabulary.find(shape);
-  if (index < 0) return;
+  if (index < 0) return out;
   const PlacedIdeal truth = placed_ideal(model.vocabulary, drawn, index, /*y_down=*/true);
-  if (!r) {
-    st.turned_closer.add(false);
-    return;
-  }
-  Polyline back;
-  for (const Point2& p : r->points) back.push_back(turned_about(p, centre, -deg * M_PI / 180));
   // The result is asked to snap onto an axis of the turned drawing (within kSnapTolerance of a
   // multiple of the shape's snap_deg: lines to 45 degrees, as diagram tools do), so it is
   // judged against the true shape snapped alike: turned about its centre as the product turns
@@ -170,19 +180,33 @@ inline void measure_turned(const Model& model, const Stroke& stroke, const std::
   Polyline snapped;
   for (const Point2& p : truth.points)
     snapped.push_back(std::fabs(off) <= kSnapTolerance ? turned_about(p, truth.centre, -off * M_PI / 180) : p);
-  st.turned_error.push_back(shape_error(back, snapped));
-  st.turned_closer.add(st.turned_error.back() < shape_error(drawn, truth.points));
+  for (const Point2& p : snapped) out.truth.push_back(turned_about(p, centre, deg * M_PI / 180));
+  out.stroke_error = shape_error(drawn, truth.points);
+  if (!r) {
+    st.turned_closer.add(false);
+    return out;
+  }
+  Polyline back;
+  for (const Point2& p : r->points) back.push_back(turned_about(p, centre, -deg * M_PI / 180));
+  out.error = shape_error(back, snapped);
+  out.closer = out.error < out.stroke_error;
+  st.turned_error.push_back(out.error);
+  st.turned_closer.add(out.closer);
+  return out;
 }
 
 // Called for every drawing of a set with the product's result (nothing: refused) and why it
 // is a miss: the failed bars ("name, off"), "corrected" for a drawing that should have been
 // left alone, empty when the product did right.
 using RealDrawingHook = std::function<void(const Drawing&, const std::optional<ShapeResult>&, const std::string& why)>;
+// Called for every turned single stroke of a shape's set (measure_turned).
+using TurnedHook = std::function<void(const TurnedOutcome&)>;
 
 // All drawings of one set. Shapes: named rightly, and each single stroke once more turned by
-// an angle from `rng` (one draw per single stroke, in order); the others: left as drawn.
+// an angle from `rng` (one draw per single stroke, in order; each_turned sees it); the others:
+// left as drawn.
 inline Stats measure_real_set(const Model& model, const RealSet& set, Rng& rng, const ShapeOptions& o = {},
-                              const RealDrawingHook& each = {}) {
+                              const RealDrawingHook& each = {}, const TurnedHook& each_turned = {}) {
   Stats st;
   for (const Drawing& d : set.drawings) {
     const std::optional<ShapeResult> r = product_result(model, d, o);
@@ -193,7 +217,10 @@ inline Stats measure_real_set(const Model& model, const RealSet& set, Rng& rng, 
       column.add(failed.empty());
       for (const std::string& w : failed) ++st.missed[w], why += (why.empty() ? "" : ", ") + w;
       if (r && r->shape == set.shape) measure_clean(model.vocabulary, *r, d, st);
-      if (d.size() == 1) measure_turned(model, d[0], set.shape, rng.uniform(0, 360), st, o);
+      if (d.size() == 1) {
+        const TurnedOutcome t = measure_turned(model, d[0], set.shape, rng.uniform(0, 360), st, o);
+        if (each_turned) each_turned(t);
+      }
     } else {
       const bool left = !r || r->confidence < kMinConfidence;
       column.add(left);
