@@ -102,6 +102,16 @@ double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
 // along another line (searched over 72 degrees only, real stars turned by a random angle were
 // framed 4-7% of their size off as often as not: closer than the stroke 38 -> 80%).
 double search_period_of(const ShapeSpec& s) { return 360.0 / std::gcd(s.symmetry, 4); }
+// Where the coarse grid of a turning closed shape starts: at the stroke's own main axis
+// (OpenFramer::axis_deg, its second moments), brought into [0, kCoarseStep). The stroke turned
+// by any angle then meets the same grid turned with it, so the search finds the same poses
+// turned (but for the priors, which prefer upright on purpose); a grid fixed at 0 met each turn
+// of a stroke at other places between its steps, and the 1.25-degree refining did not always
+// make up for it (a star's points fall between the coarse framing's rays: a real star turned by
+// a random angle came out 6-17 degrees off the turn found unturned). Turned real shapes closer
+// than the stroke 88.7 / 89.2 / 88.9 -> 90.6 / 90.6 / 90.1% (realeval seeds 1 / 2 / 3), stars
+// 87 -> 96-98%; upright results unchanged on the real sets but for one more left as drawn.
+double grid_anchor_deg(double axis_deg) { return axis_deg - kCoarseStep * std::floor(axis_deg / kCoarseStep); }
 // The coarse search samples closed loops at every third timestep when M allows (a third of
 // the rays; an outline's corners still fall on rays within 4 degrees).
 std::size_t coarse_stride(int M) { return (M - 1) % 3 == 0 && M > 30 ? 3 : 1; }
@@ -311,7 +321,8 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     } else if (!shape.turns) {
       turns = {-kUprightTolerance, -kUprightTolerance / 2, 0, kUprightTolerance / 2, kUprightTolerance};
     } else {
-      for (double t = 0; t < search_period_of(shape) - 1e-9; t += kCoarseStep) turns.push_back(t);
+      const double from = grid_anchor_deg(open_.axis_deg());
+      for (double t = from; t < from + search_period_of(shape) - 1e-9; t += kCoarseStep) turns.push_back(t);
     }
     for (int k = 0; k < static_cast<int>(shape.outlines.size()); ++k) {
       const double cost = outline_cost(shape, targets[s][k]);  // whatever the turn: its crossings and corners

@@ -4,7 +4,8 @@
 // to learn turns. Model-free: the stroke's canonical loop is compared with each outline's
 // canonical loop (its "target") at a grid of turns, the best ones refined.
 //   closed shapes: turns every 15 degrees over 360 / symmetry (made a multiple of 90: the
-//                  frame stretches per axis), refined to about 1 degree;
+//                  frame stretches per axis), from the stroke's main axis (turning the
+//                  stroke turns the grid with it), refined to about 1 degree;
 //                  shapes that do not turn only near upright (within kUprightTolerance);
 //   open shapes:   the stroke's main axis, either way round for a shape with a head.
 // Scores add two priors to the distance: people draw shapes upright more often than not (a

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numeric>
 #include <string>
 
 #include "geometry.hpp"
@@ -105,8 +107,9 @@ INSTANTIATE_TEST_SUITE_P(
 // The frame stretches a stroke per axis, which only quarter turns leave alone: a star squashed
 // along one of its arms, turned by any angle, is framed along that arm as well as unturned
 // (when the search covered 72 degrees only, the turn equivalent to -30 degrees was 42, whose
-// frame squashed the star along another line). (At -20, -40, 100 or 200 degrees the 15-degree
-// coarse grid still leads the refinement to the turn 72 degrees away: not yet found.)
+// frame squashed the star along another line). At -20, -40, 100 and 200 degrees the 15-degree
+// coarse grid fixed at 0 led the refinement to the turn 72 degrees away; started at the
+// stroke's main axis it meets every turn of the star alike (TurningAStrokeTurnsThePose...).
 TEST(PoseSearch, AStarSquashedAlongAnArmIsFramedAlongItAtAnyTurn) {
   auto star_pose = [](double turn) {
     const StrokePoser poser(drawn("star", 0, turn, 1.3), true);
@@ -115,7 +118,7 @@ TEST(PoseSearch, AStarSquashedAlongAnArmIsFramedAlongItAtAnyTurn) {
     return Pose{};
   };
   const double upright = star_pose(0).distance;
-  for (double turn : {-30.0}) {
+  for (double turn : {-30.0, -20.0, -40.0, 100.0, 200.0}) {
     const Pose p = star_pose(turn);
     EXPECT_LT(p.distance, upright + 0.005) << turn;
     EXPECT_NEAR(std::remainder(p.turn_deg - turn, 360.0), 0, 2) << turn;
@@ -153,6 +156,51 @@ TEST(PoseSearch, TurningAnEllipseTurnsTheEllipseFound) {
     alike += std::fabs(angle_gap(b, a - deg, 90)) <= 10;
   }
   EXPECT_GE(alike, 30);  // of 40 (24 when a shape's turn was chosen by its score)
+}
+
+// Turning the paper turns the pose found with it, for every closed shape that turns: the
+// coarse grid of turns starts at the stroke's own main axis, so a stroke turned by any angle
+// meets the same grid turned with it. With the grid fixed at 0 a turned stroke met it at other
+// places between its 15-degree steps, and the refining did not always make up for it: 23 of
+// these 48 generated strokes (6 of 8 stars, 5 hexagons, 4 squares, 4 triangles) came out more
+// than half a degree away from their pose found unturned, and fitting differently (real stars
+// turned by a random angle 6-17 degrees; realeval's turned shapes closer than the stroke 88.7 ->
+// 90.6%). Now 46; the two others nearly round strokes fitting within 0.0006 at another turn.
+TEST(PoseSearch, TurningAStrokeTurnsThePoseFoundForItsShape) {
+  Rng rng(5);
+  HumanStrokeOptions o;
+  o.turn_probability = -1;
+  auto pose_of = [&](const Polyline& stroke, int shape) {
+    const StrokePoser poser(stroke, true);
+    for (const Pose& p : poser.fit(vocabulary(), targets(), M))
+      if (p.shape == shape) return p;
+    return Pose{};
+  };
+  int tried = 0, alike = 0;
+  for (int s = 0; s < static_cast<int>(vocabulary().shapes.size()); ++s) {
+    const ShapeSpec& spec = vocabulary().shapes[s];
+    if (!spec.closed || !spec.turns) continue;
+    for (int i = 0; i < 8; ++i) {
+      o.turn_deg = rng.uniform(-180, 180);
+      const Polyline stroke = positions(human_like_drawing(vocabulary(), s, rng, o).joined());
+      const double deg = rng.uniform(10, 350);
+      Polyline turned;
+      for (const Point2& p : stroke) turned.push_back(turned_about(p, {300, 200}, deg * M_PI / 180));
+      // (y down: turning by deg turns the drawing clockwise as seen, its turn by -deg; turns a
+      // search period apart frame the stroke alike)
+      const Pose a = pose_of(stroke, s), b = pose_of(turned, s);
+      ++tried;
+      // (a nearly round stroke fits alike at many turns: the same fit is the same pose)
+      const bool same = std::fabs(angle_gap(b.turn_deg, a.turn_deg - deg, 360.0 / std::gcd(spec.symmetry, 4))) <= 0.5 ||
+                        std::fabs(b.distance - a.distance) <= 1e-4;
+      alike += same;
+      if (!same)
+        std::printf("  %s turned %.0f: %.2f unturned, %.2f turned back, distance %.4f / %.4f\n", spec.name.c_str(), deg,
+                    a.turn_deg, b.turn_deg + deg, a.distance, b.distance);
+    }
+  }
+  ASSERT_EQ(tried, 48);  // six closed shapes that turn, 8 strokes each
+  EXPECT_GE(alike, 44);
 }
 
 TEST(PoseSearch, ASquareTurned45DegreesIsAnUprightDiamondAsPeopleMeanIt) {
