@@ -44,10 +44,13 @@ Polyline trim_overshoot(const Polyline& line) {
   const double end_gap = distance(r.front(), r.back());
   double best = INFINITY;
   int best_i = 0, best_j = n - 1;
-  for (int i = 0; i < n / 5; ++i)
+  // A small price for every point cut, so that a closed stroke is left whole: for m points
+  // cut, price[m] (a table: a division for each pair tried was a fifth of this search).
+  double price_of[n];
+  for (int m = 0; m < n; ++m) price_of[m] = 0.02 * size * m / n;
+  for (int i = 0; i < n / 5 && price_of[i] < best; ++i)  // (no pair of a later i costs less)
     for (int j = n - 1; j >= 7 * n / 10; --j) {
-      // A small price for every point cut, so that a closed stroke is left whole.
-      const double price = 0.02 * size * (i + (n - 1 - j)) / n;
+      const double price = price_of[i + (n - 1 - j)];
       if (price >= best) break;  // the price only grows as j goes down
       const double dx = r[i].x - r[j].x, dy = r[i].y - r[j].y, room = best - price;
       if (dx * dx + dy * dy < room * room) best = std::sqrt(dx * dx + dy * dy) + price, best_i = i, best_j = j;

@@ -85,28 +85,34 @@ double extent(const Polyline& line) {
 Polyline resample_open(const Polyline& line, int n) {
   Polyline out;
   if (line.empty() || n <= 0) return out;
-  out.reserve(n);
-  std::vector<double> cum(line.size(), 0.0);
-  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + distance(line[i - 1], line[i]);
-  const double total = cum.back();
+  // The arc length at each point, summed in a local: summed in the array, each step waited for
+  // the last one's store (the array might have been the line's, for all the compiler knew),
+  // which was a third of this function's time. Kept per thread: written in full below.
+  static thread_local std::vector<double> cum;
+  cum.resize(line.size());
+  cum[0] = 0.0;
+  double total = 0;
+  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = total += distance(line[i - 1], line[i]);
   if (total <= 0 || n == 1) {
     out.assign(n, line[0]);
     return out;
   }
+  out.resize(n);  // (written by index: a push_back stored the vector's end at every step)
   std::size_t seg = 0;
   for (int k = 0; k < n; ++k) {
     const double s = total * k / (n - 1);
     while (seg + 2 < line.size() && cum[seg + 1] < s) ++seg;
     const double len = cum[seg + 1] - cum[seg];
     const double a = len > 0 ? std::clamp((s - cum[seg]) / len, 0.0, 1.0) : 0.0;
-    out.push_back({line[seg].x + a * (line[seg + 1].x - line[seg].x), line[seg].y + a * (line[seg + 1].y - line[seg].y)});
+    out[k] = {line[seg].x + a * (line[seg + 1].x - line[seg].x), line[seg].y + a * (line[seg + 1].y - line[seg].y)};
   }
   out.back() = line.back();
   return out;
 }
 
 Polyline resample_closed(const Polyline& line, int n) {
-  Polyline loop = line;
+  static thread_local Polyline loop;  // (a copy of line, closed: kept, as resample_open's sums)
+  loop.assign(line.begin(), line.end());
   if (!loop.empty() && (loop.back().x != loop.front().x || loop.back().y != loop.front().y)) loop.push_back(loop.front());
   Polyline out = resample_open(loop, n);
   if (!out.empty()) out.back() = out.front();
@@ -337,10 +343,16 @@ double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>
   for (const Point2& p : loop) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   const int nx = static_cast<int>(std::min(256.0, std::floor((x1 - x0) / reach))) + 1;
   const int ny = static_cast<int>(std::min(256.0, std::floor((y1 - y0) / reach))) + 1;
-  std::vector<std::vector<Point2>> cells(static_cast<std::size_t>(nx) * ny);
   auto cell_of = [&](Point2 p, int& cx, int& cy) {
     cx = static_cast<int>(std::floor((p.x - x0) / reach)), cy = static_cast<int>(std::floor((p.y - y0) / reach));
   };
+  // The kept ink points grouped by cell in one array (cell c's are at first[c] .. first[c + 1]),
+  // by counting: a vector per cell was a hundred allocations a stroke, a tenth of this
+  // function's time. A loop point asks only whether any point near it is within the reach,
+  // which no order of a cell's points changes.
+  static thread_local std::vector<Point2> kept, grouped;
+  static thread_local std::vector<int> cell, first;
+  kept.clear(), cell.clear();
   for (const Polyline& stroke : ink) {
     if (stroke.empty()) continue;
     const int n = std::max(2, static_cast<int>(std::min(1e5, std::ceil(4 * path_length(stroke) / reach))) + 1);
@@ -348,9 +360,18 @@ double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>
       int cx, cy;
       cell_of(p, cx, cy);
       if (cx < -1 || cy < -1 || cx > nx || cy > ny) continue;  // farther than the reach from the loop's box
-      cells[static_cast<std::size_t>(std::clamp(cy, 0, ny - 1)) * nx + std::clamp(cx, 0, nx - 1)].push_back(p);
+      kept.push_back(p);
+      cell.push_back(std::clamp(cy, 0, ny - 1) * nx + std::clamp(cx, 0, nx - 1));
     }
   }
+  first.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
+  for (const int c : cell) ++first[c + 1];
+  for (std::size_t c = 1; c < first.size(); ++c) first[c] += first[c - 1];
+  grouped.resize(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) grouped[first[cell[i]]++] = kept[i];
+  // (each first[c] has moved on to where cell c + 1 starts: one place back)
+  for (std::size_t c = first.size() - 1; c > 0; --c) first[c] = first[c - 1];
+  first[0] = 0;
   const Polyline steps = resample_closed(loop, kSteps + 1);
   std::vector<char> far(kSteps);
   for (int i = 0; i < kSteps; ++i) {
@@ -358,12 +379,14 @@ double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>
     cell_of(steps[i], cx, cy);
     bool covered = false;
     for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1) && !covered; ++y)
-      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1) && !covered; ++x)
-        for (const Point2& q : cells[static_cast<std::size_t>(y) * nx + x])
-          if (distance(q, steps[i]) <= reach) {
+      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1) && !covered; ++x) {
+        const int c = y * nx + x;
+        for (int k = first[c]; k < first[c + 1]; ++k)
+          if (distance(grouped[k], steps[i]) <= reach) {
             covered = true;
             break;
           }
+      }
     far[i] = !covered;
   }
   int longest = 0, run = 0;

@@ -10,6 +10,7 @@
 #include "open_fit.hpp"
 #include "ordered_match.hpp"
 #include "pose.hpp"
+#include "vectorised.hpp"
 
 namespace gancnmp {
 
@@ -149,6 +150,32 @@ double confidence_from_fit(double fit_error, double closure_gap, bool closed_sha
 
 namespace {
 
+// One window step of refit_frame's matching, for every stroke point j at once: segment
+// (j + k) mod n of the framed result, laid out from index j in the `_at` arrays (the segments'
+// starts p0, their steps d = p1 - p0, 1 / |d|^2, the unframed result's starts q0 and steps dq),
+// kept when nearer than the best so far. The very arithmetic of one point at a time, on plain
+// arrays with selects so that the compiler vectorises across j (vectorised.hpp); the window
+// steps k go in order, so ties go to the same segment.
+GANCNMP_VECTORISED void keep_nearer_in_window(const double* __restrict sx, const double* __restrict sy, int n,
+                                              const double* __restrict p0x, const double* __restrict p0y,
+                                              const double* __restrict dx, const double* __restrict dy,
+                                              const double* __restrict inv_len2, const double* __restrict q0x,
+                                              const double* __restrict q0y, const double* __restrict dqx,
+                                              const double* __restrict dqy, double* __restrict best,
+                                              double* __restrict res, double* __restrict match_x,
+                                              double* __restrict match_y) {
+  for (int j = 0; j < n; ++j) {
+    const double t = ((sx[j] - p0x[j]) * dx[j] + (sy[j] - p0y[j]) * dy[j]) * inv_len2[j];
+    const double u = t < 0.0 ? 0.0 : 1.0 < t ? 1.0 : t;  // std::clamp(t, 0.0, 1.0)
+    const double ex = sx[j] - (p0x[j] + u * dx[j]), ey = sy[j] - (p0y[j] + u * dy[j]);
+    const double e2 = ex * ex + ey * ey;
+    const bool nearer = e2 < best[j];
+    best[j] = nearer ? e2 : best[j], res[j] = nearer ? e2 : res[j];
+    match_x[j] = nearer ? q0x[j] + u * dqx[j] : match_x[j];
+    match_y[j] = nearer ? q0y[j] + u * dqy[j] : match_y[j];
+  }
+}
+
 // The bounding box of a stroke is pushed out a little by wobble, hooks and tilt. Refit the
 // result's place and size per axis (least squares) so that it sits on the stroke rather than
 // around it, by a little only (kRefitScale, kRefitShift): on real drawings the box is the
@@ -159,30 +186,36 @@ namespace {
 // result), and the worst 20% of matches (hooks, overshoot) are dropped after the first pass.
 Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke) {
   const int n = static_cast<int>(result.size()) - 1;  // the last point repeats the first
+  // Segment i = (e - kFitWindow) mod n at index e of the laid-out arrays (e < n + 2 kFitWindow):
+  // window step k of stroke point j reads index j + k + kFitWindow.
+  const int laid = n + 2 * kFitWindow;
+  std::vector<int> segment(laid);
+  for (int e = 0; e < laid; ++e) segment[e] = ((e - kFitWindow) % n + n) % n;
+  std::vector<double> sx(n), sy(n), q0x(laid), q0y(laid), dqx(laid), dqy(laid);
+  std::vector<double> p0x(laid), p0y(laid), dx(laid), dy(laid), inv_len2(laid);
+  for (int j = 0; j < n; ++j) sx[j] = stroke[j].x, sy[j] = stroke[j].y;
+  for (int e = 0; e < laid; ++e) {
+    const Point2 q0 = result[segment[e]], q1 = result[segment[e] + 1];
+    q0x[e] = q0.x, q0y[e] = q0.y, dqx[e] = q1.x - q0.x, dqy[e] = q1.y - q0.y;
+  }
   std::vector<char> use(n, 1);
-  std::vector<Point2> match(n), framed(n + 1);
-  std::vector<double> res(n), inv_len2(n);
+  // (res: the squared distance of each point's match; best: this pass's nearest so far)
+  std::vector<double> match_x(n, 0.0), match_y(n, 0.0), res(n), best(n);
+  std::vector<Point2> framed(n + 1);
   double a[2] = {1, 1}, b[2] = {0, 0};
   for (int pass = 0; pass < 2; ++pass) {
     // Nearest point of the (currently framed) result to each stroke point.
     for (int i = 0; i <= n; ++i) framed[i] = {a[0] * result[i].x + b[0], a[1] * result[i].y + b[1]};
-    for (int i = 0; i < n; ++i) {
-      const double dx = framed[i + 1].x - framed[i].x, dy = framed[i + 1].y - framed[i].y;
-      inv_len2[i] = dx * dx + dy * dy > 0 ? 1.0 / (dx * dx + dy * dy) : 0.0;
+    for (int e = 0; e < laid; ++e) {
+      const Point2 p0 = framed[segment[e]], p1 = framed[segment[e] + 1];
+      p0x[e] = p0.x, p0y[e] = p0.y, dx[e] = p1.x - p0.x, dy[e] = p1.y - p0.y;
+      inv_len2[e] = dx[e] * dx[e] + dy[e] * dy[e] > 0 ? 1.0 / (dx[e] * dx[e] + dy[e] * dy[e]) : 0.0;
     }
-    for (int j = 0; j < n; ++j) {
-      double best = INFINITY;
-      // i = (j + k) mod n, stepped round the loop: no remainder (a division) per window step
-      int i = ((j - kFitWindow) % n + n) % n;
-      for (int k = -kFitWindow; k <= kFitWindow; ++k, i = i + 1 == n ? 0 : i + 1) {
-        const Point2 q0 = result[i], q1 = result[i + 1], p0 = framed[i], p1 = framed[i + 1];
-        const double dx = p1.x - p0.x, dy = p1.y - p0.y;
-        const double u = std::clamp(((stroke[j].x - p0.x) * dx + (stroke[j].y - p0.y) * dy) * inv_len2[i], 0.0, 1.0);
-        const double ex = stroke[j].x - (p0.x + u * dx), ey = stroke[j].y - (p0.y + u * dy);
-        if (ex * ex + ey * ey < best)
-          best = ex * ex + ey * ey, match[j] = {q0.x + u * (q1.x - q0.x), q0.y + u * (q1.y - q0.y)}, res[j] = best;
-      }
-    }
+    std::fill(best.begin(), best.end(), INFINITY);
+    for (int k = 0; k <= 2 * kFitWindow; ++k)
+      keep_nearer_in_window(sx.data(), sy.data(), n, p0x.data() + k, p0y.data() + k, dx.data() + k, dy.data() + k,
+                            inv_len2.data() + k, q0x.data() + k, q0y.data() + k, dqx.data() + k, dqy.data() + k,
+                            best.data(), res.data(), match_x.data(), match_y.data());
     if (pass > 0) {  // drop the points that fit worst
       std::vector<double> sorted = res;
       std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(0.8 * n), sorted.end());
@@ -193,7 +226,7 @@ Frame refit_frame(const Frame& f, const Polyline& result, const Polyline& stroke
       double sq = 0, sp = 0, sqq = 0, sqp = 0, cnt = 0;
       for (int j = 0; j < n; ++j) {
         if (!use[j]) continue;
-        const double q = axis ? match[j].y : match[j].x, p = axis ? stroke[j].y : stroke[j].x;
+        const double q = axis ? match_y[j] : match_x[j], p = axis ? stroke[j].y : stroke[j].x;
         sq += q, sp += p, sqq += q * q, sqp += q * p, cnt += 1;
       }
       const double var = sqq - sq * sq / cnt;
