@@ -312,9 +312,17 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     std::vector<Pose> nearest;  // the turns nearest the stroke, other than pose's
   };
   std::vector<Candidate> best;
+  std::size_t outlines = 0;
+  for (const ShapeSpec& shape : vocabulary.shapes) outlines += shape.outlines.size();
+  best.reserve(outlines);
+  // (kept from shape to shape and outline to outline: allocating them anew, and growing
+  // at_turn a pose at a time, was half of fit()'s allocations)
+  std::vector<double> turns;
+  std::vector<Pose> at_turn;
+  at_turn.reserve(static_cast<std::size_t>(360 / kCoarseStep));
   for (int s = 0; s < static_cast<int>(vocabulary.shapes.size()); ++s) {
     const ShapeSpec& shape = vocabulary.shapes[s];
-    std::vector<double> turns;
+    turns.clear();
     if (!shape.closed) {
       turns = {open_.axis_deg()};
       if (shape.symmetry == 1) turns.push_back(open_.axis_deg() + 180);  // the head at either end
@@ -329,26 +337,30 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
       Pose b;
       b.score = INFINITY;
       const CanonicalLoop* b_loop = nullptr;
-      std::vector<Pose> at_turn;
+      at_turn.clear();
       for (double t : turns) {
         const auto [p, loop] = coarse_pose(s, k, t, cost);
         if (p.score < b.score) b = p, b_loop = loop;
         at_turn.push_back(p);
       }
       b.loop = *b_loop;  // (coarse; fit() refines the best ones, snapped() reframes)
-      Candidate c{b, {}};
+      Candidate c{std::move(b), {}};
       // The nearest turns are the grid's two lowest local minima of the distance: a triangle
       // framed a third of the grid's step off its turn can be nearer another turn's triangle
       // (the frame's stretch makes another of it) than its own, which refining then finds.
       // (no loops: the nearest are only ever refined, and refining frames them anew)
       if (shape.closed && shape.turns) {
         const std::size_t n = at_turn.size();
-        for (std::size_t j = 0; j < n; ++j) {
+        auto local_minimum = [&](std::size_t j) {
           const double d = at_turn[j].distance;
-          if (d <= at_turn[(j + n - 1) % n].distance && d < at_turn[(j + 1) % n].distance &&
-              at_turn[j].turn_deg != b.turn_deg)
-            c.nearest.push_back(at_turn[j]);
-        }
+          return d <= at_turn[(j + n - 1) % n].distance && d < at_turn[(j + 1) % n].distance &&
+                 at_turn[j].turn_deg != c.pose.turn_deg;
+        };
+        std::size_t minima = 0;
+        for (std::size_t j = 0; j < n; ++j) minima += local_minimum(j);
+        c.nearest.reserve(minima);  // (grown a pose at a time, a tenth of fit()'s allocations)
+        for (std::size_t j = 0; j < n; ++j)
+          if (local_minimum(j)) c.nearest.push_back(at_turn[j]);
         std::sort(c.nearest.begin(), c.nearest.end(),
                   [](const Pose& x, const Pose& y) { return x.distance < y.distance; });
         if (c.nearest.size() > kNearestTurns) c.nearest.resize(kNearestTurns);
@@ -397,26 +409,27 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
   };
   double best_refined = INFINITY;
   std::vector<Pose> out;
+  out.reserve(best.size());
   for (int i = 0; i < static_cast<int>(best.size()); ++i) {
     const bool cannot_win = scope == PoseScope::best_shape && vocabulary.shapes[best[i].pose.shape].closed &&
                             could_reach(best[i].pose) > best_refined;
     if (i >= kRefined || cannot_win) {
-      out.push_back(best[i].pose);
+      out.push_back(std::move(best[i].pose));  // (best is not read again)
       continue;
     }
-    Pose b = refine(best[i].pose);
+    Pose b = refine(std::move(best[i].pose));
     if (i < kRefinedNearest)
       for (const Pose& nearest : best[i].nearest) {
         // The turn that fits better is the result; the shape keeps the better of the two scores.
-        const Pose n = refine(nearest);
+        Pose n = refine(nearest);
         if (n.distance < b.distance) {
           const double score = std::min(b.score, n.score);
-          b = n;
+          b = std::move(n);
           b.score = score;
         }
       }
     best_refined = std::min(best_refined, b.score);
-    out.push_back(b);
+    out.push_back(std::move(b));
   }
   std::sort(out.begin(), out.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });
   return out;
