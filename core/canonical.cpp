@@ -280,6 +280,7 @@ ClosedFramer::ClosedFramer(const Polyline& line, bool y_down) {
   // Clockwise (y up) means negative signed area; reversing keeps the user's start first.
   reversed_ = signed_area(loop_) > 0;
   if (reversed_) std::reverse(loop_.begin(), loop_.end());
+  coarse_.reserve(loop_.size() / 4 + 2);
   for (std::size_t i = 0; i < loop_.size(); i += 4) coarse_.push_back(loop_[i]);
   coarse_.push_back(loop_.back());
 }

@@ -235,6 +235,7 @@ Polyline convex_hull(const Polyline& pts) {
   for (std::size_t i = 1; i < n; ++i)
     if (pts[i].x < pts[start].x || (pts[i].x == pts[start].x && pts[i].y < pts[start].y)) start = i;
   Polyline hull;
+  hull.reserve(std::min<std::size_t>(n, 64));  // (drawn outlines: a few dozen corners)
   std::size_t p = start;
   do {
     hull.push_back(pts[p]);
@@ -307,6 +308,7 @@ std::vector<double> corner_turnings(const Polyline& loop, int corners) {
   const std::vector<double> turn = step_turnings(loop, kSteps, total);
   std::vector<double> out;
   if (!(total > 0)) return out;
+  out.reserve(corners);
   std::vector<bool> taken(kSteps, false);
   for (int k = 0; k < corners; ++k) {  // the sharpest stretch not yet taken, greedily
     double best = -1;

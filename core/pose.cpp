@@ -207,6 +207,7 @@ double dent_prior(const Polyline& loop, const Polyline& target) {
 double sparse_dent(const Polyline& loop) {
   // (the hull's wrapping and the depths both scale with points times corners)
   Polyline sparse;
+  sparse.reserve(loop.size() / 3 + 1);
   for (std::size_t i = 0; i < loop.size(); i += 3) sparse.push_back(loop[i]);
   return concavity_depth(sparse);
 }

@@ -489,6 +489,7 @@ void judge_taught_marks(const Model& model, const std::vector<Pose>& poses, cons
   const double y_sign = y_down ? -1 : 1;
   auto y_up = [&](auto&& points) {
     Polyline up;
+    up.reserve(points.size());
     for (const auto& p : points) up.push_back({p.x, y_sign * p.y});
     return up;
   };
