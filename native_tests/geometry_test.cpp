@@ -178,6 +178,47 @@ TEST(Geometry, TheLongestUncoveredStretchIsTheSideNobodyDrew) {
   EXPECT_EQ(longest_uncovered_share(square, {three_sides}, 0.0), 0.0);  // no reach: nothing to judge
 }
 
+// The ink is binned in cells of the reach, and a loop point looks only in its own cell and
+// the eight around it: that must find what trying every ink point finds, whatever the ink
+// (several strokes, some of them off the loop's box, lying on cell edges or not).
+TEST(Geometry, TheUncoveredStretchOfBinnedInkIsWhatEveryInkPointSays) {
+  Rng rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    Polyline loop;
+    const double rx = rng.uniform(0.3, 2), ry = rng.uniform(0.3, 2);
+    for (int i = 0; i < 40; ++i) {
+      const double a = 2 * kPi * i / 40, r = 1 + rng.uniform(-0.15, 0.15);
+      loop.push_back({rx * r * std::cos(a), ry * r * std::sin(a)});
+    }
+    loop.push_back(loop.front());
+    std::vector<Polyline> ink;
+    for (int s = 0, strokes = 1 + trial % 3; s < strokes; ++s) {
+      Polyline stroke;
+      const double from = rng.uniform(0, 2 * kPi), span = rng.uniform(0.3, 5), off = rng.uniform(-0.3, 0.3);
+      for (int i = 0; i < 25; ++i) {
+        const double a = from + span * i / 24;
+        stroke.push_back({rx * (1 + off) * std::cos(a) + (s == 2 ? 3 : 0), ry * (1 + off) * std::sin(a)});
+      }
+      ink.push_back(stroke);
+    }
+    const double reach = rng.uniform(0.02, 0.3) * std::max(rx, ry);
+    // Every ink point (resampled as the function resamples it) against every loop step.
+    std::vector<Point2> points;
+    for (const Polyline& s : ink)
+      for (const Point2& p : resample_open(s, std::max(2, static_cast<int>(std::ceil(4 * path_length(s) / reach))) + 1))
+        points.push_back(p);
+    const Polyline steps = resample_closed(loop, 101);
+    int longest = 0, run = 0;
+    for (int i = 0; i < 200; ++i) {
+      bool covered = false;
+      for (const Point2& q : points) covered = covered || distance(q, steps[i % 100]) <= reach;
+      run = covered ? 0 : run + 1;
+      longest = std::max(longest, std::min(run, 100));
+    }
+    EXPECT_EQ(longest_uncovered_share(loop, ink, reach), longest / 100.0) << "trial " << trial;
+  }
+}
+
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Geometry, SquareRootsTakenTogetherAreStdSqrtsBitForBit) {
