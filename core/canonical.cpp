@@ -45,7 +45,8 @@ Polyline trim_overshoot(const Polyline& line) {
   double best = INFINITY;
   int best_i = 0, best_j = n - 1;
   // A small price for every point cut, so that a closed stroke is left whole: for m points
-  // cut, price[m] (a table: a division for each pair tried was a fifth of this search).
+  // cut, price_of[m] (the same numbers from a table: a division for each pair tried was about
+  // a sixth of this function's time).
   double price_of[n];
   for (int m = 0; m < n; ++m) price_of[m] = 0.02 * size * m / n;
   for (int i = 0; i < n / 5 && price_of[i] < best; ++i)  // (no pair of a later i costs less)

@@ -87,7 +87,7 @@ Polyline resample_open(const Polyline& line, int n) {
   if (line.empty() || n <= 0) return out;
   // The arc length at each point, summed in a local: summed in the array, each step waited for
   // the last one's store (the array might have been the line's, for all the compiler knew),
-  // which was a third of this function's time. Kept per thread: written in full below.
+  // about a third of this function's time. Kept per thread: written in full below.
   static thread_local std::vector<double> cum;
   cum.resize(line.size());
   cum[0] = 0.0;
@@ -348,10 +348,9 @@ double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>
   auto cell_of = [&](Point2 p, int& cx, int& cy) {
     cx = static_cast<int>(std::floor((p.x - x0) / reach)), cy = static_cast<int>(std::floor((p.y - y0) / reach));
   };
-  // The kept ink points grouped by cell in one array (cell c's are at first[c] .. first[c + 1]),
-  // by counting: a vector per cell was a hundred allocations a stroke, a tenth of this
-  // function's time. A loop point asks only whether any point near it is within the reach,
-  // which no order of a cell's points changes.
+  // The kept ink points grouped by cell in one array (cell c's are at first[c] .. first[c + 1],
+  // in the order they came), by counting: a vector per cell was a hundred allocations a stroke,
+  // about a quarter of this function's time.
   static thread_local std::vector<Point2> kept, grouped;
   static thread_local std::vector<int> cell, first;
   kept.clear(), cell.clear();

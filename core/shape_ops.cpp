@@ -150,10 +150,10 @@ double confidence_from_fit(double fit_error, double closure_gap, bool closed_sha
 
 namespace {
 
-// One window step of refit_frame's matching, for every stroke point j at once: segment
-// (j + k) mod n of the framed result, laid out from index j in the `_at` arrays (the segments'
-// starts p0, their steps d = p1 - p0, 1 / |d|^2, the unframed result's starts q0 and steps dq),
-// kept when nearer than the best so far. The very arithmetic of one point at a time, on plain
+// One window step of refit_frame's matching, for every stroke point j at once: the segment of
+// the framed result laid out at index j of the arrays (their starts p0, their steps d = p1 - p0,
+// 1 / |d|^2, the unframed result's starts q0 and steps dq), kept when nearer than the best so
+// far. The very arithmetic of one point at a time, on plain
 // arrays with selects so that the compiler vectorises across j (vectorised.hpp); the window
 // steps k go in order, so ties go to the same segment.
 GANCNMP_VECTORISED void keep_nearer_in_window(const double* __restrict sx, const double* __restrict sy, int n,
