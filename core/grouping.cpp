@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -230,6 +231,32 @@ bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule)
          std::fabs(signed_area(line)) > 0.05 * size * size;
 }
 
+namespace {
+
+// Where an open stroke bent into a V turns (an arrow's head drawn in one stroke: barb, tip,
+// barb), when it turns at least kTipTurnDeg there, between the chords kTipReach of its length
+// either side, with kTipArm of its length or more on each side; none for a stroke without
+// such a turn (a line, a curve, a loop).
+constexpr int kTipSamples = 32, kTipReach = 4;
+constexpr double kTipTurnDeg = 60, kTipArm = 0.2;
+std::optional<Point2> v_tip(const Stroke& stroke) {
+  const Polyline line = positions(stroke);
+  if (line.size() < 3 || path_length(line) <= 0) return std::nullopt;
+  const Polyline p = resample_open(line, kTipSamples + 1);
+  const int first_i = static_cast<int>(std::ceil(kTipArm * kTipSamples)), last_i = kTipSamples - first_i;
+  double best = kTipTurnDeg;
+  std::optional<Point2> tip;
+  for (int i = std::max(first_i, kTipReach); i <= std::min(last_i, kTipSamples - kTipReach); ++i) {
+    const Point2 a = p[i - kTipReach], b = p[i], c = p[i + kTipReach];
+    const double turn = std::fabs(std::remainder(std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x),
+                                                 2 * 3.14159265358979323846)) * 180 / 3.14159265358979323846;
+    if (turn >= best) best = turn, tip = b;
+  }
+  return tip;
+}
+
+}  // namespace
+
 bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule) {
   if (group.empty() || next.empty()) return false;
   check_group(group);
@@ -241,10 +268,14 @@ bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const
   // Where the strokes of the shape in progress begin and end: a stroke of the same shape starts
   // or ends at one of them (a square's second L at the first's end, an arrow's second barb at
   // the tip where the shaft ended).
+  // Or a head drawn in one stroke has its tip there (its ends, the barbs, are a quarter to a half
+  // of the arrow's length back from the shaft's end: the shaft and head were two shapes).
+  std::vector<Point2> meets{first(next), last(next)};
+  if (const std::optional<Point2> tip = v_tip(next)) meets.push_back(*tip);
   double gap = INFINITY;
   for (const Stroke& s : group)
     for (Point2 a : {first(s), last(s)})
-      for (Point2 b : {first(next), last(next)}) gap = std::min(gap, distance(a, b));
+      for (Point2 b : meets) gap = std::min(gap, distance(a, b));
   return gap < rule.join_distance * size;
 }
 

@@ -194,12 +194,12 @@ TEST(Grouping, EveryDrawnStyleOfStrokesMeetingEndToEndIsOneShape) {
   EXPECT_GE(styles, 2);  // the heart's two halves, the arrow's shaft and barbs
 }
 
-// A core bug (enable when fixed): an arrow drawn as a shaft and a head in one stroke (barb,
-// tip, barb: the vocabulary's own arrow style) is split in two, because continues_group only
-// looks at where the new stroke starts and ends, and the head's ends, its barbs, are 26% (small
-// head) or 48% (large head) of the arrow's length from the tip. Measured: 8-10/10 and 0/10
-// grouped. correct_drawing then corrects the shaft and the head each on its own.
-TEST(Grouping, DISABLED_AnArrowDrawnAsAShaftAndAOneStrokeHeadIsOneShape) {
+// An arrow drawn as a shaft and a head in one stroke (barb, tip, barb: the vocabulary's own
+// arrow style) is one shape: the head's ends, its barbs, are 26% (small head) or 48% (large
+// head) of the arrow's length from the tip, so continues_group looks at the head's tip too.
+// Before it did, 8-10/10 and 0/10 were grouped, and correct_drawing corrected the shaft and
+// the head each on its own.
+TEST(Grouping, AnArrowDrawnAsAShaftAndAOneStrokeHeadIsOneShape) {
   const Vocabulary builtin = builtin_vocabulary();
   const int arrow = builtin.find("arrow");
   int styles = 0;
