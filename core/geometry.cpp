@@ -51,6 +51,12 @@ Polyline positions(const Stroke& stroke) {
 
 // sqrt of the sum of squares, not std::hypot: coordinates are limited to 1e7, so nothing can
 // overflow, and hypot's care for that is most of the cost of auto-correct outside the network.
+double turn_deg(Point2 a, Point2 b, Point2 c) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double t1 = std::atan2(b.y - a.y, b.x - a.x), t2 = std::atan2(c.y - b.y, c.x - b.x);
+  return std::fabs(std::remainder(t2 - t1, 2 * kPi)) * 180 / kPi;
+}
+
 Point2 turned(Point2 p, double radians) {
   const double c = std::cos(radians), s = std::sin(radians);
   return {c * p.x - s * p.y, s * p.x + c * p.y};

@@ -34,6 +34,8 @@ double distance(Point2 a, Point2 b);
 // `p` turned counter-clockwise (y up) by `radians` about the origin, or about `centre`.
 Point2 turned(Point2 p, double radians);
 Point2 turned_about(Point2 p, Point2 centre, double radians);
+// How far the direction from a to b turns to go on from b to c: degrees, 0-180 either way.
+double turn_deg(Point2 a, Point2 b, Point2 c);
 double path_length(const Polyline& line);
 // Largest side of the bounding box.
 double extent(const Polyline& line);

@@ -247,10 +247,8 @@ std::optional<Point2> v_tip(const Stroke& stroke) {
   double best = kTipTurnDeg;
   std::optional<Point2> tip;
   for (int i = std::max(first_i, kTipReach); i <= std::min(last_i, kTipSamples - kTipReach); ++i) {
-    const Point2 a = p[i - kTipReach], b = p[i], c = p[i + kTipReach];
-    const double turn = std::fabs(std::remainder(std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x),
-                                                 2 * 3.14159265358979323846)) * 180 / 3.14159265358979323846;
-    if (turn >= best) best = turn, tip = b;
+    const double turn = turn_deg(p[i - kTipReach], p[i], p[i + kTipReach]);
+    if (turn >= best) best = turn, tip = p[i];
   }
   return tip;
 }

@@ -108,9 +108,7 @@ Polyline corners_of(const Polyline& stroke) {
   const int n = static_cast<int>(stroke.size());
   std::vector<double> turn(n, 0);
   for (int i = kCornerReach; i + kCornerReach < n; ++i) {
-    const Point2 a = stroke[i - kCornerReach], b = stroke[i], c = stroke[i + kCornerReach];
-    const double t1 = std::atan2(b.y - a.y, b.x - a.x), t2 = std::atan2(c.y - b.y, c.x - b.x);
-    turn[i] = std::fabs(std::remainder(t2 - t1, 2 * kPi)) * 180 / kPi;
+    turn[i] = turn_deg(stroke[i - kCornerReach], stroke[i], stroke[i + kCornerReach]);
   }
   Polyline out{stroke.front(), stroke.back()};
   for (int i = kCornerReach; i + kCornerReach < n; ++i) {
