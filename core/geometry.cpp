@@ -151,6 +151,30 @@ double segment_distance2(Point2 p, Point2 a, Point2 b) {
 }
 }  // namespace
 
+Polyline denoised(const Polyline& line) {
+  // Wiggles shorter than the steps are the stroke's noise, not its shape, and the features that
+  // tell shapes apart see them: the bounding box that frames a closed stroke grows by them (a
+  // square no longer fills it and reads as round), its turning spreads from the corners to every
+  // step, tiny loops count as crossings. Real drawings are 1.00-1.09 times as long as their
+  // smoothing (95 in 100; Quick, Draw! and the unistroke gestures), with per-point jitter of 1%
+  // of their size 1.1-2.1 times, 2% 1.2-3.6 times; scribbles and zigzags stay near 1 (their
+  // teeth are many steps long).
+  const Polyline u = resample_open(line, kDenoiseSteps);
+  constexpr int kReach = static_cast<int>(3 * kDenoiseSigma);
+  double w[kReach + 1];
+  for (int k = 0; k <= kReach; ++k) w[k] = std::exp(-0.5 * k * k / (kDenoiseSigma * kDenoiseSigma));
+  const int n = kDenoiseSteps;
+  Polyline out(n);
+  for (int i = 0; i < n; ++i) {
+    const int r = std::min({kReach, i, n - 1 - i});
+    double sx = w[0] * u[i].x, sy = w[0] * u[i].y, sw = w[0];
+    for (int k = 1; k <= r; ++k)
+      sx += w[k] * (u[i - k].x + u[i + k].x), sy += w[k] * (u[i - k].y + u[i + k].y), sw += 2 * w[k];
+    out[i] = {sx / sw, sy / sw};
+  }
+  return path_length(u) > kNoisyLength * path_length(out) ? out : line;
+}
+
 double windowed_curve_distance(const Polyline& a, const Polyline& b, int window) {
   const int n = static_cast<int>(b.size()) - 1;  // segments of the closed loop b
   if (a.empty() || n < 1) return INFINITY;

@@ -48,6 +48,16 @@ Polyline resample_closed(const Polyline& line, int n);
 // The point at arc fraction s (taken modulo 1) around a closed loop (last point == first).
 Point2 point_on_loop(const Polyline& loop, double s);
 
+// A stroke's wiggles at the scale of its own sampling smoothed out, when it has them (a shaky
+// hand, a finger on a small screen, the integer pixels of a small drawing): the line at
+// kDenoiseSteps equal arc-length steps, each point the Gaussian-weighted mean of its
+// neighbours (kDenoiseSigma steps; the window shrinks at the ends, which stay put). Given back
+// only when the line is more than kNoisyLength times as long as that; otherwise the line itself,
+// untouched.
+Polyline denoised(const Polyline& line);
+constexpr int kDenoiseSteps = 128;
+constexpr double kDenoiseSigma = 1.0, kNoisyLength = 1.1;
+
 // Mean over a's points of the distance to the nearest segment of b within `window` indices
 // of the same position (both loops of the same length, aligned in time): a cheap curve
 // distance for outputs that follow their input.

@@ -178,6 +178,34 @@ TEST(Geometry, TheLongestUncoveredStretchIsTheSideNobodyDrew) {
   EXPECT_EQ(longest_uncovered_share(square, {three_sides}, 0.0), 0.0);  // no reach: nothing to judge
 }
 
+// A clean stroke is given back as it is; one jittered at every point (by 2% of its size, as a
+// shaky hand or a small drawing's pixels do) is smoothed: its ends kept, far shorter than the
+// jittered line, and nearer the clean square than the jittered points are.
+TEST(Geometry, DenoisingSmoothsAJitteredStrokeAndLeavesACleanOneAlone) {
+  Polyline clean;
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < 40; ++i) {
+      const double f = i / 40.0;
+      const Point2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+      clean.push_back({corners[side].x + f * (corners[side + 1].x - corners[side].x),
+                       corners[side].y + f * (corners[side + 1].y - corners[side].y)});
+    }
+  clean.push_back({0, 0});
+  const Polyline same = denoised(clean);
+  ASSERT_EQ(same.size(), clean.size());
+  for (std::size_t i = 0; i < clean.size(); ++i) EXPECT_EQ(distance(same[i], clean[i]), 0.0) << i;
+
+  Rng rng(3);
+  Polyline shaky = clean;
+  for (Point2& p : shaky) p.x += rng.normal(0, 0.02), p.y += rng.normal(0, 0.02);
+  const Polyline smooth = denoised(shaky);
+  ASSERT_EQ(smooth.size(), static_cast<std::size_t>(kDenoiseSteps));
+  EXPECT_EQ(distance(smooth.front(), shaky.front()), 0.0);
+  EXPECT_EQ(distance(smooth.back(), shaky.back()), 0.0);
+  EXPECT_LT(kNoisyLength * path_length(smooth), path_length(shaky));
+  EXPECT_LT(mean_distance_to_curve(smooth, clean), 0.6 * mean_distance_to_curve(shaky, clean));
+}
+
 // The ink is binned in cells of the reach, and a loop point looks only in its own cell and
 // the eight around it: that must find what trying every ink point finds, whatever the ink
 // (several strokes, some of them off the loop's box, lying on cell edges or not).

@@ -437,6 +437,34 @@ TEST_P(ShippedModel, ATDrawnAsBarAndStemIsNoArrow) {
 // A convex shape's result must not cut across a deep dent of the stroke: a figure eight's
 // loop (its waist 39-44% of its width deep) was a confident circle or square, 0.75-0.78 (both
 // models).
+// A circle, a square and a triangle drawn with a shaky hand: densely sampled (150 points) and
+// every point off by 2% of the drawing's size. Before the stroke was denoised (geometry.hpp) the
+// jitter grew the box that frames it and spread its turning from the corners to every step:
+// such real rectangles were named rightly 13% of the time, triangles 18% (read as circles and
+// stars); these generated ones 5-9 of 12 each.
+TEST_P(ShippedModel, NamesShapesDrawnWithAShakyHand) {
+  const Model& m = model();
+  Rng rng(21);
+  for (const char* name : {"circle", "square", "triangle"}) {
+    const int shape = m.vocabulary.find(name);
+    ASSERT_GE(shape, 0) << name;
+    int named = 0;
+    for (int k = 0; k < 12; ++k) {
+      HumanStrokeOptions o;
+      o.roughness = 0.5;
+      const Polyline drawn = resample_open(positions(human_like_drawing(m.vocabulary, shape, rng, o).joined()), 150);
+      const double size = extent(drawn);
+      Stroke shaky;
+      for (const Point2& p : drawn) shaky.push_back({p.x + rng.normal(0, 0.02 * size), p.y + rng.normal(0, 0.02 * size), NAN});
+      const ShapeResult r = correct(m, shaky);
+      expect_sane(r, m);
+      named += r.shape == name && r.confidence >= 0.5;
+    }
+    std::printf("[ shaky    ] %s %-8s named rightly %d of 12\n", GetParam(), name, named);
+    EXPECT_GE(named, 11) << name;
+  }
+}
+
 TEST_P(ShippedModel, AFigureEightIsNoCircle) {
   expect_left_alone(GetParam(), model(), {{"figure eight", figure_eight(80, 100)},
                                          {"wide figure eight", figure_eight(130, 80)},
