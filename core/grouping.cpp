@@ -108,6 +108,66 @@ std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes) {
 
 namespace {
 
+// Every stroke of a group at kRetraceSamples even steps, all in one list.
+Polyline even_ink(const std::vector<Stroke>& strokes) {
+  Polyline ink;
+  for (const Stroke& s : strokes) {
+    const Polyline even = resample_open(positions(s), kRetraceSamples);
+    ink.insert(ink.end(), even.begin(), even.end());
+  }
+  return ink;
+}
+
+// The ink's main axis: its mean and the unit direction of least squares.
+std::pair<Point2, Point2> main_axis(const Polyline& ink) {
+  Point2 mean{0, 0};
+  for (const Point2& p : ink) mean.x += p.x / ink.size(), mean.y += p.y / ink.size();
+  double sxx = 0, syy = 0, sxy = 0;
+  for (const Point2& p : ink) {
+    const double x = p.x - mean.x, y = p.y - mean.y;
+    sxx += x * x, syy += y * y, sxy += x * y;
+  }
+  const double axis = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  return {mean, {std::cos(axis), std::sin(axis)}};
+}
+
+}  // namespace
+
+std::optional<Stroke> band_midline(const std::vector<Stroke>& strokes) {
+  check_group(strokes);
+  const Polyline ink = even_ink(strokes);
+  const auto [mean, along] = main_axis(ink);
+  // u along the axis, v across it (a quarter turn counter-clockwise from it)
+  std::vector<double> u(ink.size()), v(ink.size());
+  double u_lo = INFINITY, u_hi = -INFINITY, v_lo = INFINITY, v_hi = -INFINITY;
+  for (std::size_t i = 0; i < ink.size(); ++i) {
+    const double x = ink[i].x - mean.x, y = ink[i].y - mean.y;
+    u[i] = x * along.x + y * along.y, v[i] = y * along.x - x * along.y;
+    u_lo = std::min(u_lo, u[i]), u_hi = std::max(u_hi, u[i]), v_lo = std::min(v_lo, v[i]), v_hi = std::max(v_hi, v[i]);
+  }
+  const double length = u_hi - u_lo;
+  if (!(length > 0) || v_hi - v_lo > kBandWidth * length) return std::nullopt;
+  std::vector<double> sum_u(kBandSteps, 0), sum_v(kBandSteps, 0);
+  std::vector<int> count(kBandSteps, 0);
+  for (std::size_t i = 0; i < ink.size(); ++i) {
+    const int step = std::min(kBandSteps - 1, static_cast<int>((u[i] - u_lo) / length * kBandSteps));
+    sum_u[step] += u[i], sum_v[step] += v[i], ++count[step];
+  }
+  // A step without ink is a gap along the band: marks apart (an exclamation mark's dot below
+  // its line, a dashed line), not one line drawn in pieces that overlap or meet.
+  if (std::find(count.begin(), count.end(), 0) != count.end()) return std::nullopt;
+  Stroke midline;
+  for (int step = 0; step < kBandSteps; ++step) {
+    const double bu = sum_u[step] / count[step], bv = sum_v[step] / count[step];
+    midline.push_back({mean.x + bu * along.x - bv * along.y, mean.y + bu * along.y + bv * along.x, NAN});
+  }
+  if (distance(first(strokes.front()), last(midline)) < distance(first(strokes.front()), first(midline)))
+    std::reverse(midline.begin(), midline.end());
+  return midline;
+}
+
+namespace {
+
 // A stroke of the chain: which one, and whether it is run backwards.
 struct ChainLink {
   std::size_t stroke;
@@ -337,6 +397,8 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
 }
 
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {
+  if (strokes.size() > 1)
+    if (const std::optional<Stroke> midline = band_midline(strokes)) return correct_joined(model, *midline, strokes, o);
   ShapeResult whole = correct_joined(model, join_strokes(strokes), strokes, o);
   if (strokes.size() < 2) return whole;
   // Its outline may be a shape drawn with marks inside or beside it (a face's eyes, a dot): the

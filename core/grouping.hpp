@@ -52,6 +52,24 @@ std::vector<int> outline_strokes(const std::vector<Stroke>& strokes);
 constexpr double kDecorationSize = 0.15, kInsideMargin = 0.04, kInsideShare = 0.75;
 constexpr int kInsideSamples = 32;
 
+// A group whose ink lies along one straight band is one line, however many strokes drew it
+// and in whatever order (a line drawn over again, back and forth along itself, or in pieces
+// that overlap): all strokes, at kRetraceSamples even steps, within a band along the ink's
+// main axis (least squares over those steps, so that where a device's samples crowd does not
+// turn it) no wider than kBandWidth of its length. Joined end to end, such strokes would fold
+// back along the line (an arrow, a heart or a triangle of no confidence). The width is a
+// retrace's reach (kRetraceDistance): across the band every stroke is as near to the others as
+// a stroke drawn twice over is. An equals sign's two lines further apart stay two lines (nearer,
+// the second is a retrace already), and an arrowhead stands out of the band (the smallest the
+// generator draws, squashed to 0.6 of its aspect, is 0.15 of the arrow's length wide). Ink
+// lies in each of kBandSteps steps along the band (a stroke across its whole length has a
+// sample in every one): a gap along it is marks apart (an exclamation mark's dot, a dashed
+// line). The band's middle line is then the stroke: the mean across the band in each step,
+// from the end the first stroke began nearer. None for a group that is no band.
+std::optional<Stroke> band_midline(const std::vector<Stroke>& strokes);
+constexpr double kBandWidth = kRetraceDistance;
+constexpr int kBandSteps = kRetraceSamples / 2;
+
 bool group_is_closed(const std::vector<Stroke>& group, const GroupingRule& rule = {});
 bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule = {});
 

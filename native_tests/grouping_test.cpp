@@ -258,6 +258,71 @@ TEST(Joining, ALineDrawnTwiceOverIsOneLine) {
   EXPECT_GE(r.confidence, kConfident);
 }
 
+// A line drawn in three strokes that overlap, the second one back the other way (the
+// generator's line given that drawn style): joined end to end they fold back along the line
+// (before band_midline: 0 of 10 lines, named arrow, heart or triangle). Every stroke lies in
+// one straight band, so it is one line.
+TEST(Band, ALineDrawnInThreeOverlappingStrokesIsOneLine) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  Vocabulary pieces = builtin_vocabulary();
+  const int line = pieces.find("line");
+  pieces.shapes[line].drawn = {{0, {{{-1, 0}, {0.3, 0}}, {{1, 0}, {-0.2, 0}}, {{-0.6, 0}, {1, 0}}}}};
+  Rng rng(7);
+  int lines = 0;
+  for (int i = 0; i < 10; ++i) {
+    HumanStrokeOptions o;
+    o.roughness = rng.uniform(0.5, 1.0);
+    const HumanDrawing h = human_like_drawing(pieces, line, rng, o);
+    ASSERT_EQ(h.strokes.size(), 3u);
+    EXPECT_TRUE(band_midline(h.strokes).has_value()) << "drawing " << i;
+    const ShapeResult r = correct_group(model, h.strokes);
+    lines += r.shape == "line" && r.confidence >= kConfident;
+  }
+  EXPECT_GE(lines, 9);  // measured: 10 of 10
+}
+
+// Strokes side by side, across each other or apart along a line are no band: an equals sign (two lines a third of
+// their length apart), an x, a T, a plus, an arrow of a shaft and a head (each of the
+// vocabulary's arrow styles in several strokes, small head and large), a square of four sides,
+// a triangle of three, a dashed line (and an exclamation mark: Outline.AnExclamationMarks...).
+// The equals sign is two lines; two pieces of one line that overlap are one band.
+TEST(Band, AnEqualsSignACrossAnArrowAndASquareAreNoLine) {
+  const Stroke top = segment_stroke({{0, 0}, {100, 0}}, 0), bottom = segment_stroke({{0, 33}, {100, 33}}, 300);
+  EXPECT_FALSE(band_midline({top, bottom}));
+  const std::vector<DrawingShape> equals = correct_drawing(testing_support::shipped_model("gan-cnmp.json"), {top, bottom});
+  ASSERT_EQ(equals.size(), 2u);
+  for (const DrawingShape& d : equals) {
+    ASSERT_TRUE(d.result);
+    EXPECT_EQ(d.result->shape, "line");
+  }
+  EXPECT_FALSE(band_midline({segment_stroke({{0, 0}, {100, 100}}, 0), segment_stroke({{0, 100}, {100, 0}}, 300)}));
+  // Two dashes of a dashed line, a fifth of its length apart along it: marks apart.
+  EXPECT_FALSE(band_midline({segment_stroke({{0, 0}, {40, 0}}, 0), segment_stroke({{60, 0}, {100, 0}}, 300)}));
+  EXPECT_TRUE(band_midline({segment_stroke({{0, 0}, {60, 0}}, 0), segment_stroke({{40, 1}, {100, 1}}, 300)}));
+  EXPECT_FALSE(band_midline({segment_stroke({{0, 0}, {100, 0}}, 0), segment_stroke({{50, 0}, {50, 100}}, 300)}));
+  EXPECT_FALSE(band_midline({segment_stroke({{0, 50}, {100, 50}}, 0), segment_stroke({{50, 0}, {50, 100}}, 300)}));
+  EXPECT_FALSE(band_midline({segment_stroke({{0, 0}, {100, 0}}, 0), segment_stroke({{100, 0}, {100, 100}}, 300),
+                             segment_stroke({{100, 100}, {0, 100}}, 600), segment_stroke({{0, 100}, {0, 0}}, 900)}));
+  EXPECT_FALSE(band_midline({segment_stroke({{0, 100}, {50, 0}}, 0), segment_stroke({{50, 0}, {100, 100}}, 300),
+                             segment_stroke({{100, 100}, {0, 100}}, 600)}));
+  const Vocabulary builtin = builtin_vocabulary();
+  const int arrow = builtin.find("arrow");
+  Rng rng(11);
+  int styles = 0;
+  for (const DrawnStyle& style : builtin.shapes[arrow].drawn) {
+    if (style.strokes.size() < 2) continue;
+    ++styles;
+    Vocabulary one = builtin;
+    one.shapes[arrow].drawn = {style};
+    for (int i = 0; i < 20; ++i) {
+      HumanStrokeOptions o;
+      o.roughness = rng.uniform(0.5, 1.0);
+      EXPECT_FALSE(band_midline(human_like_drawing(one, arrow, rng, o).strokes)) << "arrow style " << styles << ", drawing " << i;
+    }
+  }
+  EXPECT_EQ(styles, 4);  // a one- and a two-stroke head, small and large
+}
+
 // A human-like square cut into its four sides at a quarter of its length each, given in the
 // order top, bottom, right, left with every other one turned round.
 TEST(Joining, ASquareDrawnAsFourSidesInMixedOrderAndDirectionsIsOneSquare) {
