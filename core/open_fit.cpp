@@ -178,7 +178,7 @@ void bend_vertices(Polyline& vertices, const std::vector<int>& order, const Poly
 }
 
 // Both ways: the stroke's distance to the path, the path's distance to the stroke.
-double fit_error(const Polyline& path, const Polyline& stroke, PathMatches& on_path, PathMatches& on_stroke) {
+double both_ways_error(const Polyline& path, const Polyline& stroke, PathMatches& on_path, PathMatches& on_stroke) {
   std::vector<double> to_path, to_stroke;
   on_path.match(path);
   for (std::size_t i = 0; i < stroke.size(); ++i) to_path.push_back(distance(stroke[i], on_path[i].point));
@@ -188,6 +188,49 @@ double fit_error(const Polyline& path, const Polyline& stroke, PathMatches& on_p
   for (std::size_t i = 0; i < samples.size(); ++i) to_stroke.push_back(distance(samples[i], on_stroke[i].point));
   return std::max(worst_window(to_path), worst_window(to_stroke));
 }
+
+// The error of the path as drawn (both_ways_error), its barbs (barbs[e]: segment e runs from a
+// vertex on the outline's mirror axis to one off it) allowed to bow as people draw them: a
+// rounded head's barbs are arcs, and a straight barb's error measures how round it was, not
+// whether it is a barb. Each barb segment's bow is the least-squares one (a parabola through
+// its two ends, 4 s (1 - s) h across it at s along it) of the stroke points matched to it, at
+// most kMaxBarbBow of its length; the shaft (on the axis) stays straight, so a line's error,
+// and that of a stroke that matches no barb, is the straight path's. The lesser of the two.
+constexpr double kMaxBarbBow = 0.25;
+double fit_error(const Polyline& path, const Polyline& stroke, const std::vector<char>& barbs, PathMatches& on_path,
+                 PathMatches& on_stroke) {
+  const double straight = both_ways_error(path, stroke, on_path, on_stroke);
+  if (std::none_of(barbs.begin(), barbs.end(), [](char b) { return b != 0; })) return straight;
+  const std::size_t segments = path.size() - 1;
+  std::vector<double> num(segments, 0), den(segments, 0);
+  for (std::size_t i = 0; i < stroke.size(); ++i) {  // the stroke's matches onto the straight path
+    const Nearest m = on_path[i];
+    if (!barbs[m.segment]) continue;
+    const Point2 a = path[m.segment], b = path[m.segment + 1];
+    const double len = distance(a, b);
+    if (!(len > 0)) continue;
+    const double across = ((b.x - a.x) * (stroke[i].y - a.y) - (b.y - a.y) * (stroke[i].x - a.x)) / len;
+    const double w = 4 * m.s * (1 - m.s);
+    num[m.segment] += w * across, den[m.segment] += w * w;
+  }
+  Polyline bowed{path.front()};
+  for (std::size_t e = 0; e < segments; ++e) {
+    const Point2 a = path[e], b = path[e + 1];
+    const double len = distance(a, b);
+    if (barbs[e] && den[e] > 0 && len > 0) {
+      const double h = std::clamp(num[e] / den[e], -kMaxBarbBow * len, kMaxBarbBow * len);
+      const Point2 normal{-(b.y - a.y) / len, (b.x - a.x) / len};
+      for (int k = 1; k < kSamplesPerSegment; ++k) {
+        const double t = static_cast<double>(k) / kSamplesPerSegment, off = 4 * t * (1 - t) * h;
+        const Point2 q = lerp(a, b, t);
+        bowed.push_back({q.x + off * normal.x, q.y + off * normal.y});
+      }
+    }
+    bowed.push_back(b);
+  }
+  return std::min(straight, both_ways_error(bowed, stroke, on_path, on_stroke));
+}
+
 // OpenFit::turn_from_outline_deg. The outline's axis is its reference pose's x axis (its
 // mirror line, mirror_pairs), the path's from axis_from to axis_to; a segment of either that has
 // no length (a vertex passed twice in a row) has no direction and is skipped.
@@ -233,6 +276,13 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   const int n = static_cast<int>(vertices.size());
   const std::vector<int> mirror = mirror_pairs(vertices);  // before the vertices move
 
+  // Which segments of the path are barbs: from a vertex on the mirror axis to one off it.
+  std::vector<char> barbs(order.size() > 1 ? order.size() - 1 : 0, 0);
+  for (std::size_t e = 0; e < barbs.size(); ++e) {
+    const int a = order[e], b = order[e + 1];
+    barbs[e] = mirror[a] >= 0 && mirror[b] >= 0 && (mirror[a] == a) != (mirror[b] == b);
+  }
+
   OpenFit fit;
   const bool bends = bend && n <= kMaxBentVertices && outline.size() >= 2;
   if (bends) {
@@ -241,7 +291,7 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   }
   fit.bent = path_of(vertices, order);
   fit.ink = path_length(stroke) / std::max(path_length(fit.bent), 1e-12);
-  if (bend) fit.error = fit_error(fit.bent, stroke, matches, on_stroke);  // unbent, a mark is judged by its envelope
+  if (bend) fit.error = fit_error(fit.bent, stroke, barbs, matches, on_stroke);  // unbent, a mark is judged by its envelope
   // A vertex the outline passes twice (an arrow's tip: out along one barb and back for the
   // other) is drawn twice, and people come back near it, not onto it: a one-stroke head's
   // return curls past the tip or short of it, its barbs swing out. Bent again with each pass
@@ -262,7 +312,7 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
       for (std::size_t j = i + 1; j < order.size(); ++j)
         if (order[i] == order[j]) apart = std::max(apart, distance(passes[i], passes[j]));
     if (apart <= kMaxReturnGap)
-      fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, matches, on_stroke), kReturnShare * fit.error));
+      fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, barbs, matches, on_stroke), kReturnShare * fit.error));
   }
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror

@@ -63,6 +63,36 @@ TEST(OpenFit, ALopsidedHeadIsFoundAndGivenBackAsTheMeanSymmetricHead) {
   EXPECT_LT(distance(fit.axis_to, tip), 0.015);
 }
 
+// Points from a to b along a parabola bowed `bow` of the chord's length to its left, b included.
+Polyline bowed(Point2 a, Point2 b, double bow, int n = 20) {
+  const double len = distance(a, b);
+  const Point2 normal{-(b.y - a.y) / len, (b.x - a.x) / len};
+  Polyline out;
+  for (int i = 1; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n, off = 4 * t * (1 - t) * bow * len;
+    out.push_back({a.x + t * (b.x - a.x) + off * normal.x, a.y + t * (b.y - a.y) + off * normal.y});
+  }
+  return out;
+}
+
+// A rounded head: out straight to the upper barb, then back in a curve, a ')' about the tip,
+// each of its two barbs an arc bowed 30% of its length outwards. Judged with straight barbs it
+// was 0.056 of the length off the bent path (confidence 0.42, as three real one-stroke arrows
+// at 0.42-0.45); a barb may bow (fit_error), and it is 0.026 off. The shaft may not: a line
+// drawn as an arc stays a poor line.
+TEST(OpenFit, ABarbDrawnAsAnArcFitsAsABarb) {
+  const Point2 tail{-0.5, 0}, tip{0.5, 0}, up{0.2, 0.16}, down{0.2, -0.16};
+  Polyline corners{tail, tip, up};
+  for (const Polyline& piece : {bowed(up, tip, 0.3), bowed(tip, down, 0.3)})
+    corners.insert(corners.end(), piece.begin(), piece.end());
+  const OpenFit fit = bent_arrow(drawn_through(corners));
+  EXPECT_LT(fit.error, 0.035);
+  EXPECT_GT(fit.spread, 0.8);
+  Polyline arc{tail};
+  for (const Point2& p : bowed(tail, tip, 0.15)) arc.push_back(p);
+  EXPECT_GT(fit_open_outline({{-0.5, 0}, {0.5, 0}}, drawn_through(arc)).error, 0.05);
+}
+
 TEST(OpenFit, AStrokeMissingABarbFitsBadlyOrFoldsTheBarbs) {
   // A check mark seen as an arrow pointing at its corner: a long arm and a short one.
   const Polyline check = drawn_through({{-0.5, 0}, {0.5, 0}, {0.38, 0.15}});
