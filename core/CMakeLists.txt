@@ -7,6 +7,8 @@ add_library(gancnmp_core STATIC
   open_fit.cpp
   shapes.cpp
   cnmp.cpp
+  cnmp_inference.cpp
+  sparse_product.cpp
   discriminator.cpp
   training.cpp
   model.cpp

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cnmp.hpp"
 #include "discriminator.hpp"
@@ -68,6 +69,9 @@ struct Model {
   Targets templates_by_arc;
   // Taught open marks' templates for the drawing-order match (ordered_match.hpp).
   OrderedTemplates ordered_templates;
+  // The CNMP's weights as the WASM build's inference reads them (cnmp_inference.hpp; empty
+  // in native builds, whose inference is cnmp_forward's).
+  std::vector<float> cnmp_rows;
 };
 
 // Computes the derived fields; call after the weights change (loading does it).

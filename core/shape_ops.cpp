@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "canonical.hpp"
+#include "cnmp_inference.hpp"
 #include "completion_fit.hpp"
 #include "errors.hpp"
 #include "open_fit.hpp"
@@ -102,7 +103,8 @@ void decode_network(const Model& model, const std::vector<float>& t, const Polyl
   // The network's working matrices (some 300 KB) kept per thread: every one is sized and
   // written in full by the forward pass before it is read.
   static thread_local CnmpCache<float> cache;
-  cnmp_forward(model.cnmp, batch, cache);
+  if constexpr (kSparseInference) cnmp_forward_sparse(model.cnmp, model.cnmp_rows, batch, cache);
+  else cnmp_forward(model.cnmp, batch, cache);
   // Loading checks that a model's outputs for its own shapes are finite; any other input
   // stays in the model frame, but never hand NaN to a user.
   if (!cache.mu.allFinite() || !cache.sigma.allFinite())
@@ -637,7 +639,8 @@ std::vector<float> latent(const Model& model, const Stroke& raw, const ShapeOpti
   const Pose p = poser.snapped(best, model.vocabulary.shapes[best.shape], model.targets[best.shape][best.outline]);
   CnmpBatch<float> batch = observation_batch(model_times(M), p.loop.points, 1);
   CnmpCache<float> cache;
-  cnmp_encode(model.cnmp, batch, cache);
+  if constexpr (kSparseInference) cnmp_encode_sparse(model.cnmp, model.cnmp_rows, batch, cache);
+  else cnmp_encode(model.cnmp, batch, cache);
   return std::vector<float>(cache.r.data(), cache.r.data() + cache.r.size());
 }
 
