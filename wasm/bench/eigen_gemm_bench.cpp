@@ -1,9 +1,14 @@
 // Micro-benchmark of Eigen float GEMM at the GAN-CNMP layer sizes, used to pick the
-// WASM SIMD configuration (see wasm/bench/README.md). Build natively or with emcc.
+// WASM SIMD configuration (see wasm/bench/README.md), and of the WASM build's product that
+// skips zero inputs (core/sparse_product.cpp) at the zero shares of the shipped networks'
+// ReLU layers. Build natively or with emcc, with core/sparse_product.cpp (run_simd_bench.sh).
 #include <Eigen/Dense>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <vector>
+
+#include "sparse_product.hpp"
 
 using Mat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
 
@@ -108,6 +113,41 @@ static double bench_unary(int m, int n, F f) {
   return double(m) * n / best * 1e-9;
 }
 
+// relu(X W + b), 100x128x128, through sparse_input_product with the given share of X zero:
+// GFLOP/s counted as the dense product's (so that it compares with bench_layer's).
+static double bench_sparse_layer(double zero_share) {
+  const int m = 100, k = 128, n = 128;
+  Mat X = Mat::Random(m, k).cwiseAbs();
+  for (int i = 0; i < m * k; ++i)
+    if ((std::rand() % 1000) < zero_share * 1000) X.data()[i] = 0.f;
+  std::vector<float> row_major(X.data(), X.data() + m * k), params(k * n + n), Y(m * n);
+  for (int r = 0; r < m; ++r) for (int c = 0; c < k; ++c) row_major[r * k + c] = X(r, c);
+  for (float& p : params) p = static_cast<float>(std::rand()) / static_cast<float>(RAND_MAX) - 0.5f;
+  const std::vector<float> rows = gancnmp::transposed_weights(params, {gancnmp::DenseLayout{k, n, 0}});
+  const float* b = params.data() + k * n;
+  const double flops = 2.0 * m * n * k + 2.0 * m * n;
+  auto once = [&] {
+    gancnmp::sparse_input_product(Y.data(), row_major.data(), m, k, rows.data(), b, n, true);
+    row_major[0] += Y[0] * 1e-30f;
+  };
+  long iters = 1;
+  for (;;) {
+    double t0 = now_s();
+    for (long i = 0; i < iters; ++i) once();
+    if (now_s() - t0 > 0.05) break;
+    iters *= 2;
+  }
+  double best = 1e30;
+  for (int r = 0; r < 5; ++r) {
+    double t0 = now_s();
+    for (long i = 0; i < iters; ++i) once();
+    double dt = (now_s() - t0) / iters;
+    if (dt < best) best = dt;
+  }
+  g_sink = Y[0];
+  return flops / best * 1e-9;
+}
+
 int main(int argc, char** argv) {
   const char* label = argc > 1 ? argv[1] : "";
 #if defined(EIGEN_VECTORIZE)
@@ -126,5 +166,7 @@ int main(int argc, char** argv) {
   std::printf("  exp  100x128          : %6.2f Gelem/s\n",
               bench_unary(100, 128, [](const Mat& X, Mat& Y) { Y = X.array().exp().matrix(); }));
   std::printf("  layer relu(100x128*128x128+b): %6.2f GFLOP/s\n", bench_layer(100, 128, 128));
+  for (double zeros : {0.0, 0.56, 0.70})
+    std::printf("  sparse layer, %2.0f%% zeros     : %6.2f GFLOP/s\n", 100 * zeros, bench_sparse_layer(zeros));
   return 0;
 }

@@ -8,6 +8,7 @@ out="${TMPDIR:-/tmp}/gancnmp_simd_bench"
 mkdir -p "$out"
 export NODE_PATH="${NODE_PATH:-/usr/share/nodejs}"   # emcc 3.1.6 needs acorn from here
 src="$here/eigen_gemm_bench.cpp"
+sparse=(-std=c++17 -I"$wasm_dir/../core" "$wasm_dir/../core/sparse_product.cpp")
 eigen=(-I/usr/include/eigen3)
 sse_compat=(-I"$wasm_dir/compat/mmx_shim" -include "$wasm_dir/compat/eigen_wasm_simd.hpp")
 
@@ -23,11 +24,11 @@ for c in "${configs[@]}"; do
   extra=()
   [[ $c == sse* ]] && extra=("${sse_compat[@]}")
   # shellcheck disable=SC2086
-  emcc ${flags[$c]} "${extra[@]}" "${eigen[@]}" "$src" -o "$out/$c.js"
+  emcc ${flags[$c]} "${extra[@]}" "${eigen[@]}" "${sparse[@]}" "$src" -o "$out/$c.js"
 done
 have_native=0
 if command -v g++ >/dev/null; then
-  g++ -O3 -march=native "${eigen[@]}" "$src" -o "$out/native" && have_native=1
+  g++ -O3 -march=native "${eigen[@]}" "${sparse[@]}" "$src" -o "$out/native" && have_native=1
 fi
 
 # The machine may be shared: run the configurations round-robin and keep the best of
