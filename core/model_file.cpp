@@ -109,6 +109,7 @@ json vocabulary_json(const Vocabulary& v) {
     if (s.taught) out.back()["taught"] = true;  // absent: built in (files written before teaching existed)
     if (s.prior != 0) out.back()["prior"] = s.prior;  // absent: 0 (files written before priors existed)
     if (s.bends) out.back()["bends"] = true;          // absent: false (likewise)
+    if (!s.max_aspect.empty()) out.back()["max_aspect"] = s.max_aspect;  // absent: any aspect
   }
   return out;
 }
@@ -303,6 +304,16 @@ Vocabulary read_vocabulary(const Value& v) {
     if (item.contains("prior")) s.prior = number(item, w, "prior", -kMaxShapePrior, kMaxShapePrior);
     if (const auto bends = item.find("bends")) s.bends = boolean(*bends, w + ".bends");
     if (const auto taught = item.find("taught")) s.taught = boolean(*taught, w + ".taught");
+    if (const auto aspect = item.find("max_aspect")) {
+      if (!aspect->is_array() || aspect->size() > 16) fail(w + ".max_aspect", "must be an array of one number per outline");
+      std::size_t ka = 0;
+      for (const Value a : *aspect) {
+        const std::string wa = w + ".max_aspect[" + std::to_string(ka++) + "]";
+        if (!a.is_number() || !std::isfinite(a.as_double()) || !(a.as_double() > 0 && a.as_double() <= 1))
+          fail(wa, "must be a number in (0, 1]");
+        s.max_aspect.push_back(a.as_double());
+      }
+    }
     if (const auto drawn = item.find("drawn")) {
       if (!drawn->is_array() || drawn->size() > 64) fail(w + ".drawn", "must be an array of at most 64 styles");
       std::size_t kd = 0;

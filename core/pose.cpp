@@ -44,23 +44,30 @@ constexpr int kMatchWindow = 3;
 // 0.05 and more): a full half-period away from upright costs kTurnPrior; an open stroke
 // (ends more than kOpenGap of its size apart) is no closed shape, a closed one no open mark.
 // kTurnPrior is larger than any shape's own prior in the built-in vocabulary (a square's
-// -0.008), so that a right-angled rhombus drawn upright stays a diamond, not a square at 45
-// degrees (0.004 before the shapes had priors; 0.012 costs real shapes turned by a random
-// angle 2 points of the right class, and gains 0.7 points upright).
+// -0.008), so that a rhombus drawn upright is a diamond, not a square at 45 degrees, unless its
+// diagonals are equal (max_aspect, kAspectWeight) (0.004 before the shapes had priors; 0.012
+// costs real shapes turned by a random angle 2 points of the right class, and gains 0.7 points
+// upright).
 constexpr double kTurnPrior = 0.012;
 // A shape that does not turn (a diamond) may still be drawn tilted by up to kUprightTolerance,
 // and pays kTurnPrior per kTiltDeg of tilt. A right-angled rhombus tilted by u is also a square
 // turned by 45 - u (the same stroke; the aspect, equal diagonals, is what makes it both), which
 // pays kTurnPrior * (45 - u) / 45 plus the square's prior: the two cost the same at u = 5
-// degrees, so such a rhombus drawn within about 5 degrees of upright is a diamond and one
-// tilted further the square turned as drawn (near 5-8 degrees the fit decides); a rhombus of
-// unequal diagonals fits no square and stays a diamond at any allowed tilt. When the tilt was
+// degrees, so such a rhombus drawn within about 5 degrees of upright was a diamond and one
+// tilted further the square turned as drawn; the rhombus's max_aspect (0.9) now makes it the
+// square at any tilt. A rhombus of unequal diagonals fits no square and stays a diamond at any
+// allowed tilt. When the tilt was
 // charged as a turn of a shape of no symmetry (a full half turn for kTurnPrior), a tilt of 10
 // degrees cost 0.0007 and real squares turned by 35-55 degrees became tilted diamonds: turned
 // right class 91.1 -> 91.8% over all real sets, named rightly 88.8 -> 89.1%; 22.5-30 here
 // change no upright diamond, 20 costs one, 10 five.
 constexpr double kTiltDeg = 22.5;
 constexpr double kOpenGap = 0.3, kClosedGap = 0.45, kGapPrior = 0.5;
+// A drawing framed for an outline more nearly square than the outline's max_aspect
+// (vocabulary.hpp) costs kAspectWeight per unit of aspect beyond it: a rhombus of equal
+// diagonals (aspect 0.97) pays 0.07, more than the gap between a good fit and another shape's.
+// (0.5 gives the same realeval figures at seeds 1-3; 0.3 one turned square fewer at seeds 1, 3.)
+constexpr double kAspectWeight = 1.0;
 // A shape's dents must be drawn (a heart's notch, a star's inner corners): a stroke whose loop
 // dents less than the shape's clean outline by more than kDentSlack (in the frame's units)
 // costs kDentWeight times the shortfall. On the real drawings, 9 in 10 circles, squares,
@@ -161,6 +168,11 @@ double turn_prior(const ShapeSpec& shape, double turn_deg) {
   return kTurnPrior * std::fabs(wrap(turn_deg, p)) / (shape.turns ? 0.5 * p : kTiltDeg);
 }
 
+double aspect_prior(const ShapeSpec& shape, int outline, double aspect) {
+  if (shape.max_aspect.empty()) return 0.0;
+  return kAspectWeight * std::max(0.0, aspect - shape.max_aspect[outline]);
+}
+
 double closure_prior(const ShapeSpec& shape, double gap) {
   return (shape.closed ? kGapPrior * std::max(0.0, gap - kOpenGap) : kGapPrior * std::max(0.0, kClosedGap - gap));
 }
@@ -232,8 +244,9 @@ double crossing_prior(const ShapeSpec& shape, int stroke_crossings) {
   return kCrossingWeight * std::max(0.0, nearest - kCrossingSlack);
 }
 
-double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap) {
-  return turn_prior(shape, turn_deg) + closure_prior(shape, closure_gap) + shape.prior;
+double pose_prior(const ShapeSpec& shape, int outline, double turn_deg, const CanonicalLoop& loop) {
+  return turn_prior(shape, turn_deg) + closure_prior(shape, loop.closure_gap) + aspect_prior(shape, outline, loop.aspect) +
+         shape.prior;
 }
 
 StrokePoser::StrokePoser(const Polyline& line, bool y_down)
@@ -265,7 +278,7 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
   if (turn != pose.turn_deg || pose.coarse || static_cast<int>(pose.loop.points.size()) != M) p.loop = frame(shape, turn, M);
   p.coarse = false;
   p.distance = mean_pointwise(p.loop.points, target);
-  p.score = p.distance + pose_prior(shape, turn, p.loop.closure_gap) + outline_cost(shape, target);
+  p.score = p.distance + pose_prior(shape, pose.outline, turn, p.loop) + outline_cost(shape, target);
   return p;
 }
 
@@ -300,7 +313,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     Pose p;
     p.shape = s, p.outline = k, p.turn_deg = turn, p.coarse = shape.closed;
     p.distance = mean_pointwise(loop.points, targets[s][k], shape.closed ? stride : 1);
-    p.score = p.distance + pose_prior(shape, turn, loop.closure_gap) + shape_cost;
+    p.score = p.distance + pose_prior(shape, k, turn, loop) + shape_cost;
     return std::make_pair(p, &loop);
   };
   // Per outline, the coarse pose of the lowest score; for a shape that turns, also the one

@@ -8,9 +8,10 @@
 //                  stroke turns the grid with it), refined to about 1 degree;
 //                  shapes that do not turn only near upright (within kUprightTolerance);
 //   open shapes:   the stroke's main axis, either way round for a shape with a head.
-// Scores add two priors to the distance: people draw shapes upright more often than not (a
-// right-angled rhombus drawn upright is a diamond, not a square turned 45 degrees), and an
-// open stroke is not a closed shape (nor the other way round). The turn prior weighs which
+// Scores add priors to the distance: people draw shapes upright more often than not (a rhombus
+// drawn upright is a diamond, not a square turned 45 degrees), an outline's aspect may rule it
+// out (a rhombus of equal diagonals is that square after all: aspect_prior), and an open stroke
+// is not a closed shape (nor the other way round). The turn prior weighs which
 // shape a stroke is, not which of a shape's turns: the best two shapes are also refined at the
 // turn nearest the stroke, and a shape keeps that turn when it fits better there.
 #pragma once
@@ -72,7 +73,11 @@ class StrokePoser {
 // The score's priors, exposed for tests; pose_prior is their sum with the shape's own prior.
 double turn_prior(const ShapeSpec& shape, double turn_deg);
 double closure_prior(const ShapeSpec& shape, double closure_gap);
-double pose_prior(const ShapeSpec& shape, double turn_deg, double closure_gap);
+// What a drawing framed for a shape's outline costs for being more nearly square (`aspect`:
+// its box's short side over its long one, CanonicalLoop::aspect) than the outline allows
+// (ShapeSpec::max_aspect: a rhombus of equal diagonals is a square turned 45 degrees).
+double aspect_prior(const ShapeSpec& shape, int outline, double aspect);
+double pose_prior(const ShapeSpec& shape, int outline, double turn_deg, const CanonicalLoop& loop);
 // What a closed stroke's loop costs for not denting as deep as the shape's target (both in the
 // pose's frame); fit() adds it to the refined poses' scores.
 double dent_prior(const Polyline& loop, const Polyline& target);

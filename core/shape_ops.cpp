@@ -474,7 +474,7 @@ Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Po
     decode(model, t, c.pose.loop.points, c.mu, c.sigma);
     c.score = pointwise_distance(c.mu, model.templates[c.pose.shape][c.pose.outline]) +
               kStrokeEvidence * windowed_curve_distance(c.pose.loop.points, target, 3) +
-              pose_prior(spec, c.pose.turn_deg, c.pose.loop.closure_gap);
+              pose_prior(spec, c.pose.outline, c.pose.turn_deg, c.pose.loop);
     if (c.score < best.score) best = std::move(c);
   }
   return best;

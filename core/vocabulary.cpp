@@ -122,6 +122,12 @@ void validate_vocabulary(const Vocabulary& v) {
     if (s.symmetry < 1 || s.symmetry > 12) bad(where, "symmetry must be 1 to 12");
     if (!(s.snap_deg > 0 && s.snap_deg <= 360)) bad(where, "snap_deg must be in (0, 360]");
     if (!(std::fabs(s.prior) <= kMaxShapePrior)) bad(where, "prior must be within +-0.1");
+    if (!s.max_aspect.empty() && s.max_aspect.size() != s.outlines.size())
+      bad(where, "max_aspect needs one number per outline (" + std::to_string(s.outlines.size()) + "), not " +
+                     std::to_string(s.max_aspect.size()));
+    if (!s.max_aspect.empty() && !s.closed) bad(where, "max_aspect is for closed shapes (an open mark keeps its proportions)");
+    for (std::size_t k = 0; k < s.max_aspect.size(); ++k)
+      if (!(s.max_aspect[k] > 0 && s.max_aspect[k] <= 1)) bad(where, "max_aspect " + std::to_string(k) + " must be in (0, 1]");
     for (std::size_t k = 0; k < s.drawn.size(); ++k) {
       const DrawnStyle& d = s.drawn[k];
       const std::string w = where + ": drawn style " + std::to_string(k);
@@ -149,8 +155,8 @@ Vocabulary builtin_vocabulary() {
   // real circles never less than 0.021 nearer a circle (square -0.008: rectangles read as
   // circles 12% -> 2%, no circle lost); sloppy stars sit far from any clean outline (star
   // -0.012: stars 73% -> 85% of the unistroke ones, no other shape lost; -0.016 starts to
-  // take triangles). The upright prior (pose.cpp) outweighs the square's: a rhombus with right
-  // angles drawn upright is still a diamond.
+  // take triangles). The upright prior (pose.cpp) outweighs the square's: a rhombus drawn
+  // upright is still a diamond, unless its diagonals are equal (the diamond's max_aspect).
   v.shapes.push_back(closed_shape("square", {square}, 4, true,
                                   {{0, {square}},
                                    {0, {loop_of({{-0.93, 1}, {0.93, 1}, {1, -1}, {-1, -1}})}},
@@ -162,6 +168,12 @@ Vocabulary builtin_vocabulary() {
   const Polyline kite = loop_of({{0, 1}, {1, 0.3}, {0, -1}, {-1, 0.3}});
   const Polyline gem = loop_of({{-0.5, 1}, {0.5, 1}, {1, 0.4}, {0, -1}, {-1, 0.4}});
   v.shapes.push_back(closed_shape("diamond", {rhombus, kite, gem}, 1, false));
+  // Square or diamond? (README): a rhombus whose diagonals are equal within 10% is a square
+  // turned 45 degrees, whatever turn it is drawn at. Real shapes turned by a random angle, right
+  // class 93.1 / 92.7 / 92.4 -> 93.8 / 93.1 / 93.6% (realeval seeds 1-3), and one real diamond
+  // drawn so, upright, is now a square; 0.92-0.97 gain less, 0.98 next to nothing (docs/RESULTS.md,
+  // #10).
+  v.shapes.back().max_aspect = {0.9, 1, 1};
   v.shapes.push_back(closed_shape("hexagon", {regular(6, 0)}, 2, true));
   v.shapes.push_back(closed_shape("star", {star_outline()}, 5, true, {{0, {pentagram()}, true}, {0, {star_outline()}}},
                                   -0.012));

@@ -61,6 +61,13 @@ struct ShapeSpec {
   // path would fit any stroke of as many turns).
   bool bends = false;
   std::vector<DrawnStyle> drawn;  // empty: each outline drawn in one stroke
+  // Per outline (empty: none; else one per outline), the most nearly square a drawing of it
+  // may be: the short side over the long one of its box framed at the pose's turn
+  // (CanonicalLoop::aspect), in (0, 1]; beyond it the drawing is some other shape. A rhombus's
+  // aspect is its short diagonal over its long one, and one of equal diagonals is a square
+  // turned 45 degrees (README, "Square or diamond?"). A kite's or a gem's box is square too,
+  // so they allow any aspect (1).
+  std::vector<double> max_aspect;
   // Taught by a person from a few drawings (teach.hpp; its drawn styles are those drawings):
   // it may be taught more or forgotten. Built-in shapes are not.
   bool taught = false;

@@ -85,9 +85,10 @@ TEST(Outline, AShapeDrawnWithMarksInsideIsCorrectedByItsOutlineAlone) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   // A gem: two V's, then a facet across it from corner to corner, which the chain of joined
   // strokes follows (it starts where the outline ended), leaving that chain's ends far apart.
-  const Stroke top = segment_stroke({{0, 50}, {50, 0}, {100, 50}}, 0);
-  const Stroke bottom = segment_stroke({{100, 50}, {50, 100}, {0, 50}}, 400);
-  const Stroke facet = segment_stroke({{8, 52}, {92, 52}}, 800);
+  // (Wider than tall: a rhombus of equal diagonals is a square turned 45 degrees.)
+  const Stroke top = segment_stroke({{0, 50}, {65, 0}, {130, 50}}, 0);
+  const Stroke bottom = segment_stroke({{130, 50}, {65, 100}, {0, 50}}, 400);
+  const Stroke facet = segment_stroke({{10, 52}, {120, 52}}, 800);
   const std::vector<Stroke> gem = {top, bottom, facet};
   ShapeOptions o;
   EXPECT_LT(correct(model, join_strokes(gem), o).confidence, kConfident);  // as one chain: no shape

@@ -279,6 +279,7 @@ void expect_same_vocabulary(const Vocabulary& a, const Vocabulary& b, double tol
     EXPECT_EQ(x.snap_deg, y.snap_deg);
     EXPECT_EQ(x.prior, y.prior);
     EXPECT_EQ(x.bends, y.bends);
+    EXPECT_EQ(x.max_aspect, y.max_aspect);
     const auto same_line = [tolerance](const Polyline& p, const Polyline& q) {
       if (p.size() != q.size()) return false;
       for (std::size_t j = 0; j < p.size(); ++j)
@@ -312,6 +313,7 @@ Vocabulary unusual_vocabulary() {
   pent.symmetry = 5;
   pent.turns = false;
   pent.snap_deg = 72.5;
+  pent.max_aspect = {0.87654321};
   pent.drawn = {{0, {pent.outlines[0]}}, {0, {{{0.1, 0.2}, {0.3, -0.4}}, {{0.3, -0.4}, {-1e-7, 1.0 / 3}, {0.1, 0.2}}}}};
   DrawnStyle pentagram{0, {{}}};
   for (int k = 0; k <= 5; ++k) pentagram.strokes[0].push_back(pent.outlines[0][(2 * k) % 5]);
@@ -404,6 +406,18 @@ TEST(ModelFileVocabulary, ABrokenVocabularyIsRefusedWithAMessageNamingTheProblem
       {"snap_deg not a number", [](json& j) { j["vocabulary"][1]["snap_deg"] = "45"; }, "snap_deg: must be a number"},
       {"a prior out of range", [](json& j) { j["vocabulary"][1]["prior"] = 3; }, "vocabulary[1].prior: must be a finite number in [-0.1, 0.1]"},
       {"bends not a boolean", [](json& j) { j["vocabulary"][1]["bends"] = 1; }, "vocabulary[1].bends: must be true or false"},
+      {"max_aspect not an array", [](json& j) { j["vocabulary"][0]["max_aspect"] = 0.9; },
+       "vocabulary[0].max_aspect: must be an array of one number per outline"},
+      {"max_aspect 0", [](json& j) { j["vocabulary"][0]["max_aspect"][0] = 0; },
+       "vocabulary[0].max_aspect[0]: must be a number in (0, 1]"},
+      {"max_aspect above 1", [](json& j) { j["vocabulary"][0]["max_aspect"][0] = 1.5; },
+       "vocabulary[0].max_aspect[0]: must be a number in (0, 1]"},
+      {"max_aspect a string", [](json& j) { j["vocabulary"][0]["max_aspect"][0] = "0.9"; },
+       "vocabulary[0].max_aspect[0]: must be a number in (0, 1]"},
+      {"max_aspect one too many", [](json& j) { j["vocabulary"][0]["max_aspect"].push_back(0.5); },
+       "(pentagon (tilted)): max_aspect needs one number per outline (1), not 2"},
+      {"max_aspect of an open mark", [](json& j) { j["vocabulary"][1]["max_aspect"] = {0.9, 0.9}; },
+       "(tick): max_aspect is for closed shapes"},
       {"drawn not an array", [](json& j) { j["vocabulary"][0]["drawn"] = 1; }, "vocabulary[0].drawn: must be an array"},
       {"a drawn style of a missing outline", [](json& j) { j["vocabulary"][1]["drawn"][0]["outline"] = 2; },
        "drawn style 0: names an outline that does not exist"},

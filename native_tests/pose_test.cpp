@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numeric>
 #include <string>
@@ -79,8 +80,8 @@ TEST_P(CleanOutlineTurned, IsFoundAsThatShapeAtItsTurn) {
 }
 
 // Turns from the issue: 0, 30, 75, 135, 200 where the shape turns; near upright otherwise.
-// (A square at 135 is a rhombus, upright: a diamond, tested below; a triangle at 200 is a
-// known core bug, also below.)
+// (A diamond here is a rhombus of unequal diagonals: one of equal diagonals is a square turned
+// 45 degrees, tested below. A triangle at 200 is a known core bug, also below.)
 INSTANTIATE_TEST_SUITE_P(
     PoseSearch, CleanOutlineTurned,
     ::testing::Values(PoseCase{"circle", 0, 0, 0}, PoseCase{"circle", 0, 75, 0}, PoseCase{"circle", 0, 200, 0},
@@ -88,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
                       PoseCase{"square", 0, 200, 90},
                       PoseCase{"triangle", 0, 0, 360}, PoseCase{"triangle", 0, 30, 360}, PoseCase{"triangle", 0, 75, 360},
                       PoseCase{"triangle", 0, 135, 360}, PoseCase{"triangle", 0, 180, 360},
-                      PoseCase{"diamond", 0, 0, 90}, PoseCase{"diamond", 0, -4, 90}, PoseCase{"diamond", 0, 4, 90},
+                      PoseCase{"diamond", 0, 0, 90, 0.7}, PoseCase{"diamond", 0, -4, 90, 1.4}, PoseCase{"diamond", 0, 2, 90, 0.8},
                       PoseCase{"diamond", 0, 8, 90, 0.7}, PoseCase{"diamond", 0, -8, 90, 1.4},
                       PoseCase{"diamond", 0, 4, 90, 0.7},
                       PoseCase{"hexagon", 0, 0, 60}, PoseCase{"hexagon", 0, 30, 60}, PoseCase{"hexagon", 0, 75, 60},
@@ -203,19 +204,77 @@ TEST(PoseSearch, TurningAStrokeTurnsThePoseFoundForItsShape) {
   EXPECT_GE(alike, 44);
 }
 
-TEST(PoseSearch, ASquareTurned45DegreesIsAnUprightDiamondAsPeopleMeanIt) {
-  for (double turn : {45.0, 135.0, -45.0}) {
+// Of 20 human-like squares (core/shapes.hpp) turned by from_deg + i % span degrees, every other
+// one the other way, how many the pose search finds as squares.
+int human_squares_found_as_squares(std::uint64_t seed, double from_deg, int span) {
+  Rng rng(seed);
+  HumanStrokeOptions o;
+  o.turn_probability = -1;
+  int squares = 0;
+  for (int i = 0; i < 20; ++i) {
+    o.turn_deg = (i % 2 ? 1 : -1) * (from_deg + i % span);
+    const HumanDrawing h = human_like_drawing(vocabulary(), vocabulary().find("square"), rng, o);
+    const StrokePoser poser(positions(h.joined()), true);
+    squares += vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name == "square";
+  }
+  return squares;
+}
+
+// Square or diamond? (README): a rhombus whose diagonals are equal within 10% is a square turned
+// 45 degrees, so a square turned 45 degrees stays a square at that turn (before the diamond's
+// max_aspect it was an upright diamond, the same picture); a rhombus whose diagonals differ
+// by more is a diamond. The result's outline is the same either way: only the name differs.
+TEST(PoseSearch, ASquareTurned45DegreesStaysASquare) {
+  for (double turn : {45.0, 135.0, -45.0, 43.0, -47.0}) {
     const StrokePoser poser(drawn("square", 0, turn), true);
     const Pose best = poser.fit(vocabulary(), targets(), M).front();
-    EXPECT_EQ(vocabulary().shapes[best.shape].name, "diamond") << turn;
-    EXPECT_NEAR(best.turn_deg, 0, 1) << turn;
+    EXPECT_EQ(vocabulary().shapes[best.shape].name, "square") << turn;
+    EXPECT_NEAR(angle_gap(best.turn_deg, turn, 90), 0, 3) << turn << ": found at " << best.turn_deg;
+  }
+  // A rectangle turned 45 degrees (its box is square, but it is no rhombus) stays a rectangle.
+  for (double aspect : {0.8, 1.25}) {
+    const StrokePoser poser(drawn("square", 0, 45, aspect), true);
+    EXPECT_EQ(vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name, "square") << aspect;
+  }
+  // Human-like squares (core/shapes.hpp: wobble, aspect, rounded corners) turned by 42-48
+  // degrees either way: squares (20 of 20; 16 before, the other 4 upright diamonds).
+  EXPECT_GE(human_squares_found_as_squares(11, 42, 7), 19);
+}
+
+TEST(PoseSearch, ARhombusOfUnequalDiagonalsDrawnUprightIsADiamond) {
+  for (double aspect : {0.5, 0.75, 0.85, 1 / 0.85, 1.6})
+    for (double tilt : {0.0, 3.0, -6.0}) {
+      const StrokePoser poser(drawn("diamond", 0, tilt, aspect), true);
+      const Pose best = poser.fit(vocabulary(), targets(), M).front();
+      EXPECT_EQ(vocabulary().shapes[best.shape].name, "diamond") << aspect << " at " << tilt;
+      EXPECT_EQ(best.outline, 0) << aspect << " at " << tilt;
+    }
+  // Kites and gems have square boxes: any aspect of them is a diamond.
+  for (int outline : {1, 2}) {
+    const StrokePoser poser(drawn("diamond", outline, 0), true);
+    EXPECT_EQ(vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name, "diamond") << outline;
   }
 }
 
-// The same stroke is a right-angled rhombus tilted by u and a square turned by 45 - u: within
-// 5 degrees of upright it is a diamond (above), tilted more the square turned as drawn, and a
-// rhombus of unequal diagonals is a diamond at any allowed tilt (its aspect fits no square).
-// When a tilt cost what a turn of a shape without symmetry costs, all of these were diamonds.
+// What a rhombus framed more nearly square than its max_aspect costs: nothing up to it, then
+// kAspectWeight (1) per unit of aspect; kites, gems and shapes without max_aspect pay nothing.
+TEST(PoseSearch, AnOutlineDrawnMoreNearlySquareThanItsMaxAspectPays) {
+  const ShapeSpec& diamond = vocabulary().shapes.at(vocabulary().find("diamond"));
+  const ShapeSpec& square = vocabulary().shapes.at(vocabulary().find("square"));
+  ASSERT_EQ(diamond.max_aspect.size(), 3u);
+  EXPECT_EQ(aspect_prior(diamond, 0, 0.6), 0);
+  EXPECT_EQ(aspect_prior(diamond, 0, diamond.max_aspect[0]), 0);
+  EXPECT_NEAR(aspect_prior(diamond, 0, 1.0), 1.0 - diamond.max_aspect[0], 1e-12);
+  EXPECT_GT(aspect_prior(diamond, 0, 0.97), aspect_prior(diamond, 0, 0.93));
+  EXPECT_EQ(aspect_prior(diamond, 1, 1.0), 0);
+  EXPECT_EQ(aspect_prior(diamond, 2, 1.0), 0);
+  EXPECT_EQ(aspect_prior(square, 0, 1.0), 0);
+}
+
+// The same stroke is a right-angled rhombus tilted by u and a square turned by 45 - u: a
+// square, as above, at any turn; a rhombus of unequal diagonals is a diamond at any allowed
+// tilt (its aspect fits no square). When a tilt cost what a turn of a shape without symmetry
+// costs, all of these were diamonds.
 TEST(PoseSearch, ARightAngledRhombusTiltedPastFiveDegreesIsTheSquareTurnedAsDrawn) {
   for (double turn : {34.0, -34.0, 36.0, -36.0, 53.0, 128.0}) {
     const StrokePoser poser(drawn("square", 0, turn), true);
@@ -230,26 +289,18 @@ TEST(PoseSearch, ARightAngledRhombusTiltedPastFiveDegreesIsTheSquareTurnedAsDraw
           << tilt << " " << aspect;
     }
   // Human-like squares (core/shapes.hpp) turned by 35-40 degrees either way stay squares.
-  Rng rng(7);
-  HumanStrokeOptions o;
-  o.turn_probability = -1;
-  int squares = 0;
-  for (int i = 0; i < 20; ++i) {
-    o.turn_deg = (i % 2 ? 1 : -1) * (35 + i % 6);
-    const HumanDrawing h = human_like_drawing(vocabulary(), vocabulary().find("square"), rng, o);
-    const StrokePoser poser(positions(h.joined()), true);
-    squares += vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name == "square";
-  }
-  EXPECT_GE(squares, 16);
+  EXPECT_GE(human_squares_found_as_squares(7, 35, 6), 16);
 }
 
 TEST(PoseSearch, EveryOutlineOfEveryShapeIsNamedRightAtAnyTurn) {
   // Names only: a triangle's outlines overlap (a right-angled isosceles triangle is also the
-  // isosceles one, stretched), so which outline and turn is not asked.
+  // isosceles one, stretched), so which outline and turn is not asked. An outline that may not
+  // be drawn as nearly square as its clean form (a rhombus: max_aspect) is drawn stretched.
   for (const ShapeSpec& s : vocabulary().shapes)
     for (int k = 0; k < static_cast<int>(s.outlines.size()); ++k)
       for (double turn : s.turns ? std::vector<double>{20, 110} : std::vector<double>{0}) {
-        const StrokePoser poser(drawn(s.name, k, turn), true);
+        const double aspect = s.max_aspect.empty() || s.max_aspect[k] >= 1 ? 1 : 0.7;
+        const StrokePoser poser(drawn(s.name, k, turn, aspect), true);
         EXPECT_EQ(vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name, s.name)
             << s.name << " outline " << k << " at " << turn;
       }

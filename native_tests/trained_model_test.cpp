@@ -626,14 +626,17 @@ TEST_P(ShippedModel, CorrectsADiamondDrawnAsTwoVsAsOneDiamond) {
   }
 }
 
-// The old test's two V's, 100 x 100: a right-angled rhombus drawn upright is a diamond, not a
-// square turned 45 degrees. (Failed with the core of 4433cf8: choose() let the network's
-// agreement with its templates outweigh the turn prior; the pose search alone decides since
-// f7f4807.)
-TEST_P(ShippedModel, CorrectsASquareRhombusDrawnAsTwoVsAsADiamond) {
+// The old test's two V's, 100 x 100: a right-angled rhombus drawn upright. Its diagonals are
+// equal, so it is a square turned 45 degrees (README, "Square or diamond?"; before the diamond's
+// max_aspect, an upright diamond: the same outline, another name); 100 x 125 is a diamond.
+// (With the core of 4433cf8 choose() let the network's agreement with its templates outweigh
+// the turn prior; the pose search alone decides since f7f4807.)
+TEST_P(ShippedModel, CorrectsASquareRhombusDrawnAsTwoVsAsASquareTurned45Degrees) {
   const ShapeResult r = correct_group(model(), two_vs(100, 100));
-  EXPECT_EQ(r.shape, "diamond");
+  EXPECT_EQ(r.shape, "square");
+  EXPECT_NEAR(std::fabs(r.angle_deg), 45, 1);
   EXPECT_GT(r.confidence, 0.5);
+  EXPECT_EQ(correct_group(model(), two_vs(100, 125)).shape, "diamond");
 }
 
 // How people draw "a diamond" (Quick, Draw!): a flat top, two shoulders, a point at the

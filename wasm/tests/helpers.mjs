@@ -44,7 +44,7 @@ const polar = (deg, r = 1) => [r * Math.cos((deg * Math.PI) / 180), r * Math.sin
 const CORNERS = {
   square: [[-1, 1], [1, 1], [1, -1], [-1, -1]],
   triangle: [[0, 1], [Math.sqrt(3) / 2, -0.5], [-Math.sqrt(3) / 2, -0.5]],
-  diamond: [[0, 1], [1, 0], [0, -1], [-1, 0]],
+  diamond: [[0, 1], [0.7, 0], [0, -1], [-0.7, 0]],  // diagonals unequal: a right-angled rhombus is a square turned 45 degrees
   hexagon: Array.from({ length: 6 }, (_, k) => polar(-60 * k)),
   star: Array.from({ length: 10 }, (_, k) => polar(90 - 36 * k, k % 2 ? 0.381966 : 1)),
   pentagram: Array.from({ length: 5 }, (_, k) => polar(90 - 144 * k)),

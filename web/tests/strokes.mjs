@@ -21,7 +21,7 @@ export function rng(seed) {
 // barb, tip, barb) along +x, and a handwritten word (cursive loops along a line).
 const VERTS = {
   square: [[-1, -1], [1, -1], [1, 1], [-1, 1]],
-  diamond: [[0, -1], [1, 0], [0, 1], [-1, 0]],
+  diamond: [[0, -1], [0.7, 0], [0, 1], [-0.7, 0]],  // diagonals unequal: a right-angled rhombus is a square turned 45 degrees
   // Equilateral, apex up, like the engine's prototype: bbox 2 wide, sqrt(3) high.
   triangle: [[0, -Math.sqrt(3) / 2], [1, Math.sqrt(3) / 2], [-1, Math.sqrt(3) / 2]],
 };
@@ -84,8 +84,9 @@ export function pieces(kind) {
   return seg.map((l) => [acc / total, (acc += l) / total]);
 }
 
-// Bounding box of the ideal shape of the given size (the width is `size`).
-export const dims = (kind, size) => ({ w: size, h: kind === 'triangle' ? (size * Math.sqrt(3)) / 2 : size });
+// Bounding box of the ideal shape of the given size (the width is `size`; a diamond, drawn
+// taller than wide as people draw it, 0.7 of it).
+export const dims = (kind, size) => ({ w: kind === 'diamond' ? 0.7 * size : size, h: kind === 'triangle' ? (size * Math.sqrt(3)) / 2 : size });
 
 // A point of the unit shape turned by `angle` degrees counter-clockwise as seen on screen.
 function turned([x, y], angle) {
