@@ -1,6 +1,7 @@
 #include "geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -151,7 +152,7 @@ double segment_distance2(Point2 p, Point2 a, Point2 b) {
 }
 }  // namespace
 
-Polyline denoised(const Polyline& line) {
+void denoise(Polyline& line) {
   // Wiggles shorter than the steps are the stroke's noise, not its shape, and the features that
   // tell shapes apart see them: the bounding box that frames a closed stroke grows by them (a
   // square no longer fills it and reads as round), its turning spreads from the corners to every
@@ -159,20 +160,37 @@ Polyline denoised(const Polyline& line) {
   // smoothing (95 in 100; Quick, Draw! and the unistroke gestures), with per-point jitter of 1%
   // of their size 1.1-2.1 times, 2% 1.2-3.6 times; scribbles and zigzags stay near 1 (their
   // teeth are many steps long).
-  const Polyline u = resample_open(line, kDenoiseSteps);
-  constexpr int kReach = static_cast<int>(3 * kDenoiseSigma);
-  double w[kReach + 1];
-  for (int k = 0; k <= kReach; ++k) w[k] = std::exp(-0.5 * k * k / (kDenoiseSigma * kDenoiseSigma));
-  const int n = kDenoiseSteps;
-  Polyline out(n);
-  for (int i = 0; i < n; ++i) {
-    const int r = std::min({kReach, i, n - 1 - i});
+  // (Kept per thread, written in full: a clean stroke, nearly every one, costs no allocation.)
+  static thread_local Polyline u, out;
+  static thread_local std::vector<double> steps;  // squared step lengths, u's then out's
+  constexpr int kReach = static_cast<int>(3 * kDenoiseSigma), n = kDenoiseSteps;
+  static const std::array<double, kReach + 1> w = [] {
+    std::array<double, kReach + 1> taps{};
+    for (int k = 0; k <= kReach; ++k) taps[k] = std::exp(-0.5 * k * k / (kDenoiseSigma * kDenoiseSigma));
+    return taps;
+  }();
+  u = resample_open(line, n);
+  out.resize(n);
+  auto smooth_at = [&](int i, int r) {  // the window shrinks at the ends, which stay put
     double sx = w[0] * u[i].x, sy = w[0] * u[i].y, sw = w[0];
     for (int k = 1; k <= r; ++k)
       sx += w[k] * (u[i - k].x + u[i + k].x), sy += w[k] * (u[i - k].y + u[i + k].y), sw += 2 * w[k];
     out[i] = {sx / sw, sy / sw};
+  };
+  for (int i = 0; i < kReach; ++i) smooth_at(i, i), smooth_at(n - 1 - i, i);
+  for (int i = kReach; i < n - kReach; ++i) smooth_at(i, kReach);
+  // Both lengths with their square roots taken together (the same sums, in the same order).
+  steps.resize(2 * (n - 1));
+  for (int i = 0; i + 1 < n; ++i) {
+    const double ux = u[i + 1].x - u[i].x, uy = u[i + 1].y - u[i].y;
+    const double ox = out[i + 1].x - out[i].x, oy = out[i + 1].y - out[i].y;
+    steps[i] = ux * ux + uy * uy, steps[n - 1 + i] = ox * ox + oy * oy;
   }
-  return path_length(u) > kNoisyLength * path_length(out) ? out : line;
+  square_roots(steps.data(), steps.size());
+  double drawn = 0, smoothed = 0;
+  for (int i = 0; i + 1 < n; ++i) drawn += steps[i];
+  for (int i = 0; i + 1 < n; ++i) smoothed += steps[n - 1 + i];
+  if (drawn > kNoisyLength * smoothed) line.assign(out.begin(), out.end());
 }
 
 double windowed_curve_distance(const Polyline& a, const Polyline& b, int window) {

@@ -51,10 +51,9 @@ Point2 point_on_loop(const Polyline& loop, double s);
 // A stroke's wiggles at the scale of its own sampling smoothed out, when it has them (a shaky
 // hand, a finger on a small screen, the integer pixels of a small drawing): the line at
 // kDenoiseSteps equal arc-length steps, each point the Gaussian-weighted mean of its
-// neighbours (kDenoiseSigma steps; the window shrinks at the ends, which stay put). Given back
-// only when the line is more than kNoisyLength times as long as that; otherwise the line itself,
-// untouched.
-Polyline denoised(const Polyline& line);
+// neighbours (kDenoiseSigma steps; the window shrinks at the ends, which stay put). The line
+// becomes that only when it is more than kNoisyLength times as long; otherwise it is untouched.
+void denoise(Polyline& line);
 constexpr int kDenoiseSteps = 128;
 constexpr double kDenoiseSigma = 1.0, kNoisyLength = 1.1;
 

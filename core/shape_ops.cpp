@@ -534,7 +534,11 @@ ShapeResult correct(const Model& model, const Stroke& raw, const ShapeOptions& o
 
 ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vector<Stroke>& parts, const ShapeOptions& o) {
   const Stroke stroke = checked(raw);
-  const Polyline line = denoised(positions(stroke));
+  const Polyline line = [&] {
+    Polyline l = positions(stroke);
+    denoise(l);
+    return l;
+  }();
   const StrokePoser poser(line, o.y_down);
   // (choose() weighs a runner-up only when it ties the best, and the open marks' poses, which
   // best_open starts from, are always refined: no other closed shape need be)

@@ -191,14 +191,16 @@ TEST(Geometry, DenoisingSmoothsAJitteredStrokeAndLeavesACleanOneAlone) {
                        corners[side].y + f * (corners[side + 1].y - corners[side].y)});
     }
   clean.push_back({0, 0});
-  const Polyline same = denoised(clean);
+  Polyline same = clean;
+  denoise(same);
   ASSERT_EQ(same.size(), clean.size());
   for (std::size_t i = 0; i < clean.size(); ++i) EXPECT_EQ(distance(same[i], clean[i]), 0.0) << i;
 
   Rng rng(3);
   Polyline shaky = clean;
   for (Point2& p : shaky) p.x += rng.normal(0, 0.02), p.y += rng.normal(0, 0.02);
-  const Polyline smooth = denoised(shaky);
+  Polyline smooth = shaky;
+  denoise(smooth);
   ASSERT_EQ(smooth.size(), static_cast<std::size_t>(kDenoiseSteps));
   EXPECT_EQ(distance(smooth.front(), shaky.front()), 0.0);
   EXPECT_EQ(distance(smooth.back(), shaky.back()), 0.0);
