@@ -302,17 +302,30 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   // passes stay within kMaxReturnGap of each other. On the real drawings: one-stroke arrows
   // named rightly 81.7 -> 86.7%; nothing to leave alone changed, also stretched twice as wide
   // (taking that fit freely, six v's, four checks and three carets stretched became arrows).
+  // A mirror-symmetric outline is drawn either way round its axis (an arrow's head: the upper
+  // barb first, or the lower): each pass is taken in the outline's order and in its mirror
+  // image's, which visits the partner of every vertex instead. Before, an arrow drawn mirrored
+  // (pointing the other way, or its barbs in the other order) fitted its curled head worse.
   if (bends && static_cast<int>(order.size()) > n) {
-    Polyline passes;
-    std::vector<int> each;
-    for (int k : order) each.push_back(static_cast<int>(passes.size())), passes.push_back(vertices[k]);
-    bend_vertices(passes, each, stroke, matches, on_stroke);
-    double apart = 0;
-    for (std::size_t i = 0; i < order.size(); ++i)
-      for (std::size_t j = i + 1; j < order.size(); ++j)
-        if (order[i] == order[j]) apart = std::max(apart, distance(passes[i], passes[j]));
-    if (apart <= kMaxReturnGap)
-      fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, barbs, matches, on_stroke), kReturnShare * fit.error));
+    const double first = fit.error;
+    std::vector<std::vector<int>> orders{order};
+    if (mirror[0] >= 0) {
+      std::vector<int> mirrored;
+      for (int k : order) mirrored.push_back(mirror[k]);
+      if (mirrored != order) orders.push_back(mirrored);
+    }
+    for (const std::vector<int>& way : orders) {
+      Polyline passes;
+      std::vector<int> each;
+      for (int k : way) each.push_back(static_cast<int>(passes.size())), passes.push_back(vertices[k]);
+      bend_vertices(passes, each, stroke, matches, on_stroke);
+      double apart = 0;
+      for (std::size_t i = 0; i < way.size(); ++i)
+        for (std::size_t j = i + 1; j < way.size(); ++j)
+          if (way[i] == way[j]) apart = std::max(apart, distance(passes[i], passes[j]));
+      if (apart <= kMaxReturnGap)
+        fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, barbs, matches, on_stroke), kReturnShare * first));
+    }
   }
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror

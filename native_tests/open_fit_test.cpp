@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "open_fit.hpp"
 
@@ -91,6 +92,22 @@ TEST(OpenFit, ABarbDrawnAsAnArcFitsAsABarb) {
   Polyline arc{tail};
   for (const Point2& p : bowed(tail, tip, 0.15)) arc.push_back(p);
   EXPECT_GT(fit_open_outline({{-0.5, 0}, {0.5, 0}}, drawn_through(arc)).error, 0.05);
+}
+
+// A head drawn in one stroke comes back past the tip, not onto it; drawn in the mirror image
+// (the lower barb first: the same arrow pointing the other way, or drawn the other way round
+// its head) it fits as well, the outline being taken either way round its axis. (Before, each
+// pass of the tip was bent in the outline's order only: the mirrored head fitted worse.)
+TEST(OpenFit, AHeadDrawnEitherWayRoundFitsAlike) {
+  for (const double past : {0.06, 0.1}) {
+    const Polyline head{{-0.5, 0}, {0.5, 0}, {0.25, 0.15}, {0.5 + past, 0.03}, {0.25, -0.15}};
+    Polyline mirrored;
+    for (const Point2& p : head) mirrored.push_back({p.x, -p.y});
+    const double as_drawn = bent_arrow(drawn_through(head)).error, other_way = bent_arrow(drawn_through(mirrored)).error;
+    std::printf("[ head     ] past the tip by %.2f: as drawn %.4f, the other way round %.4f\n", past, as_drawn, other_way);
+    EXPECT_NEAR(other_way, as_drawn, 0.15 * as_drawn) << "past the tip by " << past;  // (before: 60% and 23% worse)
+    EXPECT_LT(other_way, 0.03) << "past the tip by " << past;
+  }
 }
 
 TEST(OpenFit, AStrokeMissingABarbFitsBadlyOrFoldsTheBarbs) {
