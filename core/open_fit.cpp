@@ -260,7 +260,10 @@ std::vector<int> mirror_pairs(const Polyline& vertices) {
   return mirror;
 }
 
-OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bool bend) {
+namespace {
+
+// fit_open_outline for the outline as given.
+OpenFit fit_outline_as_given(const Polyline& outline, const Polyline& raw_stroke, bool bend) {
   const Polyline stroke = resample_open(raw_stroke, kSamples);
   // The stroke's points matched onto a bent path, and points along a path onto the stroke.
   PathMatches matches(stroke), on_stroke;
@@ -302,30 +305,17 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   // passes stay within kMaxReturnGap of each other. On the real drawings: one-stroke arrows
   // named rightly 81.7 -> 86.7%; nothing to leave alone changed, also stretched twice as wide
   // (taking that fit freely, six v's, four checks and three carets stretched became arrows).
-  // A mirror-symmetric outline is drawn either way round its axis (an arrow's head: the upper
-  // barb first, or the lower): each pass is taken in the outline's order and in its mirror
-  // image's, which visits the partner of every vertex instead. Before, an arrow drawn mirrored
-  // (pointing the other way, or its barbs in the other order) fitted its curled head worse.
   if (bends && static_cast<int>(order.size()) > n) {
-    const double first = fit.error;
-    std::vector<std::vector<int>> orders{order};
-    if (mirror[0] >= 0) {
-      std::vector<int> mirrored;
-      for (int k : order) mirrored.push_back(mirror[k]);
-      if (mirrored != order) orders.push_back(mirrored);
-    }
-    for (const std::vector<int>& way : orders) {
-      Polyline passes;
-      std::vector<int> each;
-      for (int k : way) each.push_back(static_cast<int>(passes.size())), passes.push_back(vertices[k]);
-      bend_vertices(passes, each, stroke, matches, on_stroke);
-      double apart = 0;
-      for (std::size_t i = 0; i < way.size(); ++i)
-        for (std::size_t j = i + 1; j < way.size(); ++j)
-          if (way[i] == way[j]) apart = std::max(apart, distance(passes[i], passes[j]));
-      if (apart <= kMaxReturnGap)
-        fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, barbs, matches, on_stroke), kReturnShare * first));
-    }
+    Polyline passes;
+    std::vector<int> each;
+    for (int k : order) each.push_back(static_cast<int>(passes.size())), passes.push_back(vertices[k]);
+    bend_vertices(passes, each, stroke, matches, on_stroke);
+    double apart = 0;
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (std::size_t j = i + 1; j < order.size(); ++j)
+        if (order[i] == order[j]) apart = std::max(apart, distance(passes[i], passes[j]));
+    if (apart <= kMaxReturnGap)
+      fit.error = std::min(fit.error, std::max(fit_error(passes, stroke, barbs, matches, on_stroke), kReturnShare * fit.error));
   }
 
   // Symmetric as the outline: its axis runs through the vertices that are their own mirror
@@ -365,6 +355,25 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& raw_stroke, bo
   fit.axis_to = on_axis.size() >= 2 ? clean[on_axis.back()] : fit.clean.back();
   fit.turn_from_outline_deg = turn_from_outline_deg(outline, fit.clean, fit.axis_from, fit.axis_to);
   return fit;
+}
+
+}  // namespace
+
+OpenFit fit_open_outline(const Polyline& outline, const Polyline& stroke, bool bend) {
+  OpenFit fit = fit_outline_as_given(outline, stroke, bend);
+  // A mirror-symmetric outline (an arrow) is the same shape reflected across its axis, its
+  // vertices met in the other order (the lower barb first): where the bend starts from, and so
+  // where it settles, depends on that order, so it is fitted both ways and the better kept; a
+  // stroke and its mirror image then fit alike. (An arrow whose first barb is drawn out and back
+  // along itself fitted 0.03 of its length off as drawn and 0.11 mirrored, pointing the other
+  // way: confidence 0.74 against 0.03.)
+  if (!bend || fit.error == 0) return fit;
+  Polyline reflected;
+  for (const Point2& p : outline) reflected.push_back({p.x, -p.y});
+  if (std::equal(reflected.begin(), reflected.end(), outline.begin(), [](Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; }))
+    return fit;  // (a line)
+  OpenFit other = fit_outline_as_given(reflected, stroke, bend);
+  return other.error < fit.error ? other : fit;
 }
 
 }  // namespace gancnmp

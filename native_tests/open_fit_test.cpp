@@ -96,8 +96,8 @@ TEST(OpenFit, ABarbDrawnAsAnArcFitsAsABarb) {
 
 // A head drawn in one stroke comes back past the tip, not onto it; drawn in the mirror image
 // (the lower barb first: the same arrow pointing the other way, or drawn the other way round
-// its head) it fits as well, the outline being taken either way round its axis. (Before, each
-// pass of the tip was bent in the outline's order only: the mirrored head fitted worse.)
+// its head) it fits alike, the outline being fitted both ways round its axis (fit_open_outline).
+// (Before, the bend started from the outline's own order only: the mirrored head fitted worse.)
 TEST(OpenFit, AHeadDrawnEitherWayRoundFitsAlike) {
   for (const double past : {0.06, 0.1}) {
     const Polyline head{{-0.5, 0}, {0.5, 0}, {0.25, 0.15}, {0.5 + past, 0.03}, {0.25, -0.15}};
