@@ -367,11 +367,13 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& stroke, bool b
   // stroke and its mirror image then fit alike. (An arrow whose first barb is drawn out and back
   // along itself fitted 0.03 of its length off as drawn and 0.11 mirrored, pointing the other
   // way: confidence 0.74 against 0.03.)
-  if (!bend || fit.error == 0) return fit;
+  // Not for an outline that is no mirror image of itself (its reflection is another mark), nor
+  // for one whose reflection is itself in the same order (a line).
+  if (!bend || fit.error == 0 || mirror_pairs(outline).front() < 0) return fit;
   Polyline reflected;
   for (const Point2& p : outline) reflected.push_back({p.x, -p.y});
   if (std::equal(reflected.begin(), reflected.end(), outline.begin(), [](Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; }))
-    return fit;  // (a line)
+    return fit;
   OpenFit other = fit_outline_as_given(reflected, stroke, bend);
   return other.error < fit.error ? other : fit;
 }

@@ -108,6 +108,11 @@ TEST(OpenFit, AHeadDrawnEitherWayRoundFitsAlike) {
     EXPECT_NEAR(other_way, as_drawn, 0.15 * as_drawn) << "past the tip by " << past;  // (before: 60% and 23% worse)
     EXPECT_LT(other_way, 0.03) << "past the tip by " << past;
   }
+  // An outline that is no mirror image of itself (a hook: a shaft with one barb) is not fitted
+  // reflected: drawn with its barb on the other side it is another mark, and fits badly.
+  const Polyline hook{{-0.5, 0}, {0.5, 0}, {0.3, 0.15}};
+  EXPECT_LT(fit_open_outline(hook, drawn_through(hook)).error, 0.01);
+  EXPECT_GT(fit_open_outline(hook, drawn_through({{-0.5, 0}, {0.5, 0}, {0.3, -0.15}})).error, 0.02);
 }
 
 TEST(OpenFit, AStrokeMissingABarbFitsBadlyOrFoldsTheBarbs) {
