@@ -20,6 +20,9 @@ constexpr double kHold = 0.02;
 // the two may end (of the mark's length), and the least share of the first fit's error the
 // second fit may claim.
 constexpr double kMaxReturnGap = 0.2, kReturnShare = 0.6;
+// A mirror-symmetric outline's reflection is kept when its error is below this share of the
+// outline's own (fit_open_outline).
+constexpr double kClearlyBetter = 0.95;
 
 struct Nearest {
   Point2 point;
@@ -374,8 +377,11 @@ OpenFit fit_open_outline(const Polyline& outline, const Polyline& stroke, bool b
   for (const Point2& p : outline) reflected.push_back({p.x, -p.y});
   if (std::equal(reflected.begin(), reflected.end(), outline.begin(), [](Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; }))
     return fit;
+  // The reflection only when clearly better: a stroke drawn symmetric fits both alike, and which
+  // of two equal fits wins must not hang on rounding (the WASM build's network differs from the
+  // native one's in the last bits).
   OpenFit other = fit_outline_as_given(reflected, stroke, bend);
-  return other.error < fit.error ? other : fit;
+  return other.error < kClearlyBetter * fit.error ? other : fit;
 }
 
 }  // namespace gancnmp
