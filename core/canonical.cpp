@@ -324,12 +324,9 @@ OpenFramer::OpenFramer(const Polyline& line, bool y_down) {
   centre_ = mean;
   path_ = y_up_about(path, centre_, y_sign_);
   // The main axis: the direction of largest spread, pointed from the start towards the end.
-  double sxx = 0, syy = 0, sxy = 0;
-  for (const Point2& p : path_) sxx += p.x * p.x, syy += p.y * p.y, sxy += p.x * p.y;
-  double axis = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  const Point2 along{path_.back().x - path_.front().x, path_.back().y - path_.front().y};
-  if (along.x * std::cos(axis) + along.y * std::sin(axis) < 0) axis += 3.14159265358979323846;
-  axis_deg_ = axis / kDegree;
+  Spread spread;
+  for (const Point2& p : path_) spread.add(p);
+  axis_deg_ = spread.main_axis_towards({path_.back().x - path_.front().x, path_.back().y - path_.front().y}) / kDegree;
 }
 
 CanonicalLoop OpenFramer::at(double turn_deg, int M) const {

@@ -152,12 +152,9 @@ Line fit_line(const Samples& s, int a, int b) {
   const double count = b - a + 1;
   Line l;
   for (int i = a; i <= b; ++i) l.centre = l.centre + (1 / count) * s.at(i);
-  double sxx = 0, sxy = 0, syy = 0;
-  for (int i = a; i <= b; ++i) {
-    const Point2 d = s.at(i) - l.centre;
-    sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
-  }
-  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  Spread spread;
+  for (int i = a; i <= b; ++i) spread.add(s.at(i) - l.centre);
+  const double angle = spread.main_axis();
   l.along = {std::cos(angle), std::sin(angle)};
   for (int i = a; i <= b; ++i) l.worst = std::max(l.worst, std::fabs(cross(s.at(i) - l.centre, l.along)));
   return l;

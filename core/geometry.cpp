@@ -11,6 +11,10 @@
 
 namespace gancnmp {
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
 void validate_stroke(const Stroke& stroke, const char* what) {
   const std::string name(what);
   if (stroke.empty()) throw InputError(name + " is empty: it needs at least 2 points");
@@ -53,7 +57,6 @@ Polyline positions(const Stroke& stroke) {
 // sqrt of the sum of squares, not std::hypot: coordinates are limited to 1e7, so nothing can
 // overflow, and hypot's care for that is most of the cost of auto-correct outside the network.
 double turn_deg(Point2 a, Point2 b, Point2 c) {
-  constexpr double kPi = 3.14159265358979323846;
   const double t1 = std::atan2(b.y - a.y, b.x - a.x), t2 = std::atan2(c.y - b.y, c.x - b.x);
   return std::fabs(std::remainder(t2 - t1, 2 * kPi)) * 180 / kPi;
 }
@@ -87,6 +90,13 @@ double extent(const Polyline& line) {
     min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
   }
   return std::max(max_x - min_x, max_y - min_y);
+}
+
+double Spread::main_axis() const { return 0.5 * std::atan2(2 * sxy, sxx - syy); }
+
+double Spread::main_axis_towards(Point2 towards) const {
+  const double axis = main_axis();
+  return towards.x * std::cos(axis) + towards.y * std::sin(axis) < 0 ? axis + kPi : axis;
 }
 
 Polyline resample_open(const Polyline& line, int n) {

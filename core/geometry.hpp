@@ -40,6 +40,18 @@ double path_length(const Polyline& line);
 // Largest side of the bounding box.
 double extent(const Polyline& line);
 
+// The second moments of points about a centre the caller chose (each added as its offset from
+// it) and their main axis: the direction of largest spread, least squares. Framing open marks,
+// lines through ink and a straight side's fit all ask for it.
+struct Spread {
+  double sxx = 0, syy = 0, sxy = 0;
+  void add(Point2 offset) { sxx += offset.x * offset.x, syy += offset.y * offset.y, sxy += offset.x * offset.y; }
+  // Radians in [-pi/2, pi/2]; the axis has no direction of its own.
+  double main_axis() const;
+  // The main axis pointed the way `towards` goes (for a mark: from its start to its end).
+  double main_axis_towards(Point2 towards) const;
+};
+
 // n points uniformly spaced in arc length along an open polyline, both ends included.
 Polyline resample_open(const Polyline& line, int n);
 // n points uniformly spaced in arc length around the loop closed back to line[0];

@@ -122,12 +122,9 @@ Polyline even_ink(const std::vector<Stroke>& strokes) {
 std::pair<Point2, Point2> main_axis(const Polyline& ink) {
   Point2 mean{0, 0};
   for (const Point2& p : ink) mean.x += p.x / ink.size(), mean.y += p.y / ink.size();
-  double sxx = 0, syy = 0, sxy = 0;
-  for (const Point2& p : ink) {
-    const double x = p.x - mean.x, y = p.y - mean.y;
-    sxx += x * x, syy += y * y, sxy += x * y;
-  }
-  const double axis = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  Spread spread;
+  for (const Point2& p : ink) spread.add({p.x - mean.x, p.y - mean.y});
+  const double axis = spread.main_axis();
   return {mean, {std::cos(axis), std::sin(axis)}};
 }
 

@@ -206,16 +206,11 @@ Pose2 reference_pose(const Polyline& outline, bool closed, double turn) {
   for (const Point2& q : outline) p.push_back(turned(q, turn));
   if (!closed) {
     const Polyline along = resample_open(p, 200);
-    double sxx = 0, syy = 0, sxy = 0;
     Point2 m{0, 0};
     for (const Point2& q : along) m.x += q.x / along.size(), m.y += q.y / along.size();
-    for (const Point2& q : along) {
-      const double x = q.x - m.x, y = q.y - m.y;
-      sxx += x * x, syy += y * y, sxy += x * y;
-    }
-    double axis = 0.5 * std::atan2(2 * sxy, sxx - syy);
-    const Point2 d{p.back().x - p.front().x, p.back().y - p.front().y};
-    if (d.x * std::cos(axis) + d.y * std::sin(axis) < 0) axis += kPi;
+    Spread spread;
+    for (const Point2& q : along) spread.add({q.x - m.x, q.y - m.y});
+    const double axis = spread.main_axis_towards({p.back().x - p.front().x, p.back().y - p.front().y});
     pose.turn = turn - axis;
     for (Point2& q : p) q = turned(q, -axis);
     double mean_y = 0;

@@ -251,6 +251,23 @@ TEST(Geometry, TheUncoveredStretchOfBinnedInkIsWhatEveryInkPointSays) {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+TEST(Geometry, TheMainAxisOfSpreadIsTheLineThePointsLieAlongPointedTheWayAsked) {
+  constexpr double kPi = 3.14159265358979323846;
+  for (const double angle : {0.0, 0.5, -1.2, kPi / 2}) {
+    Spread spread;
+    // points along the line at `angle`, pushed off it a little on alternate sides
+    for (int i = -5; i <= 5; ++i) {
+      const double along = i, off = (i % 2 ? 0.1 : -0.1);
+      spread.add({along * std::cos(angle) - off * std::sin(angle), along * std::sin(angle) + off * std::cos(angle)});
+    }
+    // an axis has no direction: it is the angle or the angle a half turn away
+    EXPECT_NEAR(std::remainder(spread.main_axis() - angle, kPi), 0, 1e-12) << angle;
+    const Point2 way{std::cos(angle), std::sin(angle)}, back{-way.x, -way.y};
+    EXPECT_NEAR(std::remainder(spread.main_axis_towards(way) - angle, 2 * kPi), 0, 1e-12) << angle;
+    EXPECT_NEAR(std::remainder(spread.main_axis_towards(back) - angle - kPi, 2 * kPi), 0, 1e-12) << angle;
+  }
+}
+
 TEST(Geometry, SquareRootsTakenTogetherAreStdSqrtsBitForBit) {
   // Eigen's vector square root of doubles is an approximation on AVX-512 (EIGEN_FAST_MATH):
   // it differed in the last bit, and the pose search's distances with it.
