@@ -174,18 +174,63 @@ struct ChainLink {
 Point2 start_of(const Stroke& s, bool reversed) { return reversed ? last(s) : first(s); }
 Point2 end_of(const Stroke& s, bool reversed) { return reversed ? first(s) : last(s); }
 
-// The order and directions that draw all strokes with the least pen-up travel (the sum of the
-// jumps between one stroke's end and the next one's start), and that travel: exact over every
-// order and direction (dynamic programming over the sets of strokes used), from any stroke or
-// (from_first) from the first one, run either way (forwards when that is as short).
+// How far the pen goes from a to b, a jump back to a junction (where three or more stroke ends
+// meet, within `near`) counted at kAlongInk for the stretches of it (at kJumpSamples) within
+// `near` of some stroke's ink. An arrow drawn as a shaft and two barbs, each barb from the tip
+// outwards, starts its second barb back at the tip: that jump runs back along the first barb,
+// ink already drawn; the jump from the first barb's end across to the second's, shorter in
+// plain distance when the head is wide, draws a side nobody drew and closes the head into a
+// triangle (a wide-headed arrow in three strokes had confidence 0.39, in two 1.00). Not for
+// nothing: run back along the whole shaft to the tip, the same head would follow the shaft
+// drawn backwards (a tie that a pixel of noise broke, confidence 0.21). Elsewhere a jump is its
+// length: a closed outline drawn in pieces (two ends at each corner) is joined across its gaps,
+// not back along its sides (jumps along ink counted so everywhere, Quick, Draw! triangles in
+// several strokes fell from 90% named rightly to 57%).
+constexpr int kJumpSamples = 8;
+constexpr double kAlongInk = 0.5;
+double jump_travel(Point2 a, Point2 b, const std::vector<Polyline>& ink, const Polyline& ends, double near) {
+  const double length = distance(a, b);
+  if (length <= near) return length;
+  int meeting = 0;
+  for (const Point2& e : ends) meeting += distance(e, b) <= near;
+  if (meeting < 3) return length;
+  int bare = 0;
+  for (int k = 0; k < kJumpSamples; ++k) {
+    const double f = (k + 0.5) / kJumpSamples;
+    const Point2 p{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+    bool along = false;
+    for (std::size_t s = 0; s < ink.size() && !along; ++s) along = distance_to_polyline(p, ink[s]) <= near;
+    bare += !along;
+  }
+  return length * (bare + kAlongInk * (kJumpSamples - bare)) / kJumpSamples;
+}
+
+// The order and directions that draw all strokes with the least pen-up travel (the sum of
+// jump_travel for the jumps between one stroke's end and the next one's start), and
+// that travel: exact over every order and direction (dynamic programming over the sets of
+// strokes used), from any stroke or (from_first) from the first one, run either way (forwards
+// when that is as short).
 std::pair<std::vector<ChainLink>, double> shortest_chain(const std::vector<Stroke>& strokes, bool from_first) {
   const std::size_t n = strokes.size(), states = (std::size_t{1} << n) * n * 2;
+  std::vector<Polyline> ink;
+  Polyline ends;
+  for (const Stroke& s : strokes) ink.push_back(positions(s)), ends.push_back(first(s)), ends.push_back(last(s));
+  const double near = kRetraceDistance * extent(bounding_corners(strokes));
+  // jump[(i * 2 + rev_i) * 2n + j * 2 + rev_j]: from stroke i's end (run as rev_i) to j's start
+  std::vector<double> jump(4 * n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const bool ri : {false, true})
+      for (std::size_t j = 0; j < n; ++j)
+        for (const bool rj : {false, true})
+          if (i != j) jump[(i * 2 + ri) * 2 * n + j * 2 + rj] = jump_travel(end_of(strokes[i], ri), start_of(strokes[j], rj), ink, ends, near);
   // cost[(set * n + stroke) * 2 + reversed]: the least travel drawing `set`, ending with `stroke`
   std::vector<double> cost(states, INFINITY);
   std::vector<std::size_t> from(states, states);
   const auto at = [n](std::size_t set, std::size_t i, bool rev) { return (set * n + i) * 2 + rev; };
-  // Of chains as short, the one that runs its first stroke as it was drawn: turning it round
-  // costs a hair.
+  // Of chains as short, the one that runs its first stroke as it was drawn, and takes the
+  // strokes in the order drawn: turning the first round, and each step back to a stroke drawn
+  // earlier, costs a hair. (An arrow's two barbs are as short a way round either way; without
+  // the order, which came first hung on rounding, native and WASM apart by 0.7 px.)
   const double hair = 1e-9 * extent(bounding_corners(strokes));
   for (std::size_t i = 0; i < (from_first ? 1 : n); ++i)
     for (const bool rev : {false, true}) cost[at(std::size_t{1} << i, i, rev)] = rev ? hair : 0;
@@ -194,12 +239,11 @@ std::pair<std::vector<ChainLink>, double> shortest_chain(const std::vector<Strok
       for (const bool rev : {false, true}) {
         const double c = cost[at(set, i, rev)];
         if (!std::isfinite(c)) continue;
-        const Point2 end = end_of(strokes[i], rev);
         for (std::size_t j = 0; j < n; ++j) {
           if (set >> j & 1) continue;
           for (const bool rj : {false, true}) {
             const std::size_t to = at(set | std::size_t{1} << j, j, rj);
-            const double d = c + distance(end, start_of(strokes[j], rj));
+            const double d = c + jump[(i * 2 + rev) * 2 * n + j * 2 + rj] + (j < i ? hair : 0);
             if (d < cost[to]) cost[to] = d, from[to] = at(set, i, rev);
           }
         }

@@ -23,7 +23,9 @@ struct GroupingRule {
 };
 
 // The strokes joined into one stroke in the order and directions that connect them best: the
-// least pen-up travel over every order and direction for up to kExactChainStrokes strokes,
+// least pen-up travel (a jump back to where three or more stroke ends meet, an arrow's tip,
+// counted at half along ink it runs beside) over every order and direction for up to
+// kExactChainStrokes strokes,
 // from the first stroke (turned round as needed) unless another start saves more than
 // kChainStartSlack of the group's extent (more strokes: from the first stroke, each next one
 // the stroke whose end is nearest to the chain's end, turned round as needed, the first one too

@@ -434,6 +434,37 @@ TEST_P(ShippedModel, ATDrawnAsBarAndStemIsNoArrow) {
   }
 }
 
+// An arrow drawn as a shaft and then each barb from the tip outwards, a hand's wobble on every
+// point (a pixel), is an arrow at any turn, its head small or wide. Joined by plain pen-up
+// distance, the wide head (barbs 0.9 of the shaft's half apart at their ends, 0.96 long) went
+// from the first barb's end across to the second's and closed into a triangle: confidence
+// 0.19-0.39 (join_strokes: a jump back to a junction counts half along ink).
+TEST_P(ShippedModel, AnArrowDrawnAsAShaftAndTwoBarbsFromTheTipIsAnArrow) {
+  const Model& m = model();
+  for (const double barb_x : {0.55, 0.15})  // the vocabulary's two heads (the tip at x = 1)
+    for (const double turn : {0.0, 30.0, 135.0, 250.0}) {
+      const double c = std::cos(turn * kPi / 180), s = std::sin(turn * kPi / 180), half = barb_x > 0.5 ? 0.25 : 0.45;
+      int k = 0;
+      auto at = [&](double x, double y) {
+        const double wobble = ((k++ * 7919) % 11 - 5) * 0.2;  // -1..1 px, no pattern along the stroke
+        return Point2{300 + 100 * (c * x - s * y) + wobble, 300 + 100 * (s * x + c * y) - wobble};
+      };
+      auto wobbly = [&](double x0, double y0, double x1, double y1) {
+        Stroke st;
+        for (int i = 0; i <= 30; ++i) {
+          const Point2 p = at(x0 + (x1 - x0) * i / 30, y0 + (y1 - y0) * i / 30);
+          st.push_back({p.x, p.y, 10.0 * i});
+        }
+        return st;
+      };
+      const ShapeResult r =
+          correct_group(m, {wobbly(-1, 0, 1, 0), wobbly(1, 0, barb_x, half), wobbly(1, 0, barb_x, -half)});
+      expect_sane(r, m);
+      EXPECT_EQ(r.shape, "arrow") << "head at " << barb_x << ", turned " << turn;
+      EXPECT_GT(r.confidence, 0.5) << "head at " << barb_x << ", turned " << turn;
+    }
+}
+
 // A convex shape's result must not cut across a deep dent of the stroke: a figure eight's
 // loop (its waist 39-44% of its width deep) was a confident circle or square, 0.75-0.78 (both
 // models).
