@@ -33,6 +33,24 @@ Frame bounding_frame(const Polyline& line, bool y_down) {
   return f;
 }
 
+namespace {
+// How far the cut ends of r (before i, after j) reach out of the box of the loop kept (r[i..j]),
+// of that box's larger side.
+double tail_reach(const Polyline& r, int i, int j) {
+  double x0 = r[i].x, x1 = x0, y0 = r[i].y, y1 = y0;
+  for (int k = i; k <= j; ++k) x0 = std::min(x0, r[k].x), x1 = std::max(x1, r[k].x), y0 = std::min(y0, r[k].y), y1 = std::max(y1, r[k].y);
+  double reach = 0;
+  for (int k = 0; k < static_cast<int>(r.size()); ++k) {
+    if (k == i) k = j + 1;
+    if (k >= static_cast<int>(r.size())) break;
+    const double dx = std::max({x0 - r[k].x, r[k].x - x1, 0.0}), dy = std::max({y0 - r[k].y, r[k].y - y1, 0.0});
+    reach = std::max(reach, std::sqrt(dx * dx + dy * dy));
+  }
+  const double side = std::max(x1 - x0, y1 - y0);
+  return side > 0 ? reach / side : 0;
+}
+}  // namespace
+
 Polyline trim_overshoot(const Polyline& line) {
   if (line.size() < 4) return line;
   // On an arc-length copy (so that 100k-point strokes cost the same as short ones), find where
@@ -61,7 +79,7 @@ Polyline trim_overshoot(const Polyline& line) {
   // (a closed star; an open scribble). Real shapes' overshoot is up to 15% of the stroke.
   const double cut = static_cast<double>(best_i + (n - 1 - best_j)) / n;
   if ((best_i > 0 || best_j < n - 1) && cut <= kMaxOvershoot && distance(r[best_i], r[best_j]) < 0.15 * size &&
-      distance(r[best_i], r[best_j]) < end_gap)
+      distance(r[best_i], r[best_j]) < end_gap && tail_reach(r, best_i, best_j) <= kMaxTailReach)
     return Polyline(r.begin() + best_i, r.begin() + best_j + 1);
   return line;
 }

@@ -77,8 +77,12 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time = nul
 // Cuts what runs on past the point where a stroke closes (overshoot), and hooks at its ends:
 // the stroke is kept between the closest pair of points near its start and near its end.
 // Nothing is cut when that would take more than kMaxOvershoot of the stroke's length.
+// Nor when what it cuts reaches out of the kept loop's box by more than kMaxTailReach of the
+// box's larger side: overshoot runs on along the outline and a hook is short, but a P's stem
+// below its bowl (drawn from the bottom up, 20% of the stroke) is as long as the bowl is high,
+// and cut, the bowl alone was a heart, a triangle or a diamond.
 Polyline trim_overshoot(const Polyline& line);
-constexpr double kMaxOvershoot = 0.22;
+constexpr double kMaxOvershoot = 0.22, kMaxTailReach = 0.6;
 
 // A closed stroke prepared once (steps 1-2), framed at any turn (steps 3-4).
 // `line` must have at least 2 distinct points and a non-zero size.

@@ -164,6 +164,25 @@ TEST(Canonical, OvershootPastTheStartIsTrimmed) {
   EXPECT_LT(distance(t.front(), t.back()), 0.05);
 }
 
+// A P drawn from the foot of its stem: the stem below the bowl (20% of the stroke) would close
+// the bowl if cut, but it reaches out of the bowl's box by about 0.7 of its height: it is no
+// overshoot, and nothing is cut. A square whose stroke starts a fifth of a side outside its
+// corner (a lead-in) is cut to the square.
+TEST(Canonical, AStemAsLongAsTheLoopIsHighIsNoOvershootButALeadInIs) {
+  Polyline p;
+  for (int i = 0; i <= 40; ++i) p.push_back({0, -1 + 2.0 * i / 40});  // the stem, up
+  for (int i = 1; i <= 60; ++i) {                                      // the bowl, right and down to the stem's middle
+    const double a = kPi / 2 - kPi * i / 60;
+    p.push_back({0.9 * std::cos(a), 0.5 + 0.5 * std::sin(a)});
+  }
+  EXPECT_EQ(trim_overshoot(p).size(), p.size());
+  Polyline lead_in{{-0.2, -0.05}};
+  for (const Point2& q : Polyline{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}) lead_in.push_back(q);
+  const Polyline cut = trim_overshoot(lead_in);
+  EXPECT_LT(distance(cut.front(), {0, 0}), 0.05);
+  EXPECT_LT(distance(cut.back(), {0, 0}), 0.05);
+}
+
 // A unit square drawn along three sides: the fourth, less the reach at either end, has no ink
 // near it (0.8 of a side, 0.2 of the loop); drawn all round, none; drawn elsewhere, all of it.
 TEST(Geometry, TheLongestUncoveredStretchIsTheSideNobodyDrew) {

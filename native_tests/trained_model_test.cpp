@@ -502,6 +502,24 @@ TEST_P(ShippedModel, AFigureEightIsNoCircle) {
                                          {"tall figure eight", figure_eight(70, 120)}});
 }
 
+// A letter P drawn from the foot of its stem, upright and turned: cut off as overshoot, the stem
+// below the bowl left a closed bowl, a heart (0.92), a triangle (0.89) or a diamond (0.93) for
+// half of six such P's (trim_overshoot: kMaxTailReach).
+TEST_P(ShippedModel, APDrawnFromTheFootOfItsStemIsNoShape) {
+  std::vector<std::pair<std::string, Stroke>> ps;
+  for (const double turn : {0.0, 8.0, -8.0, 90.0}) {
+    const double c = std::cos(turn * kPi / 180), s = std::sin(turn * kPi / 180);
+    Stroke p;
+    auto add = [&](double x, double y) {  // y up, 100 px to the unit, turned about (300, 300)
+      p.push_back({300 + 100 * (c * x - s * y), 300 - 100 * (s * x + c * y), 8.0 * p.size()});
+    };
+    for (int i = 0; i <= 40; ++i) add(-0.6, -1 + 2.0 * i / 40);
+    for (int i = 1; i <= 40; ++i) add(-0.6 + 0.9 * std::sin(kPi * i / 40), 0.5 + 0.5 * std::cos(kPi * i / 40));
+    ps.push_back({"P turned " + std::to_string(static_cast<int>(turn)), p});
+  }
+  expect_left_alone(GetParam(), model(), ps);
+}
+
 // A zigzag of steep teeth hugs a line's envelope, but draws far more ink than a line: it is
 // never straightened into one (it was a line, 0.74, before the mark's ink was weighed: a
 // stroke more than 1.3 times its bent path's length is no open mark of it, shape_ops.cpp).
