@@ -4,6 +4,7 @@ add_library(gancnmp_core STATIC
   canonical.cpp
   vocabulary.cpp
   pose.cpp
+  missing_side.cpp
   open_fit.cpp
   shapes.cpp
   cnmp.cpp

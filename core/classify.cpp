@@ -24,7 +24,7 @@ OutlineFit classify_outline(const Vocabulary& vocabulary, const Polyline& outlin
     const Pose q = poser.snapped(p, spec, targets[p.shape][p.outline]);
     const Polyline& ideal = targets[p.shape][p.outline];
     const double d = 0.5 * (mean_distance_to_curve(q.loop.points, ideal) + mean_distance_to_curve(ideal, q.loop.points)) +
-                     closure_prior(spec, q.loop.closure_gap);
+                     closure_prior(spec, poser.closure_gap_for(spec, ideal, q.loop));
     if (d < best) {
       if (fit.shape != p.shape) second = best;
       best = d, fit.shape = p.shape, fit.name = spec.name, fit.turn_deg = q.turn_deg;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "missing_side.hpp"
 #include "shapes.hpp"
 #include "vectorised.hpp"
 
@@ -100,6 +101,10 @@ constexpr double kExtraCornerSlack = 0.14, kExtraCornerWeight = 0.2;
 // heart as well as the star's outline. The stroke is counted at kCrossingSteps steps.
 constexpr double kCrossingSlack = 1, kCrossingWeight = 0.01;
 constexpr int kCrossingSteps = 96;
+// A target is a polygon's when at least this share of its turning is at its corners
+// (corner_share): clean polygons 0.97-1; a star 0.87 (its outline turns both ways, which the
+// missing side's drawn sides may not), a heart 0.6, a circle 0.25.
+constexpr double kPolygonCornerShare = 0.9;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
 double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
@@ -244,16 +249,28 @@ double crossing_prior(const ShapeSpec& shape, int stroke_crossings) {
   return kCrossingWeight * std::max(0.0, nearest - kCrossingSlack);
 }
 
-double pose_prior(const ShapeSpec& shape, int outline, double turn_deg, const CanonicalLoop& loop) {
-  return turn_prior(shape, turn_deg) + closure_prior(shape, loop.closure_gap) + aspect_prior(shape, outline, loop.aspect) +
+double pose_prior(const ShapeSpec& shape, int outline, double turn_deg, const CanonicalLoop& loop, double closure_gap) {
+  return turn_prior(shape, turn_deg) + closure_prior(shape, closure_gap) + aspect_prior(shape, outline, loop.aspect) +
          shape.prior;
 }
+
+bool polygon_target(const Polyline& target) { return features_of(target).corners >= kPolygonCornerShare; }
 
 StrokePoser::StrokePoser(const Polyline& line, bool y_down)
     : closed_(line, y_down),
       open_(line, y_down),
       crossings_(self_crossings(resample_open(line, kCrossingSteps))),
-      extra_corners_(extra_corner_share(line)) {}
+      extra_corners_(extra_corner_share(line)) {
+  // Only a stroke that pays for its gap (nearly every closed one does not) is looked at.
+  if (closed_.closure_gap() > kOpenGap) {
+    const Polyline trimmed = trim_overshoot(line);
+    if (missing_side_of(trimmed).is_side) missing_side_ = {trimmed.back(), trimmed.front()};
+  }
+}
+
+double StrokePoser::closure_gap_for(const ShapeSpec& shape, const Polyline& target, const CanonicalLoop& loop) const {
+  return shape.closed && !missing_side_.empty() && polygon_target(target) ? 0.0 : loop.closure_gap;
+}
 
 double StrokePoser::outline_cost(const ShapeSpec& shape, const Polyline& target) const {
   return crossing_prior(shape, crossings_) + (shape.closed ? extra_corner_prior(extra_corners_, target) : 0.0);
@@ -278,7 +295,8 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
   if (turn != pose.turn_deg || pose.coarse || static_cast<int>(pose.loop.points.size()) != M) p.loop = frame(shape, turn, M);
   p.coarse = false;
   p.distance = mean_pointwise(p.loop.points, target);
-  p.score = p.distance + pose_prior(shape, pose.outline, turn, p.loop) + outline_cost(shape, target);
+  p.score = p.distance + pose_prior(shape, pose.outline, turn, p.loop, closure_gap_for(shape, target, p.loop)) +
+            outline_cost(shape, target);
   return p;
 }
 
@@ -313,7 +331,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     Pose p;
     p.shape = s, p.outline = k, p.turn_deg = turn, p.coarse = shape.closed;
     p.distance = mean_pointwise(loop.points, targets[s][k], shape.closed ? stride : 1);
-    p.score = p.distance + pose_prior(shape, k, turn, loop) + shape_cost;
+    p.score = p.distance + pose_prior(shape, k, turn, loop, closure_gap_for(shape, targets[s][k], loop)) + shape_cost;
     return std::make_pair(p, &loop);
   };
   // Per outline, the coarse pose of the lowest score; for a shape that turns, also the one

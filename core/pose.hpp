@@ -59,6 +59,13 @@ class StrokePoser {
   // The same pose at the turn snapped to the nearest multiple of the shape's snap_deg when
   // within kSnapTolerance of it (the loop, distance and score recomputed).
   Pose snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const;
+  // The gap between the stroke's ends that a pose of `shape`'s outline `target` pays for
+  // (closure_prior, the confidence): none for a polygon's outline when the gap is the one side
+  // the stroke did not draw (missing_side.hpp), else the loop's own.
+  double closure_gap_for(const ShapeSpec& shape, const Polyline& target, const CanonicalLoop& loop) const;
+  // That side, from the stroke's end to its start (user coordinates), when the gap is one;
+  // else empty. A result's outline along it is drawn, as far as the gap is concerned.
+  const Polyline& missing_side() const { return missing_side_; }
 
  private:
   ClosedFramer closed_;
@@ -68,6 +75,7 @@ class StrokePoser {
 
   int crossings_;         // how often the stroke crosses itself
   double extra_corners_;  // its turning at its 4th and 5th corners (extra_corner_share)
+  Polyline missing_side_;  // the chord that is a polygon's undrawn side, or empty
 };
 
 // The score's priors, exposed for tests; pose_prior is their sum with the shape's own prior.
@@ -77,7 +85,11 @@ double closure_prior(const ShapeSpec& shape, double closure_gap);
 // its box's short side over its long one, CanonicalLoop::aspect) than the outline allows
 // (ShapeSpec::max_aspect: a rhombus of equal diagonals is a square turned 45 degrees).
 double aspect_prior(const ShapeSpec& shape, int outline, double aspect);
-double pose_prior(const ShapeSpec& shape, int outline, double turn_deg, const CanonicalLoop& loop);
+// (closure_gap: the gap the pose pays for, StrokePoser::closure_gap_for)
+double pose_prior(const ShapeSpec& shape, int outline, double turn_deg, const CanonicalLoop& loop, double closure_gap);
+// Whether a closed shape's target turns at corners as a polygon does (its corner_share at
+// least kPolygonCornerShare: a square, a hexagon; not a star, 0.87, a heart, 0.6, a circle, 0.25).
+bool polygon_target(const Polyline& target);
 // What a closed stroke's loop costs for not denting as deep as the shape's target (both in the
 // pose's frame); fit() adds it to the refined poses' scores.
 double dent_prior(const Polyline& loop, const Polyline& target);

@@ -474,7 +474,7 @@ Choice choose(const Model& model, const StrokePoser& poser, const std::vector<Po
     decode(model, t, c.pose.loop.points, c.mu, c.sigma);
     c.score = pointwise_distance(c.mu, model.templates[c.pose.shape][c.pose.outline]) +
               kStrokeEvidence * windowed_curve_distance(c.pose.loop.points, target, 3) +
-              pose_prior(spec, c.pose.outline, c.pose.turn_deg, c.pose.loop);
+              pose_prior(spec, c.pose.outline, c.pose.turn_deg, c.pose.loop, poser.closure_gap_for(spec, target, c.pose.loop));
     if (c.score < best.score) best = std::move(c);
   }
   return best;
@@ -561,7 +561,8 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   // the vocabulary (its template: an isosceles triangle pinched towards the right-angled one, a
   // rhombus towards the kite and the gem). Decisive: give the clean outline the model's
   // vocabulary holds for the shape decided on, in its canonical frame, framed on the stroke.
-  const Polyline& mu = o.decisive ? model.targets[p.shape][p.outline] : c.mu;
+  const Polyline& mu_target = model.targets[p.shape][p.outline];
+  const Polyline& mu = o.decisive ? mu_target : c.mu;
 
   ShapeResult r;
   r.shape = spec.name;
@@ -613,7 +614,7 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     r.fit_error = worst_stretch(p.loop.points, mu);
   r.confidence = spec.closed && p.loop.aspect < kMinAspect
                      ? 0.0
-                     : confidence_from_fit(r.fit_error, p.loop.closure_gap, spec.closed);
+                     : confidence_from_fit(r.fit_error, poser.closure_gap_for(spec, mu_target, p.loop), spec.closed);
   if (spec.closed && r.confidence > 0 && target_dent(model.targets[p.shape][p.outline]) < kConvexDent) {
     const double dent = sparse_dent(p.loop.points);
     if (dent > kMaxConvexDent) r.confidence *= std::exp(-std::pow((dent - kMaxConvexDent) / kConvexDentScale, 2));
@@ -622,6 +623,8 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     std::vector<Polyline> ink;
     for (const Stroke& s : parts) ink.push_back(positions(s));
     if (ink.empty()) ink.push_back(line);
+    // The side the gap stands for is drawn as far as the result's cover is concerned.
+    if (poser.closure_gap_for(spec, mu_target, p.loop) < p.loop.closure_gap) ink.push_back(poser.missing_side());
     const double run = longest_uncovered_share(r.points, ink, kUncoveredReach * extent(line));
     if (run > kMaxUncoveredRun) {
       r.confidence *= std::exp(-std::pow((run - kMaxUncoveredRun) / kUncoveredScale, 2));

@@ -9,6 +9,7 @@ add_executable(gancnmp_tests
   ordered_match_test.cpp
   vocabulary_test.cpp
   pose_test.cpp
+  missing_side_test.cpp
   open_fit_test.cpp
   smoothness_test.cpp
   clean_outline_test.cpp

@@ -496,6 +496,68 @@ TEST_P(ShippedModel, NamesShapesDrawnWithAShakyHand) {
   }
 }
 
+// A human-like drawing (core/shapes.hpp) of a polygon with the side its pen started on never
+// drawn: the stroke from its point nearest the first corner of the clean truth it passes to
+// its point nearest the last (the truth's corners: where it turns 15 degrees or more, the
+// sharpest of any 7 neighbours).
+Stroke with_first_side_undrawn(const HumanDrawing& d) {
+  const Stroke s = d.joined();
+  const Polyline& t = d.truth;
+  const std::size_t n = t.size() - 1;  // (the last point repeats the first)
+  std::vector<double> turn(n);
+  for (std::size_t i = 0; i < n; ++i) turn[i] = turn_deg(t[(i + n - 1) % n], t[i], t[(i + 1) % n]);
+  std::size_t first = s.size(), last = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool sharpest = turn[i] >= 15;
+    for (std::size_t k = 1; k <= 3 && sharpest; ++k) sharpest = turn[i] > turn[(i + n - k) % n] && turn[i] >= turn[(i + k) % n];
+    if (!sharpest) continue;
+    std::size_t nearest = 0;
+    for (std::size_t j = 1; j < s.size(); ++j)
+      if (distance({s[j].x, s[j].y}, t[i]) < distance({s[nearest].x, s[nearest].y}, t[i])) nearest = j;
+    first = std::min(first, nearest), last = std::max(last, nearest);
+  }
+  return Stroke(s.begin() + static_cast<long>(first), s.begin() + static_cast<long>(last) + 1);
+}
+
+// A hexagon drawn with every side but one closes by the side never drawn (missing_side.hpp):
+// half-drawn real Quick, Draw! hexagons, their gap 0.5-0.6 of their size, were hexagons at
+// confidence 0.03-0.38 or diamonds (4 of these 18 named rightly before). A square drawn so is
+// a bracket by its geometry (three sides), and a circle with a quarter undrawn a C: both stay
+// as drawn. (A C open by a sixth, its gap 0.38 of its size, is a circle at 0.94, as before:
+// within the gap every closed shape is allowed, 0.35.)
+TEST_P(ShippedModel, AHexagonDrawnWithOneSideUndrawnIsAHexagonAtAnyTurn) {
+  const Model& m = model();
+  SKIP_UNLESS_KNOWN(hexagon, "hexagon");
+  SKIP_UNLESS_KNOWN(square, "square");
+  SKIP_UNLESS_KNOWN(circle, "circle");
+  Rng rng(33);
+  int named = 0, tried = 0;
+  for (const double deg : {0.0, 30.0, 75.0, 140.0, 210.0, 300.0})
+    for (int k = 0; k < 3; ++k) {
+      HumanStrokeOptions o;
+      o.turn_probability = -1, o.turn_deg = deg;
+      const ShapeResult r = correct(m, with_first_side_undrawn(human_like_drawing(m.vocabulary, hexagon, rng, o)));
+      expect_sane(r, m);
+      named += r.shape == "hexagon" && r.confidence >= 0.5, ++tried;
+    }
+  std::printf("[ 5 sides  ] %s hexagons named rightly %d of %d\n", GetParam(), named, tried);
+  // (14 of 18; the four others' rounded corners hold under half their turning, as a sloppy
+  // circle's may: missing_side.cpp, kMinAtCorners)
+  EXPECT_GE(named, tried - 6);
+  std::vector<std::pair<std::string, Stroke>> alone;
+  for (const double deg : {0.0, 30.0, 120.0}) {
+    HumanStrokeOptions o;
+    o.turn_probability = -1, o.turn_deg = deg;
+    alone.push_back({"square, a side undrawn, at " + std::to_string(static_cast<int>(deg)),
+                     with_first_side_undrawn(human_like_drawing(m.vocabulary, square, rng, o))});
+    const Stroke round = human_like_drawing(m.vocabulary, circle, rng, o).joined();
+    alone.push_back({"circle, a quarter undrawn (a C)", Stroke(round.begin() + static_cast<long>(round.size() / 8),
+                                                               round.end() - static_cast<long>(round.size() / 8))});
+  }
+  alone.push_back({"bracket", as_stroke({{140, 100}, {100, 100}, {100, 260}, {140, 260}})});
+  expect_left_alone(GetParam(), m, alone);
+}
+
 TEST_P(ShippedModel, AFigureEightIsNoCircle) {
   expect_left_alone(GetParam(), model(), {{"figure eight", figure_eight(80, 100)},
                                          {"wide figure eight", figure_eight(130, 80)},
