@@ -22,9 +22,10 @@ add_executable(gancnmp_tests
   train_resume_test.cpp
   teach_test.cpp
   fuzz_regression_test.cpp
+  perturbations_test.cpp
   fuzz/targets.cpp
 )
-target_link_libraries(gancnmp_tests PRIVATE gancnmp_core GTest::gtest GTest::gtest_main)
+target_link_libraries(gancnmp_tests PRIVATE gancnmp_results gancnmp_core GTest::gtest GTest::gtest_main)
 target_include_directories(gancnmp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gancnmp_tests PRIVATE GANCNMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  GANCNMP_CLI="$<TARGET_FILE:gancnmp>")

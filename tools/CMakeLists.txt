@@ -1,3 +1,12 @@
+# The results pipeline's parts that the tests check directly.
+add_library(gancnmp_results STATIC
+  perturbations.cpp
+  perturbed_eval.cpp
+)
+target_link_libraries(gancnmp_results PUBLIC gancnmp_core nlohmann_headers)
+target_include_directories(gancnmp_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(gancnmp_results PRIVATE -Wall -Wextra)
+
 add_executable(gancnmp
   main.cpp
   atomic_file.cpp
@@ -17,7 +26,7 @@ add_executable(gancnmp
   torch_reference.cpp
 )
 find_package(Threads REQUIRED)  # gancnmp correct|complete|group|latent --jobs
-target_link_libraries(gancnmp PRIVATE gancnmp_core Threads::Threads)
+target_link_libraries(gancnmp PRIVATE gancnmp_results gancnmp_core Threads::Threads)
 target_compile_options(gancnmp PRIVATE -Wall -Wextra)
 
 # The PyTorch reference's bench script (gancnmp bench --torch), carried inside the binary so that

@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "measures.hpp"
 #include "model_loader.hpp"
+#include "perturbed_eval.hpp"
 #include "real_measures.hpp"
 #include "real_sets.hpp"
 #include "svg.hpp"
@@ -26,7 +27,7 @@ namespace {
 
 const char* kHelp =
     "usage: gancnmp realeval --model FILE [--quickdraw DIR] [--unistroke FILE] [--seed S] [--json FILE]\n"
-    "                        [--misses DIR] [--network-output] [--clean-network-output]\n"
+    "                        [--misses DIR] [--network-output] [--clean-network-output] [--perturb]\n"
     "  measures the product on every real drawing: Quick, Draw! DIR/*.ndjson (default\n"
     "  ../shared/data/quickdraw) and the unistroke gestures (default ../shared/data/unistroke/gestures.jsonl)\n"
     "  shapes (circle, square, triangle, diamond, hexagon, star, line; arrow, circle, rectangle = square,\n"
@@ -55,7 +56,11 @@ const char* kHelp =
     "  --network-output: the network's own output for each stroke, not the decisive result\n"
     "  --clean-network-output: the network's own output cleaned (core/clean_outline.hpp: straight sides,\n"
     "  sharp corners, smooth curves); also how far it moved the output (mean over its points, of the\n"
-    "  drawing's extent) and its cost per stroke. The templates are cleaned too.\n";
+    "  drawing's extent) and its cost per stroke. The templates are cleaned too.\n"
+    "  --perturb: instead of the tables above, every drawing once under each device-like perturbation below\n"
+    "  (tools/perturbations.hpp), one row each: shapes named rightly and the others left as drawn, per\n"
+    "  collection and over all, judged as above (the \"none\" row is the figures above); the random ones\n"
+    "  (jitter, tremor) from --seed; with --json, those numbers. Not with --misses.\n";
 
 using nlohmann::json;
 
@@ -349,12 +354,15 @@ json ghosts_clean(const Model& model, const std::vector<RealSet>& sets) {
 
 int cmd_realeval(const Argv& argv) {
   const Args a(argv, {"--model", "--quickdraw", "--unistroke", "--seed", "--json", "--misses"},
-               {"--network-output", "--clean-network-output"});
+               {"--network-output", "--clean-network-output", "--perturb"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
+    for (const Perturbation& p : perturbations()) std::printf("    %-22s %s\n", p.name, p.what);
     return 0;
   }
   if (!a.has("--model")) throw UsageError("--model FILE is required");
+  if (a.has("--perturb") && a.has("--misses"))
+    throw UsageError("--misses draws the drawings as drawn; it cannot be combined with --perturb");
   const Model model = load_model_file(a.str("--model"));
   const std::string qd_dir = a.str("--quickdraw", "../shared/data/quickdraw");
   const std::string uni_file = a.str("--unistroke", "../shared/data/unistroke/gestures.jsonl");
@@ -366,6 +374,16 @@ int cmd_realeval(const Argv& argv) {
   ShapeOptions options;
   if (a.has("--clean-network-output")) options.clean_network_output = clean_outline;
   options.decisive = !a.has("--network-output") && !options.clean_network_output;
+  if (a.has("--perturb")) {
+    const std::vector<PerturbedRow> rows = perturbed_eval(model, sets, perturbations(), static_cast<std::uint64_t>(seed), options);
+    std::printf("the real drawings under device-like perturbations (seed %lld%s)\n", seed,
+                options.decisive ? "" : "; the network's own output");
+    std::fputs(perturbed_table(rows).c_str(), stdout);
+    const json report{{"perturbed", perturbed_json(rows)}, {"model", a.str("--model")}, {"seed", seed},
+                      {"network_output", !options.decisive}, {"clean_network_output", options.clean_network_output != nullptr}};
+    if (a.has("--json")) write_file_atomic(a.str("--json"), report.dump(1));
+    return 0;
+  }
 
   // Cleaned: how far the cleaning moved each result (mean over its points, of the drawing's
   // extent), from the same drawing's raw network output; and what it cost.

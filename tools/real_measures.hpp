@@ -195,6 +195,26 @@ inline TurnedOutcome measure_turned(const Model& model, const Stroke& stroke, co
   return out;
 }
 
+// Whether the product did right by one drawing of a set, counted in `st` (single or grouped):
+// a shape named rightly (the bars it failed counted in st.missed), anything else left as drawn
+// (what it was called instead counted in st.named). Returns why it is a miss: the failed bars
+// ("name, off"), "corrected" for a drawing that should have been left alone; empty when right.
+// realeval's rows and its perturbed rows (perturbed_eval.hpp) both count through here.
+inline std::string judge_drawing(const RealSet& set, const Drawing& d, const std::optional<ShapeResult>& r, Stats& st) {
+  Tally& column = d.size() == 1 ? st.single : st.grouped;
+  std::string why;
+  if (set.expect == Expect::shape) {
+    const std::vector<std::string> failed = misses(r, d, set.shape);
+    column.add(failed.empty());
+    for (const std::string& w : failed) ++st.missed[w], why += (why.empty() ? "" : ", ") + w;
+  } else {
+    const bool left = !r || r->confidence < kMinConfidence;
+    column.add(left);
+    if (!left) ++st.named[r->shape], why = "corrected";
+  }
+  return why;
+}
+
 // Called for every drawing of a set with the product's result (nothing: refused) and why it
 // is a miss: the failed bars ("name, off"), "corrected" for a drawing that should have been
 // left alone, empty when the product did right.
@@ -210,21 +230,13 @@ inline Stats measure_real_set(const Model& model, const RealSet& set, Rng& rng, 
   Stats st;
   for (const Drawing& d : set.drawings) {
     const std::optional<ShapeResult> r = product_result(model, d, o);
-    Tally& column = d.size() == 1 ? st.single : st.grouped;
-    std::string why;
+    const std::string why = judge_drawing(set, d, r, st);
     if (set.expect == Expect::shape) {
-      const std::vector<std::string> failed = misses(r, d, set.shape);
-      column.add(failed.empty());
-      for (const std::string& w : failed) ++st.missed[w], why += (why.empty() ? "" : ", ") + w;
       if (r && r->shape == set.shape) measure_clean(model.vocabulary, *r, d, st);
       if (d.size() == 1) {
         const TurnedOutcome t = measure_turned(model, d[0], set.shape, rng.uniform(0, 360), st, o);
         if (each_turned) each_turned(t);
       }
-    } else {
-      const bool left = !r || r->confidence < kMinConfidence;
-      column.add(left);
-      if (!left) ++st.named[r->shape], why = "corrected";
     }
     if (each) each(d, r, why);
   }
