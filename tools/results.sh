@@ -119,6 +119,9 @@ else
 fi
 "$G" figure --model "$HEAD_GAN" --network-output --quickdraw "$QD" --per-class 8 --out "$OUT/decisive.svg"
 "$G" figure --model "$DIR/gan-s1.json" --quickdraw "$QD" --per-class 8 --complete --out "$OUT/complete_examples.svg"
+# The real drawings under device-like perturbations (jitter, tremor, integer pixels, squashed,
+# mirrored...; tools/perturbations.hpp): one row each, the table of RESULTS.md #10.
+"$G" realeval --model "$HEAD_GAN" --quickdraw "$QD" --unistroke "$UNI" --perturb --json "$OUT/perturbed.json" >"$OUT/perturbed.txt"
 
 # --- benchmarks (after the trainings, so that they do not compete with them)
 if [ $BENCH = 1 ]; then
