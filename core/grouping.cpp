@@ -205,24 +205,31 @@ double jump_travel(Point2 a, Point2 b, const std::vector<Polyline>& ink, const P
   return length * (bare + kAlongInk * (kJumpSamples - bare)) / kJumpSamples;
 }
 
-// The order and directions that draw all strokes with the least pen-up travel (the sum of
-// jump_travel for the jumps between one stroke's end and the next one's start), and
-// that travel: exact over every order and direction (dynamic programming over the sets of
-// strokes used), from any stroke or (from_first) from the first one, run either way (forwards
-// when that is as short).
-std::pair<std::vector<ChainLink>, double> shortest_chain(const std::vector<Stroke>& strokes, bool from_first) {
-  const std::size_t n = strokes.size(), states = (std::size_t{1} << n) * n * 2;
+// Every pen-up jump between the strokes' ends, jump_travel: jumps[(i * 2 + rev_i) * 2n + j * 2 +
+// rev_j] from stroke i's end (run as rev_i) to stroke j's start (run as rev_j).
+std::vector<double> jump_travels(const std::vector<Stroke>& strokes) {
+  const std::size_t n = strokes.size();
   std::vector<Polyline> ink;
   Polyline ends;
   for (const Stroke& s : strokes) ink.push_back(positions(s)), ends.push_back(first(s)), ends.push_back(last(s));
   const double near = kRetraceDistance * extent(bounding_corners(strokes));
-  // jump[(i * 2 + rev_i) * 2n + j * 2 + rev_j]: from stroke i's end (run as rev_i) to j's start
   std::vector<double> jump(4 * n * n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     for (const bool ri : {false, true})
       for (std::size_t j = 0; j < n; ++j)
         for (const bool rj : {false, true})
           if (i != j) jump[(i * 2 + ri) * 2 * n + j * 2 + rj] = jump_travel(end_of(strokes[i], ri), start_of(strokes[j], rj), ink, ends, near);
+  return jump;
+}
+
+// The order and directions that draw all strokes with the least pen-up travel (the sum of
+// jump_travel for the jumps between one stroke's end and the next one's start), and
+// that travel: exact over every order and direction (dynamic programming over the sets of
+// strokes used), from any stroke or (from_first) from the first one, run either way (forwards
+// when that is as short); `jump` is jump_travels(strokes).
+std::pair<std::vector<ChainLink>, double> shortest_chain(const std::vector<Stroke>& strokes, const std::vector<double>& jump,
+                                                         bool from_first) {
+  const std::size_t n = strokes.size(), states = (std::size_t{1} << n) * n * 2;
   // cost[(set * n + stroke) * 2 + reversed]: the least travel drawing `set`, ending with `stroke`
   std::vector<double> cost(states, INFINITY);
   std::vector<std::size_t> from(states, states);
@@ -304,8 +311,9 @@ Stroke join_strokes(const std::vector<Stroke>& all) {
   // pen-up travel.
   std::vector<ChainLink> chain;
   if (strokes.size() <= kExactChainStrokes) {
-    const auto [from_first, first_travel] = shortest_chain(strokes, true);
-    const auto [from_any, any_travel] = shortest_chain(strokes, false);
+    const std::vector<double> jumps = jump_travels(strokes);
+    const auto [from_first, first_travel] = shortest_chain(strokes, jumps, true);
+    const auto [from_any, any_travel] = shortest_chain(strokes, jumps, false);
     chain = first_travel <= any_travel + kChainStartSlack * extent(bounding_corners(strokes)) ? from_first : from_any;
   } else {
     chain = nearest_next_chain(strokes);
