@@ -11,6 +11,7 @@
 #include "open_fit.hpp"
 #include "ordered_match.hpp"
 #include "pose.hpp"
+#include "smoothness.hpp"
 #include "vectorised.hpp"
 
 namespace gancnmp {
@@ -612,9 +613,8 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
                            windowed_curve_distance(mu, p.loop.points, kFitWindow));
   else if (!o.decisive)
     r.fit_error = worst_stretch(p.loop.points, mu);
-  r.confidence = spec.closed && p.loop.aspect < kMinAspect
-                     ? 0.0
-                     : confidence_from_fit(r.fit_error, poser.closure_gap_for(spec, mu_target, p.loop), spec.closed);
+  const double closure_gap = poser.closure_gap_for(spec, mu_target, p.loop);  // (none for a missing side)
+  r.confidence = spec.closed && p.loop.aspect < kMinAspect ? 0.0 : confidence_from_fit(r.fit_error, closure_gap, spec.closed);
   if (spec.closed && r.confidence > 0 && target_dent(model.targets[p.shape][p.outline]) < kConvexDent) {
     const double dent = sparse_dent(p.loop.points);
     if (dent > kMaxConvexDent) r.confidence *= std::exp(-std::pow((dent - kMaxConvexDent) / kConvexDentScale, 2));
@@ -624,7 +624,7 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     for (const Stroke& s : parts) ink.push_back(positions(s));
     if (ink.empty()) ink.push_back(line);
     // The side the gap stands for is drawn as far as the result's cover is concerned.
-    if (poser.closure_gap_for(spec, mu_target, p.loop) < p.loop.closure_gap) ink.push_back(poser.missing_side());
+    if (closure_gap < p.loop.closure_gap) ink.push_back(poser.missing_side());
     const double run = longest_uncovered_share(r.points, ink, kUncoveredReach * extent(line));
     if (run > kMaxUncoveredRun) {
       r.confidence *= std::exp(-std::pow((run - kMaxUncoveredRun) / kUncoveredScale, 2));
@@ -633,6 +633,10 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
       if (o.decisive && r.confidence < kConfident) take_open_mark_drawn_closed(model, poser, poses, r);
     }
   }
+  // (still closed: not taken for an open mark above)
+  // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
+  if (r.closed && r.confidence >= kConfident && smooth_outline(mu_target))
+    r.confidence *= straight_side_factor(p.loop.points, mu_target);
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;

@@ -139,4 +139,38 @@ bool is_rectangle(const Polyline& outline) {
   return true;
 }
 
+double longest_straight_share(const Polyline& loop, int steps, double reach) {
+  const Polyline r = resample_closed(loop, steps + 1);  // (its last point repeats the first)
+  const int n = static_cast<int>(r.size()) - 1;
+  // Only a run longer than the longest so far matters: from each point, the next length up and
+  // on while every point between lies within reach of the chord (the middle one first: a curve
+  // strays farthest there, so a run too long fails at once). A run is at most half the loop
+  // (beyond, the chord would cut across it).
+  int longest = 0;
+  for (int i = 0; i < n; ++i)
+    for (int len = longest + 1; len <= n / 2; ++len) {
+      const Point2 a = r[i], b = r[(i + len) % n];
+      const double dx = b.x - a.x, dy = b.y - a.y, allowed = reach * reach * (dx * dx + dy * dy);
+      bool straight = allowed > 0;
+      for (int m = 1; straight && m < len; ++m) {  // k = len / 2, on to len - 1, then 1 on
+        const Point2 p = r[(i + (len / 2 + m - 1) % (len - 1) + 1) % n];
+        const double cross = (p.x - a.x) * dy - (p.y - a.y) * dx;
+        straight = cross * cross <= allowed;
+      }
+      if (!straight) break;
+      longest = len;
+    }
+  return n > 0 ? static_cast<double>(longest) / n : 0.0;
+}
+
+bool smooth_outline(const Polyline& outline) {
+  return longest_straight_share(outline, kStraightSteps, kStraightReach) < kSmoothSide;
+}
+
+double straight_side_factor(const Polyline& loop, const Polyline& outline) {
+  const double excess = longest_straight_share(loop, kStraightSteps, kStraightReach) -
+                        longest_straight_share(outline, kStraightSteps, kStraightReach) - kMaxExtraStraight;
+  return excess > 0 ? std::exp(-(excess / kExtraStraightScale) * (excess / kExtraStraightScale)) : 1.0;
+}
+
 }  // namespace gancnmp

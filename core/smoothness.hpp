@@ -44,4 +44,28 @@ double rectangle_side_bow(const Polyline& outline);
 // and turn): the outlines whose sides rectangle_side_bow measures.
 bool is_rectangle(const Polyline& outline);
 
+// The longest straight side of a loop (last point == first): the largest share of its length,
+// in `steps` equal arc-length steps, whose points all lie within `reach` of the chord joining
+// its ends (reach in the loop's units; a side of a square 1/4, a circle's arcs within 2.5% of
+// its size 0.1). At most half the loop.
+double longest_straight_share(const Polyline& loop, int steps, double reach);
+
+// A smooth outline, whose longest straight side (longest_straight_share at kStraightSteps
+// steps, straight within kStraightReach of its box) is under kSmoothSide of it: a circle's
+// 0.09, a star's 0.11, a hexagon's 0.18 (a heart's is 0.22, a square's 0.25, a triangle's 0.34).
+// A stroke with a straight side longer than its smooth outline's by more than
+// kMaxExtraStraight of its length is some other closed figure, not that outline straightening
+// a long side: straight_side_factor (the stroke's loop framed as its result is, where the
+// outline's box is 1 wide) is what its confidence is multiplied by,
+// exp(-(excess / kExtraStraightScale)^2), 0.37 at 0.02 beyond. Over the real drawings'
+// results of the right class a stroke's longest side exceeds its outline's by at most 0.15 (a
+// circle drawn with a flat side; stars 0.10, hexagons 0.05); a D's stem by 0.20-0.22 (it was a
+// circle at 0.83-0.86), a P's big bowl drawn on from its stem by 0.20-0.21 (a circle), a d's
+// stem by 0.21-0.23 (a star, 0.57-0.60). A polygon's own sides are long: a D is no straighter
+// than a sloppy square, and is left to the fit.
+constexpr int kStraightSteps = 96;
+constexpr double kStraightReach = 0.025, kSmoothSide = 0.2, kMaxExtraStraight = 0.18, kExtraStraightScale = 0.02;
+bool smooth_outline(const Polyline& outline);
+double straight_side_factor(const Polyline& loop, const Polyline& outline);
+
 }  // namespace gancnmp

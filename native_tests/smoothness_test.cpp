@@ -146,4 +146,20 @@ TEST(Smoothness, OnlyFourCornersAtRightAnglesAreARectangle) {
 }
 
 }  // namespace
+TEST(Smoothness, TheLongestStraightSideOfALoopIsItsLongestSideAndACurveHasNone) {
+  // A square's sides are a quarter of it each; a 2 x 1 rectangle's long sides a third.
+  EXPECT_NEAR(longest_straight_share({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}, 96, 0.025), 0.25, 1.0 / 96);
+  EXPECT_NEAR(longest_straight_share({{0, 0}, {2, 0}, {2, 1}, {0, 1}, {0, 0}}, 96, 0.025), 1.0 / 3, 1.0 / 96);
+  // A circle of diameter 1 is straight within 0.025 over an arc whose sagitta 0.5 (1 - cos(pi a))
+  // is 0.025 at most: a share a of 0.1.
+  Polyline circle, d;
+  for (int i = 0; i <= 480; ++i) circle.push_back({0.5 * std::cos(2 * kPi * i / 480), 0.5 * std::sin(2 * kPi * i / 480)});
+  EXPECT_NEAR(longest_straight_share(circle, 96, 0.025), 0.1, 1.5 / 96);
+  // A D: its stem, 2 of the 2 + pi of its length, is its one straight side.
+  for (int i = 0; i <= 240; ++i) d.push_back({std::sin(kPi * i / 240), std::cos(kPi * i / 240)});
+  d.push_back({0, 1});
+  EXPECT_NEAR(longest_straight_share(d, 96, 0.025), 2 / (2 + kPi), 1.5 / 96);
+  EXPECT_EQ(longest_straight_share({{0, 0}, {0, 0}}, 96, 0.025), 0.0);  // no length: no side
+}
+
 }  // namespace gancnmp

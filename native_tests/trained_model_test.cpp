@@ -22,6 +22,7 @@
 #include "classify.hpp"
 #include "grouping.hpp"
 #include "model_file.hpp"
+#include "rng.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"
 #include "test_support.hpp"
@@ -580,6 +581,42 @@ TEST_P(ShippedModel, APDrawnFromTheFootOfItsStemIsNoShape) {
     ps.push_back({"P turned " + std::to_string(static_cast<int>(turn)), p});
   }
   expect_left_alone(GetParam(), model(), ps);
+}
+
+// A D drawn in one stroke (its stem, then its bowl round to the stem's foot, or the other way)
+// is a closed loop the circle fits within the confidence's allowance once the hand shakes a
+// little (0.8 px here), but its stem is a straight side longer than any of a circle's
+// (shape_ops.cpp, kMaxExtraStraight): it was a circle at 0.83-0.86. (Drawn without a shake it
+// is a square at 0.8, left: its bowl's arcs, stretched to the box, are as straight and as near
+// a square's corners as a sloppy square's sides are.) A circle with a flat side is a circle.
+TEST_P(ShippedModel, ADIsNoCircleButACircleWithAFlatSideIs) {
+  Rng rng(7);
+  for (const double turn : {0.0, 5.0, -90.0, 30.0})
+    for (const bool from_top : {true, false}) {
+      const double c = std::cos(turn * kPi / 180), s = std::sin(turn * kPi / 180);
+      Polyline d;
+      for (int i = 0; i <= 40; ++i) d.push_back({-0.5, 1 - 2.0 * i / 40});                                        // the stem, down
+      for (int i = 1; i <= 60; ++i) d.push_back({-0.5 + 1.2 * std::sin(kPi * i / 60), -std::cos(kPi * i / 60)});  // the bowl, up
+      if (!from_top) std::reverse(d.begin(), d.end());
+      Stroke stroke;  // y up, 100 px to the unit, turned about (300, 300), shaken
+      for (const Point2& q : d)
+        stroke.push_back({300 + 100 * (c * q.x - s * q.y) + rng.normal(0, 0.8), 300 - 100 * (s * q.x + c * q.y) + rng.normal(0, 0.8),
+                          8.0 * stroke.size()});
+      const ShapeResult r = correct(model(), stroke);
+      expect_sane(r, model());
+      std::printf("[ D        ] %s turned %g %s -> %s %.3f\n", GetParam(), turn, from_top ? "from the top" : "from the foot",
+                  r.shape.c_str(), r.confidence);
+      EXPECT_FALSE(r.shape == "circle" && r.confidence >= 0.5) << "turned " << turn << (from_top ? " from the top" : " from the foot");
+    }
+  // Flattened along a sixth of its loop (a chord at 0.87 of its radius), a circle is a circle.
+  Stroke flat;
+  for (int i = 0; i <= 90; ++i) {
+    const double a = 2 * kPi * i / 90;
+    flat.push_back({300 + 100 * std::max(std::cos(a), -0.87), 300 - 100 * std::sin(a), 8.0 * i});
+  }
+  const ShapeResult r = correct(model(), flat);
+  EXPECT_EQ(r.shape, "circle");
+  EXPECT_GE(r.confidence, 0.5);
 }
 
 // A zigzag of steep teeth hugs a line's envelope, but draws far more ink than a line: it is
