@@ -10,6 +10,8 @@ add_library(gancnmp_core STATIC
   cnmp.cpp
   cnmp_inference.cpp
   sparse_product.cpp
+  cnmp_exact_inference.cpp
+  exact_sparse_product.cpp
   discriminator.cpp
   training.cpp
   model.cpp

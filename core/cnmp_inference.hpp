@@ -6,8 +6,9 @@
 //
 // Why only in the WASM build: there Eigen's dense products run over Emscripten's SSE
 // emulation at about 30 GFLOP/s and are most of `correct()`, and more than half of the
-// inputs of a ReLU network's hidden products are zero; natively Eigen's AVX-512 products
-// stay, and the native answers are byte for byte what they were. The results differ from
+// inputs of a ReLU network's hidden products are zero; natively the answers must stay byte
+// for byte Eigen's, and the zeros are skipped in Eigen's own order instead
+// (cnmp_exact_inference.hpp). The results here differ from
 // cnmp_forward's by float rounding only (native_tests/test_cnmp_inference.cpp; wasm/tests
 // compares native and WASM answers). The page's module then has no dense GEMM in it.
 #pragma once

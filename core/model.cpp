@@ -1,5 +1,6 @@
 #include "model.hpp"
 
+#include "cnmp_exact_inference.hpp"
 #include "cnmp_inference.hpp"
 #include "shape_ops.hpp"
 
@@ -9,6 +10,7 @@ void prepare(Model& model) {
   const int M = model.config.timesteps;
   // First: the templates below are the network's outputs, as decode_network computes them.
   if constexpr (kSparseInference) model.cnmp_rows = sparse_inference_weights(model.cnmp);
+  else if constexpr (kExactInference) model.cnmp_rows = exact_inference_weights(model.cnmp);
   model.targets = canonical_targets(model.vocabulary, M);
   model.templates = model.templates_by_arc = model.targets;
   for (std::size_t s = 0; s < model.targets.size(); ++s)

@@ -69,8 +69,8 @@ struct Model {
   Targets templates_by_arc;
   // Taught open marks' templates for the drawing-order match (ordered_match.hpp).
   OrderedTemplates ordered_templates;
-  // The CNMP's weights as the WASM build's inference reads them (cnmp_inference.hpp; empty
-  // in native builds, whose inference is cnmp_forward's).
+  // The CNMP's weights as the WASM build's inference reads them (cnmp_inference.hpp), and
+  // the native one on AVX-512 (cnmp_exact_inference.hpp); empty where inference is cnmp_forward's.
   std::vector<float> cnmp_rows;
 };
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "canonical.hpp"
+#include "cnmp_exact_inference.hpp"
 #include "cnmp_inference.hpp"
 #include "completion_fit.hpp"
 #include "errors.hpp"
@@ -105,6 +106,7 @@ void decode_network(const Model& model, const std::vector<float>& t, const Polyl
   // written in full by the forward pass before it is read.
   static thread_local CnmpCache<float> cache;
   if constexpr (kSparseInference) cnmp_forward_sparse(model.cnmp, model.cnmp_rows, batch, cache);
+  else if constexpr (kExactInference) cnmp_forward_exact(model.cnmp, model.cnmp_rows, batch, cache);
   else cnmp_forward(model.cnmp, batch, cache);
   // Loading checks that a model's outputs for its own shapes are finite; any other input
   // stays in the model frame, but never hand NaN to a user.

@@ -10,7 +10,7 @@
 // Row-major X and Y (a row's inputs and outputs contiguous) and W transposed
 // (transposed_weights below: row k of W contiguous), so that nothing is strided.
 // Used by the WASM build's inference (cnmp_inference.hpp), where Eigen runs over an SSE
-// emulation; natively Eigen's AVX-512 product stays.
+// emulation; natively exact_sparse_product.hpp skips the zeros in Eigen's own order.
 #pragma once
 
 #include <cstddef>

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(gancnmp_tests
   gradient_test.cpp
   cnmp_inference_test.cpp
+  exact_inference_test.cpp
   optimizer_test.cpp
   geometry_test.cpp
   ordered_match_test.cpp

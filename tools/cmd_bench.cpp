@@ -15,6 +15,7 @@
 #include "answer_lines.hpp"
 #include "args.hpp"
 #include "child_process.hpp"
+#include "cnmp_exact_inference.hpp"
 #include "commands.hpp"
 #include "gancnmp.hpp"
 #include "model_loader.hpp"
@@ -83,8 +84,9 @@ double gemm_gflops() {
 }
 
 // The network alone, as the reference's auto-correct times it: 100 observations encoded,
-// 100 query times decoded, batch 1 (no pose search, no outline placing).
-double network_forward_us(const Model& model, int runs) {
+// 100 query times decoded, batch 1 (no pose search, no outline placing). `as_correct`: the
+// forward pass correct() runs (cnmp_exact_inference.hpp on AVX-512), else Eigen's cnmp_forward.
+double network_forward_us(const Model& model, int runs, bool as_correct) {
   CnmpBatch<float> batch;
   batch.obs.resize(100, 3);
   const Polyline& loop = model.targets[0][0];
@@ -100,7 +102,8 @@ double network_forward_us(const Model& model, int runs) {
   std::vector<double> us;
   for (int i = 0; i < runs + runs / 10; ++i) {
     const auto t0 = clock_type::now();
-    cnmp_forward(model.cnmp, batch, cache);
+    if (as_correct && kExactInference) cnmp_forward_exact(model.cnmp, model.cnmp_rows, batch, cache);
+    else cnmp_forward(model.cnmp, batch, cache);
     if (i >= runs / 10) us.push_back(seconds_since(t0) * 1e6);
   }
   std::sort(us.begin(), us.end());
@@ -138,10 +141,13 @@ Latency autocorrect_latency_us(int runs) {
   std::printf("auto-correct latency (100-point stroke, 1 thread): median %.1f us, p90 %.1f us\n", lat,
               us[us.size() * 9 / 10]);
   std::printf("  network arithmetic %.2f MFLOP per stroke; this machine's 100x128x128 GEMM rate %.1f GFLOP/s "
-              "-> floor %.1f us\n",
+              "-> dense floor %.1f us\n",
               flops / 1e6, gf, flops / (gf * 1e9) * 1e6);
-  const double net = network_forward_us(model, runs);
-  std::printf("  of which the network forward alone (100 observations, 100 targets): median %.1f us\n", net);
+  const double net = network_forward_us(model, runs, /*as_correct=*/true);
+  std::printf("  of which the network forward alone (100 observations, 100 targets): median %.1f us", net);
+  if (kExactInference)
+    std::printf(" (skipping zero inputs; Eigen's dense cnmp_forward: %.1f us)", network_forward_us(model, runs, false));
+  std::printf("\n");
   return {lat, net};
 }
 
