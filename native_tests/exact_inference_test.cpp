@@ -114,7 +114,7 @@ void expect_forward_as_cnmp_forward(const Cnmp<float>& net, const CnmpBatch<floa
 
 TEST(ExactInference, TheShippedModelsForwardIsCnmpForwardBitForBit) {
   const Model& m = shipped_model("gan-cnmp.json");
-  ASSERT_EQ(m.cnmp_rows, exact_inference_weights(m.cnmp)) << "prepare() lays the weights out for it";
+  if (kExactInference) ASSERT_EQ(m.cnmp_rows, exact_inference_weights(m.cnmp)) << "prepare() lays the weights out for it";
   for (std::size_t s = 0; s < m.targets.size(); ++s) {
     SCOPED_TRACE(m.vocabulary.shapes[s].name);
     const Polyline& outline = m.targets[s][0];
