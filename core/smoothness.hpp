@@ -61,7 +61,7 @@ double longest_straight_share(const Polyline& loop, int steps, double reach);
 // results of the right class a stroke's longest side exceeds its outline's by at most 0.15 (a
 // circle drawn with a flat side; stars 0.10, hexagons 0.05); a D's stem by 0.20-0.22 (it was a
 // circle at 0.83-0.86), a P's big bowl drawn on from its stem by 0.20-0.21 (a circle), a d's
-// stem by 0.21-0.23 (a star, 0.57-0.60). A polygon's own sides are long: a D is no straighter
+// stem by 0.21-0.22 (a star, 0.57-0.60). A polygon's own sides are long: a D is no straighter
 // than a sloppy square, and is left to the fit.
 constexpr int kStraightSteps = 96;
 constexpr double kStraightReach = 0.025, kSmoothSide = 0.2, kMaxExtraStraight = 0.18, kExtraStraightScale = 0.02;
