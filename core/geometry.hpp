@@ -63,11 +63,21 @@ Point2 point_on_loop(const Polyline& loop, double s);
 // A stroke's wiggles at the scale of its own sampling smoothed out, when it has them (a shaky
 // hand, a finger on a small screen, the integer pixels of a small drawing): the line at
 // kDenoiseSteps equal arc-length steps, each point the Gaussian-weighted mean of its
-// neighbours (kDenoiseSigma steps; the window shrinks at the ends, which stay put). The line
-// becomes that only when it is more than kNoisyLength times as long; otherwise it is untouched.
+// neighbours (the window shrinks at the ends, which stay put). The Gaussian is kDenoiseSigma
+// steps wide, or kNoiseWidths times the stroke's point_noise when that is wider, but never
+// wider than the stroke's own point spacing nor kMaxDenoiseSigma steps, and only for noise
+// within kMaxNoiseShare of the stroke's size. The line becomes that only when it is more than
+// kNoisyLength times as long; otherwise it is untouched.
 void denoise(Polyline& line);
 constexpr int kDenoiseSteps = 128;
-constexpr double kDenoiseSigma = 1.0, kNoisyLength = 1.1;
+constexpr double kDenoiseSigma = 1.0, kNoisyLength = 1.1, kNoiseWidths = 4.0, kMaxDenoiseSigma = 4.0,
+                 kMaxNoiseShare = 0.05;
+// The deviation of a stroke's per-point noise (the same units as its points), estimated from
+// how each point's offset from the chord of its two neighbours changes from point to point:
+// the median of that change over the stroke, which is 1.51 times the deviation for
+// independent Gaussian noise; a clean stroke's bends change slowly however sparsely it is
+// sampled, and its corners are too few to move a median. 0 for fewer than 4 points.
+double point_noise(const Polyline& line);
 
 // Mean over a's points of the distance to the nearest segment of b within `window` indices
 // of the same position (both loops of the same length, aligned in time): a cheap curve

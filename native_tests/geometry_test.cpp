@@ -227,6 +227,70 @@ TEST(Geometry, DenoisingSmoothsAJitteredStrokeAndLeavesACleanOneAlone) {
   EXPECT_LT(mean_distance_to_curve(smooth, clean), 0.6 * mean_distance_to_curve(shaky, clean));
 }
 
+// point_noise reads a point's own noise, not the shape: nearly nothing on a clean square (its
+// four corners cannot move the median) or on a circle sampled at only 16 points (its bend
+// changes slowly), and the deviation asked, within a fifth, of Gaussian noise added to either.
+TEST(Geometry, PointNoiseIsTheNoisesDeviationAndNotTheShapes) {
+  Polyline square;
+  const Point2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < 15; ++i) {
+      const double f = i / 15.0;
+      square.push_back({corners[side].x + f * (corners[side + 1].x - corners[side].x),
+                        corners[side].y + f * (corners[side + 1].y - corners[side].y)});
+    }
+  square.push_back({0, 0});
+  Polyline circle;
+  for (int i = 0; i <= 16; ++i) circle.push_back({0.5 * std::cos(i * M_PI / 8), 0.5 * std::sin(i * M_PI / 8)});
+  EXPECT_LT(point_noise(square), 1e-12);
+  EXPECT_LT(point_noise(circle), 1e-12);
+  EXPECT_EQ(point_noise({{0, 0}, {1, 1}, {2, 0}}), 0.0);  // no change to measure
+  Rng rng(5);
+  for (const Polyline* clean : {&square, &circle})
+    for (double sd : {0.005, 0.02}) {
+      double sum = 0;
+      for (int trial = 0; trial < 20; ++trial) {
+        Polyline noisy = *clean;
+        for (Point2& p : noisy) p.x += rng.normal(0, sd), p.y += rng.normal(0, sd);
+        sum += point_noise(noisy) / 20;
+      }
+      EXPECT_NEAR(sum, sd, 0.2 * sd) << clean->size() << " points, sd " << sd;
+    }
+}
+
+// A square of 80 points jittered by 2% of its size: its length is seldom 1.1 times its
+// smoothing at one of denoise's steps (its spacing is 1.6 steps: 5 of 20 were smoothed), but
+// mostly is at the noise's own width (15 of 20), and then nearer the clean square; the clean one
+// is still left alone.
+TEST(Geometry, DenoisingSmoothsASparseJitteredStrokeAtTheNoisesWidth) {
+  Polyline clean;
+  const Point2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < 20; ++i) {
+      const double f = i / 20.0;
+      clean.push_back({corners[side].x + f * (corners[side + 1].x - corners[side].x),
+                       corners[side].y + f * (corners[side + 1].y - corners[side].y)});
+    }
+  clean.push_back({0, 0});
+  Polyline same = clean;
+  denoise(same);
+  ASSERT_EQ(same.size(), clean.size());
+  Rng rng(9);
+  int smoothed = 0;
+  double nearer = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Polyline shaky = clean;
+    for (Point2& p : shaky) p.x += rng.normal(0, 0.02), p.y += rng.normal(0, 0.02);
+    Polyline smooth = shaky;
+    denoise(smooth);
+    if (smooth.size() != static_cast<std::size_t>(kDenoiseSteps)) continue;
+    ++smoothed;
+    nearer = std::max(nearer, mean_distance_to_curve(smooth, clean) / mean_distance_to_curve(shaky, clean));
+  }
+  EXPECT_GE(smoothed, 12);
+  EXPECT_LT(nearer, 0.8);  // every one smoothed
+}
+
 // The ink is binned in cells of the reach, and a loop point looks only in its own cell and
 // the eight around it: that must find what trying every ink point finds, whatever the ink
 // (several strokes, some of them off the loop's box, lying on cell edges or not).

@@ -497,6 +497,35 @@ TEST_P(ShippedModel, NamesShapesDrawnWithAShakyHand) {
   }
 }
 
+// The same shaky hand on strokes sampled as sparsely as Quick, Draw!'s (50 points): the noise
+// is then a fraction of denoise's 128 steps that a step's smoothing left in (the stroke not 1.1
+// times as long as it, so untouched): a line's wiggles read as too much ink for one (real lines
+// under 2% jitter named rightly 65%), a square's as corners spread round a circle (63%). The
+// smoothing now as wide as the noise (point_noise), within the point spacing: real lines 86%,
+// squares 93%; these generated lines 6 of 12 before, 12 now (squares 10 -> 11).
+TEST_P(ShippedModel, NamesSparselySampledShapesDrawnWithAShakyHand) {
+  const Model& m = model();
+  Rng rng(23);
+  for (const char* name : {"square", "line"}) {
+    const int shape = m.vocabulary.find(name);
+    ASSERT_GE(shape, 0) << name;
+    int named = 0;
+    for (int k = 0; k < 12; ++k) {
+      HumanStrokeOptions o;
+      o.roughness = 0.5;
+      const Polyline drawn = resample_open(positions(human_like_drawing(m.vocabulary, shape, rng, o).joined()), 50);
+      const double size = extent(drawn);
+      Stroke shaky;
+      for (const Point2& p : drawn) shaky.push_back({p.x + rng.normal(0, 0.02 * size), p.y + rng.normal(0, 0.02 * size), NAN});
+      const ShapeResult r = correct(m, shaky);
+      expect_sane(r, m);
+      named += r.shape == name && r.confidence >= 0.5;
+    }
+    std::printf("[ sparse   ] %s %-8s named rightly %d of 12\n", GetParam(), name, named);
+    EXPECT_GE(named, 10) << name;
+  }
+}
+
 // A human-like drawing (core/shapes.hpp) of a polygon with the side its pen started on never
 // drawn: the stroke from its point nearest the first corner of the clean truth it passes to
 // its point nearest the last (the truth's corners: where it turns 15 degrees or more, the
