@@ -168,18 +168,20 @@ double point_noise(const Polyline& line) {
   // point's own, as a sensor's), Gaussian of deviation 2.24 s, whose median is 1.51 s; along a
   // clean stroke nearly nothing, however sparsely a curve is sampled (its bend changes slowly),
   // but at its few corners: the median is the noise's, not the corners'.
-  static thread_local std::vector<double> off;
-  off.clear();
-  double last = 0;
-  bool have_last = false;
+  // (Kept per thread; the chords' square roots taken together.)
+  static thread_local std::vector<double> off, chord;
+  off.clear(), chord.clear();
   for (std::size_t i = 1; i + 1 < line.size(); ++i) {
     const Point2 a = line[i - 1], p = line[i], b = line[i + 1];
     const double cx = b.x - a.x, cy = b.y - a.y, chord2 = cx * cx + cy * cy;
     if (!(chord2 > 0)) continue;
-    const double e = (cx * (p.y - a.y) - cy * (p.x - a.x)) / std::sqrt(chord2);
-    if (have_last) off.push_back(std::fabs(e - last));
-    last = e, have_last = true;
+    off.push_back(cx * (p.y - a.y) - cy * (p.x - a.x));
+    chord.push_back(chord2);
   }
+  square_roots(chord.data(), chord.size());
+  for (std::size_t i = 0; i < off.size(); ++i) off[i] /= chord[i];  // the signed offsets
+  for (std::size_t i = 0; i + 1 < off.size(); ++i) off[i] = std::fabs(off[i + 1] - off[i]);  // their changes
+  if (!off.empty()) off.pop_back();
   if (off.empty()) return 0;
   std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
   return off[off.size() / 2] / 1.51;
@@ -209,18 +211,23 @@ void denoise(Polyline& line) {
   static thread_local std::vector<double> w;      // the Gaussian's taps, 0..reach
   static thread_local double taps_sigma = 0;      // the width they are for
   constexpr int n = kDenoiseSteps;
-  double length = 0;
-  for (std::size_t i = 1; i < line.size(); ++i) length += distance(line[i - 1], line[i]);
-  const double step = length / (n - 1), spacing = static_cast<double>(n - 1) / std::max<std::size_t>(line.size() - 1, 1);
-  const double noise = step > 0 ? point_noise(line) : 0;
-  double sigma = std::clamp(std::min(kNoiseWidths * noise / (step > 0 ? step : 1), spacing), kDenoiseSigma, kMaxDenoiseSigma);
-  // Wiggles of more than kMaxNoiseShare of the drawing's size are drawn (a zigzag of a few steep
-  // teeth, each a point: its "noise" a sixth of its size), not a device's.
-  if (sigma > kDenoiseSigma && noise > kMaxNoiseShare * extent(line)) sigma = kDenoiseSigma;
-  const int kReach = static_cast<int>(3 * sigma);
+  // A stroke of kDenoiseSteps points or more is smoothed a step wide whatever its noise (its
+  // spacing is a step or less): its noise is not measured.
+  const double spacing = static_cast<double>(n - 1) / static_cast<double>(std::max<std::size_t>(line.size(), 2) - 1);
+  double sigma = kDenoiseSigma;
+  if (spacing > kDenoiseSigma) {
+    double length = 0;
+    for (std::size_t i = 1; i < line.size(); ++i) length += distance(line[i - 1], line[i]);
+    const double noise = point_noise(line), step = length / (n - 1);
+    // Wiggles of more than kMaxNoiseShare of the drawing's size are drawn (a zigzag of a few
+    // steep teeth, each a point: its "noise" a sixth of its size), not a device's.
+    if (step > 0 && noise <= kMaxNoiseShare * extent(line))
+      sigma = std::clamp(std::min(kNoiseWidths * noise / step, spacing), kDenoiseSigma, kMaxDenoiseSigma);
+  }
+  const int reach = static_cast<int>(3 * sigma);
   if (taps_sigma != sigma) {
-    w.resize(kReach + 1);
-    for (int k = 0; k <= kReach; ++k) w[k] = std::exp(-0.5 * k * k / (sigma * sigma));
+    w.resize(reach + 1);
+    for (int k = 0; k <= reach; ++k) w[k] = std::exp(-0.5 * k * k / (sigma * sigma));
     taps_sigma = sigma;
   }
   u = resample_open(line, n);
@@ -231,8 +238,8 @@ void denoise(Polyline& line) {
       sx += w[k] * (u[i - k].x + u[i + k].x), sy += w[k] * (u[i - k].y + u[i + k].y), sw += 2 * w[k];
     out[i] = {sx / sw, sy / sw};
   };
-  for (int i = 0; i < kReach; ++i) smooth_at(i, i), smooth_at(n - 1 - i, i);
-  for (int i = kReach; i < n - kReach; ++i) smooth_at(i, kReach);
+  for (int i = 0; i < reach; ++i) smooth_at(i, i), smooth_at(n - 1 - i, i);
+  for (int i = reach; i < n - reach; ++i) smooth_at(i, reach);
   // Both lengths with their square roots taken together (the same sums, in the same order).
   steps.resize(2 * (n - 1));
   for (int i = 0; i + 1 < n; ++i) {
