@@ -1,6 +1,7 @@
 # The GAN-CNMP core: numerics, stroke geometry, model files. No file or console I/O.
 add_library(gancnmp_core STATIC
   geometry.cpp
+  denoise.cpp
   canonical.cpp
   vocabulary.cpp
   pose.cpp

@@ -197,19 +197,25 @@ TEST(Geometry, TheLongestUncoveredStretchIsTheSideNobodyDrew) {
   EXPECT_EQ(longest_uncovered_share(square, {three_sides}, 0.0), 0.0);  // no reach: nothing to judge
 }
 
+// The unit square's outline from (0, 0), `per_side` points a side, back to its start.
+Polyline square_outline(int per_side) {
+  Polyline square;
+  const Point2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < per_side; ++i) {
+      const double f = static_cast<double>(i) / per_side;
+      square.push_back({corners[side].x + f * (corners[side + 1].x - corners[side].x),
+                        corners[side].y + f * (corners[side + 1].y - corners[side].y)});
+    }
+  square.push_back({0, 0});
+  return square;
+}
+
 // A clean stroke is given back as it is; one jittered at every point (by 2% of its size, as a
 // shaky hand or a small drawing's pixels do) is smoothed: its ends kept, far shorter than the
 // jittered line, and nearer the clean square than the jittered points are.
 TEST(Geometry, DenoisingSmoothsAJitteredStrokeAndLeavesACleanOneAlone) {
-  Polyline clean;
-  for (int side = 0; side < 4; ++side)
-    for (int i = 0; i < 40; ++i) {
-      const double f = i / 40.0;
-      const Point2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-      clean.push_back({corners[side].x + f * (corners[side + 1].x - corners[side].x),
-                       corners[side].y + f * (corners[side + 1].y - corners[side].y)});
-    }
-  clean.push_back({0, 0});
+  const Polyline clean = square_outline(40);
   Polyline same = clean;
   denoise(same);
   ASSERT_EQ(same.size(), clean.size());
@@ -231,22 +237,14 @@ TEST(Geometry, DenoisingSmoothsAJitteredStrokeAndLeavesACleanOneAlone) {
 // four corners cannot move the median) or on a circle sampled at only 16 points (its bend
 // changes slowly), and the deviation asked, within a fifth, of Gaussian noise added to either.
 TEST(Geometry, PointNoiseIsTheNoisesDeviationAndNotTheShapes) {
-  Polyline square;
-  const Point2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-  for (int side = 0; side < 4; ++side)
-    for (int i = 0; i < 15; ++i) {
-      const double f = i / 15.0;
-      square.push_back({corners[side].x + f * (corners[side + 1].x - corners[side].x),
-                        corners[side].y + f * (corners[side + 1].y - corners[side].y)});
-    }
-  square.push_back({0, 0});
+  const Polyline square = square_outline(15);
   Polyline circle;
   for (int i = 0; i <= 16; ++i) circle.push_back({0.5 * std::cos(i * M_PI / 8), 0.5 * std::sin(i * M_PI / 8)});
   EXPECT_LT(point_noise(square), 1e-12);
   EXPECT_LT(point_noise(circle), 1e-12);
   EXPECT_EQ(point_noise({{0, 0}, {1, 1}, {2, 0}}), 0.0);  // no change to measure
   Rng rng(5);
-  for (const Polyline* clean : {&square, &circle})
+  for (const Polyline* clean : std::initializer_list<const Polyline*>{&square, &circle})
     for (double sd : {0.005, 0.02}) {
       double sum = 0;
       for (int trial = 0; trial < 20; ++trial) {
@@ -263,15 +261,7 @@ TEST(Geometry, PointNoiseIsTheNoisesDeviationAndNotTheShapes) {
 // mostly is at the noise's own width (15 of 20), and then nearer the clean square; the clean one
 // is still left alone.
 TEST(Geometry, DenoisingSmoothsASparseJitteredStrokeAtTheNoisesWidth) {
-  Polyline clean;
-  const Point2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-  for (int side = 0; side < 4; ++side)
-    for (int i = 0; i < 20; ++i) {
-      const double f = i / 20.0;
-      clean.push_back({corners[side].x + f * (corners[side + 1].x - corners[side].x),
-                       corners[side].y + f * (corners[side + 1].y - corners[side].y)});
-    }
-  clean.push_back({0, 0});
+  const Polyline clean = square_outline(20);
   Polyline same = clean;
   denoise(same);
   ASSERT_EQ(same.size(), clean.size());

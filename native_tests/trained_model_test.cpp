@@ -474,24 +474,31 @@ TEST_P(ShippedModel, AnArrowDrawnAsAShaftAndTwoBarbsFromTheTipIsAnArrow) {
 // jitter grew the box that frames it and spread its turning from the corners to every step:
 // such real rectangles were named rightly 13% of the time, triangles 18% (read as circles and
 // stars); these generated ones 5-9 of 12 each.
+// Of 12 human-like drawings of `name` (roughness 0.5) at `points` points each, every point off
+// by 2% of the drawing's size: how many are named rightly and confidently.
+int named_when_shaky(const Model& m, const char* name, int points, Rng& rng) {
+  const int shape = m.vocabulary.find(name);
+  EXPECT_GE(shape, 0) << name;
+  if (shape < 0) return 0;
+  int named = 0;
+  for (int k = 0; k < 12; ++k) {
+    HumanStrokeOptions o;
+    o.roughness = 0.5;
+    const Polyline drawn = resample_open(positions(human_like_drawing(m.vocabulary, shape, rng, o).joined()), points);
+    const double size = extent(drawn);
+    Stroke shaky;
+    for (const Point2& p : drawn) shaky.push_back({p.x + rng.normal(0, 0.02 * size), p.y + rng.normal(0, 0.02 * size), NAN});
+    const ShapeResult r = correct(m, shaky);
+    expect_sane(r, m);
+    named += r.shape == name && r.confidence >= 0.5;
+  }
+  return named;
+}
+
 TEST_P(ShippedModel, NamesShapesDrawnWithAShakyHand) {
-  const Model& m = model();
   Rng rng(21);
   for (const char* name : {"circle", "square", "triangle"}) {
-    const int shape = m.vocabulary.find(name);
-    ASSERT_GE(shape, 0) << name;
-    int named = 0;
-    for (int k = 0; k < 12; ++k) {
-      HumanStrokeOptions o;
-      o.roughness = 0.5;
-      const Polyline drawn = resample_open(positions(human_like_drawing(m.vocabulary, shape, rng, o).joined()), 150);
-      const double size = extent(drawn);
-      Stroke shaky;
-      for (const Point2& p : drawn) shaky.push_back({p.x + rng.normal(0, 0.02 * size), p.y + rng.normal(0, 0.02 * size), NAN});
-      const ShapeResult r = correct(m, shaky);
-      expect_sane(r, m);
-      named += r.shape == name && r.confidence >= 0.5;
-    }
+    const int named = named_when_shaky(model(), name, 150, rng);
     std::printf("[ shaky    ] %s %-8s named rightly %d of 12\n", GetParam(), name, named);
     EXPECT_GE(named, 11) << name;
   }
@@ -504,23 +511,9 @@ TEST_P(ShippedModel, NamesShapesDrawnWithAShakyHand) {
 // smoothing now as wide as the noise (point_noise), within the point spacing: real lines 86%,
 // squares 93%; these generated lines 6 of 12 before, 12 now (squares 10 -> 11).
 TEST_P(ShippedModel, NamesSparselySampledShapesDrawnWithAShakyHand) {
-  const Model& m = model();
   Rng rng(23);
   for (const char* name : {"square", "line"}) {
-    const int shape = m.vocabulary.find(name);
-    ASSERT_GE(shape, 0) << name;
-    int named = 0;
-    for (int k = 0; k < 12; ++k) {
-      HumanStrokeOptions o;
-      o.roughness = 0.5;
-      const Polyline drawn = resample_open(positions(human_like_drawing(m.vocabulary, shape, rng, o).joined()), 50);
-      const double size = extent(drawn);
-      Stroke shaky;
-      for (const Point2& p : drawn) shaky.push_back({p.x + rng.normal(0, 0.02 * size), p.y + rng.normal(0, 0.02 * size), NAN});
-      const ShapeResult r = correct(m, shaky);
-      expect_sane(r, m);
-      named += r.shape == name && r.confidence >= 0.5;
-    }
+    const int named = named_when_shaky(model(), name, 50, rng);
     std::printf("[ sparse   ] %s %-8s named rightly %d of 12\n", GetParam(), name, named);
     EXPECT_GE(named, 10) << name;
   }
