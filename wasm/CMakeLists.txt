@@ -44,7 +44,7 @@ else()
 endif()
 target_compile_options(gancnmp_core PUBLIC ${_gancnmp_eh})
 # Code that runs once per model or per drawing, not per network step, compiled for size: the
-# page's module stays under its 400 KB budget (the network and the pose search stay -O3; the
+# page's module stays under its 420 KB budget (the network and the pose search stay -O3; the
 # whole core at -Os made auto-correct ten times slower in node).
 set(_gancnmp_for_size model_file vocabulary shapes stroke_json json_reader json_tree json_writer grouping classify
     smoothness teach training ordered_match open_fit missing_side clean_outline denoise)
@@ -58,7 +58,7 @@ target_compile_options(gancnmp_core PRIVATE
 
 # Two modules from the same adapters: the page's (gancnmp_wasm: correct, complete, groups)
 # and the teaching one (gancnmp_teach_wasm: the same plus teach/forget, for the Teach panel's
-# Web Worker). Training is most of a module's size; the page's module stays under 400 KB
+# Web Worker). Training is most of a module's size; the page's module stays under 420 KB
 # without it.
 # --- strtod through fast_float: musl's strtod is most of loadModel's time in WASM (~220 of
 # ~250 ms for the shipped model's 84k weights; fast_float: ~8 ms, same values). See
@@ -102,7 +102,7 @@ function(gancnmp_wasm_module name)
     ${_gancnmp_eh}
     --bind
     # binaryen at -Os: the code is compiled at -O3 already; -Os at link keeps the page's module
-    # under its 400 KB budget (2.6 KB less than -O3) at no cost measured in node.
+    # under its 420 KB budget (2.6 KB less than -O3) at no cost measured in node.
     -Os
     "SHELL:-s MODULARIZE=1"
     "SHELL:-s EXPORT_ES6=1"
