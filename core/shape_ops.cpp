@@ -635,10 +635,9 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
       if (o.decisive && r.confidence < kConfident) take_open_mark_drawn_closed(model, poser, poses, r);
     }
   }
-  // (still closed: not taken for an open mark above)
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
-  if (r.closed && r.confidence >= kConfident && smooth_outline(mu_target))
-    r.confidence *= straight_side_factor(p.loop.points, mu_target);
+  // (r.closed: not taken for an open mark above)
+  if (r.closed && r.confidence >= kConfident) r.confidence *= straight_side_factor(p.loop.points, mu_target);
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;

@@ -163,13 +163,10 @@ double longest_straight_share(const Polyline& loop, int steps, double reach) {
   return n > 0 ? static_cast<double>(longest) / n : 0.0;
 }
 
-bool smooth_outline(const Polyline& outline) {
-  return longest_straight_share(outline, kStraightSteps, kStraightReach) < kSmoothSide;
-}
-
 double straight_side_factor(const Polyline& loop, const Polyline& outline) {
-  const double excess = longest_straight_share(loop, kStraightSteps, kStraightReach) -
-                        longest_straight_share(outline, kStraightSteps, kStraightReach) - kMaxExtraStraight;
+  const double own = longest_straight_share(outline, kStraightSteps, kStraightReach);
+  if (!(own < kSmoothSide)) return 1.0;  // a polygon's own sides are long
+  const double excess = longest_straight_share(loop, kStraightSteps, kStraightReach) - own - kMaxExtraStraight;
   return excess > 0 ? std::exp(-(excess / kExtraStraightScale) * (excess / kExtraStraightScale)) : 1.0;
 }
 

@@ -57,7 +57,8 @@ double longest_straight_share(const Polyline& loop, int steps, double reach);
 // kMaxExtraStraight of its length is some other closed figure, not that outline straightening
 // a long side: straight_side_factor (the stroke's loop framed as its result is, where the
 // outline's box is 1 wide) is what its confidence is multiplied by,
-// exp(-(excess / kExtraStraightScale)^2), 0.37 at 0.02 beyond. Over the real drawings'
+// exp(-(excess / kExtraStraightScale)^2), 0.37 at 0.02 beyond (1 for an outline that is not
+// smooth). Over the real drawings'
 // results of the right class a stroke's longest side exceeds its outline's by at most 0.15 (a
 // circle drawn with a flat side; stars 0.10, hexagons 0.05); a D's stem by 0.20-0.22 (it was a
 // circle at 0.83-0.86), a P's big bowl drawn on from its stem by 0.20-0.21 (a circle), a d's
@@ -65,7 +66,6 @@ double longest_straight_share(const Polyline& loop, int steps, double reach);
 // than a sloppy square, and is left to the fit.
 constexpr int kStraightSteps = 96;
 constexpr double kStraightReach = 0.025, kSmoothSide = 0.2, kMaxExtraStraight = 0.18, kExtraStraightScale = 0.02;
-bool smooth_outline(const Polyline& outline);
 double straight_side_factor(const Polyline& loop, const Polyline& outline);
 
 }  // namespace gancnmp
