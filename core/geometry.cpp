@@ -292,9 +292,29 @@ double concavity_depth(const Polyline& loop) {
 
 namespace {
 // The absolute turning at each of `steps` equal arc-length steps round a loop, and their sum.
+// Each step's point is the loop's mean over the step's own length (kStepSubsamples points a
+// step, the two at its ends half-weighted), not the loop's point there: wiggles shorter than
+// a step are a device's or a shaking hand's, and at a step's point they would add turning to
+// every step and take it from the corners (real squares under a tremor of 1% of their size,
+// correlated over about 5 points, read as circles: unistroke rectangles named rightly 92%, 98%
+// with the mean). A corner stays within a step either way. The real drawings as drawn: the same
+// figures at realeval seeds 1-3 but one turned triangle.
+constexpr int kStepSubsamples = 8;
 std::vector<double> step_turnings(const Polyline& loop, int steps, double& total) {
-  Polyline r = resample_closed(loop, steps + 1);
-  r.pop_back();  // (the last repeats the first)
+  constexpr int S = kStepSubsamples, half = S / 2;
+  const int n = steps * S;
+  static thread_local Polyline fine;
+  fine = resample_closed(loop, n + 1);
+  std::vector<Point2> r(steps);
+  for (int i = 0; i < steps; ++i) {
+    double sx = 0, sy = 0;
+    for (int k = -half; k <= half; ++k) {
+      const Point2& q = fine[((i * S + k) % n + n) % n];
+      const double w = (k == -half || k == half) ? 0.5 : 1.0;
+      sx += w * q.x, sy += w * q.y;
+    }
+    r[i] = {sx / S, sy / S};
+  }
   std::vector<double> turn(steps);
   total = 0;
   for (int i = 0; i < steps; ++i) {

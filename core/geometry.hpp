@@ -111,8 +111,9 @@ std::vector<double> depths_inside(const Polyline& hull, const Polyline& pts);
 double concavity_depth(const Polyline& loop);
 
 // How much of a loop's turning happens at corners: the share of its total absolute turning in
-// the sharpest quarter of 48 equal arc-length steps (a circle 0.25, a polygon with sharp
-// corners 1; drawn circles 0.42-0.57, drawn polygons 0.65 and more, 8 in 10).
+// the sharpest quarter of 48 equal arc-length steps, each step's point the loop's mean over
+// the step (a circle 0.25, a polygon with sharp corners 1; drawn circles 0.42-0.57, drawn
+// polygons 0.65 and more, 8 in 10).
 double corner_share(const Polyline& loop);
 
 // The loop's corners, sharpest first: the share of its total absolute turning in each of the

@@ -72,6 +72,27 @@ TEST(Corners, ASquareTurnsOnlyAtItsCornersAndACircleEverywhere) {
   EXPECT_EQ(corner_share({{0, 0}, {0, 0}}), 0);  // no turning at all
 }
 
+TEST(Corners, WigglesShorterThanAStepDoNotTakeASquaresTurningFromItsCorners) {
+  // A unit square whose sides wiggle across by 1% of a side, 0.7 of a step (48 steps round
+  // it) from crest to crest, as a shaking hand's: read at each step's point, the wiggles turn
+  // at every step (the share falls to 0.64, a drawn circle's); the loop's mean over each
+  // step keeps it a polygon's (0.83).
+  Polyline wiggly;
+  const Point2 corner[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const double wavelength = 0.7 * 4.0 / 48;
+  for (int side = 0; side < 4; ++side) {
+    const Point2 a = corner[side], b = corner[(side + 1) % 4];
+    const Point2 across{-(b.y - a.y), b.x - a.x};
+    for (int i = 0; i < 400; ++i) {
+      const double u = i / 400.0, wiggle = 0.01 * std::sin(2 * kPi * (side + u) / wavelength) * std::sin(kPi * u);
+      wiggly.push_back({a.x + u * (b.x - a.x) + wiggle * across.x, a.y + u * (b.y - a.y) + wiggle * across.y});
+    }
+  }
+  wiggly.push_back(wiggly.front());
+  EXPECT_GT(corner_share(wiggly), 0.8);
+  EXPECT_GT(corner_turnings(wiggly, 4).back(), 0.2);  // each corner still a quarter, nearly
+}
+
 TEST(Crossings, APentagramCrossesItselfFiveTimesAnOutlineNever) {
   Polyline pentagram, circle;
   for (int k = 0; k <= 5; ++k) pentagram.push_back({std::cos(kPi / 2 + 4 * kPi * k / 5), std::sin(kPi / 2 + 4 * kPi * k / 5)});
