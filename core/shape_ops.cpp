@@ -40,6 +40,42 @@ constexpr double kConvexDent = 0.02, kMaxConvexDent = 0.3, kConvexDentScale = 0.
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
 
+// A polygon drawn in several strokes has its sides drawn: a stroke draws as many sides as it
+// has straight pieces (split where it lies farthest from its chord until every piece lies
+// within kStraightPart of its own chord's length from it, as Douglas and Peucker simplify a
+// line), and all the polygon's sides but one must be drawn so (one may be left for the gap,
+// as missing_side.hpp allows a stroke). Joined, two straight lines side by side (an equals
+// sign, a pause sign's bars) make a loop whose two other sides are pen-up jumps, which
+// join_strokes draws as straight segments: a confident rectangle of two drawn sides (every
+// equals sign with its lines 15-40% of their length apart was one). A curve splits into many
+// pieces, noise into more: the count errs towards more sides, never fewer.
+constexpr double kStraightPart = 0.1;
+constexpr int kMaxPieces = 16;
+int straight_pieces(const Stroke& s, std::size_t from, std::size_t to, int budget) {
+  const Point2 a{s[from].x, s[from].y}, b{s[to].x, s[to].y};
+  const double chord = distance(a, b);
+  double farthest = 0;
+  std::size_t at = from;
+  for (std::size_t i = from + 1; i < to; ++i) {
+    const double off = chord > 0 ? std::fabs((b.x - a.x) * (s[i].y - a.y) - (b.y - a.y) * (s[i].x - a.x)) / chord
+                                 : distance({s[i].x, s[i].y}, a);
+    if (off > farthest) farthest = off, at = i;
+  }
+  if (budget <= 1 || at == from || !(farthest > kStraightPart * chord)) return 1;
+  const int first = straight_pieces(s, from, at, budget - 1);
+  return first + straight_pieces(s, at, to, budget - first);
+}
+int sides_drawn_at_least(const std::vector<Stroke>& parts) {
+  int sides = 0;
+  for (const Stroke& s : parts) sides += s.size() < 2 ? 0 : straight_pieces(s, 0, s.size() - 1, kMaxPieces);
+  return sides;
+}
+// The sides of a closed outline (its distinct vertices; the last may repeat the first).
+int outline_sides(const Polyline& outline) {
+  const bool repeats = outline.size() > 1 && outline.front().x == outline.back().x && outline.front().y == outline.back().y;
+  return static_cast<int>(outline.size()) - (repeats ? 1 : 0);
+}
+
 CnmpBatch<float> observation_batch(const std::vector<float>& t, const Polyline& uv, int queries) {
   CnmpBatch<float> batch;
   const int n = static_cast<int>(uv.size());
@@ -635,6 +671,10 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
       if (o.decisive && r.confidence < kConfident) take_open_mark_drawn_closed(model, poser, poses, r);
     }
   }
+  // Several strokes: a polygon's sides but one drawn (sides_drawn_at_least).
+  if (r.closed && parts.size() > 1 && polygon_target(mu_target) &&
+      sides_drawn_at_least(parts) < outline_sides(spec.outlines[p.outline]) - 1)
+    r.confidence = 0;
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)
   if (r.closed && r.confidence >= kConfident) r.confidence *= straight_side_factor(p.loop.points, mu_target);

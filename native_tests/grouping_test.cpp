@@ -324,6 +324,35 @@ TEST(Band, AnEqualsSignACrossAnArrowAndASquareAreNoLine) {
   EXPECT_EQ(styles, 4);  // a one- and a two-stroke head, small and large
 }
 
+// Two straight lines side by side, joined end to end, make a loop whose other two sides are
+// the pen-up jumps between them: no rectangle was drawn (an equals sign, a pause sign's bars),
+// whatever their distance; the group is no shape, and the drawing is two lines. A polygon
+// drawn in as few strokes with its sides in them stays one shape: a square as two L's, a
+// hexagon as two halves of three sides each.
+TEST(Grouping, TwoStraightLinesSideBySideAreNoRectangle) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  for (const double apart : {15.0, 20.0, 25.0, 30.0, 40.0})
+    for (const bool upright : {false, true}) {
+      auto at = [&](double along, double across) { return upright ? Point2{across, along} : Point2{along, across}; };
+      const std::vector<Stroke> pair = {segment_stroke({at(0, 0), at(100, 0)}, 0), segment_stroke({at(0, apart), at(100, apart)}, 300)};
+      EXPECT_LT(correct_group(model, pair).confidence, kConfident) << apart << (upright ? " upright" : "");
+      for (const DrawingShape& d : correct_drawing(model, pair)) {
+        ASSERT_TRUE(d.result);
+        EXPECT_EQ(d.result->shape, "line") << apart << (upright ? " upright" : "");
+      }
+    }
+  const ShapeResult square = correct_group(model, {segment_stroke({{0, 0}, {100, 0}, {100, 100}}, 0),
+                                                   segment_stroke({{100, 100}, {0, 100}, {0, 0}}, 300)});
+  EXPECT_EQ(square.shape, "square");
+  EXPECT_GE(square.confidence, kConfident);
+  Polyline corners;
+  for (int k = 0; k <= 6; ++k) corners.push_back({50 + 50 * std::cos(testing_support::kPi * k / 3), 50 + 50 * std::sin(testing_support::kPi * k / 3)});
+  const ShapeResult hexagon = correct_group(model, {segment_stroke({corners[0], corners[1], corners[2], corners[3]}, 0),
+                                                    segment_stroke({corners[3], corners[4], corners[5], corners[6]}, 300)});
+  EXPECT_EQ(hexagon.shape, "hexagon");
+  EXPECT_GE(hexagon.confidence, kConfident);
+}
+
 // A human-like square cut into its four sides at a quarter of its length each, given in the
 // order top, bottom, right, left with every other one turned round.
 TEST(Joining, ASquareDrawnAsFourSidesInMixedOrderAndDirectionsIsOneSquare) {
