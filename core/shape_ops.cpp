@@ -40,7 +40,7 @@ constexpr double kConvexDent = 0.02, kMaxConvexDent = 0.3, kConvexDentScale = 0.
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
 
-// A polygon drawn in several strokes has its sides drawn: a stroke draws as many sides as it
+// A polygon has its sides drawn. In several strokes: a stroke draws as many sides as it
 // has straight pieces (split where it lies farthest from its chord until every piece lies
 // within kStraightPart of its own chord's length from it, as Douglas and Peucker simplify a
 // line), and all the polygon's sides but one must be drawn so (one may be left for the gap,
@@ -49,7 +49,7 @@ constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
 // join_strokes draws as straight segments: a confident rectangle of two drawn sides (every
 // equals sign with its lines 15-40% of their length apart was one). A curve splits into many
 // pieces, noise into more: the count errs towards more sides, never fewer.
-constexpr double kStraightPart = 0.1;
+constexpr double kStraightPart = 0.1, kSidesGap = 0.3;
 constexpr int kMaxPieces = 16;
 int straight_pieces(const Stroke& s, std::size_t from, std::size_t to, int budget) {
   const Point2 a{s[from].x, s[from].y}, b{s[to].x, s[to].y};
@@ -674,6 +674,14 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   // Several strokes: a polygon's sides but one drawn (sides_drawn_at_least).
   if (r.closed && parts.size() > 1 && polygon_target(mu_target) &&
       sides_drawn_at_least(parts) < outline_sides(spec.outlines[p.outline]) - 1)
+    r.confidence = 0;
+  // One stroke whose ends lie far apart (a gap that is no missing side: closure_gap_for), every
+  // side drawn: people leave a gap at a corner, not a side. A caret or a V drawn narrow (its
+  // ends closer than its height) closed with the chord is a triangle by its outline, and was
+  // one (unistroke carets squashed to 0.6 of their width: 10 of 60; 3 with this; the real
+  // drawings as drawn unchanged; from kSidesGap 0.2 a real diamond of three sides was lost).
+  if (r.closed && parts.empty() && polygon_target(mu_target) && closure_gap > kSidesGap &&
+      sides_drawn_at_least({stroke}) < outline_sides(spec.outlines[p.outline]))
     r.confidence = 0;
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)

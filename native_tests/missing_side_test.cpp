@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "missing_side.hpp"
+#include "shape_ops.hpp"
 #include "test_support.hpp"
 
 namespace gancnmp {
@@ -72,6 +73,22 @@ TEST(MissingSide, MarksPeopleWriteAreNoPolygonWithASideUndrawn) {
   EXPECT_FALSE(missing_side_of(resample_open(Polyline{{0, 0}, {200, 0}, {170, 25}, {170, -25}, {200, 0}}, 100)).is_side);
   // Nothing to judge: a point.
   EXPECT_FALSE(missing_side_of(Polyline{{1, 1}, {1, 1}}).is_side);
+}
+
+// A polygon's gap is at a corner, not a side: a caret or a V drawn narrow (its ends a third of
+// its height apart), closed by the chord, is a triangle by its outline, but only two of its
+// sides were drawn; a triangle whose stroke stops as far short of its start, on its third side,
+// drew all three.
+TEST(MissingSide, ANarrowCaretIsNoTriangleButATriangleOpenAtACornerIs) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  for (const double width : {30.0, 40.0, 50.0}) {
+    const ShapeResult caret = correct(model, testing_support::as_stroke(resample_open(Polyline{{0, 100}, {width / 2, 0}, {width, 100}}, 60)));
+    EXPECT_LT(caret.confidence, kConfident) << width << ": " << caret.shape;
+  }
+  // Corners (0, 100), (50, 0), (100, 100) drawn round from the first, stopping 35 short of it.
+  const ShapeResult open = correct(model, testing_support::as_stroke(resample_open(Polyline{{0, 100}, {50, 0}, {100, 100}, {35, 100}}, 80)));
+  EXPECT_EQ(open.shape, "triangle");
+  EXPECT_GE(open.confidence, kConfident);
 }
 
 }  // namespace
