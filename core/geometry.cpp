@@ -126,6 +126,25 @@ Polyline resample_open(const Polyline& line, int n) {
   return out;
 }
 
+MidTurn sharpest_mid_turn(const Polyline& path, double reach, double margin) {
+  constexpr int kSteps = 100;
+  const Polyline p = resample_open(path, kSteps + 1);
+  const int r = std::max(3, static_cast<int>(std::lround(reach * kSteps))), third = r / 3;
+  auto mean = [&](int a, int b) {  // of p[a..b]
+    Point2 m{0, 0};
+    for (int i = a; i <= b; ++i) m.x += p[i].x, m.y += p[i].y;
+    return Point2{m.x / (b - a + 1), m.y / (b - a + 1)};
+  };
+  const int from = r + static_cast<int>(std::ceil(margin * kSteps));
+  MidTurn sharpest{0, p.front()};
+  for (int i = from; i <= kSteps - from && static_cast<std::size_t>(i + r) < p.size(); ++i) {
+    const Point2 here = mean(i - third / 2, i + third / 2);
+    const double deg = turn_deg(mean(i - r, i - r + third), here, mean(i + r - third, i + r));
+    if (deg > sharpest.deg) sharpest = {deg, here};
+  }
+  return sharpest;
+}
+
 Polyline resample_closed(const Polyline& line, int n) {
   static thread_local Polyline loop;  // (a copy of line, closed: kept, as resample_open's sums)
   loop.assign(line.begin(), line.end());

@@ -36,6 +36,18 @@ Point2 turned(Point2 p, double radians);
 Point2 turned_about(Point2 p, Point2 centre, double radians);
 // How far the direction from a to b turns to go on from b to c: degrees, 0-180 either way.
 double turn_deg(Point2 a, Point2 b, Point2 c);
+// The sharpest turn of an open path away from its ends, degrees: at each of 100 equal
+// arc-length steps, the turn (turn_deg) from the path's mean over the third of `reach` (of its
+// length) farthest before the step, through its mean over the middle third about the step, to
+// its mean over the third farthest after it, for the steps whose reach either way stays
+// farther than `margin` of the length from the ends (a hook there is not seen). Means, not
+// points: a device's noise turns a chord of a few points as much as a corner does. 0 (at the
+// path's first point) when no step is that far from the ends.
+struct MidTurn {
+  double deg = 0;
+  Point2 at;  // the path's mean about that step
+};
+MidTurn sharpest_mid_turn(const Polyline& path, double reach, double margin);
 double path_length(const Polyline& line);
 // Largest side of the bounding box.
 double extent(const Polyline& line);

@@ -335,6 +335,7 @@ constexpr double kMaxTurnFromOutlineDeg = 45;
 // network sees it), on the bent fit's scale: confidence 0.5 at 7% of the length, as before
 // marks bent.
 constexpr double kEnvelopeToBent = 0.06 / 0.084;
+constexpr double kStraightKinkReach = 0.15, kStraightKinkMargin = 0.1, kMaxStraightKinkDeg = 50;
 
 OpenChoice bend_open(const Model& model, const Pose& pose, const StrokePoser& poser) {
   const ShapeSpec& spec = model.vocabulary.shapes[pose.shape];
@@ -365,6 +366,17 @@ OpenChoice bend_open(const Model& model, const Pose& pose, const StrokePoser& po
   // square to the shaft (88 degrees from it, the outline's 28-29). Real arrows' heads, made
   // symmetric, stand 24-59 degrees from their shafts.
   if (c.fit.turn_from_outline_deg > kMaxTurnFromOutlineDeg) c.error = 1.0;
+  // An outline of one segment (a line) has no corner to draw: a stroke that turns sharply away
+  // from its ends (sharpest_mid_turn over kStraightKinkReach either side, the last
+  // kStraightKinkMargin at each end left to hooks) is some other mark. A curly brace drawn
+  // narrow lies within a line's tolerance of its chord but turns at its point: the unistroke
+  // braces squashed to 0.6 of their width turn 52 degrees and more there (9 in 10; 13 of 60
+  // were lines), the Quick, Draw! lines 16 or less (97 in 100; 45 under a jitter of 2% of
+  // their size, 43 under a tremor). (Asked of an arrow's shaft too, as far as its bent tip,
+  // it left 7 of 60 real one-stroke arrows as drawn: their heads' turns lie off the tip.)
+  if (spec.outlines[pose.outline].size() == 2 &&
+      sharpest_mid_turn(poser.open_points_in(pose.loop.frame), kStraightKinkReach, kStraightKinkMargin).deg > kMaxStraightKinkDeg)
+    c.error = 1.0;
   return c;
 }
 

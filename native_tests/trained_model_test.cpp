@@ -655,6 +655,30 @@ TEST_P(ShippedModel, NeverStraightensAZigzagOfSteepTeethIntoALine) {
   EXPECT_GE(line.confidence, 0.5);
 }
 
+// A curly brace drawn narrow (an eighth as wide as it is tall, as people draw it: each half
+// swings out before it cuts in to the point) lies within a line's tolerance of its chord (it
+// was a line, 0.51-0.74), but turns at its point: it is no line. A line drawn with a slight bow,
+// or shaken (an even wobble of 1% of its length), still is one.
+TEST_P(ShippedModel, NeverStraightensANarrowCurlyBraceIntoALine) {
+  for (const double width : {1.2, 1.4, 1.6}) {
+    Polyline corners{{10, 0}, {5, 10}, {4, 32}, {8, 46}, {0, 49}, {5, 54}, {4, 70}, {5, 88}, {10, 100}};
+    for (Point2& p : corners) p.x *= width;
+    const ShapeResult r = correct(model(), as_stroke(resample_open(corners, 80)));
+    EXPECT_FALSE(r.shape == "line" && r.confidence >= 0.5) << width << ": " << r.shape << " " << r.confidence;
+  }
+  Stroke bowed, shaken;
+  for (int i = 0; i <= 60; ++i) {
+    const double u = i / 60.0;
+    bowed.push_back({100 + 300 * u, 200 + 12 * std::sin(kPi * u), NAN});
+    shaken.push_back({100 + 300 * u, 200 + 3 * std::sin(2 * kPi * 7 * u), NAN});
+  }
+  for (const Stroke& s : {bowed, shaken}) {
+    const ShapeResult r = correct(model(), s);
+    EXPECT_EQ(r.shape, "line");
+    EXPECT_GE(r.confidence, 0.5);
+  }
+}
+
 // A one-stroke arrow's head as many people draw it: out along one barb in a curve, then back
 // in one curve that swings past the tip and on down to the other barb. Judged with the tip's
 // two passes at one point, such a head was 0.05-0.06 of the length off the bent outline
