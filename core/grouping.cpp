@@ -369,6 +369,10 @@ bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const
   check_group(group);
   check_group({next});
   if (group_is_closed(group, rule)) return false;
+  // A stroke closed by itself is a shape of its own (a house's body drawn after its roof: joined,
+  // the two were one loop, a circle or a hexagon, in 3 of 20 synthetic houses), not the next
+  // part of one in progress.
+  if (group_is_closed({next}, rule)) return false;
   const double t_end = group.back().back().t, t_next = next.front().t;
   if (std::isfinite(t_end) && std::isfinite(t_next) && t_next - t_end > rule.max_pause_ms) return false;
   const double size = std::max(extent(bounding_corners(group)), extent(bounding_corners({next})));

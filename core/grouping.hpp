@@ -3,8 +3,9 @@
 // and corrected as one stroke; a drawing of several shapes is split into groups.
 //
 // The rule (simple and tunable, see GroupingRule): a stroke joins the shape in progress when
-// that shape is still open, the stroke starts or ends near one of its open ends, and the pen
-// was not lifted for too long. A group that closes finishes its shape.
+// that shape is still open, the stroke is not closed by itself, it starts or ends near one of
+// the shape's open ends, and the pen was not lifted for too long. A group that closes finishes
+// its shape.
 #pragma once
 
 #include <optional>

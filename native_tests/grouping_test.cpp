@@ -51,6 +51,14 @@ TEST(Grouping, AHouseIsThreeShapesAndATwoVDiamondIsOne) {
   const Stroke door = segment_stroke({{80, 250}, {80, 180}, {120, 180}, {120, 250}, {80, 250}}, 2000);
   const auto house = group_strokes({roof, body, door});
   ASSERT_EQ(house.size(), 3u);
+  // Its roof drawn as an open caret (the body's top is its base), first: the body, closed by
+  // itself, is a shape of its own, not the roof's next side (joined, the two were one loop).
+  const Stroke caret = segment_stroke({{0, 100}, {100, 0}, {200, 100}}, 0);
+  EXPECT_EQ(group_strokes({caret, body, door}), (std::vector<std::vector<int>>{{0}, {1}, {2}}));
+  const std::vector<DrawingShape> drawn = correct_drawing(testing_support::shipped_model("gan-cnmp.json"), {caret, body, door});
+  ASSERT_EQ(drawn.size(), 3u);
+  ASSERT_TRUE(drawn[1].result);
+  EXPECT_EQ(drawn[1].result->shape, "square");
   const Stroke v1 = segment_stroke({{0, 50}, {50, 0}, {100, 50}}, 0);
   const Stroke v2 = segment_stroke({{0, 50}, {50, 100}, {100, 50}}, 400);
   const auto diamond = group_strokes({v1, v2});
@@ -125,9 +133,11 @@ TEST(Outline, AShapeDrawnWithMarksInsideIsCorrectedByItsOutlineAlone) {
 TEST(Outline, AnExclamationMarksDotIsNotDrawnIntoItsLine) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   const Stroke line = segment_stroke({{50, 0}, {50, 150}}, 0);
-  const Stroke dot = segment_stroke({{48, 178}, {52, 180}, {50, 183}, {48, 178}}, 600);
+  const Stroke dot = segment_stroke({{48, 178}, {52, 180}, {50, 183}}, 600);  // a tick
   ShapeOptions o;
   ASSERT_EQ(group_strokes({line, dot}).size(), 1u);  // the dot starts near the line's end
+  // (A dot closed by itself is a shape of its own.)
+  EXPECT_EQ(group_strokes({line, segment_stroke({{48, 178}, {52, 180}, {50, 183}, {48, 178}}, 600)}).size(), 2u);
   const ShapeResult r = correct_group(model, {line, dot}, o);
   EXPECT_EQ(r.shape, "line");
   EXPECT_GE(r.confidence, kConfident);
