@@ -126,7 +126,7 @@ Polyline resample_open(const Polyline& line, int n) {
   return out;
 }
 
-MidTurn sharpest_mid_turn(const Polyline& path, double reach, double margin) {
+double sharpest_mid_turn_deg(const Polyline& path, double reach, double margin) {
   constexpr int kSteps = 100;
   const Polyline p = resample_open(path, kSteps + 1);
   const int r = std::max(3, static_cast<int>(std::lround(reach * kSteps))), third = r / 3;
@@ -136,12 +136,10 @@ MidTurn sharpest_mid_turn(const Polyline& path, double reach, double margin) {
     return Point2{m.x / (b - a + 1), m.y / (b - a + 1)};
   };
   const int from = r + static_cast<int>(std::ceil(margin * kSteps));
-  MidTurn sharpest{0, p.front()};
-  for (int i = from; i <= kSteps - from && static_cast<std::size_t>(i + r) < p.size(); ++i) {
-    const Point2 here = mean(i - third / 2, i + third / 2);
-    const double deg = turn_deg(mean(i - r, i - r + third), here, mean(i + r - third, i + r));
-    if (deg > sharpest.deg) sharpest = {deg, here};
-  }
+  double sharpest = 0;
+  for (int i = from; i <= kSteps - from && static_cast<std::size_t>(i + r) < p.size(); ++i)
+    sharpest = std::max(sharpest, turn_deg(mean(i - r, i - r + third), mean(i - third / 2, i + third / 2),
+                                           mean(i + r - third, i + r)));
   return sharpest;
 }
 

@@ -41,13 +41,9 @@ double turn_deg(Point2 a, Point2 b, Point2 c);
 // length) farthest before the step, through its mean over the middle third about the step, to
 // its mean over the third farthest after it, for the steps whose reach either way stays
 // farther than `margin` of the length from the ends (a hook there is not seen). Means, not
-// points: a device's noise turns a chord of a few points as much as a corner does. 0 (at the
-// path's first point) when no step is that far from the ends.
-struct MidTurn {
-  double deg = 0;
-  Point2 at;  // the path's mean about that step
-};
-MidTurn sharpest_mid_turn(const Polyline& path, double reach, double margin);
+// points: a device's noise turns a chord of a few points as much as a corner does. 0 when no
+// step is that far from the ends.
+double sharpest_mid_turn_deg(const Polyline& path, double reach, double margin);
 double path_length(const Polyline& line);
 // Largest side of the bounding box.
 double extent(const Polyline& line);

@@ -366,16 +366,17 @@ OpenChoice bend_open(const Model& model, const Pose& pose, const StrokePoser& po
   // square to the shaft (88 degrees from it, the outline's 28-29). Real arrows' heads, made
   // symmetric, stand 24-59 degrees from their shafts.
   if (c.fit.turn_from_outline_deg > kMaxTurnFromOutlineDeg) c.error = 1.0;
-  // An outline of one segment (a line) has no corner to draw: a stroke that turns sharply away
-  // from its ends (sharpest_mid_turn over kStraightKinkReach either side, the last
-  // kStraightKinkMargin at each end left to hooks) is some other mark. A curly brace drawn
+  // An outline of one segment (a line) has no corner to draw: a stroke that turns by more than
+  // kMaxStraightKinkDeg away from its ends (sharpest_mid_turn_deg over kStraightKinkReach either
+  // side, kStraightKinkMargin at each end left to hooks) is some other mark. A curly brace drawn
   // narrow lies within a line's tolerance of its chord but turns at its point: the unistroke
-  // braces squashed to 0.6 of their width turn 52 degrees and more there (9 in 10; 13 of 60
-  // were lines), the Quick, Draw! lines 16 or less (97 in 100; 45 under a jitter of 2% of
-  // their size, 43 under a tremor). (Asked of an arrow's shaft too, as far as its bent tip,
-  // it left 7 of 60 real one-stroke arrows as drawn: their heads' turns lie off the tip.)
+  // braces squashed to 0.6 of their width (13 of 60 were lines) turn 37 degrees or more there
+  // (9 in 10 of the left ones, 46 of the right; median 67-70), the Quick, Draw! lines 16 or less
+  // (97 in 100; 41 under a jitter of 2% of their size, 38 under a tremor). (Asked of an arrow's
+  // shaft too, up to its bent vertices, it left 7 of 60 real one-stroke arrows as drawn: their
+  // heads' turns lie off the bent tip.)
   if (spec.outlines[pose.outline].size() == 2 &&
-      sharpest_mid_turn(poser.open_points_in(pose.loop.frame), kStraightKinkReach, kStraightKinkMargin).deg > kMaxStraightKinkDeg)
+      sharpest_mid_turn_deg(poser.open_points_in(pose.loop.frame), kStraightKinkReach, kStraightKinkMargin) > kMaxStraightKinkDeg)
     c.error = 1.0;
   return c;
 }
