@@ -320,8 +320,7 @@ constexpr int kStepSubsamples = 8;
 std::vector<double> step_turnings(const Polyline& loop, int steps, double& total) {
   constexpr int S = kStepSubsamples, half = S / 2;
   const int n = steps * S;
-  static thread_local Polyline fine;
-  fine = resample_closed(loop, n + 1);
+  const Polyline fine = resample_closed(loop, n + 1);
   std::vector<Point2> r(steps);
   for (int i = 0; i < steps; ++i) {
     double sx = 0, sy = 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "missing_side.hpp"
+#include "smoothness.hpp"
 #include "shapes.hpp"
 #include "vectorised.hpp"
 
@@ -192,7 +193,7 @@ namespace {
 struct OutlineFeatures {
   const Point2* at;  // where it was last asked for: a hint, the bits decide
   Polyline outline;
-  double dent, corners, extra_corners;
+  double dent, corners, extra_corners, straight;
 };
 bool same_bits(const Polyline& a, const Polyline& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)) == 0);
@@ -207,7 +208,8 @@ const OutlineFeatures& features_of(const Polyline& target) {
       return f;
     }
   if (known.size() >= 1024) known.clear();
-  known.push_back({target.data(), target, concavity_depth(target), corner_share(target), extra_corner_share(target)});
+  known.push_back({target.data(), target, concavity_depth(target), corner_share(target), extra_corner_share(target),
+                   longest_straight_share(target, kStraightSteps, kStraightReach)});
   return known.back();
 }
 }  // namespace
@@ -230,6 +232,7 @@ double sparse_dent(const Polyline& loop) {
 }
 
 double target_dent(const Polyline& target) { return features_of(target).dent; }
+double target_straight_share(const Polyline& target) { return features_of(target).straight; }
 
 double corner_prior(const Polyline& loop, const Polyline& target) {
   return kCornerWeight * std::max(0.0, std::fabs(features_of(target).corners - corner_share(loop)) - kCornerSlack);

@@ -98,6 +98,9 @@ double dent_prior(const Polyline& loop, const Polyline& target);
 double sparse_dent(const Polyline& loop);
 // How deep a shape's target dents (its clean outline in the canonical frame; 0 when convex).
 double target_dent(const Polyline& target);
+// Its longest straight side (longest_straight_share at kStraightSteps, kStraightReach:
+// smoothness.hpp), what straight_side_factor weighs a stroke's against.
+double target_straight_share(const Polyline& target);
 // What it costs for turning at corners more or less than the shape does (corner_share).
 double corner_prior(const Polyline& loop, const Polyline& target);
 // What a stroke that crosses itself `stroke_crossings` times costs for a shape that is drawn

@@ -698,7 +698,8 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     r.confidence = 0;
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)
-  if (r.closed && r.confidence >= kConfident) r.confidence *= straight_side_factor(p.loop.points, mu_target);
+  if (r.closed && r.confidence >= kConfident)
+    r.confidence *= straight_side_factor(p.loop.points, target_straight_share(mu_target));
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;
