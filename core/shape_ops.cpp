@@ -65,7 +65,7 @@ int straight_pieces(const Stroke& s, std::size_t from, std::size_t to, int budge
   const int first = straight_pieces(s, from, at, budget - 1);
   return first + straight_pieces(s, at, to, budget - first);
 }
-int sides_drawn_at_least(const std::vector<Stroke>& parts) {
+int sides_drawn(const std::vector<Stroke>& parts) {
   int sides = 0;
   for (const Stroke& s : parts) sides += s.size() < 2 ? 0 : straight_pieces(s, 0, s.size() - 1, kMaxPieces);
   return sides;
@@ -684,18 +684,19 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
       if (o.decisive && r.confidence < kConfident) take_open_mark_drawn_closed(model, poser, poses, r);
     }
   }
-  // Several strokes: a polygon's sides but one drawn (sides_drawn_at_least).
-  if (r.closed && parts.size() > 1 && polygon_target(mu_target) &&
-      sides_drawn_at_least(parts) < outline_sides(spec.outlines[p.outline]) - 1)
-    r.confidence = 0;
-  // One stroke whose ends lie far apart (a gap that is no missing side: closure_gap_for), every
-  // side drawn: people leave a gap at a corner, not a side. A caret or a V drawn narrow (its
-  // ends closer than its height) closed with the chord is a triangle by its outline, and was
-  // one (unistroke carets squashed to 0.6 of their width: 10 of 60; 3 with this; the real
-  // drawings as drawn unchanged; from kSidesGap 0.2 a real diamond of three sides was lost).
-  if (r.closed && parts.empty() && polygon_target(mu_target) && closure_gap > kSidesGap &&
-      sides_drawn_at_least({stroke}) < outline_sides(spec.outlines[p.outline]))
-    r.confidence = 0;
+  // A polygon's sides drawn (sides_drawn): of several strokes all but one. Of one stroke (a
+  // group of one is one too: correct_drawing's, `group`'s) whose ends lie far apart (a gap that
+  // is no missing side: closure_gap_for), every one: people leave a gap at a corner, not a
+  // side. A caret or a V drawn narrow (its ends closer than its height) closed with the chord
+  // is a triangle by its outline, and was one (unistroke carets squashed to 0.6 of their width:
+  // 10 of 60; 3 with this; the real drawings as drawn unchanged; from kSidesGap 0.2 a real
+  // diamond of three sides was lost).
+  if (r.closed && polygon_target(mu_target)) {
+    const bool several = parts.size() > 1;
+    if ((several || closure_gap > kSidesGap) &&
+        sides_drawn(several ? parts : std::vector<Stroke>{stroke}) < outline_sides(spec.outlines[p.outline]) - (several ? 1 : 0))
+      r.confidence = 0;
+  }
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)
   if (r.closed && r.confidence >= kConfident)

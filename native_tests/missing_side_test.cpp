@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "grouping.hpp"
 #include "missing_side.hpp"
 #include "shape_ops.hpp"
 #include "test_support.hpp"
@@ -82,8 +83,11 @@ TEST(MissingSide, MarksPeopleWriteAreNoPolygonWithASideUndrawn) {
 TEST(MissingSide, ANarrowCaretIsNoTriangleButATriangleOpenAtACornerIs) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   for (const double width : {30.0, 40.0, 50.0}) {
-    const ShapeResult caret = correct(model, testing_support::as_stroke(resample_open(Polyline{{0, 100}, {width / 2, 0}, {width, 100}}, 60)));
+    const Stroke narrow = testing_support::as_stroke(resample_open(Polyline{{0, 100}, {width / 2, 0}, {width, 100}}, 60));
+    const ShapeResult caret = correct(model, narrow);
     EXPECT_LT(caret.confidence, kConfident) << width << ": " << caret.shape;
+    // A group of one stroke, as a drawing's (correct_drawing) or `gancnmp group`'s, alike.
+    EXPECT_LT(correct_group(model, {narrow}).confidence, kConfident) << width;
   }
   // Corners (0, 100), (50, 0), (100, 100) drawn round from the first, stopping 35 short of it.
   const ShapeResult open = correct(model, testing_support::as_stroke(resample_open(Polyline{{0, 100}, {50, 0}, {100, 100}, {35, 100}}, 80)));
