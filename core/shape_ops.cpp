@@ -65,6 +65,72 @@ int straight_pieces(const Stroke& s, std::size_t from, std::size_t to, int budge
   const int first = straight_pieces(s, from, at, budget - 1);
   return first + straight_pieces(s, at, to, budget - first);
 }
+// An open path's means over `steps` equal arc-length steps (kStepSubsamples points a step, the
+// two at its ends half-weighted), as step_turnings reads a loop: a device's wobble or a hand's
+// tremor, shorter than a step, neither turns it nor lengthens it.
+constexpr int kStepSubsamples = 8;
+Polyline open_step_means(const Polyline& line, int steps) {
+  constexpr int S = kStepSubsamples;
+  const Polyline fine = resample_open(line, steps * S + 1);
+  Polyline mean(steps);
+  for (int i = 0; i < steps; ++i) {
+    double sx = 0, sy = 0;
+    for (int k = 0; k <= S; ++k) {
+      const double w = (k == 0 || k == S) ? 0.5 : 1.0;
+      sx += w * fine[i * S + k].x, sy += w * fine[i * S + k].y;
+    }
+    mean[i] = {sx / S, sy / S};
+  }
+  return mean;
+}
+
+// A polygon's strokes turn at its corners: one of several strokes that turns at least
+// kCurvedTurnDeg from end to end, never more than kCurveCornerDeg within two of kCurveSteps
+// steps (open_step_means), is a curve, no polygon's sides (a D's bowl beside its stem was a
+// hexagon, drawn narrow a triangle or a diamond). The real drawings' polygons drawn in several
+// strokes turn 65 degrees or more so at a corner of each stroke that turns 90; a D's bowl
+// under a wobble of 1% of its size 29-44.
+constexpr int kCurveSteps = 16;
+constexpr double kCurvedTurnDeg = 90, kCurveCornerDeg = 45;
+bool curved_part(const Stroke& s) {
+  const Polyline line = positions(s);
+  if (line.size() < 3) return false;
+  const Polyline mean = open_step_means(line, kCurveSteps);
+  double net = 0, sharpest = 0, previous = 0;
+  for (int i = 1; i + 1 < kCurveSteps; ++i) {
+    const Point2 a = mean[i - 1], b = mean[i], c = mean[i + 1];
+    const double turn = std::atan2((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x),
+                                   (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y)) * (180 / 3.14159265358979323846);
+    net += turn;
+    sharpest = std::max({sharpest, std::fabs(turn), std::fabs(turn + previous)});
+    previous = turn;
+  }
+  return std::fabs(net) >= kCurvedTurnDeg && sharpest < kCurveCornerDeg;
+}
+
+// A shape drawn in several strokes has its straight sides drawn as such: the longest stroke
+// lying within kStraightStroke of its chord from it, as a share of all the strokes' length
+// (each measured along its open_step_means, so that a tremor does not lengthen it), what
+// straight_side_factor weighs against a smooth outline's longest side. A stroke is straighter
+// than a side of the joined loop at the loop's reach (2.5% of its box): a D's stem beside its
+// bowl, drawn with a wobble, was a circle as often as not.
+constexpr double kStraightStroke = 0.05;
+double longest_straight_stroke_share(const std::vector<Stroke>& parts) {
+  double ink = 0, longest = 0;
+  for (const Stroke& s : parts) {
+    const Polyline line = positions(s);
+    if (line.size() < 2) continue;
+    const double length = path_length(open_step_means(line, kCurveSteps));
+    ink += length;
+    const Point2 a = line.front(), b = line.back();
+    const double chord = distance(a, b);
+    bool straight = chord > 0;
+    for (std::size_t i = 1; straight && i + 1 < line.size(); ++i)
+      straight = std::fabs((b.x - a.x) * (line[i].y - a.y) - (b.y - a.y) * (line[i].x - a.x)) <= kStraightStroke * chord * chord;
+    if (straight) longest = std::max(longest, length);
+  }
+  return ink > 0 ? longest / ink : 0.0;
+}
 int sides_drawn(const std::vector<Stroke>& parts) {
   int sides = 0;
   for (const Stroke& s : parts) sides += s.size() < 2 ? 0 : straight_pieces(s, 0, s.size() - 1, kMaxPieces);
@@ -696,11 +762,14 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     if ((several || closure_gap > kSidesGap) &&
         sides_drawn(several ? parts : std::vector<Stroke>{stroke}) < outline_sides(spec.outlines[p.outline]) - (several ? 1 : 0))
       r.confidence = 0;
+    if (several && std::any_of(parts.begin(), parts.end(), curved_part)) r.confidence = 0;
   }
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)
   if (r.closed && r.confidence >= kConfident)
-    r.confidence *= straight_side_factor(p.loop.points, target_straight_share(mu_target));
+    r.confidence *= straight_side_factor(std::max(longest_straight_share(p.loop.points, kStraightSteps, kStraightReach),
+                                                  parts.size() > 1 ? longest_straight_stroke_share(parts) : 0.0),
+                                         target_straight_share(mu_target));
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;

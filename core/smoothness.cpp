@@ -163,9 +163,9 @@ double longest_straight_share(const Polyline& loop, int steps, double reach) {
   return n > 0 ? static_cast<double>(longest) / n : 0.0;
 }
 
-double straight_side_factor(const Polyline& loop, double outline_share) {
+double straight_side_factor(double stroke_share, double outline_share) {
   if (!(outline_share < kSmoothSide)) return 1.0;  // a polygon's own sides are long
-  const double excess = longest_straight_share(loop, kStraightSteps, kStraightReach) - outline_share - kMaxExtraStraight;
+  const double excess = stroke_share - outline_share - kMaxExtraStraight;
   return excess > 0 ? std::exp(-(excess / kExtraStraightScale) * (excess / kExtraStraightScale)) : 1.0;
 }
 

@@ -55,9 +55,10 @@ double longest_straight_share(const Polyline& loop, int steps, double reach);
 // 0.09, a star's 0.11, a hexagon's 0.18 (a heart's is 0.22, a square's 0.25, a triangle's 0.34).
 // A stroke with a straight side longer than its smooth outline's by more than
 // kMaxExtraStraight of its length is some other closed figure, not that outline straightening
-// a long side: straight_side_factor (the stroke's loop framed as its result is, where the
-// outline's box is 1 wide; `outline_share`, the outline's own longest_straight_share, which the
-// caller keeps per outline) is what its confidence is multiplied by,
+// a long side: straight_side_factor (`stroke_share`, the longest straight side of the stroke's
+// loop framed as its result is, where the outline's box is 1 wide; `outline_share`, the
+// outline's own longest_straight_share, which the caller keeps per outline) is what its
+// confidence is multiplied by,
 // exp(-(excess / kExtraStraightScale)^2), 0.37 at 0.02 beyond (1 for an outline that is not
 // smooth). Over the real drawings'
 // results of the right class a stroke's longest side exceeds its outline's by at most 0.15 (a
@@ -67,6 +68,6 @@ double longest_straight_share(const Polyline& loop, int steps, double reach);
 // than a sloppy square, and is left to the fit.
 constexpr int kStraightSteps = 96;
 constexpr double kStraightReach = 0.025, kSmoothSide = 0.2, kMaxExtraStraight = 0.18, kExtraStraightScale = 0.02;
-double straight_side_factor(const Polyline& loop, double outline_share);
+double straight_side_factor(double stroke_share, double outline_share);
 
 }  // namespace gancnmp

@@ -7,6 +7,8 @@
 
 #include "errors.hpp"
 #include "grouping.hpp"
+#include "perturbations.hpp"
+#include "rng.hpp"
 #include "shapes.hpp"
 #include "test_support.hpp"
 
@@ -361,6 +363,47 @@ TEST(Grouping, TwoStraightLinesSideBySideAreNoRectangle) {
                                                     segment_stroke({corners[3], corners[4], corners[5], corners[6]}, 300)});
   EXPECT_EQ(hexagon.shape, "hexagon");
   EXPECT_GE(hexagon.confidence, kConfident);
+}
+
+// A D written as its stem and its bowl (stem first or last, narrow, round or wide, with and
+// without a hand's tremor) is a letter: joined, stem and bowl are a loop that read as a circle,
+// a hexagon, a triangle or a diamond (19 of 20 such D's were one). A polygon's strokes turn at
+// its corners, not along an arc; a circle has no straight stroke a third of its length.
+TEST(Grouping, ADOfAStemAndABowlIsNoShape) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  for (const double width : {35.0, 50.0, 70.0})
+    for (const bool stem_first : {true, false})
+      for (const std::uint64_t seed : {0, 1, 2, 3}) {
+        Polyline arc;
+        for (int k = 0; k <= 40; ++k) {
+          const double a = testing_support::kPi * (0.5 - k / 40.0);
+          arc.push_back({width * std::cos(a), 50 - 50 * std::sin(a)});
+        }
+        const Stroke stem = segment_stroke({{0, 100}, {0, 0}}, 0), bowl = segment_stroke(arc, 400);
+        std::vector<Stroke> d = stem_first ? std::vector<Stroke>{stem, bowl} : std::vector<Stroke>{bowl, stem};
+        if (seed > 0) {
+          Rng rng(seed);
+          d = cli::with_tremor(d, 0.01, rng);
+        }
+        const std::string what = "width " + std::to_string(width) + (stem_first ? " stem first" : " bowl first") + " seed " + std::to_string(seed);
+        const ShapeResult r = correct_group(model, d);
+        EXPECT_LT(r.confidence, kConfident) << what << ": " << r.shape << " " << r.confidence;
+        for (const DrawingShape& s : correct_drawing(model, d))  // its stem may be a line, never more
+          if (s.result && s.result->confidence >= kConfident) EXPECT_EQ(s.result->shape, "line") << what;
+      }
+  // A circle of two arcs and a triangle of a side and two are still shapes.
+  Polyline left, right;
+  for (int k = 0; k <= 40; ++k) {
+    const double a = testing_support::kPi * (0.5 + k / 40.0), b = testing_support::kPi * (1.5 + k / 40.0);
+    left.push_back({50 + 50 * std::cos(a), 50 - 50 * std::sin(a)});
+    right.push_back({50 + 50 * std::cos(b), 50 - 50 * std::sin(b)});
+  }
+  const ShapeResult circle = correct_group(model, {segment_stroke(left, 0), segment_stroke(right, 400)});
+  EXPECT_EQ(circle.shape, "circle");
+  EXPECT_GE(circle.confidence, kConfident);
+  const ShapeResult triangle = correct_group(model, {segment_stroke({{0, 100}, {0, 0}}, 0), segment_stroke({{0, 0}, {80, 50}, {0, 100}}, 400)});
+  EXPECT_EQ(triangle.shape, "triangle");
+  EXPECT_GE(triangle.confidence, kConfident);
 }
 
 // A human-like square cut into its four sides at a quarter of its length each, given in the
