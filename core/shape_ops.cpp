@@ -36,6 +36,12 @@ constexpr double kUncoveredReach = 0.1, kMaxUncoveredRun = 0.18, kUncoveredScale
 // gem drawn with its facets, a hexagon), 0.16 for circles; a figure eight drawn in one stroke
 // (its waist 0.39-0.44 deep) was a confident circle (0.74).
 constexpr double kConvexDent = 0.02, kMaxConvexDent = 0.3, kConvexDentScale = 0.05;
+// A round one (no polygon: the circle) allows kMaxRoundDent, falling off over kRoundDentScale:
+// no drawn circle dents more than 0.16, a fat heart's notch (round lobes touching, the point
+// near) 0.18-0.4; hearts drawn with round lobes 220 degrees round were circles 32 of 108
+// times, now none (left as drawn, or hearts). The real drawings as drawn and under every
+// perturbation of realeval unchanged (seeds 1-3); 6 fewer of 204 synthetic letters circles.
+constexpr double kMaxRoundDent = 0.17, kRoundDentScale = 0.02;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
@@ -734,7 +740,9 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   r.confidence = spec.closed && p.loop.aspect < kMinAspect ? 0.0 : confidence_from_fit(r.fit_error, closure_gap, spec.closed);
   if (spec.closed && r.confidence > 0 && target_dent(model.targets[p.shape][p.outline]) < kConvexDent) {
     const double dent = sparse_dent(p.loop.points);
-    if (dent > kMaxConvexDent) r.confidence *= std::exp(-std::pow((dent - kMaxConvexDent) / kConvexDentScale, 2));
+    const bool round = !polygon_target(mu_target);
+    const double most = round ? kMaxRoundDent : kMaxConvexDent, scale = round ? kRoundDentScale : kConvexDentScale;
+    if (dent > most) r.confidence *= std::exp(-std::pow((dent - most) / scale, 2));
   }
   if (spec.closed && r.confidence > 0) {
     std::vector<Polyline> ink;

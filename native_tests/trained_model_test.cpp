@@ -755,8 +755,7 @@ TEST_P(ShippedModel, DISABLED_LeavesSpiralsOfSeveralTurnsAndLowZigzagsAlone) {
 // lobes (circles of radius 1 whose centres are `c` either side of the middle, so that they meet
 // 1 - sqrt(1 - c^2) below their tops: the notch) and straight sides down to the point (y up,
 // from the notch clockwise).
-Polyline round_lobed_heart(double c) {
-  const double depth = 2.6;  // the point, below the lobes' centres
+Polyline round_lobed_heart(double c, double depth = 2.6) {  // depth: the point, below the lobes' centres
   // The right lobe from the notch over its top to where the line to the point leaves it.
   const double from = std::atan2(std::sqrt(1 - c * c), -c);
   double to = std::atan2(-depth, -c) + std::acos(1 / std::hypot(c, depth));
@@ -797,6 +796,31 @@ TEST_P(ShippedModel, CorrectsAHeartWithRoundLobesAndAShallowNotchAsAHeart) {
         }
   std::printf("[ %s ] round-lobed hearts corrected as hearts: %d of %d\n", GetParam(), hearts, n);
   EXPECT_GE(hearts, n - 2);
+}
+
+// Fat hearts (round lobes touching at the notch, the point only 1.4-2 lobe radii below their
+// centres) dent at the notch about 0.2-0.4 of their box in a circle's frame, where no drawn
+// circle dents more than 0.16: they are never made a circle (kMaxRoundDent, shape_ops.cpp).
+// They may be left as drawn: the heart's outline is the classic curve, which fits them less
+// well than a circle. With the polygons' limit (0.3: gems drawn with facets dent 0.27) 4 of
+// these 36 were confident circles.
+TEST_P(ShippedModel, NeverRoundsAFatHeartIntoACircle) {
+  SKIP_UNLESS_KNOWN(heart, "heart");
+  int circles = 0, n = 0;
+  for (const double depth : {1.4, 1.7, 2.0})
+    for (const double turn : {0.0, 20.0, -20.0})
+      for (const bool from_point : {false, true})
+        for (const bool reversed_way : {false, true}) {
+          Polyline p = round_lobed_heart(1.0, depth);
+          if (from_point) std::rotate(p.begin(), p.begin() + 60, p.end() - 1), p.back() = p.front();
+          if (reversed_way) std::reverse(p.begin(), p.end());
+          const ShapeResult r = correct(model(), as_stroke(on_screen(p, turn)));
+          expect_sane(r, model());
+          circles += r.shape == "circle" && r.confidence >= kConfident;
+          ++n;
+        }
+  std::printf("[ %s ] fat hearts made circles: %d of %d\n", GetParam(), circles, n);
+  EXPECT_EQ(circles, 0);
 }
 
 // Two V's, the second drawn the same way round as the first: joined into one rhombus.
