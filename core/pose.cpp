@@ -146,12 +146,15 @@ double mean_pointwise(const Polyline& a, const Polyline& b, std::size_t stride =
 }
 }  // namespace
 
-double extra_corner_share(const Polyline& loop) {
-  const std::vector<double> c = corner_turnings(loop, 5);
+namespace {
+double extra_of(const std::vector<double>& c) {
   double extra = 0;
   for (std::size_t k = 3; k < c.size(); ++k) extra += c[k];
   return extra;
 }
+}  // namespace
+
+double extra_corner_share(const Polyline& loop) { return extra_of(corner_turnings(loop, 5)); }
 
 Polyline canonical_target(const ShapeSpec& shape, int outline, int M) {
   const Polyline dense = clean_outline(shape, outline, 4 * M);
@@ -263,7 +266,8 @@ StrokePoser::StrokePoser(const Polyline& line, bool y_down)
     : closed_(line, y_down),
       open_(line, y_down),
       crossings_(self_crossings(resample_open(line, kCrossingSteps))),
-      extra_corners_(extra_corner_share(line)) {
+      corners_(corner_turnings(line, 5)),
+      extra_corners_(extra_of(corners_)) {
   // Only a stroke that pays for its gap (nearly every closed one does not) is looked at.
   if (closed_.closure_gap() > kOpenGap) {
     const Polyline trimmed = trim_overshoot(line);
@@ -273,6 +277,10 @@ StrokePoser::StrokePoser(const Polyline& line, bool y_down)
 
 double StrokePoser::closure_gap_for(const ShapeSpec& shape, const Polyline& target, const CanonicalLoop& loop) const {
   return shape.closed && !missing_side_.empty() && polygon_target(target) ? 0.0 : loop.closure_gap;
+}
+
+double StrokePoser::corner_turning(int k) const {
+  return k >= 1 && k <= static_cast<int>(corners_.size()) ? corners_[k - 1] : 0.0;
 }
 
 double StrokePoser::outline_cost(const ShapeSpec& shape, const Polyline& target) const {

@@ -66,6 +66,9 @@ class StrokePoser {
   // That side, from the stroke's end to its start (user coordinates), when the gap is one;
   // else empty. A result's outline along it is drawn, as far as the gap is concerned.
   const Polyline& missing_side() const { return missing_side_; }
+  // The share of the stroke's turning at its k-th sharpest corner (corner_turnings, k from 1 to
+  // 5; 0 beyond), the stroke closed by the chord from its end to its start.
+  double corner_turning(int k) const;
 
  private:
   ClosedFramer closed_;
@@ -74,6 +77,7 @@ class StrokePoser {
   double outline_cost(const ShapeSpec& shape, const Polyline& target) const;
 
   int crossings_;         // how often the stroke crosses itself
+  std::vector<double> corners_;  // its 5 sharpest corners' shares of its turning (corner_turnings)
   double extra_corners_;  // its turning at its 4th and 5th corners (extra_corner_share)
   Polyline missing_side_;  // the chord that is a polygon's undrawn side, or empty
 };

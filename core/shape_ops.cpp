@@ -42,6 +42,8 @@ constexpr double kConvexDent = 0.02, kMaxConvexDent = 0.3, kConvexDentScale = 0.
 // times, now none (left as drawn, or hearts). The real drawings as drawn and under every
 // perturbation of realeval unchanged (seeds 1-3); 6 fewer of 204 synthetic letters circles.
 constexpr double kMaxRoundDent = 0.17, kRoundDentScale = 0.02;
+constexpr double kMinLastCorner = 0.3, kLastCornerScale = 0.03;
+constexpr int kMaxCornerCheckedSides = 4;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
 // the box's size).
 constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
@@ -771,6 +773,25 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
         sides_drawn(several ? parts : std::vector<Stroke>{stroke}) < outline_sides(spec.outlines[p.outline]) - (several ? 1 : 0))
       r.confidence = 0;
     if (several && std::any_of(parts.begin(), parts.end(), curved_part)) r.confidence = 0;
+  }
+  // A polygon of a few sides has each corner drawn as one: the stroke's k-th sharpest corner
+  // (corner_turning) turns at least kMinLastCorner of what the result's own k-th does (the
+  // clean outline framed on the stroke, so a narrow rhombus's blunt corners ask less), falling
+  // off over kLastCornerScale of it. A D or a P drawn in one stroke, its bowl a square's two
+  // far corners, turns 0.22-0.31 of a square's 4th corner there (a circle 0.25-0.37); real
+  // squares and rectangles 0.35 or more (9 in 10: 0.43), triangles 0.28 or more (0.45).
+  // Synthetic one-stroke letters corrected 36 -> 26 of 204 (P's with a big bowl and D's no
+  // longer squares); the real drawings as drawn unchanged (realeval seeds 1-3), under the
+  // perturbations one Quick, Draw! drawing fewer with a tremor of 2% and one squashed in x.
+  // Hexagons, drawn round (their 6th corner 0.17-0.48 of a 6th), are not asked.
+  if (r.closed && polygon_target(mu_target) && r.confidence > 0) {
+    const int k = outline_sides(spec.outlines[p.outline]);
+    if (k <= kMaxCornerCheckedSides) {
+      const std::vector<double> own = corner_turnings(r.points, k);
+      const double asked = own.size() == static_cast<std::size_t>(k) ? kMinLastCorner * own.back() : 0.0;
+      const double drawn = poser.corner_turning(k);
+      if (drawn < asked) r.confidence *= std::exp(-std::pow((asked - drawn) / (kLastCornerScale * own.back()), 2));
+    }
   }
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)

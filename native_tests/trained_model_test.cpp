@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -653,6 +654,36 @@ TEST_P(ShippedModel, NeverStraightensAZigzagOfSteepTeethIntoALine) {
   const ShapeResult line = correct(model(), hooked);
   EXPECT_EQ(line.shape, "line");
   EXPECT_GE(line.confidence, 0.5);
+}
+
+// A D or a P with a big bowl, written in one stroke (the stem, then the bowl back to it): the
+// bowl turns round without corners where a square would have two, so it is no square (a P's
+// loop and a D's were confident squares: 18 of these 24). The stroke's corners are read where
+// it turns sharpest; a square's fourth must turn at least 0.3 as much as the result's.
+TEST_P(ShippedModel, NeverSquaresALetterDOrPWrittenInOneStroke) {
+  auto stem_and_bowl = [](double cy, double rx, double ry, bool from_top) {
+    Polyline p;
+    for (int i = 0; i <= 20; ++i) p.push_back({-0.6, from_top ? 1 - i / 10.0 : -1 + i / 10.0});
+    for (int i = 1; i <= 40; ++i) {
+      const double a = testing_support::kPi * (from_top ? -0.5 + i / 40.0 : 0.5 - i / 40.0);
+      p.push_back({-0.6 + rx * std::cos(a), cy + ry * std::sin(a)});
+    }
+    return p;
+  };
+  int squares = 0, n = 0;
+  for (const auto& [cy, rx, ry] : {std::tuple{0.0, 1.2, 1.0}, std::tuple{0.3, 0.9, 0.7}})
+    for (const bool from_top : {false, true})
+      for (const double turn : {0.0, 8.0, -8.0})
+        for (const bool reversed_way : {false, true}) {
+          Polyline p = stem_and_bowl(cy, rx, ry, from_top);
+          if (reversed_way) std::reverse(p.begin(), p.end());
+          const ShapeResult r = correct(model(), as_stroke(on_screen(p, turn)));
+          expect_sane(r, model());
+          squares += r.shape == "square" && r.confidence >= kConfident;
+          ++n;
+        }
+  std::printf("[ %s ] one-stroke D's and P's made squares: %d of %d\n", GetParam(), squares, n);
+  EXPECT_EQ(squares, 0);
 }
 
 // A curly brace drawn narrow (an eighth as wide as it is tall, as people draw it: each half
