@@ -786,19 +786,23 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   // Hexagons, drawn round (their 6th corner 0.17-0.48 of a 6th), are not asked.
   if (r.closed && polygon_target(mu_target) && r.confidence > 0) {
     const int k = outline_sides(spec.outlines[p.outline]);
-    if (k <= kMaxCornerCheckedSides) {
-      const std::vector<double> own = corner_turnings(r.points, k);
-      const double asked = own.size() == static_cast<std::size_t>(k) ? kMinLastCorner * own.back() : 0.0;
-      const double drawn = poser.corner_turning(k);
-      if (drawn < asked) r.confidence *= std::exp(-std::pow((asked - drawn) / (kLastCornerScale * own.back()), 2));
+    const double drawn = poser.corner_turning(k);
+    // (The result's own k-th corner is at most a k-th of its turning: a stroke whose corner
+    // turns kMinLastCorner of that passes without measuring it, as most polygons drawn do.)
+    if (k <= kMaxCornerCheckedSides && drawn < kMinLastCorner / k) {
+      const std::vector<double> corners = corner_turnings(r.points, k);
+      const double own = corners.size() == static_cast<std::size_t>(k) ? corners.back() : 0.0;
+      if (drawn < kMinLastCorner * own) r.confidence *= std::exp(-std::pow((kMinLastCorner * own - drawn) / (kLastCornerScale * own), 2));
     }
   }
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)
-  if (r.closed && r.confidence >= kConfident)
+  // (Measured only for a smooth outline: a polygon's own sides are long.)
+  const double outline_share = target_straight_share(mu_target);
+  if (r.closed && r.confidence >= kConfident && outline_share < kSmoothSide)
     r.confidence *= straight_side_factor(std::max(longest_straight_share(p.loop.points, kStraightSteps, kStraightReach),
                                                   parts.size() > 1 ? longest_straight_stroke_share(parts) : 0.0),
-                                         target_straight_share(mu_target));
+                                         outline_share);
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;
