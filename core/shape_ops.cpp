@@ -42,6 +42,15 @@ constexpr double kConvexDent = 0.02, kMaxConvexDent = 0.3, kConvexDentScale = 0.
 // times, now none (left as drawn, or hearts). The real drawings as drawn and under every
 // perturbation of realeval unchanged (seeds 1-3); 6 fewer of 204 synthetic letters circles.
 constexpr double kMaxRoundDent = 0.17, kRoundDentScale = 0.02;
+// The frame's loop is sampled by angle round its centre, which steps over a notch that runs
+// back towards the centre: a B written in one stroke (its waist at its stem) framed as a square
+// denting 0.06, an @ as a circle. The stroke's own points in the same frame (one in six, as
+// sparse_dent's every third of every other) dent 0.21-0.29 there; real one-stroke circles,
+// squares, triangles, diamonds and hexagons 0.14 at most. Beyond kMaxDrawnDent a convex result
+// falls off as above. One stroke only: a group's joined line jumps between its strokes. The
+// real drawings as drawn unchanged (realeval seeds 1-3); under the perturbations up to 3 more
+// of the marks to leave alone left, one unistroke shape fewer under a tremor of 2%.
+constexpr double kMaxDrawnDent = 0.2;
 constexpr double kMinLastCorner = 0.3, kLastCornerScale = 0.03;
 constexpr int kMaxCornerCheckedSides = 4;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of
@@ -745,6 +754,13 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     const bool round = !polygon_target(mu_target);
     const double most = round ? kMaxRoundDent : kMaxConvexDent, scale = round ? kRoundDentScale : kConvexDentScale;
     if (dent > most) r.confidence *= std::exp(-std::pow((dent - most) / scale, 2));
+    if (r.confidence > 0 && parts.size() <= 1) {
+      const Polyline own = poser.closed_points_in(p.loop.frame);
+      Polyline every_other;  // (sparse_dent takes every third of these: 40 of the 240)
+      for (std::size_t i = 0; i < own.size(); i += 2) every_other.push_back(own[i]);
+      const double drawn = sparse_dent(every_other);
+      if (drawn > kMaxDrawnDent) r.confidence *= std::exp(-std::pow((drawn - kMaxDrawnDent) / kConvexDentScale, 2));
+    }
   }
   if (spec.closed && r.confidence > 0) {
     std::vector<Polyline> ink;

@@ -656,6 +656,39 @@ TEST_P(ShippedModel, NeverStraightensAZigzagOfSteepTeethIntoALine) {
   EXPECT_GE(line.confidence, 0.5);
 }
 
+// A B written in one stroke (its stem, then both bowls, the waist back at the stem) and an @
+// (the a, then the ring round it) are no square and no circle: framed by angle round their
+// centre, their notch was stepped over (a B was a square 6 of 6 times, an @ a circle); the
+// stroke's own points dent 0.21-0.29 of the frame.
+TEST_P(ShippedModel, NeverSquaresABOrCirclesAnAtSign) {
+  auto arc = [](Polyline& p, double cx, double cy, double rx, double ry, double from_deg, double to_deg) {
+    for (int i = 0; i <= 40; ++i) {
+      const double a = (from_deg + (to_deg - from_deg) * i / 40) * testing_support::kPi / 180;
+      p.push_back({cx + rx * std::cos(a), cy + ry * std::sin(a)});
+    }
+  };
+  Polyline b, at;
+  for (int i = 0; i <= 20; ++i) b.push_back({-0.6, -1 + i / 10.0});
+  arc(b, -0.6, 0.5, 0.8, 0.5, 90, -90);
+  arc(b, -0.6, -0.5, 0.9, 0.5, 90, -90);
+  arc(at, 0, 0, 0.4, 0.4, 0, 360);
+  for (int i = 1; i <= 6; ++i) at.push_back({0.4, -0.05 * i});
+  arc(at, 0, 0, 0.9, 0.9, -20, 300);
+  int changed = 0, n = 0;
+  for (const Polyline& glyph : {b, at})
+    for (const double turn : {0.0, 8.0, -8.0})
+      for (const bool reversed_way : {false, true}) {
+        Polyline p = glyph;
+        if (reversed_way) std::reverse(p.begin(), p.end());
+        const ShapeResult r = correct(model(), as_stroke(on_screen(p, turn)));
+        expect_sane(r, model());
+        changed += r.confidence >= kConfident;
+        ++n;
+        if (r.confidence >= kConfident) std::printf("  %s turned %.0f%s: %s %.2f\n", &glyph == &b ? "B" : "@", turn, reversed_way ? ", the other way" : "", r.shape.c_str(), r.confidence);
+      }
+  EXPECT_EQ(changed, 0) << "of " << n;
+}
+
 // A D or a P with a big bowl, written in one stroke (the stem, then the bowl back to it): the
 // bowl turns round without corners where a square would have two, so it is no square (a P's
 // loop and a D's were confident squares: 18 of these 24). The stroke's corners are read where
