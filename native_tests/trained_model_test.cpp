@@ -656,6 +656,21 @@ TEST_P(ShippedModel, NeverStraightensAZigzagOfSteepTeethIntoALine) {
   EXPECT_GE(line.confidence, 0.5);
 }
 
+// How many drawings of a glyph (y up, at each of `turns`, either way round) come out as
+// `shape` with confidence (as any shape when it is empty), each result sane.
+int confident_results(const Model& model, const Polyline& glyph, std::initializer_list<double> turns, const std::string& shape = "") {
+  int confident = 0;
+  for (const double turn : turns)
+    for (const bool reversed_way : {false, true}) {
+      Polyline p = glyph;
+      if (reversed_way) std::reverse(p.begin(), p.end());
+      const ShapeResult r = correct(model, as_stroke(on_screen(p, turn)));
+      expect_sane(r, model);
+      confident += r.confidence >= kConfident && (shape.empty() || r.shape == shape);
+    }
+  return confident;
+}
+
 // A B written in one stroke (its stem, then both bowls, the waist back at the stem) and an @
 // (the a, then the ring round it) are no square and no circle: framed by angle round their
 // centre, their notch was stepped over (a B was a square 6 of 6 times, an @ a circle); the
@@ -674,19 +689,8 @@ TEST_P(ShippedModel, NeverSquaresABOrCirclesAnAtSign) {
   arc(at, 0, 0, 0.4, 0.4, 0, 360);
   for (int i = 1; i <= 6; ++i) at.push_back({0.4, -0.05 * i});
   arc(at, 0, 0, 0.9, 0.9, -20, 300);
-  int changed = 0, n = 0;
-  for (const Polyline& glyph : {b, at})
-    for (const double turn : {0.0, 8.0, -8.0})
-      for (const bool reversed_way : {false, true}) {
-        Polyline p = glyph;
-        if (reversed_way) std::reverse(p.begin(), p.end());
-        const ShapeResult r = correct(model(), as_stroke(on_screen(p, turn)));
-        expect_sane(r, model());
-        changed += r.confidence >= kConfident;
-        ++n;
-        if (r.confidence >= kConfident) std::printf("  %s turned %.0f%s: %s %.2f\n", &glyph == &b ? "B" : "@", turn, reversed_way ? ", the other way" : "", r.shape.c_str(), r.confidence);
-      }
-  EXPECT_EQ(changed, 0) << "of " << n;
+  const int changed = confident_results(model(), b, {0.0, 8.0, -8.0}) + confident_results(model(), at, {0.0, 8.0, -8.0});
+  EXPECT_EQ(changed, 0) << "of 12";
 }
 
 // A D or a P with a big bowl, written in one stroke (the stem, then the bowl back to it): the
@@ -705,16 +709,10 @@ TEST_P(ShippedModel, NeverSquaresALetterDOrPWrittenInOneStroke) {
   };
   int squares = 0, n = 0;
   for (const auto& [cy, rx, ry] : {std::tuple{0.0, 1.2, 1.0}, std::tuple{0.3, 0.9, 0.7}})
-    for (const bool from_top : {false, true})
-      for (const double turn : {0.0, 8.0, -8.0})
-        for (const bool reversed_way : {false, true}) {
-          Polyline p = stem_and_bowl(cy, rx, ry, from_top);
-          if (reversed_way) std::reverse(p.begin(), p.end());
-          const ShapeResult r = correct(model(), as_stroke(on_screen(p, turn)));
-          expect_sane(r, model());
-          squares += r.shape == "square" && r.confidence >= kConfident;
-          ++n;
-        }
+    for (const bool from_top : {false, true}) {
+      squares += confident_results(model(), stem_and_bowl(cy, rx, ry, from_top), {0.0, 8.0, -8.0}, "square");
+      n += 6;
+    }
   std::printf("[ %s ] one-stroke D's and P's made squares: %d of %d\n", GetParam(), squares, n);
   EXPECT_EQ(squares, 0);
 }
@@ -872,17 +870,12 @@ TEST_P(ShippedModel, NeverRoundsAFatHeartIntoACircle) {
   SKIP_UNLESS_KNOWN(heart, "heart");
   int circles = 0, n = 0;
   for (const double depth : {1.4, 1.7, 2.0})
-    for (const double turn : {0.0, 20.0, -20.0})
-      for (const bool from_point : {false, true})
-        for (const bool reversed_way : {false, true}) {
-          Polyline p = round_lobed_heart(1.0, depth);
-          if (from_point) std::rotate(p.begin(), p.begin() + 60, p.end() - 1), p.back() = p.front();
-          if (reversed_way) std::reverse(p.begin(), p.end());
-          const ShapeResult r = correct(model(), as_stroke(on_screen(p, turn)));
-          expect_sane(r, model());
-          circles += r.shape == "circle" && r.confidence >= kConfident;
-          ++n;
-        }
+    for (const bool from_point : {false, true}) {
+      Polyline p = round_lobed_heart(1.0, depth);
+      if (from_point) std::rotate(p.begin(), p.begin() + 60, p.end() - 1), p.back() = p.front();
+      circles += confident_results(model(), p, {0.0, 20.0, -20.0}, "circle");
+      n += 6;
+    }
   std::printf("[ %s ] fat hearts made circles: %d of %d\n", GetParam(), circles, n);
   EXPECT_EQ(circles, 0);
 }
