@@ -10,6 +10,7 @@
 #include "cnmp_inference.hpp"
 #include "rng.hpp"
 #include "sparse_product.hpp"
+#include "test_support.hpp"
 
 namespace gancnmp {
 namespace {
@@ -60,14 +61,7 @@ TEST(CnmpInference, TheForwardPassIsCnmpForwardForEveryActivationAndTimeInput) {
     Rng rng(12);
     net.init(rng);
     // Two drawings (5 and 100 observations), 100 queries each.
-    CnmpBatch<float> batch;
-    batch.obs_count = {5, 100};
-    batch.queries_per_drawing = 100;
-    batch.obs.resize(105, 3);
-    for (int i = 0; i < 105; ++i)
-      batch.obs.row(i) << float(rng.uniform()), float(rng.uniform(-0.5, 0.5)), float(rng.uniform(-0.5, 0.5));
-    batch.query_t.resize(200, 1);
-    for (int i = 0; i < 200; ++i) batch.query_t(i, 0) = float(i % 100) / 99.f;
+    CnmpBatch<float> batch = testing_support::random_batch(rng, {5, 100}, 100);
 
     CnmpCache<float> dense, sparse, encoded;
     cnmp_forward(net, batch, dense);

@@ -132,14 +132,7 @@ TEST(ExactInference, RandomNetworksForwardIsCnmpForwardOrIsIt) {
     Cnmp<float> net;
     net.init(rng);
     // One drawing of 100 observations; two of 5 and 99 (104 rows, Eigen's split rows).
-    CnmpBatch<float> batch;
-    batch.obs_count = {5, 99};
-    batch.queries_per_drawing = 100;
-    batch.obs.resize(104, 3);
-    for (int i = 0; i < 104; ++i)
-      batch.obs.row(i) << float(rng.uniform()), float(rng.uniform(-0.5, 0.5)), float(rng.uniform(-0.5, 0.5));
-    batch.query_t.resize(200, 1);
-    for (int i = 0; i < 200; ++i) batch.query_t(i, 0) = float(i % 100) / 99.f;
+    CnmpBatch<float> batch = testing_support::random_batch(rng, {5, 99}, 100);
     expect_forward_as_cnmp_forward(net, batch, true);
     CnmpBatch<float> one = batch;
     one.obs_count = {100};

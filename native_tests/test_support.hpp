@@ -9,8 +9,10 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "gancnmp.hpp"
+#include "rng.hpp"
 
 namespace gancnmp::testing_support {
 
@@ -94,6 +96,23 @@ inline void expect_sane(const ShapeResult& r, const Model& m) {
   } else {
     ASSERT_GE(r.points.size(), 2u);
   }
+}
+
+// A batch of drawings of `obs_counts` random observations each (t in [0, 1), x and y in
+// [-0.5, 0.5)), every one queried at `queries` evenly spaced times from 0 to 1.
+inline CnmpBatch<float> random_batch(Rng& rng, const std::vector<int>& obs_counts, int queries) {
+  CnmpBatch<float> batch;
+  batch.obs_count = obs_counts;
+  batch.queries_per_drawing = queries;
+  int rows = 0;
+  for (const int n : obs_counts) rows += n;
+  batch.obs.resize(rows, 3);
+  for (int i = 0; i < rows; ++i)
+    batch.obs.row(i) << float(rng.uniform()), float(rng.uniform(-0.5, 0.5)), float(rng.uniform(-0.5, 0.5));
+  const int drawings = static_cast<int>(obs_counts.size());
+  batch.query_t.resize(drawings * queries, 1);
+  for (int i = 0; i < drawings * queries; ++i) batch.query_t(i, 0) = float(i % queries) / float(queries - 1);
+  return batch;
 }
 
 }  // namespace gancnmp::testing_support
