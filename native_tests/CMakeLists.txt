@@ -25,6 +25,7 @@ add_executable(gancnmp_tests
   teach_test.cpp
   fuzz_regression_test.cpp
   perturbations_test.cpp
+  written_marks_test.cpp
   fuzz/targets.cpp
 )
 target_link_libraries(gancnmp_tests PRIVATE gancnmp_results gancnmp_core GTest::gtest GTest::gtest_main)

@@ -2,6 +2,7 @@
 add_library(gancnmp_results STATIC
   perturbations.cpp
   perturbed_eval.cpp
+  written_marks.cpp
 )
 target_link_libraries(gancnmp_results PUBLIC gancnmp_core nlohmann_headers)
 target_include_directories(gancnmp_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

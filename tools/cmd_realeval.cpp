@@ -17,6 +17,7 @@
 #include "measures.hpp"
 #include "model_loader.hpp"
 #include "perturbed_eval.hpp"
+#include "written_marks.hpp"
 #include "real_measures.hpp"
 #include "real_sets.hpp"
 #include "svg.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 const char* kHelp =
     "usage: gancnmp realeval --model FILE [--quickdraw DIR] [--unistroke FILE] [--seed S] [--json FILE]\n"
-    "                        [--misses DIR] [--network-output] [--clean-network-output] [--perturb]\n"
+    "                        [--misses DIR] [--network-output] [--clean-network-output] [--perturb] [--written]\n"
     "  measures the product on every real drawing: Quick, Draw! DIR/*.ndjson (default\n"
     "  ../shared/data/quickdraw) and the unistroke gestures (default ../shared/data/unistroke/gestures.jsonl)\n"
     "  shapes (circle, square, triangle, diamond, hexagon, star, line; arrow, circle, rectangle = square,\n"
@@ -60,7 +61,11 @@ const char* kHelp =
     "  --perturb: instead of the tables above, every drawing once under each device-like perturbation below\n"
     "  (tools/perturbations.hpp), one row each: shapes named rightly and the others left as drawn, per\n"
     "  collection and over all, judged as above (the \"none\" row is the figures above); the random ones\n"
-    "  (jitter, tremor) from --seed; with --json, those numbers. Not with --misses.\n";
+    "  (jitter, tremor) from --seed; with --json, those numbers. Not with --misses.\n"
+    "  --written: instead, letters, digits and signs written by formula (tools/written_marks.hpp: a D,\n"
+    "  a B, an @, an equals sign, ...), each 6 times from --seed: how many the product leaves as drawn\n"
+    "  (one stroke: correct, several: correct_group; left when confidence < 0.5), and what the others\n"
+    "  became; with --json, those numbers. Not with --misses or --perturb.\n";
 
 using nlohmann::json;
 
@@ -350,11 +355,38 @@ json ghosts_clean(const Model& model, const std::vector<RealSet>& sets) {
   return j;
 }
 
+// The written marks (written_marks.hpp): each left as drawn or not, the others by what they
+// became. Returns the numbers for --json.
+json written_eval(const Model& model, std::uint64_t seed, const ShapeOptions& options) {
+  std::printf("letters, digits and signs written by formula (tools/written_marks.hpp, seed %llu): left as drawn\n",
+              static_cast<unsigned long long>(seed));
+  std::printf("%-36s %7s %6s   %s\n", "mark", "strokes", "left", "corrected as");
+  int left = 0, n = 0;
+  json rows = json::array();
+  for (const WrittenMark& m : written_marks(seed)) {
+    int mark_left = 0;
+    std::map<std::string, int> became;
+    for (const Drawing& d : m.drawings) {
+      const std::optional<ShapeResult> r = product_result(model, d, options);
+      if (r && r->confidence >= kConfident) ++became[r->shape];
+      else ++mark_left;
+    }
+    std::string as;
+    for (const auto& [shape, k] : became) as += " " + shape + " " + std::to_string(k);
+    std::printf("%-36s %7zu %3d/%-2zu  %s\n", m.name.c_str(), m.drawings.front().size(), mark_left, m.drawings.size(), as.c_str());
+    left += mark_left, n += static_cast<int>(m.drawings.size());
+    rows.push_back({{"mark", m.name}, {"strokes", m.drawings.front().size()}, {"left", mark_left},
+                    {"drawings", m.drawings.size()}, {"became", became}});
+  }
+  std::printf("  left as drawn %s of %d\n", pct(n > 0 ? static_cast<double>(left) / n : NAN).c_str(), n);
+  return {{"marks", rows}, {"left", left}, {"drawings", n}};
+}
+
 }  // namespace
 
 int cmd_realeval(const Argv& argv) {
   const Args a(argv, {"--model", "--quickdraw", "--unistroke", "--seed", "--json", "--misses"},
-               {"--network-output", "--clean-network-output", "--perturb"});
+               {"--network-output", "--clean-network-output", "--perturb", "--written"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
     for (const Perturbation& p : perturbations()) std::printf("    %-22s %s\n", p.name, p.what);
@@ -363,6 +395,8 @@ int cmd_realeval(const Argv& argv) {
   if (!a.has("--model")) throw UsageError("--model FILE is required");
   if (a.has("--perturb") && a.has("--misses"))
     throw UsageError("--misses draws the drawings as drawn; it cannot be combined with --perturb");
+  if (a.has("--written") && (a.has("--misses") || a.has("--perturb")))
+    throw UsageError("--written measures the written marks alone; it cannot be combined with --misses or --perturb");
   const Model model = load_model_file(a.str("--model"));
   const std::string qd_dir = a.str("--quickdraw", "../shared/data/quickdraw");
   const std::string uni_file = a.str("--unistroke", "../shared/data/unistroke/gestures.jsonl");
@@ -374,6 +408,12 @@ int cmd_realeval(const Argv& argv) {
   ShapeOptions options;
   if (a.has("--clean-network-output")) options.clean_network_output = clean_outline;
   options.decisive = !a.has("--network-output") && !options.clean_network_output;
+  if (a.has("--written")) {
+    json report = written_eval(model, static_cast<std::uint64_t>(seed), options);
+    report["model"] = a.str("--model"), report["seed"] = seed, report["network_output"] = !options.decisive;
+    if (a.has("--json")) write_file_atomic(a.str("--json"), report.dump(1));
+    return 0;
+  }
   if (a.has("--perturb")) {
     const std::vector<PerturbedRow> rows = perturbed_eval(model, sets, perturbations(), static_cast<std::uint64_t>(seed), options);
     std::printf("the real drawings under device-like perturbations (seed %lld%s)\n", seed,
