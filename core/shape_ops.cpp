@@ -125,26 +125,39 @@ bool curved_part(const Stroke& s) {
   return std::fabs(net) >= kCurvedTurnDeg && sharpest < kCurveCornerDeg;
 }
 
-// A shape drawn in several strokes has its straight sides drawn as such: the longest stroke
-// lying within kStraightStroke of its chord from it, as a share of all the strokes' length
-// (each measured along its open_step_means, so that a tremor does not lengthen it), what
-// straight_side_factor weighs against a smooth outline's longest side. A stroke is straighter
-// than a side of the joined loop at the loop's reach (2.5% of its box): a D's stem beside its
-// bowl, drawn with a wobble, was a circle as often as not.
+// A stroke's straight sides: split where it lies farthest from its chord until every piece
+// lies within kStraightStroke of its own chord's length from it (as straight_pieces, tighter),
+// the longest piece's chord, as a share of all the strokes' length (each measured along its
+// open_step_means, so that a tremor does not lengthen it): what straight_side_factor weighs
+// against a smooth outline's longest side. A stroke's pieces are straighter than a side of the
+// loop framed at the loop's reach (2.5% of its box): a D's stem beside its bowl, drawn with a
+// wobble, was a circle as often as not, and so was a P's big bowl drawn on from its stem; a D
+// written in one stroke, small and jittered, a hexagon (`realeval --written`: D's 3 of 12 and
+// big-bowled P's 1 of 6 left as drawn, now 12 and 6; the real drawings as drawn unchanged at
+// seeds 1-3, squashed to 0.6 in x or y one Quick, Draw! and one unistroke drawing fewer each).
 constexpr double kStraightStroke = 0.05;
+constexpr int kMaxSplitDepth = 8;
+double longest_straight_piece(const Polyline& line, std::size_t from, std::size_t to, int depth) {
+  const Point2 a = line[from], b = line[to];
+  const double chord = distance(a, b);
+  double farthest = 0;
+  std::size_t at = from;
+  for (std::size_t i = from + 1; i < to; ++i) {
+    const double off = chord > 0 ? std::fabs((b.x - a.x) * (line[i].y - a.y) - (b.y - a.y) * (line[i].x - a.x)) / chord
+                                 : distance(line[i], a);
+    if (off > farthest) farthest = off, at = i;
+  }
+  if (at == from || !(farthest > kStraightStroke * chord)) return chord;
+  if (depth >= kMaxSplitDepth) return 0.0;  // (too many pieces to be one side)
+  return std::max(longest_straight_piece(line, from, at, depth + 1), longest_straight_piece(line, at, to, depth + 1));
+}
 double longest_straight_stroke_share(const std::vector<Stroke>& parts) {
   double ink = 0, longest = 0;
   for (const Stroke& s : parts) {
     const Polyline line = positions(s);
     if (line.size() < 2) continue;
-    const double length = path_length(open_step_means(line, kCurveSteps));
-    ink += length;
-    const Point2 a = line.front(), b = line.back();
-    const double chord = distance(a, b);
-    bool straight = chord > 0;
-    for (std::size_t i = 1; straight && i + 1 < line.size(); ++i)
-      straight = std::fabs((b.x - a.x) * (line[i].y - a.y) - (b.y - a.y) * (line[i].x - a.x)) <= kStraightStroke * chord * chord;
-    if (straight) longest = std::max(longest, length);
+    ink += path_length(open_step_means(line, kCurveSteps));
+    longest = std::max(longest, longest_straight_piece(line, 0, line.size() - 1, 0));
   }
   return ink > 0 ? longest / ink : 0.0;
 }
@@ -813,12 +826,18 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   }
   // A smooth result must not straighten a long straight side (smoothness.hpp): a D is no circle.
   // (r.closed: not taken for an open mark above)
-  // (Measured only for a smooth outline: a polygon's own sides are long.)
+  // (Measured only for a smooth outline: a polygon's own sides are long.) The loop framed is
+  // weighed against the outline, the strokes' straight pieces against the outline or a clean
+  // way of drawing it, whichever has the longer side (a pentagram's lines are a fifth of it).
   const double outline_share = target_straight_share(mu_target);
-  if (r.closed && r.confidence >= kConfident && outline_share < kSmoothSide)
-    r.confidence *= straight_side_factor(std::max(longest_straight_share(p.loop.points, kStraightSteps, kStraightReach),
-                                                  parts.size() > 1 ? longest_straight_stroke_share(parts) : 0.0),
-                                         outline_share);
+  if (r.closed && r.confidence >= kConfident && outline_share < kSmoothSide) {
+    double drawn_share = outline_share;
+    for (const DrawnStyle& style : spec.drawn)
+      if (style.clean && style.outline == p.outline) drawn_share = std::max(drawn_share, target_straight_share(style.strokes.front()));
+    r.confidence *= std::min(
+        straight_side_factor(longest_straight_share(p.loop.points, kStraightSteps, kStraightReach), outline_share),
+        straight_side_factor(longest_straight_stroke_share(parts.empty() ? std::vector<Stroke>{stroke} : parts), drawn_share));
+  }
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
   return r;

@@ -693,11 +693,12 @@ TEST_P(ShippedModel, NeverSquaresABOrCirclesAnAtSign) {
   EXPECT_EQ(changed, 0) << "of 12";
 }
 
-// A D or a P with a big bowl, written in one stroke (the stem, then the bowl back to it): the
-// bowl turns round without corners where a square would have two, so it is no square (a P's
-// loop and a D's were confident squares: 18 of these 24). The stroke's corners are read where
-// it turns sharpest; a square's fourth must turn at least 0.3 as much as the result's.
-TEST_P(ShippedModel, NeverSquaresALetterDOrPWrittenInOneStroke) {
+// A D or a P with a big bowl, written in one stroke (the stem, then the bowl back to it), is no
+// shape: its bowl turns round without corners where a square would have two (without the
+// corner check all 18 of these were confident shapes), and its stem is a straight side longer
+// than a circle's or a hexagon's allows (a P's big bowl was a circle, a D a hexagon, when
+// written smaller and jittered: WrittenMarks.TheShippedModelLeaves...).
+TEST_P(ShippedModel, LeavesALetterDOrPWrittenInOneStrokeAsDrawn) {
   auto stem_and_bowl = [](double cy, double rx, double ry, bool from_top) {
     Polyline p;
     for (int i = 0; i <= 20; ++i) p.push_back({-0.6, from_top ? 1 - i / 10.0 : -1 + i / 10.0});
@@ -707,14 +708,16 @@ TEST_P(ShippedModel, NeverSquaresALetterDOrPWrittenInOneStroke) {
     }
     return p;
   };
-  int squares = 0, n = 0;
-  for (const auto& [cy, rx, ry] : {std::tuple{0.0, 1.2, 1.0}, std::tuple{0.3, 0.9, 0.7}})
-    for (const bool from_top : {false, true}) {
-      squares += confident_results(model(), stem_and_bowl(cy, rx, ry, from_top), {0.0, 8.0, -8.0}, "square");
-      n += 6;
-    }
-  std::printf("[ %s ] one-stroke D's and P's made squares: %d of %d\n", GetParam(), squares, n);
-  EXPECT_EQ(squares, 0);
+  // (A D from the top or the bottom; a P from the bottom: from the top its pen goes back up
+  // the stem before the bowl.)
+  int shapes = 0, n = 0;
+  for (const auto& [cy, rx, ry, from_top] :
+       {std::tuple{0.0, 1.2, 1.0, false}, std::tuple{0.0, 1.2, 1.0, true}, std::tuple{0.3, 0.9, 0.7, false}}) {
+    shapes += confident_results(model(), stem_and_bowl(cy, rx, ry, from_top), {0.0, 8.0, -8.0});
+    n += 6;
+  }
+  std::printf("[ %s ] one-stroke D's and P's made shapes: %d of %d\n", GetParam(), shapes, n);
+  EXPECT_EQ(shapes, 0);
 }
 
 // A curly brace drawn narrow (an eighth as wide as it is tall, as people draw it: each half

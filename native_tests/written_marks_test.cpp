@@ -57,9 +57,11 @@ TEST(WrittenMarks, AreWrittenAtTheirSizesEitherWayRoundTheSameForASeed) {
   EXPECT_TRUE(differs);
 }
 
-// Nine in ten written marks are left as drawn (`realeval --written`: 94% at seed 1), and every
-// D written as its stem and its bowl, narrow or not, stem first or not.
-TEST(WrittenMarks, TheShippedModelLeavesNineInTenAsDrawn) {
+// 19 in 20 written marks are left as drawn (`realeval --written`: 98.0% at seed 1; 84.8% before
+// the session-18 rules), every D written as its stem and its bowl, narrow or not, stem first
+// or not, and 5 of 6 of each D and big-bowled P written in one stroke (their stems a straight
+// side no circle or hexagon has: 1 of 6 D's and P's was left without that).
+TEST(WrittenMarks, TheShippedModelLeavesNineteenInTwentyAsDrawn) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   int left = 0, n = 0;
   for (const WrittenMark& m : written_marks(1)) {
@@ -69,10 +71,11 @@ TEST(WrittenMarks, TheShippedModelLeavesNineInTenAsDrawn) {
       mark_left += !(r && r->confidence >= kConfident);
     }
     if (m.name.rfind("D (", 0) == 0 || m.name.rfind("D narrow (", 0) == 0) EXPECT_EQ(mark_left, 6) << m.name;
+    if (m.name == "D" || m.name == "D from the top" || m.name == "P big bowl") EXPECT_GE(mark_left, 5) << m.name;
     left += mark_left, n += static_cast<int>(m.drawings.size());
   }
   std::printf("[ written marks ] left as drawn: %d of %d\n", left, n);
-  EXPECT_GE(left, 0.9 * n);
+  EXPECT_GE(left, 0.95 * n);
 }
 
 }  // namespace
