@@ -57,7 +57,7 @@ TEST(WrittenMarks, AreWrittenAtTheirSizesEitherWayRoundTheSameForASeed) {
   EXPECT_TRUE(differs);
 }
 
-// 19 in 20 written marks are left as drawn (`realeval --written`: 98.0% at seed 1; 84.8% before
+// 19 in 20 written marks are left as drawn (`realeval --written`: 96.9% at seed 1; 84.7% before
 // the session-18 rules), every D written as its stem and its bowl, narrow or not, stem first
 // or not, and 5 of 6 of each D and big-bowled P written in one stroke (their stems a straight
 // side no circle or hexagon has: 1 of 6 D's and P's was left without that).
