@@ -55,10 +55,11 @@ double longest_straight_share(const Polyline& loop, int steps, double reach);
 // 0.09, a star's 0.11, a hexagon's 0.18 (a heart's is 0.22, a square's 0.25, a triangle's 0.34).
 // A stroke with a straight side longer than its smooth outline's by more than
 // kMaxExtraStraight of its length is some other closed figure, not that outline straightening
-// a long side: straight_side_factor (`stroke_share`, the longest straight side of the stroke's
-// loop framed as its result is, where the outline's box is 1 wide; `outline_share`, the
-// outline's own longest_straight_share, which the caller keeps per outline) is what its
-// confidence is multiplied by,
+// a long side: straight_side_factor (`stroke_share`, the stroke's longest straight side as a
+// share of its length: of its loop framed as its result is, where the outline's box is 1 wide,
+// or of its own straight pieces (shape_ops.cpp); `outline_share`, the outline's own
+// longest_straight_share, which the caller keeps per outline) is what its confidence is
+// multiplied by,
 // exp(-(excess / kExtraStraightScale)^2), 0.37 at 0.02 beyond (1 for an outline that is not
 // smooth). Over the real drawings'
 // results of the right class a stroke's longest side exceeds its outline's by at most 0.15 (a
