@@ -122,6 +122,9 @@ fi
 # The real drawings under device-like perturbations (jitter, tremor, integer pixels, squashed,
 # mirrored...; tools/perturbations.hpp): one row each, the table of RESULTS.md #10.
 "$G" realeval --model "$HEAD_GAN" --quickdraw "$QD" --unistroke "$UNI" --perturb --json "$OUT/perturbed.json" >"$OUT/perturbed.txt"
+# Letters, digits and signs written by formula (tools/written_marks.hpp): how many are left as
+# drawn, the table of RESULTS.md #10 (session 18).
+"$G" realeval --model "$HEAD_GAN" --written --json "$OUT/written.json" >"$OUT/written.txt"
 
 # --- benchmarks (after the trainings, so that they do not compete with them)
 if [ $BENCH = 1 ]; then
