@@ -60,6 +60,12 @@ double turn_deg(Point2 a, Point2 b, Point2 c) {
   return std::fabs(std::remainder(t2 - t1, 2 * kPi)) * 180 / kPi;
 }
 
+double signed_turn_deg(Point2 a, Point2 b, Point2 c) {
+  const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+  const double dot = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
+  return std::atan2(cross, dot) * 180 / kPi;
+}
+
 Point2 turned(Point2 p, double radians) {
   const double c = std::cos(radians), s = std::sin(radians);
   return {c * p.x - s * p.y, s * p.x + c * p.y};
@@ -342,6 +348,21 @@ std::vector<double> step_turnings(const Polyline& loop, int steps, double& total
   return turn;
 }
 }  // namespace
+
+Polyline open_step_means(const Polyline& line, int steps) {
+  constexpr int S = kStepSubsamples;
+  const Polyline fine = resample_open(line, steps * S + 1);
+  Polyline mean(steps);
+  for (int i = 0; i < steps; ++i) {
+    double sx = 0, sy = 0;
+    for (int k = 0; k <= S; ++k) {
+      const double w = (k == 0 || k == S) ? 0.5 : 1.0;
+      sx += w * fine[i * S + k].x, sy += w * fine[i * S + k].y;
+    }
+    mean[i] = {sx / S, sy / S};
+  }
+  return mean;
+}
 
 double corner_share(const Polyline& loop) {
   constexpr int kSteps = 48;

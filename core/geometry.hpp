@@ -36,6 +36,8 @@ Point2 turned(Point2 p, double radians);
 Point2 turned_about(Point2 p, Point2 centre, double radians);
 // How far the direction from a to b turns to go on from b to c: degrees, 0-180 either way.
 double turn_deg(Point2 a, Point2 b, Point2 c);
+// The same, signed: counter-clockwise (in the points' own axes) positive, within +-180.
+double signed_turn_deg(Point2 a, Point2 b, Point2 c);
 // The sharpest turn of an open path away from its ends, degrees: at each of 100 equal
 // arc-length steps, the turn (turn_deg) from the path's mean over the third of `reach` (of its
 // length) farthest before the step, through its mean over the middle third about the step, to
@@ -123,6 +125,11 @@ double concavity_depth(const Polyline& loop);
 // the step (a circle 0.25, a polygon with sharp corners 1; drawn circles 0.42-0.57, drawn
 // polygons 0.65 and more, 8 in 10).
 double corner_share(const Polyline& loop);
+
+// An open path read at `steps` equal arc-length steps, each step's point the path's mean over
+// the step (8 points a step, the two at its ends half-weighted), as corner_share reads a loop:
+// a device's wobble or a hand's tremor, shorter than a step, neither turns it nor lengthens it.
+Polyline open_step_means(const Polyline& line, int steps);
 
 // The loop's corners, sharpest first: the share of its total absolute turning in each of the
 // `corners` sharpest non-overlapping stretches of 3 of 48 equal arc-length steps (fewer when

@@ -31,14 +31,6 @@ constexpr double kMaxMissingShare = 0.22, kMinAdjacent = 0.5, kMaxAdjacent = 2.0
 // at a corner (a square's) or less, an arrow drawn on from its tip round a closed head 150-190.
 constexpr double kMaxCornerDeg = 120;
 
-// How far the direction from a to b turns to go on from b to c, degrees, counter-clockwise
-// positive (turn_deg's, signed).
-double signed_turn_deg(Point2 a, Point2 b, Point2 c) {
-  constexpr double kPi = 3.14159265358979323846;
-  const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-  const double dot = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
-  return std::atan2(cross, dot) * 180 / kPi;
-}
 }  // namespace
 
 MissingSide missing_side_of(const Polyline& trimmed) {

@@ -82,25 +82,6 @@ int straight_pieces(const Stroke& s, std::size_t from, std::size_t to, int budge
   const int first = straight_pieces(s, from, at, budget - 1);
   return first + straight_pieces(s, at, to, budget - first);
 }
-// An open path's means over `steps` equal arc-length steps (kStepSubsamples points a step, the
-// two at its ends half-weighted), as step_turnings reads a loop: a device's wobble or a hand's
-// tremor, shorter than a step, neither turns it nor lengthens it.
-constexpr int kStepSubsamples = 8;
-Polyline open_step_means(const Polyline& line, int steps) {
-  constexpr int S = kStepSubsamples;
-  const Polyline fine = resample_open(line, steps * S + 1);
-  Polyline mean(steps);
-  for (int i = 0; i < steps; ++i) {
-    double sx = 0, sy = 0;
-    for (int k = 0; k <= S; ++k) {
-      const double w = (k == 0 || k == S) ? 0.5 : 1.0;
-      sx += w * fine[i * S + k].x, sy += w * fine[i * S + k].y;
-    }
-    mean[i] = {sx / S, sy / S};
-  }
-  return mean;
-}
-
 // A polygon's strokes turn at its corners: one of several strokes that turns at least
 // kCurvedTurnDeg from end to end, never more than kCurveCornerDeg within two of kCurveSteps
 // steps (open_step_means), is a curve, no polygon's sides (a D's bowl beside its stem was a
@@ -115,9 +96,7 @@ bool curved_part(const Stroke& s) {
   const Polyline mean = open_step_means(line, kCurveSteps);
   double net = 0, sharpest = 0, previous = 0;
   for (int i = 1; i + 1 < kCurveSteps; ++i) {
-    const Point2 a = mean[i - 1], b = mean[i], c = mean[i + 1];
-    const double turn = std::atan2((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x),
-                                   (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y)) * (180 / 3.14159265358979323846);
+    const double turn = signed_turn_deg(mean[i - 1], mean[i], mean[i + 1]);
     net += turn;
     sharpest = std::max({sharpest, std::fabs(turn), std::fabs(turn + previous)});
     previous = turn;
