@@ -68,16 +68,27 @@ constexpr double kRefitScale = 0.05, kRefitShift = 0.03;
 // pieces, noise into more: the count errs towards more sides, never fewer.
 constexpr double kStraightPart = 0.1, kSidesGap = 0.3;
 constexpr int kMaxPieces = 16;
-int straight_pieces(const Stroke& s, std::size_t from, std::size_t to, int budget) {
-  const Point2 a{s[from].x, s[from].y}, b{s[to].x, s[to].y};
-  const double chord = distance(a, b);
-  double farthest = 0;
-  std::size_t at = from;
+// Where the points of a path (a Stroke's or a Polyline's) between `from` and `to` lie farthest
+// from the chord joining those two, and how far: the split of Douglas and Peucker's
+// simplification (`from` itself when nothing lies off it; a chord of no length measures from
+// its end). Also the chord's length.
+struct ChordSplit {
+  std::size_t at;
+  double farthest, chord;
+};
+template <class Points>
+ChordSplit farthest_from_chord(const Points& line, std::size_t from, std::size_t to) {
+  const Point2 a{line[from].x, line[from].y}, b{line[to].x, line[to].y};
+  ChordSplit c{from, 0.0, distance(a, b)};
   for (std::size_t i = from + 1; i < to; ++i) {
-    const double off = chord > 0 ? std::fabs((b.x - a.x) * (s[i].y - a.y) - (b.y - a.y) * (s[i].x - a.x)) / chord
-                                 : distance({s[i].x, s[i].y}, a);
-    if (off > farthest) farthest = off, at = i;
+    const double off = c.chord > 0 ? std::fabs((b.x - a.x) * (line[i].y - a.y) - (b.y - a.y) * (line[i].x - a.x)) / c.chord
+                                   : distance({line[i].x, line[i].y}, a);
+    if (off > c.farthest) c.farthest = off, c.at = i;
   }
+  return c;
+}
+int straight_pieces(const Stroke& s, std::size_t from, std::size_t to, int budget) {
+  const auto [at, farthest, chord] = farthest_from_chord(s, from, to);
   if (budget <= 1 || at == from || !(farthest > kStraightPart * chord)) return 1;
   const int first = straight_pieces(s, from, at, budget - 1);
   return first + straight_pieces(s, at, to, budget - first);
@@ -117,15 +128,7 @@ bool curved_part(const Stroke& s) {
 constexpr double kStraightStroke = 0.05;
 constexpr int kMaxSplitDepth = 8;
 double longest_straight_piece(const Polyline& line, std::size_t from, std::size_t to, int depth) {
-  const Point2 a = line[from], b = line[to];
-  const double chord = distance(a, b);
-  double farthest = 0;
-  std::size_t at = from;
-  for (std::size_t i = from + 1; i < to; ++i) {
-    const double off = chord > 0 ? std::fabs((b.x - a.x) * (line[i].y - a.y) - (b.y - a.y) * (line[i].x - a.x)) / chord
-                                 : distance(line[i], a);
-    if (off > farthest) farthest = off, at = i;
-  }
+  const auto [at, farthest, chord] = farthest_from_chord(line, from, to);
   if (at == from || !(farthest > kStraightStroke * chord)) return chord;
   if (depth >= kMaxSplitDepth) return 0.0;  // (too many pieces to be one side)
   return std::max(longest_straight_piece(line, from, at, depth + 1), longest_straight_piece(line, at, to, depth + 1));
