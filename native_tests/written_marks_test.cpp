@@ -7,7 +7,6 @@
 #include <string>
 
 #include "gancnmp.hpp"
-#include "real_measures.hpp"
 #include "test_support.hpp"
 #include "written_marks.hpp"
 
@@ -65,11 +64,7 @@ TEST(WrittenMarks, TheShippedModelLeavesNineteenInTwentyAsDrawn) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   int left = 0, n = 0;
   for (const WrittenMark& m : written_marks(1)) {
-    int mark_left = 0;
-    for (const Drawing& d : m.drawings) {
-      const std::optional<ShapeResult> r = product_result(model, d);
-      mark_left += !(r && r->confidence >= kConfident);
-    }
+    const int mark_left = judge_written(model, m).left;
     if (m.name.rfind("D (", 0) == 0 || m.name.rfind("D narrow (", 0) == 0) EXPECT_EQ(mark_left, 6) << m.name;
     if (m.name == "D" || m.name == "D from the top" || m.name == "P big bowl") EXPECT_GE(mark_left, 5) << m.name;
     left += mark_left, n += static_cast<int>(m.drawings.size());

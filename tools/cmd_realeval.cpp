@@ -364,13 +364,7 @@ json written_eval(const Model& model, std::uint64_t seed, const ShapeOptions& op
   int left = 0, n = 0;
   json rows = json::array();
   for (const WrittenMark& m : written_marks(seed)) {
-    int mark_left = 0;
-    std::map<std::string, int> became;
-    for (const Drawing& d : m.drawings) {
-      const std::optional<ShapeResult> r = product_result(model, d, options);
-      if (r && r->confidence >= kConfident) ++became[r->shape];
-      else ++mark_left;
-    }
+    const auto [mark_left, became] = judge_written(model, m, options);
     std::string as;
     for (const auto& [shape, k] : became) as += " " + shape + " " + std::to_string(k);
     std::printf("%-36s %7zu %3d/%-2zu  %s\n", m.name.c_str(), m.drawings.front().size(), mark_left, m.drawings.size(), as.c_str());

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "geometry.hpp"
+#include "real_measures.hpp"
 #include "rng.hpp"
 
 namespace gancnmp::cli {
@@ -176,6 +177,16 @@ std::vector<WrittenMark> written_marks(std::uint64_t seed, int per_glyph) {
     marks.push_back(std::move(m));
   }
   return marks;
+}
+
+WrittenOutcome judge_written(const Model& model, const WrittenMark& mark, const ShapeOptions& options) {
+  WrittenOutcome out;
+  for (const Drawing& d : mark.drawings) {
+    const std::optional<ShapeResult> r = product_result(model, d, options);
+    if (r && r->confidence >= kConfident) ++out.became[r->shape];
+    else ++out.left;
+  }
+  return out;
 }
 
 }  // namespace gancnmp::cli

@@ -8,10 +8,12 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "quickdraw.hpp"
+#include "shape_ops.hpp"
 
 namespace gancnmp::cli {
 
@@ -26,5 +28,14 @@ struct WrittenMark {
 // of the glyph's box apart (0.04 of a box about 2 wide), each jittered by 0.8 px. The same seed
 // gives the same drawings everywhere (rng.hpp).
 std::vector<WrittenMark> written_marks(std::uint64_t seed, int per_glyph = 6);
+
+// What the product does with each writing of a mark, judged as realeval judges a mark to leave
+// alone (product_result: one stroke corrected, several as one shape): left as drawn below
+// kConfident, else counted by the shape it became.
+struct WrittenOutcome {
+  int left = 0;
+  std::map<std::string, int> became;
+};
+WrittenOutcome judge_written(const Model& model, const WrittenMark& mark, const ShapeOptions& options = {});
 
 }  // namespace gancnmp::cli
