@@ -364,16 +364,25 @@ Polyline open_step_means(const Polyline& line, int steps) {
   return mean;
 }
 
-double corner_share(const Polyline& loop) {
-  constexpr int kSteps = 48;
+namespace {
+// The share of the loop's turning in the sharpest quarter of `steps` steps.
+double corner_share_at(const Polyline& loop, int steps) {
   double total = 0;
-  std::vector<double> turn = step_turnings(loop, kSteps, total);
+  std::vector<double> turn = step_turnings(loop, steps, total);
   if (!(total > 0)) return 0;
-  std::nth_element(turn.begin(), turn.begin() + kSteps / 4, turn.end(), std::greater<double>());
+  std::nth_element(turn.begin(), turn.begin() + steps / 4, turn.end(), std::greater<double>());
   double sharpest = 0;
-  for (int i = 0; i < kSteps / 4; ++i) sharpest += turn[i];
+  for (int i = 0; i < steps / 4; ++i) sharpest += turn[i];
   return sharpest / total;
 }
+}  // namespace
+
+// Read at 48 steps and at 24, the larger. A wobble as long as a step of 48 (a shaking hand's,
+// a finger's) turns every step and takes the corners' share (drawn squares and hexagons read
+// as circles); a step of 24 averages twice as much ink, and its quarter is still six steps,
+// one for each of a hexagon's corners. Read at 24 alone, a corner falling between two steps
+// would lose half of it; the larger of the two keeps both, and a circle reads 0.25 at either.
+double corner_share(const Polyline& loop) { return std::max(corner_share_at(loop, 48), corner_share_at(loop, 24)); }
 
 std::vector<double> corner_turnings(const Polyline& loop, int corners) {
   constexpr int kSteps = 48, kHalfWidth = 1;  // a corner: 3 steps of 48

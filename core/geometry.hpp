@@ -122,8 +122,8 @@ double concavity_depth(const Polyline& loop);
 
 // How much of a loop's turning happens at corners: the share of its total absolute turning in
 // the sharpest quarter of 48 equal arc-length steps, each step's point the loop's mean over
-// the step (a circle 0.25, a polygon with sharp corners 1; drawn circles 0.42-0.57, drawn
-// polygons 0.65 and more, 8 in 10).
+// the step, or of 24 such steps where that is more (a wobble averaged out; a circle 0.25, a
+// polygon with sharp corners 1; drawn circles 0.42-0.57, drawn polygons 0.65 and more, 8 in 10).
 double corner_share(const Polyline& loop);
 
 // An open path read at `steps` equal arc-length steps, each step's point the path's mean over

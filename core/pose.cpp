@@ -99,9 +99,12 @@ constexpr double kExtraCornerSlack = 0.14, kExtraCornerWeight = 0.2;
 // stroke (its outlines never; a star also as a pentagram, 5 times), give or take
 // kCrossingSlack (a loop drawn past its start crosses once more), else kCrossingWeight per
 // crossing more or fewer. Without it a sloppy pentagram fitted a triangle, a diamond or a
-// heart as well as the star's outline. The stroke is counted at kCrossingSteps steps.
+// heart as well as the star's outline. The stroke is counted at kCrossingSteps steps, each
+// the stroke's mean over the step (open_step_means): where a stroke runs along itself (a
+// lead-in, a loop drawn past its start), a tremor of 2% of its size crossed it 5-6 times more
+// at every 1% of it, and a triangle paid 0.05 against a heart's or a star's outline.
 constexpr double kCrossingSlack = 1, kCrossingWeight = 0.01;
-constexpr int kCrossingSteps = 96;
+constexpr int kCrossingSteps = 48;
 // A target is a polygon's when at least this share of its turning is at its corners
 // (corner_share): clean polygons 0.97-1; a star 0.87 (its outline turns both ways, which the
 // missing side's drawn sides may not), a heart 0.6, a circle 0.25.
@@ -265,7 +268,7 @@ bool polygon_target(const Polyline& target) { return features_of(target).corners
 StrokePoser::StrokePoser(const Polyline& line, bool y_down)
     : closed_(line, y_down),
       open_(line, y_down),
-      crossings_(self_crossings(resample_open(line, kCrossingSteps))),
+      crossings_(self_crossings(open_step_means(line, kCrossingSteps))),
       corners_(corner_turnings(line, 5)),
       extra_corners_(extra_of(corners_)) {
   // Only a stroke that pays for its gap (nearly every closed one does not) is looked at.

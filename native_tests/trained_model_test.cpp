@@ -23,6 +23,7 @@
 #include "classify.hpp"
 #include "grouping.hpp"
 #include "model_file.hpp"
+#include "perturbations.hpp"
 #include "rng.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"
@@ -517,6 +518,33 @@ TEST_P(ShippedModel, NamesSparselySampledShapesDrawnWithAShakyHand) {
     const int named = named_when_shaky(model(), name, 50, rng);
     std::printf("[ sparse   ] %s %-8s named rightly %d of 12\n", GetParam(), name, named);
     EXPECT_GE(named, 10) << name;
+  }
+}
+
+// A hand that shakes (a tremor, the wobble correlated over about 5 points: perturbations.hpp)
+// by 2% of the drawing's size, on strokes of 150 points. Its wobble, as long as a 48th of the
+// outline, turned every step of the corner share (geometry.hpp) and took the corners' share:
+// squares and hexagons read as circles (the real drawings under a tremor of 2%, realeval
+// --perturb seeds 1-3: 83.0-83.3% named rightly, now 84.3-85.0%). Here squares 13 and
+// hexagons 7 of 16 before, 15 and 10 now.
+TEST_P(ShippedModel, NamesPolygonsDrawnWithATremor) {
+  Rng rng(29);
+  for (const auto& [name, least] : {std::pair<const char*, int>{"square", 14}, {"hexagon", 9}}) {
+    const int shape = model().vocabulary.find(name);
+    ASSERT_GE(shape, 0) << name;
+    int named = 0;
+    for (int k = 0; k < 16; ++k) {
+      HumanStrokeOptions o;
+      o.roughness = 0.5;
+      Stroke drawn;
+      for (const Point2& p : resample_open(positions(human_like_drawing(model().vocabulary, shape, rng, o).joined()), 150))
+        drawn.push_back({p.x, p.y, NAN});
+      const ShapeResult r = correct(model(), cli::with_tremor({drawn}, 0.02, rng)[0]);
+      expect_sane(r, model());
+      named += r.shape == name && r.confidence >= 0.5;
+    }
+    std::printf("[ tremor   ] %s %-8s named rightly %d of 16\n", GetParam(), name, named);
+    EXPECT_GE(named, least) << name;
   }
 }
 
