@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "canonical.hpp"
 #include "errors.hpp"
 
 namespace gancnmp {
@@ -71,6 +72,35 @@ std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {
     if (static_cast<double>(inside) < kInsideShare * static_cast<double>(even.size())) outline.push_back(static_cast<int>(i));
   }
   return outline;
+}
+
+bool dotted_stroke(const std::vector<Stroke>& strokes) {
+  check_group(strokes);
+  if (strokes.size() < 2) return false;
+  const double size = extent(bounding_corners(strokes));
+  int big = -1;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    if (extent(bounding_corners({strokes[i]})) < kDecorationSize * size) continue;
+    if (big >= 0) return false;  // a second stroke of the mark's own size: no dot
+    big = static_cast<int>(i);
+  }
+  if (big < 0) return false;
+  const Point2 a = first(strokes[static_cast<std::size_t>(big)]), b = last(strokes[static_cast<std::size_t>(big)]);
+  const double chord = distance(a, b);
+  if (!(chord > 0)) return false;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    if (static_cast<int>(i) == big) continue;
+    const Frame box = bounding_frame(bounding_corners({strokes[i]}), /*y_down=*/false);
+    const Point2 c{box.cx, box.cy};
+    for (const auto& [end, other] : {std::pair<Point2, Point2>{a, b}, {b, a}}) {
+      const double ux = (end.x - other.x) / chord, uy = (end.y - other.y) / chord;
+      const double along = (c.x - end.x) * ux + (c.y - end.y) * uy;
+      const double across = std::fabs((c.x - end.x) * uy - (c.y - end.y) * ux);
+      if (along > 0 && distance(c, end) <= kDotReach * chord && across <= along * std::tan(kDotConeDeg * 3.14159265358979323846 / 180))
+        return true;
+    }
+  }
+  return false;
 }
 
 std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes) {
@@ -424,11 +454,17 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
     }
     return d;
   };
+  // (a letter's stroke and dot: no shape, nor its stroke alone)
+  auto dotted_group = [&](const std::vector<int>& members) {
+    std::vector<Stroke> group;
+    for (int i : members) group.push_back(strokes[i]);
+    return dotted_stroke(group);
+  };
   for (const std::vector<int>& g : group_strokes(strokes, rule)) {
     DrawingShape whole = correct_one(g);
     // Strokes that joined but make no shape together (two lines meeting at a corner) may each
     // be one on their own.
-    if (g.size() > 1 && (!whole.result || whole.result->confidence < kConfident)) {
+    if (g.size() > 1 && (!whole.result || whole.result->confidence < kConfident) && !dotted_group(g)) {
       for (int i : g) out.push_back(correct_one({i}));
     } else if (whole.result && !whole.result->strokes.empty()) {
       // The shape stands for some of the group's strokes (its outline); the others (a gem's
@@ -454,6 +490,10 @@ ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes
     if (const std::optional<Stroke> midline = band_midline(strokes)) return correct_joined(model, *midline, strokes, o);
   ShapeResult whole = correct_joined(model, join_strokes(strokes), strokes, o);
   if (strokes.size() < 2) return whole;
+  if (dotted_stroke(strokes)) {
+    whole.confidence = 0;
+    return whole;
+  }
   // Its outline may be a shape drawn with marks inside or beside it (a face's eyes, a dot): the
   // shape then, with the marks left as drawn; also when the whole is that shape already, which
   // drew the marks into it (an exclamation mark's dot lengthened its line).

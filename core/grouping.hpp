@@ -55,6 +55,15 @@ std::vector<int> outline_strokes(const std::vector<Stroke>& strokes);
 constexpr double kDecorationSize = 0.15, kInsideMargin = 0.04, kInsideShare = 0.75;
 constexpr int kInsideSamples = 32;
 
+// A letter or sign written as one stroke and a dot beyond one of its ends (an i, a j, an
+// exclamation mark): all the group's strokes but one smaller than kDecorationSize of its
+// extent, one of them with its centre beyond an end of the big stroke, within kDotReach of the
+// stroke's chord from that end and kDotConeDeg of the chord's line. Such a group is no shape,
+// and its stroke none alone either: its outline alone was a confident line (every i and
+// exclamation mark of `realeval --written`), its dot left beside the straightened stroke.
+bool dotted_stroke(const std::vector<Stroke>& strokes);
+constexpr double kDotReach = 0.6, kDotConeDeg = 30;
+
 // A group whose ink lies along one straight band is one line, however many strokes drew it
 // and in whatever order (a line drawn over again, back and forth along itself, or in pieces
 // that overlap): all strokes, at kRetraceSamples even steps, within a band along the ink's

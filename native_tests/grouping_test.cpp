@@ -129,30 +129,43 @@ TEST(Outline, AShapeDrawnWithMarksInsideIsCorrectedByItsOutlineAlone) {
   EXPECT_TRUE(correct_group(model, {top, bottom}, o).strokes.empty());
 }
 
-// A mark beside a shape is not drawn into it, even when the shape with it is that shape still:
-// an exclamation mark's dot (a small stroke just below its line) lengthened the line by the
-// pen-up gap and the dot (a confident line of both strokes, 0.84).
-TEST(Outline, AnExclamationMarksDotIsNotDrawnIntoItsLine) {
+// A stroke and a dot beyond its end are a letter or a sign (an exclamation mark, an i), no line:
+// its outline alone (the stroke) was a confident line, the dot left beside the straightened
+// stroke, in a drawing too. A mark beside a line, not beyond its end, is not drawn into it and
+// leaves it the line it is: joined, the mark lengthened the line by the pen-up gap (a
+// confident line of both strokes, 0.84).
+TEST(Outline, AStrokeAndADotBeyondItsEndAreASignButAMarkBesideALineLeavesItALine) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   const Stroke line = segment_stroke({{50, 0}, {50, 150}}, 0);
-  const Stroke dot = segment_stroke({{48, 178}, {52, 180}, {50, 183}}, 600);  // a tick
+  const Stroke dot = segment_stroke({{48, 178}, {52, 180}, {50, 183}}, 600);  // a tick below it
   ShapeOptions o;
   ASSERT_EQ(group_strokes({line, dot}).size(), 1u);  // the dot starts near the line's end
   // (A dot closed by itself is a shape of its own.)
   EXPECT_EQ(group_strokes({line, segment_stroke({{48, 178}, {52, 180}, {50, 183}, {48, 178}}, 600)}).size(), 2u);
-  const ShapeResult r = correct_group(model, {line, dot}, o);
+  EXPECT_TRUE(dotted_stroke({line, dot}));
+  EXPECT_LT(correct_group(model, {line, dot}, o).confidence, kConfident);
+  for (const DrawingShape& d : correct_drawing(model, {line, dot}, o))
+    EXPECT_FALSE(d.result && d.result->confidence >= kConfident) << d.result->shape;
+  // An i: the dot above a shorter stroke, a little aside, either stroke first.
+  const Stroke stem = segment_stroke({{50, 60}, {50, 150}}, 0);
+  const Stroke i_dot = segment_stroke({{54, 30}, {57, 27}}, 600);
+  EXPECT_TRUE(dotted_stroke({stem, i_dot}));
+  EXPECT_TRUE(dotted_stroke({i_dot, stem}));
+  EXPECT_LT(correct_group(model, {stem, i_dot}, o).confidence, kConfident);
+
+  // The mark beside the line's end, out of its line: the line, the mark left as drawn.
+  const Stroke beside = segment_stroke({{78, 140}, {82, 142}, {80, 145}}, 600);
+  EXPECT_FALSE(dotted_stroke({line, beside}));
+  const ShapeResult r = correct_group(model, {line, beside}, o);
   EXPECT_EQ(r.shape, "line");
   EXPECT_GE(r.confidence, kConfident);
   EXPECT_EQ(r.strokes, (std::vector<int>{0}));
-  // The line ends where its stroke does, not at the dot.
+  // The line ends where its stroke does.
   double lowest = -INFINITY;
   for (const Point2& p : r.points) lowest = std::max(lowest, p.y);
   EXPECT_NEAR(lowest, 150, 3);
-  // In a drawing, the dot is a stroke of its own.
-  const std::vector<DrawingShape> d = correct_drawing(model, {line, dot}, o);
-  ASSERT_EQ(d.size(), 2u);
-  EXPECT_EQ(d[0].strokes, (std::vector<int>{0}));
-  EXPECT_EQ(d[1].strokes, (std::vector<int>{1}));
+  // Two strokes of a line's size are no letter and its dot.
+  EXPECT_FALSE(dotted_stroke({line, segment_stroke({{50, 170}, {50, 260}}, 600)}));
 }
 
 // Whether each stroke of a drawn style after the first starts or ends where an earlier one
