@@ -480,6 +480,13 @@ double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>
   return static_cast<double>(longest) / kSteps;
 }
 
+std::optional<Point2> segments_cross(Point2 a, Point2 b, Point2 c, Point2 d) {
+  const double o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (!(((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))) return std::nullopt;
+  const double f = o3 / (o3 - o4);  // along a-b: where the signed distance from c-d's line is 0
+  return Point2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+}
+
 int self_crossings(const Polyline& line) {
   // Each segment's box, and one box per block of kBlock segments: most pairs of a stroke are
   // far apart, and a block whose box misses a segment's is passed over at once (each of its

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace gancnmp {
@@ -147,5 +148,8 @@ double longest_uncovered_share(const Polyline& loop, const std::vector<Polyline>
 // properly (touching and overlapping count not). A pentagram drawn in one stroke crosses 5
 // times, a circle drawn past its start once, a clean outline never.
 int self_crossings(const Polyline& line);
+// Where segment a-b crosses segment c-d (each strictly through the other's line); none when
+// they do not cross, touch only, or run along one line.
+std::optional<Point2> segments_cross(Point2 a, Point2 b, Point2 c, Point2 d);
 
 }  // namespace gancnmp

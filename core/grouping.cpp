@@ -323,6 +323,59 @@ std::vector<ChainLink> nearest_next_chain(const std::vector<Stroke>& strokes) {
   return chain;
 }
 
+// Where a stroke's tail (its last kOvershootShare of its length) crosses the next one's head
+// (its first kOvershootShare), as the chain runs them: the segments' indices and the point.
+struct CornerCrossing {
+  std::size_t tail_segment, head_segment;
+  Point2 at;
+};
+std::optional<CornerCrossing> tail_crosses_head(const Stroke& a, const Stroke& b) {
+  if (a.size() < 2 || b.size() < 2) return std::nullopt;
+  const double a_reach = kOvershootShare * path_length(positions(a)), b_reach = kOvershootShare * path_length(positions(b));
+  std::optional<CornerCrossing> nearest;
+  double nearest_travel = INFINITY;  // ink past the crossing, both strokes: the corner's overshoot
+  double a_back = 0;
+  for (std::size_t i = a.size() - 1; i-- > 0 && a_back <= a_reach;) {
+    const Point2 a0{a[i].x, a[i].y}, a1{a[i + 1].x, a[i + 1].y};
+    double b_on = 0;
+    for (std::size_t j = 0; j + 1 < b.size() && b_on <= b_reach; ++j) {
+      const Point2 b0{b[j].x, b[j].y}, b1{b[j + 1].x, b[j + 1].y};
+      if (const std::optional<Point2> x = segments_cross(a0, a1, b0, b1)) {
+        const double travel = a_back + distance(*x, a1) + b_on + distance(b0, *x);
+        if (travel < nearest_travel) nearest_travel = travel, nearest = CornerCrossing{i, j, *x};
+      }
+      b_on += distance(b0, b1);
+    }
+    a_back += distance(a0, a1);
+  }
+  return nearest;
+}
+
+void trim_crossed_corners(std::vector<Stroke>& runs) {
+  const std::size_t n = runs.size();
+  if (n < 2) return;
+  // (head[k], tail[k]: where run k is cut at its start and at its end, if anywhere)
+  std::vector<std::optional<CornerCrossing>> head(n), tail(n);
+  // The last with the first too (a loop's closing corner), but of two strokes only where the
+  // first runs into the second: round the loop as well, one more real Quick, Draw! drawing of
+  // two strokes was lost.
+  for (std::size_t k = 0; k < (n == 2 ? 1 : n); ++k) {
+    const std::size_t next = (k + 1) % n;
+    if (const std::optional<CornerCrossing> x = tail_crosses_head(runs[k], runs[next])) tail[k] = x, head[next] = x;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Stroke& r = runs[k];
+    const std::size_t from = head[k] ? head[k]->head_segment + 1 : 0;
+    const std::size_t to = tail[k] ? tail[k]->tail_segment : r.size() - 1;
+    if (from > to + 1) continue;  // a stroke cut at both ends past each other: left whole
+    Stroke kept;
+    if (head[k]) kept.push_back({head[k]->at.x, head[k]->at.y, NAN});
+    kept.insert(kept.end(), r.begin() + static_cast<long>(from), r.begin() + static_cast<long>(to) + 1);
+    if (tail[k]) kept.push_back({tail[k]->at.x, tail[k]->at.y, NAN});
+    runs[k] = std::move(kept);
+  }
+}
+
 }  // namespace
 
 Stroke join_strokes(const std::vector<Stroke>& all) {
@@ -348,14 +401,14 @@ Stroke join_strokes(const std::vector<Stroke>& all) {
   } else {
     chain = nearest_next_chain(strokes);
   }
-  Stroke joined;
+  std::vector<Stroke> runs;  // each stroke as the chain runs it
   for (const ChainLink& link : chain) {
     const Stroke& s = strokes[link.stroke];
-    if (link.reversed)
-      joined.insert(joined.end(), s.rbegin(), s.rend());
-    else
-      joined.insert(joined.end(), s.begin(), s.end());
+    runs.push_back(link.reversed ? Stroke(s.rbegin(), s.rend()) : s);
   }
+  trim_crossed_corners(runs);
+  Stroke joined;
+  for (const Stroke& run : runs) joined.insert(joined.end(), run.begin(), run.end());
   for (StrokePoint& p : joined) p.t = NAN;
   return joined;
 }
@@ -485,6 +538,18 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
   return out;
 }
 
+namespace {
+// Whether a stroke of the group that `outline` leaves out is of a decoration's size or more.
+bool has_big_stroke_left_out(const std::vector<Stroke>& strokes, const std::vector<int>& outline) {
+  const double size = extent(bounding_corners(strokes));
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    if (std::find(outline.begin(), outline.end(), static_cast<int>(i)) == outline.end() &&
+        extent(bounding_corners({strokes[i]})) >= kDecorationSize * size)
+      return true;
+  return false;
+}
+}  // namespace
+
 ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o) {
   if (strokes.size() > 1)
     if (const std::optional<Stroke> midline = band_midline(strokes)) return correct_joined(model, *midline, strokes, o);
@@ -504,6 +569,11 @@ ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes
   ShapeResult r = correct_joined(model, join_strokes(kept), kept, o);
   if (r.confidence < kConfident || (whole.confidence >= kConfident && r.shape != whole.shape && r.confidence < whole.confidence))
     return whole;
+  // An open mark has no inside for a stroke to be drawn in: beside a line or an arrow only dots
+  // are left out. (A box of four strokes crossing at its corners: each side lies inside the hull
+  // of the other three, whose ends run past it, and one side alone was a line, more sure of
+  // itself than the box was a square.)
+  if (!r.closed && has_big_stroke_left_out(strokes, outline)) return whole;
   r.strokes = outline;
   return r;
 }

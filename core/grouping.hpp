@@ -31,11 +31,14 @@ struct GroupingRule {
 // kChainStartSlack of the group's extent (more strokes: from the first stroke, each next one
 // the stroke whose end is nearest to the chain's end, turned round as needed, the first one too
 // when the second fits its start better); pen-up gaps become straight segments. Strokes that
-// retrace others (retraced_strokes) are left out. Times are dropped (NaN).
+// retrace others (retraced_strokes) are left out. Where one stroke's tail crosses the next
+// one's head (within kOvershootShare of the length of each, the last stroke's and the first's
+// too), a corner was drawn with both sides running past it: both are cut at the crossing.
+// Times are dropped (NaN).
 // Throws InputError for an empty group, too many strokes, or a bad stroke.
 Stroke join_strokes(const std::vector<Stroke>& strokes);
 constexpr std::size_t kExactChainStrokes = 8;
-constexpr double kChainStartSlack = 0.01;
+constexpr double kChainStartSlack = 0.01, kOvershootShare = 0.3;
 
 // Which strokes of a group go over others already drawn (a line drawn twice over, a side gone
 // over again): kRetraceShare of the stroke (at kRetraceSamples even steps) within

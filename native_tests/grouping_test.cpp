@@ -448,6 +448,39 @@ TEST(Joining, ASquareDrawnAsFourSidesInMixedOrderAndDirectionsIsOneSquare) {
   EXPECT_GE(squares, 9);
 }
 
+// A box drawn as four straight strokes, each running past the corners at both of its ends by
+// `over` of the box's short side, in the order top, left, bottom, right, every other one the
+// other way round; turned by `turn_deg` about its centre.
+std::vector<Stroke> box_crossing_at_its_corners(double w, double h, double over, double turn_deg) {
+  const double c = std::cos(turn_deg * 3.14159265358979323846 / 180), s = std::sin(turn_deg * 3.14159265358979323846 / 180);
+  auto at = [&](double x, double y) { return Point2{300 + c * x - s * y, 300 + s * x + c * y}; };
+  const double e = over * std::min(w, h), x = w / 2, y = h / 2;
+  return {segment_stroke({at(-x - e, -y), at(x + e, -y)}, 0), segment_stroke({at(-x, -y - e), at(-x, y + e)}, 500),
+          segment_stroke({at(x + e, y), at(-x - e, y)}, 1000), segment_stroke({at(x, y + e), at(x, -y - e)}, 1500)};
+}
+
+// Joined, the sides of a box that cross at its corners made a loop crossing itself at every
+// corner, and the box was a star (a pentagram crosses itself five times; 39 of 40 generated
+// boxes whose sides ran 15% of the short side past the corners, all of them at 25%); at 8%,
+// each side lay inside the hull of the other three (their ends past it) and one side alone was
+// a line (4 of 40). The chain now cuts a stroke's tail and the next one's head where they
+// cross (within kOvershootShare of each), and an open mark leaves out no stroke but dots. An X
+// (two strokes crossing in the middle) is joined whole.
+TEST(Joining, ABoxOfFourStrokesCrossingAtItsCornersIsASquare) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  for (const double over : {0.08, 0.15, 0.25})
+    for (const double turn : {0.0, 30.0, 90.0}) {
+      const std::vector<Stroke> box = box_crossing_at_its_corners(160, 100, over, turn);
+      EXPECT_EQ(self_crossings(positions(join_strokes(box))), 0) << over << " " << turn;
+      const ShapeResult r = correct_group(model, box);
+      EXPECT_EQ(r.shape, "square") << over << " " << turn;
+      EXPECT_GE(r.confidence, kConfident) << over << " " << turn;
+      EXPECT_TRUE(r.strokes.empty()) << over << " " << turn;  // it stands for every side
+    }
+  const std::vector<Stroke> x = {segment_stroke({{0, 0}, {100, 100}}, 0), segment_stroke({{100, 0}, {0, 100}}, 500)};
+  EXPECT_EQ(join_strokes(x).size(), x[0].size() + x[1].size());
+}
+
 // A human-like one-stroke drawing cut into `pieces` strokes at uneven places, each cut point
 // in both pieces (the pen lifted and put down again there).
 std::vector<Stroke> cut_into(const Stroke& whole, int pieces, Rng& rng) {
