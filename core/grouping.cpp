@@ -6,7 +6,6 @@
 #include <string>
 #include <utility>
 
-#include "canonical.hpp"
 #include "errors.hpp"
 
 namespace gancnmp {
@@ -90,9 +89,10 @@ bool dotted_stroke(const std::vector<Stroke>& strokes) {
   if (!(chord > 0)) return false;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     if (static_cast<int>(i) == big) continue;
-    const Frame box = bounding_frame(bounding_corners({strokes[i]}), /*y_down=*/false);
-    const Point2 c{box.cx, box.cy};
-    for (const auto& [end, other] : {std::pair<Point2, Point2>{a, b}, {b, a}}) {
+    Point2 c{0, 0};  // the dot's centre: the mean of its points
+    for (const StrokePoint& p : strokes[i]) c.x += p.x / strokes[i].size(), c.y += p.y / strokes[i].size();
+    for (int at_b = 0; at_b < 2; ++at_b) {
+      const Point2 end = at_b ? b : a, other = at_b ? a : b;
       const double ux = (end.x - other.x) / chord, uy = (end.y - other.y) / chord;
       const double along = (c.x - end.x) * ux + (c.y - end.y) * uy;
       const double across = std::fabs((c.x - end.x) * uy - (c.y - end.y) * ux);

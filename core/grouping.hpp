@@ -60,7 +60,7 @@ constexpr int kInsideSamples = 32;
 
 // A letter or sign written as one stroke and a dot beyond one of its ends (an i, a j, an
 // exclamation mark): all the group's strokes but one smaller than kDecorationSize of its
-// extent, one of them with its centre beyond an end of the big stroke, within kDotReach of the
+// extent, one of them with its centre (the mean of its points) beyond an end of the big stroke, within kDotReach of the
 // stroke's chord from that end and kDotConeDeg of the chord's line. Such a group is no shape,
 // and its stroke none alone either: its outline alone was a confident line (every i and
 // exclamation mark of `realeval --written`), its dot left beside the straightened stroke.
