@@ -32,9 +32,9 @@ struct GroupingRule {
 // the stroke whose end is nearest to the chain's end, turned round as needed, the first one too
 // when the second fits its start better); pen-up gaps become straight segments. Strokes that
 // retrace others (retraced_strokes) are left out. Where one stroke's tail crosses the next
-// one's head (within kOvershootShare of the length of each, the last stroke's and the first's
-// too), a corner was drawn with both sides running past it: both are cut at the crossing.
-// Times are dropped (NaN).
+// one's head (within kOvershootShare of the length of each; of three strokes or more, the last
+// one's and the first's too), a corner was drawn with both sides running past it: both are
+// cut at the crossing. Times are dropped (NaN).
 // Throws InputError for an empty group, too many strokes, or a bad stroke.
 Stroke join_strokes(const std::vector<Stroke>& strokes);
 constexpr std::size_t kExactChainStrokes = 8;
@@ -60,10 +60,11 @@ constexpr int kInsideSamples = 32;
 
 // A letter or sign written as one stroke and a dot beyond one of its ends (an i, a j, an
 // exclamation mark): all the group's strokes but one smaller than kDecorationSize of its
-// extent, one of them with its centre (the mean of its points) beyond an end of the big stroke, within kDotReach of the
-// stroke's chord from that end and kDotConeDeg of the chord's line. Such a group is no shape,
-// and its stroke none alone either: its outline alone was a confident line (every i and
-// exclamation mark of `realeval --written`), its dot left beside the straightened stroke.
+// extent, one of them with its centre (the mean of its points) beyond an end of the big
+// stroke, within kDotReach of the stroke's chord from that end and kDotConeDeg of the chord's
+// line. Such a group is no shape, and its stroke none alone either: its outline alone was a
+// confident line (every i and exclamation mark of `realeval --written`), its dot left beside
+// the straightened stroke.
 bool dotted_stroke(const std::vector<Stroke>& strokes);
 constexpr double kDotReach = 0.6, kDotConeDeg = 30;
 
