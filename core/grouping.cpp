@@ -513,8 +513,36 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
     for (int i : members) group.push_back(strokes[i]);
     return dotted_stroke(group);
   };
-  for (const std::vector<int>& g : group_strokes(strokes, rule)) {
-    DrawingShape whole = correct_one(g);
+  // A closed shape's sides drawn in an order where one does not meet the one before (a box's
+  // top, then its bottom, then its two sides) start a new group there: two groups one after
+  // the other, at most one of them a closed shape (a line; three sides, a square or not sure
+  // enough of one), that together are one, standing for all their strokes (and the same shape
+  // as the one that was), are that shape; soon enough after each other, as group_strokes asks
+  // of a shape's strokes. (Two shapes side by side, a house's roof and body, stay two.)
+  std::vector<std::vector<int>> groups = group_strokes(strokes, rule);
+  std::vector<DrawingShape> wholes;
+  for (const std::vector<int>& g : groups) wholes.push_back(correct_one(g));
+  auto closed_shape = [](const DrawingShape& d) { return d.result && d.result->closed && d.result->confidence >= kConfident; };
+  for (std::size_t i = 0; i + 1 < groups.size();) {
+    std::vector<int> both = groups[i];
+    both.insert(both.end(), groups[i + 1].begin(), groups[i + 1].end());
+    const double t_end = strokes[groups[i].back()].back().t, t_next = strokes[groups[i + 1].front()].front().t;
+    const bool soon = !(std::isfinite(t_end) && std::isfinite(t_next) && t_next - t_end > rule.max_pause_ms);
+    const bool first_closed = closed_shape(wholes[i]), second_closed = closed_shape(wholes[i + 1]);
+    if (soon && both.size() <= kMaxGroupStrokes && !(first_closed && second_closed)) {
+      DrawingShape merged = correct_one(both);
+      const std::string& was = first_closed ? wholes[i].result->shape : second_closed ? wholes[i + 1].result->shape : "";
+      if (closed_shape(merged) && merged.result->strokes.empty() && (was.empty() || merged.result->shape == was)) {
+        groups[i] = std::move(both), wholes[i] = std::move(merged);
+        groups.erase(groups.begin() + static_cast<long>(i) + 1), wholes.erase(wholes.begin() + static_cast<long>(i) + 1);
+        continue;  // (and the next group after it, if that completes it further)
+      }
+    }
+    ++i;
+  }
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const std::vector<int>& g = groups[gi];
+    DrawingShape whole = std::move(wholes[gi]);
     // Strokes that joined but make no shape together (two lines meeting at a corner) may each
     // be one on their own.
     if (g.size() > 1 && (!whole.result || whole.result->confidence < kConfident) && !dotted_group(g)) {

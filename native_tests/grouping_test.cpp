@@ -481,6 +481,33 @@ TEST(Joining, ABoxOfFourStrokesCrossingAtItsCornersIsASquare) {
   EXPECT_EQ(join_strokes(x).size(), x[0].size() + x[1].size());
 }
 
+// A box drawn top, bottom, then its sides: the bottom meets no end of the top, so grouping in
+// drawing order starts a new shape there, and the drawing was a line and three sides (three
+// lines: not sure enough of a square), 8-15 of 40 generated boxes drawn so. Two groups one
+// after the other that together are one closed shape are that shape. A line drawn well below
+// a square stays a line beside it.
+TEST(Grouping, ABoxDrawnTopBottomThenItsSidesIsOneSquare) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  const std::vector<Stroke> box = {segment_stroke({{100, 100}, {260, 100}}, 0), segment_stroke({{260, 200}, {100, 200}}, 500),
+                                   segment_stroke({{100, 200}, {100, 100}}, 1000), segment_stroke({{260, 100}, {260, 200}}, 1500)};
+  ASSERT_EQ(group_strokes(box).size(), 2u);  // (the top alone, the rest together)
+  const std::vector<DrawingShape> d = correct_drawing(model, box);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].strokes, (std::vector<int>{0, 1, 2, 3}));
+  ASSERT_TRUE(d[0].result);
+  EXPECT_EQ(d[0].result->shape, "square");
+  EXPECT_GE(d[0].result->confidence, kConfident);
+
+  const std::vector<Stroke> square_and_line = {
+      segment_stroke({{100, 100}, {200, 100}, {200, 200}, {100, 200}, {100, 100}}, 0),
+      segment_stroke({{100, 300}, {200, 300}}, 1000)};
+  const std::vector<DrawingShape> two = correct_drawing(model, square_and_line);
+  ASSERT_EQ(two.size(), 2u);
+  ASSERT_TRUE(two[0].result && two[1].result);
+  EXPECT_EQ(two[0].result->shape, "square");
+  EXPECT_EQ(two[1].result->shape, "line");
+}
+
 // A human-like one-stroke drawing cut into `pieces` strokes at uneven places, each cut point
 // in both pieces (the pen lifted and put down again there).
 std::vector<Stroke> cut_into(const Stroke& whole, int pieces, Rng& rng) {
