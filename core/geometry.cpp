@@ -514,9 +514,7 @@ int self_crossings(const Polyline& line) {
       if (box[i].misses(block[first / kBlock])) continue;
       for (std::size_t j = std::max(first, i + 2); j < std::min(first + kBlock, segments); ++j) {
         if (box[i].misses(box[j])) continue;
-        const Point2 c = line[j], d = line[j + 1];
-        const double o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-        crossings += ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
+        crossings += segments_cross(a, b, line[j], line[j + 1]).has_value();
       }
     }
   }

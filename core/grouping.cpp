@@ -12,6 +12,8 @@ namespace gancnmp {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 void check_group(const std::vector<Stroke>& strokes) {
   if (strokes.empty()) throw InputError("group has no strokes");
   if (strokes.size() > kMaxGroupStrokes)
@@ -47,14 +49,22 @@ Polyline bounding_corners(const std::vector<Stroke>& strokes) {
   return all;
 }
 
+// Which strokes of a group are smaller than kDecorationSize of its extent: a dot, an eye, a
+// short tick (outline_strokes leaves them out, dotted_stroke looks for them).
+std::vector<char> decoration_sized(const std::vector<Stroke>& strokes) {
+  const double size = extent(bounding_corners(strokes));
+  std::vector<char> small(strokes.size());
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    small[i] = extent(bounding_corners({strokes[i]})) < kDecorationSize * size;
+  return small;
+}
+
 }  // namespace
 
 std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {
   check_group(strokes);
   const double size = extent(bounding_corners(strokes));
-  std::vector<char> small(strokes.size());
-  for (std::size_t i = 0; i < strokes.size(); ++i)
-    small[i] = extent(bounding_corners({strokes[i]})) < kDecorationSize * size;
+  const std::vector<char> small = decoration_sized(strokes);
   std::vector<int> outline;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     if (small[i]) continue;
@@ -76,16 +86,16 @@ std::vector<int> outline_strokes(const std::vector<Stroke>& strokes) {
 bool dotted_stroke(const std::vector<Stroke>& strokes) {
   check_group(strokes);
   if (strokes.size() < 2) return false;
-  const double size = extent(bounding_corners(strokes));
+  const std::vector<char> small = decoration_sized(strokes);
   int big = -1;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
-    if (extent(bounding_corners({strokes[i]})) < kDecorationSize * size) continue;
+    if (small[i]) continue;
     if (big >= 0) return false;  // a second stroke of the mark's own size: no dot
     big = static_cast<int>(i);
   }
   if (big < 0) return false;
   const Point2 a = first(strokes[static_cast<std::size_t>(big)]), b = last(strokes[static_cast<std::size_t>(big)]);
-  const double chord = distance(a, b);
+  const double chord = distance(a, b), cone = std::tan(kDotConeDeg * kPi / 180);
   if (!(chord > 0)) return false;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     if (static_cast<int>(i) == big) continue;
@@ -96,7 +106,7 @@ bool dotted_stroke(const std::vector<Stroke>& strokes) {
       const double ux = (end.x - other.x) / chord, uy = (end.y - other.y) / chord;
       const double along = (c.x - end.x) * ux + (c.y - end.y) * uy;
       const double across = std::fabs((c.x - end.x) * uy - (c.y - end.y) * ux);
-      if (along > 0 && distance(c, end) <= kDotReach * chord && across <= along * std::tan(kDotConeDeg * 3.14159265358979323846 / 180))
+      if (along > 0 && distance(c, end) <= kDotReach * chord && across <= along * cone)
         return true;
     }
   }
@@ -569,11 +579,9 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
 namespace {
 // Whether a stroke of the group that `outline` leaves out is of a decoration's size or more.
 bool has_big_stroke_left_out(const std::vector<Stroke>& strokes, const std::vector<int>& outline) {
-  const double size = extent(bounding_corners(strokes));
+  const std::vector<char> small = decoration_sized(strokes);
   for (std::size_t i = 0; i < strokes.size(); ++i)
-    if (std::find(outline.begin(), outline.end(), static_cast<int>(i)) == outline.end() &&
-        extent(bounding_corners({strokes[i]})) >= kDecorationSize * size)
-      return true;
+    if (!small[i] && std::find(outline.begin(), outline.end(), static_cast<int>(i)) == outline.end()) return true;
   return false;
 }
 }  // namespace

@@ -452,8 +452,7 @@ TEST(Joining, ASquareDrawnAsFourSidesInMixedOrderAndDirectionsIsOneSquare) {
 // `over` of the box's short side, in the order top, left, bottom, right, every other one the
 // other way round; turned by `turn_deg` about its centre.
 std::vector<Stroke> box_crossing_at_its_corners(double w, double h, double over, double turn_deg) {
-  const double c = std::cos(turn_deg * 3.14159265358979323846 / 180), s = std::sin(turn_deg * 3.14159265358979323846 / 180);
-  auto at = [&](double x, double y) { return Point2{300 + c * x - s * y, 300 + s * x + c * y}; };
+  auto at = [&](double x, double y) { return turned_about({300 + x, 300 + y}, {300, 300}, turn_deg * 3.14159265358979323846 / 180); };
   const double e = over * std::min(w, h), x = w / 2, y = h / 2;
   return {segment_stroke({at(-x - e, -y), at(x + e, -y)}, 0), segment_stroke({at(-x, -y - e), at(-x, y + e)}, 500),
           segment_stroke({at(x + e, y), at(-x - e, y)}, 1000), segment_stroke({at(x, y + e), at(x, -y - e)}, 1500)};
