@@ -276,18 +276,27 @@ Polyline convex_hull(const Polyline& pts) {
   Polyline hull;
   hull.reserve(std::min<std::size_t>(n, 64));  // (drawn outlines: a few dozen corners)
   std::size_t p = start;
+  Point2 came{0, -1};  // the direction of the edge that led to p (none leads to the leftmost point:
+                       // down, as counter-clockwise from there goes)
   do {
     hull.push_back(pts[p]);
     // The next corner: the point with every other point on its left (the farthest of a
-    // collinear run, so that no corner repeats).
+    // collinear run, so that no corner repeats). A point behind p on the line of the edge that
+    // led here lies on that edge: within rounding it may seem right of any line from p, and
+    // taken, it turned the wrapping back round the points already wrapped (a side's evenly
+    // spaced points, turned: 7 of 200 turned rectangles lost half their hull).
     std::size_t q = p;
     auto d2 = [&](std::size_t i) { return (pts[i].x - pts[p].x) * (pts[i].x - pts[p].x) + (pts[i].y - pts[p].y) * (pts[i].y - pts[p].y); };
     for (std::size_t i = 0; i < n; ++i) {
       if (pts[i].x == pts[p].x && pts[i].y == pts[p].y) continue;
+      const double bx = pts[i].x - pts[p].x, by = pts[i].y - pts[p].y;
+      const double along = came.x * bx + came.y * by, off = came.x * by - came.y * bx;
+      if (along <= 0 && off * off <= 1e-18 * (came.x * came.x + came.y * came.y) * (bx * bx + by * by)) continue;
       const double c = q == p ? -1 : cross(pts[p], pts[q], pts[i]);
       if (c < 0 || (c == 0 && d2(i) > d2(q))) q = i;
     }
     if (q == p) break;  // every point is the same point
+    came = {pts[q].x - pts[p].x, pts[q].y - pts[p].y};
     p = q;
   } while (p != start && hull.size() <= n);
   return hull;

@@ -61,6 +61,34 @@ TEST(Hull, ConvexHullIsTheCornersCounterClockwiseAndDentsAreMeasuredFromIt) {
   EXPECT_NEAR(concavity_depth({{0, 0}, {1, 0}, {1, 1}, {0.5, 0.7}, {0, 1}, {0, 0}}), 0.3, 1e-12);
 }
 
+TEST(Hull, EvenlySpacedPointsAlongTurnedSidesWrapTheWholeShape) {
+  // A drawn side's points lie on one line only within rounding. Wrapping from a point on a
+  // side, such a point behind it (on the edge just wrapped) seemed right of every line, was
+  // taken, and the wrapping turned back: 7 of these 200 rectangles lost half their hull.
+  for (int k = 0; k < 200; ++k) {
+    const double turn = 0.0123 + 0.0317 * k;
+    const Point2 corners[4] = {{-1, -0.6}, {1, -0.6}, {1, 0.6}, {-1, 0.6}};
+    Polyline pts;
+    for (int side = 0; side < 4; ++side)
+      for (int i = 0; i < 25; ++i) {
+        const Point2 a = corners[side], b = corners[(side + 1) % 4];
+        const Point2 p{a.x + i / 25.0 * (b.x - a.x), a.y + i / 25.0 * (b.y - a.y)};
+        pts.push_back(turned_about({p.x + 0.3, p.y - 0.2}, {0.3, -0.2}, turn));
+      }
+    Polyline hull = convex_hull(pts);
+    hull.push_back(hull.front());
+    EXPECT_NEAR(signed_area(hull), 2.4, 1e-9) << "turn " << turn;
+  }
+  // A heart whose notch is shallow (every third point of its frame's loop): its notch dents it.
+  const Polyline heart = {{0, 0.38182}, {0.08941, 0.46388}, {0.19974, 0.49892}, {0.31132, 0.48442}, {0.40606, 0.42586},
+                          {0.47118, 0.33553}, {0.4991, 0.22793}, {0.48789, 0.11836}, {0.44, 0.02096}, {0.37722, -0.05424},
+                          {0.16112, -0.31254}, {0.04329, -0.45338}, {-0.04329, -0.45338}, {-0.16112, -0.31254},
+                          {-0.37722, -0.05424}, {-0.44, 0.02096}, {-0.48789, 0.11836}, {-0.4991, 0.22793},
+                          {-0.47118, 0.33553}, {-0.40606, 0.42586}, {-0.31132, 0.48442}, {-0.19974, 0.49892},
+                          {-0.08941, 0.46388}, {0, 0.38182}};
+  EXPECT_NEAR(concavity_depth(heart), 0.117, 0.002);
+}
+
 TEST(Corners, ASquareTurnsOnlyAtItsCornersAndACircleEverywhere) {
   // A square's 48 steps: all its turning (four quarter turns) at its four corners, in the
   // sharpest quarter of the steps.
