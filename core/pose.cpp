@@ -81,6 +81,11 @@ constexpr double kAspectWeight = 1.0;
 // of the time with the slack alone, 11% with this; no real star changed, one real triangle
 // with a dented side (0.124) became a heart (ShippedModel.CorrectsAHeartWithRoundLobes...).
 constexpr double kDentSlack = 0.06, kDentWeight = 0.2, kDentEnough = 0.13;
+// The dent counted is the stroke's where the shape's outline dents deepest (within kDentReach of
+// the loop either way: the loop and the target are sampled at the same clock angles of the
+// pose's frame), not anywhere: a shaking hand dents a loop here and there, a heart's notch is
+// at the top.
+constexpr double kDentReach = 0.08;
 // And its corners: a stroke whose share of turning at corners (corner_share) differs from the
 // shape's outline by more than kCornerSlack costs kCornerWeight times the excess. Drawn circles
 // put 0.42-0.57 of their turning in the sharpest quarter of the loop, drawn polygons 0.65-0.9
@@ -200,6 +205,7 @@ struct OutlineFeatures {
   const Point2* at;  // where it was last asked for: a hint, the bits decide
   Polyline outline;
   double dent, corners, extra_corners, straight;
+  std::size_t deepest;  // the index of its deepest point inside its hull (0 when convex)
 };
 bool same_bits(const Polyline& a, const Polyline& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)) == 0);
@@ -214,8 +220,10 @@ const OutlineFeatures& features_of(const Polyline& target) {
       return f;
     }
   if (known.size() >= 1024) known.clear();
+  const std::vector<double> depth = depths_inside(convex_hull(target), target);
+  const std::size_t deepest = static_cast<std::size_t>(std::max_element(depth.begin(), depth.end()) - depth.begin());
   known.push_back({target.data(), target, concavity_depth(target), corner_share(target), extra_corner_share(target),
-                   longest_straight_share(target, kStraightSteps, kStraightReach)});
+                   longest_straight_share(target, kStraightSteps, kStraightReach), depth.empty() ? 0 : deepest});
   return known.back();
 }
 }  // namespace
@@ -226,15 +234,31 @@ double dent_prior(const Polyline& loop, const Polyline& target) {
   // least 0) could cost, so the stroke's hull is not wrapped (5% of correct()'s work outside
   // the network went there).
   if (!(asked > 0)) return 0.0;
-  return kDentWeight * std::max(0.0, asked - sparse_dent(loop));
+  return kDentWeight * std::max(0.0, asked - dent_near(loop, features_of(target).deepest * loop.size() / target.size()));
+}
+
+namespace {
+// Every third point of a loop: what the dents are measured against (its hull).
+Polyline every_third(const Polyline& loop) {
+  Polyline sparse((loop.size() + 2) / 3);
+  for (std::size_t i = 0; i < sparse.size(); ++i) sparse[i] = loop[3 * i];
+  return sparse;
+}
+}  // namespace
+
+double dent_near(const Polyline& loop, std::size_t at) {
+  const std::size_t n = loop.size(), reach = static_cast<std::size_t>(kDentReach * static_cast<double>(n));
+  if (n == 0) return 0.0;
+  Polyline near(2 * reach + 1);
+  for (std::size_t k = 0; k < near.size(); ++k) near[k] = loop[(n + at - reach + k) % n];
+  double deepest = 0;
+  for (double d : depths_inside(convex_hull(every_third(loop)), near)) deepest = std::max(deepest, d);
+  return deepest;
 }
 
 double sparse_dent(const Polyline& loop) {
   // (the hull's wrapping and the depths both scale with points times corners)
-  Polyline sparse;
-  sparse.reserve(loop.size() / 3 + 1);
-  for (std::size_t i = 0; i < loop.size(); i += 3) sparse.push_back(loop[i]);
-  return concavity_depth(sparse);
+  return concavity_depth(every_third(loop));
 }
 
 double target_dent(const Polyline& target) { return features_of(target).dent; }
@@ -313,6 +337,12 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
             outline_cost(shape, target);
   return p;
 }
+
+namespace {
+// Both sorts of poses in fit() order them through this one type, so that the page's module
+// holds std::sort's code for poses once (2.9 KB), not once for each lambda.
+using PoseOrder = bool (*)(const Pose&, const Pose&);
+}  // namespace
 
 std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& targets, int M, PoseScope scope) const {
   const std::size_t stride = coarse_stride(M);
@@ -407,8 +437,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
         c.nearest.reserve(minima);  // (grown a pose at a time, a tenth of fit()'s allocations)
         for (std::size_t j = 0; j < n; ++j)
           if (local_minimum(j)) c.nearest.push_back(at_turn[j]);
-        std::sort(c.nearest.begin(), c.nearest.end(),
-                  [](const Pose& x, const Pose& y) { return x.distance < y.distance; });
+        std::sort(c.nearest.begin(), c.nearest.end(), PoseOrder{[](const Pose& x, const Pose& y) { return x.distance < y.distance; }});
         if (c.nearest.size() > kNearestTurns) c.nearest.resize(kNearestTurns);
       }
       best.push_back(std::move(c));
@@ -477,7 +506,7 @@ std::vector<Pose> StrokePoser::fit(const Vocabulary& vocabulary, const Targets& 
     best_refined = std::min(best_refined, b.score);
     out.push_back(std::move(b));
   }
-  std::sort(out.begin(), out.end(), [](const Pose& a, const Pose& b) { return a.score < b.score; });
+  std::sort(out.begin(), out.end(), PoseOrder{[](const Pose& a, const Pose& b) { return a.score < b.score; }});
   return out;
 }
 

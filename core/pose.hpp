@@ -100,6 +100,9 @@ double dent_prior(const Polyline& loop, const Polyline& target);
 // How deep a loop dents (concavity_depth) from every third point: a ninth of the work, within
 // 0.01 of it for a notch wider than 3%. What dent_prior and the product's convexity check see.
 double sparse_dent(const Polyline& loop);
+// How deep a loop dents (as sparse_dent: inside the hull of every third point) at its points
+// within kDentReach of the index `at`, round the loop either way: where dent_prior looks.
+double dent_near(const Polyline& loop, std::size_t at);
 // How deep a shape's target dents (its clean outline in the canonical frame; 0 when convex).
 double target_dent(const Polyline& target);
 // Its longest straight side (longest_straight_share at kStraightSteps, kStraightReach:

@@ -436,6 +436,26 @@ TEST(PoseSearch, AStrokeMustDentAsDeepAsTheShapeDoes) {
   EXPECT_EQ(dent_prior(heart, triangle), 0);
   EXPECT_GT(concavity_depth(heart), 0.2);
   EXPECT_NEAR(concavity_depth(triangle), 0, 1e-9);
+  // The dent must be where the shape's is: a circle pushed in 0.3 at its bottom (a shaking hand,
+  // a corner drawn with a loop) pays as the triangle does on the heart, pushed in at its top (the
+  // heart's notch, where both loops start) nothing.
+  const Polyline& circle = targets()[vocabulary().find("circle")][0];
+  auto pushed_in_at = [&](std::size_t at) {
+    Polyline loop = circle;
+    const long n = static_cast<long>(loop.size()) - 1, reach = n / 20;  // (the last point repeats the first)
+    for (long k = -reach; k <= reach; ++k) {
+      Point2& p = loop[static_cast<std::size_t>(((static_cast<long>(at) + k) % n + n) % n)];
+      const double r = std::hypot(p.x, p.y), in = 0.3 * (1 - std::fabs(static_cast<double>(k)) / (reach + 1));
+      p = {p.x * (r - in) / r, p.y * (r - in) / r};
+    }
+    loop.back() = loop.front();
+    return loop;
+  };
+  const Polyline dented_below = pushed_in_at(circle.size() / 2), dented_above = pushed_in_at(0);
+  EXPECT_GT(sparse_dent(dented_below), 0.13);
+  EXPECT_NEAR(dent_prior(dented_below, heart), 0.2 * 0.13, 1e-12);
+  EXPECT_GT(dent_near(dented_above, 0), 0.13);
+  EXPECT_EQ(dent_prior(dented_above, heart), 0);
 }
 
 // A hexagon's loop turns at its corners, a circle's everywhere: each costs something on the
