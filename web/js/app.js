@@ -8,6 +8,10 @@
 //             a continuation, then is corrected alone (auto mode)
 //          -> the correction replaces the raw strokes by one 'shape' (another undo step),
 //             unless its confidence is below the threshold
+//          -> a stroke that continues the open marks corrected last (a line, then the next side
+//             drawn after the pause) reopens them: they are strokes of the shape in progress
+//             again, so that a shape drawn slowly, side by side, is still one shape; if the
+//             whole is no shape, each mark is corrected as it was (ui.chain)
 // The shapes are the model's vocabulary (engine.vocabulary()): closed outlines (circle, star,
 // heart...) and open marks (line, arrow), whose clean result is an open path (a line's two
 // ends; an arrow's tail, tip, barb, tip, barb) and is kept and drawn as that path. An open
@@ -76,7 +80,9 @@ const ui = {
   tool: 'pen',      // 'pen' | 'select' | 'eraser'
   pointer: null,    // where the pointer is (world), for the eraser's ring
   current: null,    // points of the stroke being drawn
-  group: null,      // { ids: [item ids], timer } open strokes that may still become one shape
+  group: null,      // { ids: [item ids], timer, reopened } open strokes that may still become one shape
+                    // (reopened: the raw ids of each open mark it reopened, in order, or absent)
+  chain: [],        // ids of the open marks corrected last, in order, each continuing the one before
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
   holdArmed: false,
@@ -188,7 +194,8 @@ const isDot = (pts) => pts.length < 3 || pathLength(pts) < 4;
 
 // ---------------------------------------------------------------- correction
 
-function correctIds(ids, t0) {
+// chained: an open mark made here may be reopened by a stroke that continues it (settleGroup).
+function correctIds(ids, t0, { chained = false } = {}) {
   let items = ids.map((id) => drawing.get(id)).filter((it) => it && it.kind === 'raw');
   if (!items.length || !engineReady()) return false;
   let strokes = items.map((it) => it.points);
@@ -229,6 +236,7 @@ function correctIds(ids, t0) {
     ...styleOf(items[0]),
   };
   drawing.replace(items.map((it) => it.id), [shape], 'correction');
+  if (!shape.closed && chained) ui.chain.push(shape.id);
   ui.faint = { id: shape.id, strokes };
   if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
   ui.latencyStart = t0;
@@ -242,8 +250,43 @@ function settleGroup(t0) {
   if (!g) return;
   clearTimeout(g.timer);
   ui.group = null;
-  if (settings.snap === 'auto') correctIds(g.ids, t0);
+  if (settings.snap === 'auto') correctGroup(g, t0);
   renderer.request();
+}
+
+// Corrects the shape in progress; its open mark, if it is one, may be reopened by the next
+// stroke (ui.chain). When the group reopened marks and the whole is no shape, each mark is
+// corrected as it was before (the same strokes, the same answer), then the strokes after them.
+function correctGroup(g, t0) {
+  ui.chain = [];
+  if (correctIds(g.ids, t0, { chained: true }) || !g.reopened) return;
+  const reopened = new Set(g.reopened.flat());
+  for (const ids of g.reopened) correctIds(ids, t0, { chained: true });
+  correctIds(g.ids.filter((id) => !reopened.has(id)), t0, { chained: true });
+}
+
+// The open marks corrected last, as the drawing's last items in order, unchanged; else none.
+function chainedMarks() {
+  const n = ui.chain.length, tail = drawing.items.slice(-n);
+  const ok = n > 0 && tail.length === n && tail.every((it, i) => it.id === ui.chain[i] && it.kind === 'shape' && !it.closed && Array.isArray(it.source));
+  if (!ok) ui.chain = [];
+  return ok ? tail : [];
+}
+
+// A stroke that continues the open marks corrected last reopens them: their strokes as drawn
+// and the new one are the shape in progress (one undo step, as the stroke's). True if it did.
+function reopenChain(item) {
+  if (settings.snap !== 'auto') return false;
+  const marks = chainedMarks();
+  if (!marks.length) return false;
+  const sources = marks.flatMap((m) => m.source);
+  if (!guarded(() => engine.continuesGroup(sources, item.points), false)) return false;
+  const reopened = marks.map((m) => m.source.map((points) => ({ id: drawing.newId(), kind: 'raw', points, ...styleOf(m) })));
+  drawing.replace(marks.map((m) => m.id), [...reopened.flat(), item], 'stroke');
+  ui.chain = [];
+  ui.faint = null;
+  ui.group = { ids: [...reopened.flat().map((it) => it.id), item.id], timer: null, reopened: reopened.map((r) => r.map((it) => it.id)) };
+  return true;
 }
 
 function armGroupTimer() {
@@ -367,16 +410,19 @@ function routeStroke(item, { heldStill, upTime }, added = false) {
     joined = strokes.length > 0 && guarded(() => engine.continuesGroup(strokes, points), false);
   }
   if (ui.group && !joined) settleGroup(upTime);
-  if (!added) drawing.add(item);
-  if (joined) ui.group.ids.push(item.id);
-  else ui.group = { ids: [item.id], timer: null };
+  if (!joined && !added && reopenChain(item)) joined = true;
+  else {
+    if (!added) drawing.add(item);
+    if (joined) ui.group.ids.push(item.id);
+    else ui.group = { ids: [item.id], timer: null };
+  }
 
   const closed = guarded(() => engine.groupIsClosed(groupStrokes()), false);
   const snap = settings.snap === 'auto' || (settings.snap === 'hold' && heldStill);
   if (snap && (closed || settings.snap === 'hold')) {
-    const ids = ui.group.ids;
+    const g = ui.group;
     cancelGroup();
-    correctIds(ids, upTime);
+    correctGroup(g, upTime);
     return;
   }
   if (closed) {

@@ -297,6 +297,50 @@ test('a diamond drawn as two V strokes becomes one diamond; undo splits it again
   await page.close();
 });
 
+test('a triangle drawn side by side, pausing after each side, is one triangle; two sides alone stay two lines', async () => {
+  const rand = rng(SEED * 100 + 20);
+  const page = await suite.open();
+  const where = { cx: 450, cy: 330, size: 260 };
+  const side = (from, to) => sloppy('triangle', where.cx, where.cy, where.size, { rand, start: 0, from, to, n: 50 });
+  const kinds = async () => (await page.evaluate(() => window.app.state.items)).map((i) => [i.kind, i.shape || null, (i.source || []).length]);
+  await drawStroke(page, side(0, 1 / 3));
+  await page.waitForTimeout(900); // past the pause: the side is corrected alone, as a line
+  assert.deepEqual(await kinds(), [['shape', 'line', 1]]);
+  await drawStroke(page, side(1 / 3, 2 / 3));
+  await page.waitForTimeout(900); // the two sides are no shape together: each is its line again
+  assert.deepEqual(await kinds(), [['shape', 'line', 1], ['shape', 'line', 1]]);
+  await drawStroke(page, side(2 / 3, 1.02)); // the last side closes it: one triangle at once
+  const items = await settled(page);
+  assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', 'triangle', 3]]);
+  await checkShape(page, items[0], 'triangle', where, 'triangle drawn slowly');
+  // One undo gives the three sides as drawn, the next the two lines before the third side.
+  await page.keyboard.press('Control+z');
+  assert.deepEqual(await kinds(), [['raw', null, 0], ['raw', null, 0], ['raw', null, 0]]);
+  await page.keyboard.press('Control+z');
+  assert.deepEqual(await kinds(), [['shape', 'line', 1], ['shape', 'line', 1]]);
+  noPageErrors(page);
+  await page.close();
+});
+
+test('an arrow whose shaft rests before its head is drawn is still one arrow', async () => {
+  const rand = rng(SEED * 100 + 21);
+  const page = await suite.open();
+  const angle = -30;
+  const where = { cx: 450, cy: 330, size: 340, angle };
+  const [shaft, barb1, , barb2] = pieces('arrow');
+  const opts = { rand, angle, wobble: 0.01, n: 50 };
+  await drawStroke(page, sloppy('arrow', where.cx, where.cy, where.size, { ...opts, from: shaft[0], to: shaft[1] }));
+  await page.waitForTimeout(900); // the shaft is corrected alone, as a line
+  assert.deepEqual((await page.evaluate(() => window.app.state.items)).map((i) => i.shape), ['line']);
+  await drawStroke(page, sloppy('arrow', where.cx, where.cy, where.size, { ...opts, from: barb1[1], to: barb1[0] }));
+  await drawStroke(page, sloppy('arrow', where.cx, where.cy, where.size, { ...opts, from: barb2[1], to: barb2[0] }));
+  const items = await settled(page);
+  assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', 'arrow', 3]], JSON.stringify(items.map((i) => [i.kind, i.shape, i.confidence])));
+  await checkTurned(page, items[0], 'arrow', where, `arrow drawn slowly seed ${SEED}`);
+  noPageErrors(page);
+  await page.close();
+});
+
 test('a house (roof, body, door) gives three separate shapes', async () => {
   const page = await suite.open();
   const body = { cx: 450, cy: 420, size: 240 };
