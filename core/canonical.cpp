@@ -49,6 +49,19 @@ double tail_reach(const Polyline& r, int i, int j) {
   const double side = std::max(x1 - x0, y1 - y0);
   return side > 0 ? reach / side : 0;
 }
+
+// Whether every cut point of r (before i, after j: every second one) lies within `reach` of a
+// point of the loop kept (r[i..j]): the pen went on round the outline it had drawn.
+bool retraced(const Polyline& r, int i, int j, double reach) {
+  const int n = static_cast<int>(r.size());
+  for (int k = 0; k < n; k += 2) {
+    if (k >= i && k <= j) continue;
+    bool near = false;
+    for (int m = i; m <= j && !near; ++m) near = distance(r[k], r[m]) <= reach;
+    if (!near) return false;
+  }
+  return true;
+}
 }  // namespace
 
 Polyline trim_overshoot(const Polyline& line) {
@@ -78,7 +91,8 @@ Polyline trim_overshoot(const Polyline& line) {
   // drawn as a pentagram, a pigtail, a delete mark) is left whole, so that it stays what it is
   // (a closed star; an open scribble). Real shapes' overshoot is up to 15% of the stroke.
   const double cut = static_cast<double>(best_i + (n - 1 - best_j)) / n;
-  if ((best_i > 0 || best_j < n - 1) && cut <= kMaxOvershoot && distance(r[best_i], r[best_j]) < 0.15 * size &&
+  const bool short_enough = cut <= kMaxOvershoot || (cut <= kMaxRetrace && retraced(r, best_i, best_j, kRetraceReach * size));
+  if ((best_i > 0 || best_j < n - 1) && short_enough && distance(r[best_i], r[best_j]) < 0.15 * size &&
       distance(r[best_i], r[best_j]) < end_gap && tail_reach(r, best_i, best_j) <= kMaxTailReach)
     return Polyline(r.begin() + best_i, r.begin() + best_j + 1);
   return line;

@@ -81,8 +81,11 @@ Polyline resample_by_angle(const Polyline& loop, int M, double* start_time = nul
 // box's larger side: overshoot runs on along the outline and a hook is short, but a P's stem
 // below its bowl (drawn from the bottom up, 20% of the stroke) is as long as the bowl is high,
 // and cut, the bowl alone was a heart, a triangle or a diamond.
+// A shape drawn on round past its start, over what it drew (1.3 or 1.6 times round: a hand
+// that cannot see its ink, a circle gone over), is cut up to kMaxRetrace of the stroke when
+// every point cut lies within kRetraceReach of the box's size of the loop kept.
 Polyline trim_overshoot(const Polyline& line);
-constexpr double kMaxOvershoot = 0.22, kMaxTailReach = 0.6;
+constexpr double kMaxOvershoot = 0.22, kMaxTailReach = 0.6, kMaxRetrace = 0.45, kRetraceReach = 0.08;
 
 // A closed stroke prepared once (steps 1-2), framed at any turn (steps 3-4).
 // `line` must have at least 2 distinct points and a non-zero size.

@@ -548,6 +548,37 @@ TEST_P(ShippedModel, NamesPolygonsDrawnWithATremor) {
   }
 }
 
+// A shape drawn on round past its start, over what it drew (a third and three fifths of the
+// way round again, the second pass 3% out: a hand that cannot see its ink, a circle gone over),
+// is the shape: trim_overshoot cuts the retrace. Before, 1.3 and 1.6 times round was no closed
+// stroke and left as drawn (2 times round closes on itself and was the shape).
+TEST_P(ShippedModel, NamesShapesDrawnOnRoundOverTheirStart) {
+  Rng rng(31);
+  for (const char* name : {"circle", "square", "triangle", "hexagon"}) {
+    const int shape = model().vocabulary.find(name);
+    ASSERT_GE(shape, 0) << name;
+    int named = 0, tried = 0;
+    for (const double again : {0.3, 0.6})
+      for (int k = 0; k < 6; ++k, ++tried) {
+        HumanStrokeOptions o;
+        o.roughness = 0.5;
+        const Polyline once = resample_open(positions(human_like_drawing(model().vocabulary, shape, rng, o).joined()), 150);
+        Point2 c{0, 0};
+        for (const Point2& p : once) c.x += p.x / once.size(), c.y += p.y / once.size();
+        Polyline drawn = once;
+        for (int i = 1; i <= static_cast<int>(again * 150); ++i)
+          drawn.push_back({c.x + 1.03 * (once[i].x - c.x), c.y + 1.03 * (once[i].y - c.y)});
+        Stroke s;
+        for (const Point2& p : drawn) s.push_back({p.x, p.y, NAN});
+        const ShapeResult r = correct(model(), s);
+        expect_sane(r, model());
+        named += r.shape == name && r.confidence >= 0.5;
+      }
+    std::printf("[ retraced ] %s %-8s named rightly %d of %d\n", GetParam(), name, named, tried);
+    EXPECT_GE(named, tried - 2) << name;
+  }
+}
+
 // A human-like drawing (core/shapes.hpp) of a polygon with the side its pen started on never
 // drawn: the stroke from its point nearest the first corner of the clean truth it passes to
 // its point nearest the last (the truth's corners: where it turns 15 degrees or more, the
