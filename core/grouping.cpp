@@ -455,6 +455,30 @@ std::optional<Point2> v_tip(const Stroke& stroke) {
   return tip;
 }
 
+// Whether `next` starts on the last kOverlapShare of `s` (within kOnInk of the size of that ink)
+// and runs on the way `s` ran there (within kOverlapTurnDeg): the next stroke of a shape sketched
+// in overlapping strokes, begun back along the last one (each arc of a circle drawn so). Each
+// stroke either way round, so that either end of either stroke may be the one.
+constexpr int kOverlapSamples = 40;
+constexpr double kOverlapShare = 0.5, kOnInk = 0.05, kOverlapTurnDeg = 45;
+bool runs_on_from(const Stroke& s, const Stroke& next, double size) {
+  const Polyline a = resample_open(positions(s), kOverlapSamples + 1), b = resample_open(positions(next), kOverlapSamples + 1);
+  const int from = static_cast<int>((1 - kOverlapShare) * kOverlapSamples), ahead = kOverlapSamples / 10;
+  for (bool a_reversed : {false, true})
+    for (bool b_reversed : {false, true}) {
+      auto at = [](const Polyline& p, bool reversed, int i) { return p[reversed ? p.size() - 1 - i : i]; };
+      const Point2 start = at(b, b_reversed, 0), on = at(b, b_reversed, ahead);
+      for (int i = from; i < kOverlapSamples; ++i) {
+        const Point2 p = at(a, a_reversed, i), q = at(a, a_reversed, i + 1);
+        if (distance_to_polyline(start, {p, q}) > kOnInk * size) continue;
+        // (the turn from s's direction there to next's: 180 - the angle at `start` of p, start, on)
+        const Point2 behind{start.x - (q.x - p.x), start.y - (q.y - p.y)};
+        if (turn_deg(behind, start, on) <= kOverlapTurnDeg) return true;
+      }
+    }
+  return false;
+}
+
 }  // namespace
 
 bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const GroupingRule& rule) {
@@ -480,7 +504,10 @@ bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const
   for (const Stroke& s : group)
     for (Point2 a : {first(s), last(s)})
       for (Point2 b : meets) gap = std::min(gap, distance(a, b));
-  return gap < rule.join_distance * size;
+  if (gap < rule.join_distance * size) return true;
+  for (const Stroke& s : group)
+    if (runs_on_from(s, next, size)) return true;
+  return false;
 }
 
 std::vector<std::vector<int>> group_strokes(const std::vector<Stroke>& strokes, const GroupingRule& rule) {

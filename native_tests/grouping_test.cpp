@@ -507,6 +507,35 @@ TEST(Grouping, ABoxDrawnTopBottomThenItsSidesIsOneSquare) {
   EXPECT_EQ(two[1].result->shape, "line");
 }
 
+// A circle sketched in four arcs, each begun 45 degrees back along the one before (either way
+// round), is one group and one circle, as a line drawn on in overlapping pieces is one group;
+// a T's stem, begun on its bar and running across it, and a branch off a line join nothing.
+TEST(Grouping, ACircleSketchedInOverlappingArcsIsOneCircle) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  for (const double dir : {1.0, -1.0}) {
+    std::vector<Stroke> arcs;
+    for (int k = 0; k < 4; ++k) {
+      Stroke arc;
+      for (int i = 0; i <= 30; ++i) {
+        const double a = dir * (90 * k - 22.5 + 135.0 * i / 30) * 3.14159265358979 / 180;
+        arc.push_back({300 + 100 * std::cos(a), 300 + 100 * std::sin(a), 600.0 * k + 10 * i});
+      }
+      arcs.push_back(arc);
+    }
+    EXPECT_EQ(group_strokes(arcs).size(), 1u);
+    const std::vector<DrawingShape> d = correct_drawing(model, arcs);
+    ASSERT_EQ(d.size(), 1u);
+    ASSERT_TRUE(d[0].result);
+    EXPECT_EQ(d[0].result->shape, "circle");
+  }
+  const std::vector<Stroke> t = {segment_stroke({{100, 100}, {300, 100}}, 0), segment_stroke({{200, 100}, {200, 300}}, 500)};
+  EXPECT_FALSE(continues_group({t[0]}, t[1]));
+  const std::vector<Stroke> fork = {segment_stroke({{100, 100}, {300, 100}}, 0), segment_stroke({{220, 100}, {290, 200}}, 500)};
+  EXPECT_FALSE(continues_group({fork[0]}, fork[1]));  // (a branch off it, turned 55 degrees)
+  const std::vector<Stroke> on = {segment_stroke({{100, 100}, {300, 100}}, 0), segment_stroke({{200, 102}, {400, 102}}, 500)};
+  EXPECT_TRUE(continues_group({on[0]}, on[1]));  // (a line drawn on in overlapping pieces)
+}
+
 // A human-like one-stroke drawing cut into `pieces` strokes at uneven places, each cut point
 // in both pieces (the pen lifted and put down again there).
 std::vector<Stroke> cut_into(const Stroke& whole, int pieces, Rng& rng) {
