@@ -49,8 +49,13 @@ constexpr double kMaxRoundDent = 0.17, kRoundDentScale = 0.02;
 // squares, triangles, diamonds and hexagons 0.14 at most. Beyond kMaxDrawnDent a convex result
 // falls off as above. One stroke only: a group's joined line jumps between its strokes. The
 // real drawings as drawn unchanged (realeval seeds 1-3); under the perturbations up to 3 more
-// of the marks to leave alone left, one unistroke shape fewer under a tremor of 2%.
-constexpr double kMaxDrawnDent = 0.2;
+// of the marks to leave alone left, one unistroke shape fewer under a tremor of 2%. 0.2 at
+// first; 0.17 since a block arrow drawn in one stroke (a diagram's fat arrow, its head
+// overhanging its shaft: 0.19-0.28) was a triangle or a diamond 10 of 20 times (now none; of
+// 27 proportions 19 -> 11, the rest shallow notches read as hexagons and diamonds): the real
+// drawings as drawn unchanged (seeds 1-3), one written mark more left, under jitter 2% one
+// shape fewer named.
+constexpr double kMaxDrawnDent = 0.17;
 constexpr double kMinLastCorner = 0.3, kLastCornerScale = 0.03;
 constexpr int kMaxCornerCheckedSides = 4;
 // How far refit_frame may change the box's size (a factor 1 +- this) and place (in units of

@@ -779,6 +779,23 @@ TEST_P(ShippedModel, LeavesALetterDOrPWrittenInOneStrokeAsDrawn) {
   EXPECT_EQ(shapes, 0);
 }
 
+// A block arrow (a diagram's fat arrow: a shaft 30-60% as high as its head, the head a third of
+// its length), drawn in one stroke round its outline, is no shape of the vocabulary: the
+// notches where the head overhangs the shaft dent its own points 0.19-0.28 of the frame (real
+// one-stroke convex shapes 0.14 at most). With kMaxDrawnDent 0.2 half of these were triangles
+// or diamonds.
+TEST_P(ShippedModel, LeavesABlockArrowAsDrawn) {
+  int shapes = 0, n = 0;
+  for (const auto& [shaft, head] : {std::pair{0.3, 1.0}, {0.4, 1.0}, {0.4, 1.4}, {0.6, 1.4}}) {
+    const Polyline outline = {{-1.1, -shaft / 2}, {0.4, -shaft / 2}, {0.4, -head / 2}, {1.1, 0},   {0.4, head / 2},
+                              {0.4, shaft / 2},   {-1.1, shaft / 2}, {-1.1, -shaft / 2}};
+    shapes += confident_results(model(), resample_open(outline, 120), {0.0, 90.0, 180.0, 35.0});
+    n += 8;
+  }
+  std::printf("[ %s ] one-stroke block arrows made shapes: %d of %d\n", GetParam(), shapes, n);
+  EXPECT_LE(shapes, 2);
+}
+
 // A curly brace drawn narrow (an eighth as wide as it is tall, as people draw it: each half
 // swings out before it cuts in to the point) lies within a line's tolerance of its chord (it
 // was a line, 0.51-0.74), but turns at its point: it is no line. A line drawn with a slight bow,
