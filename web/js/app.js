@@ -81,7 +81,7 @@ const ui = {
   pointer: null,    // where the pointer is (world), for the eraser's ring
   current: null,    // points of the stroke being drawn
   group: null,      // { ids: [item ids], timer, reopened } open strokes that may still become one shape
-                    // (reopened: the raw ids of each open mark it reopened, in order, or absent)
+                    // (reopened: { marks, ids }, the open marks it reopened and their strokes' raw ids)
   chain: [],        // ids of the open marks corrected last, in order, each continuing the one before
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
@@ -255,14 +255,16 @@ function settleGroup(t0) {
 }
 
 // Corrects the shape in progress; its open mark, if it is one, may be reopened by the next
-// stroke (ui.chain). When the group reopened marks and the whole is no shape, each mark is
-// corrected as it was before (the same strokes, the same answer), then the strokes after them.
+// stroke (ui.chain). When the group reopened marks and the whole is no shape, the marks are put
+// back as they were (one step), then the strokes after them are corrected.
 function correctGroup(g, t0) {
   ui.chain = [];
   if (correctIds(g.ids, t0, { chained: true }) || !g.reopened) return;
-  const reopened = new Set(g.reopened.flat());
-  for (const ids of g.reopened) correctIds(ids, t0, { chained: true });
-  correctIds(g.ids.filter((id) => !reopened.has(id)), t0, { chained: true });
+  const { marks, ids } = g.reopened;
+  if (!ids.every((id) => drawing.get(id))) return;
+  drawing.replace(ids, marks, 'correction');
+  ui.chain = marks.map((m) => m.id);
+  correctIds(g.ids.filter((id) => !ids.includes(id)), t0, { chained: true });
 }
 
 // The open marks corrected last, as the drawing's last items in order, unchanged; else none.
@@ -285,7 +287,8 @@ function reopenChain(item) {
   drawing.replace(marks.map((m) => m.id), [...reopened.flat(), item], 'stroke');
   ui.chain = [];
   ui.faint = null;
-  ui.group = { ids: [...reopened.flat().map((it) => it.id), item.id], timer: null, reopened: reopened.map((r) => r.map((it) => it.id)) };
+  const ids = reopened.flat().map((it) => it.id);
+  ui.group = { ids: [...ids, item.id], timer: null, reopened: { marks, ids } };
   return true;
 }
 
