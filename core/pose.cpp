@@ -340,7 +340,7 @@ Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyli
 
 namespace {
 // Both sorts of poses in fit() order them through this one type, so that the page's module
-// holds std::sort's code for poses once (2.9 KB), not once for each lambda.
+// holds std::sort's code for poses once (5.9 KB less), not once for each lambda.
 using PoseOrder = bool (*)(const Pose&, const Pose&);
 }  // namespace
 
