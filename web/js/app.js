@@ -9,9 +9,9 @@
 //          -> the correction replaces the raw strokes by one 'shape' (another undo step),
 //             unless its confidence is below the threshold
 //          -> a stroke that continues the open marks corrected last (a line, then the next side
-//             drawn after the pause) reopens them: they are strokes of the shape in progress
-//             again, so that a shape drawn slowly, side by side, is still one shape; if the
-//             whole is no shape, each mark is corrected as it was (ui.chain)
+//             drawn after the pause; a box's top and bottom, then a side) reopens them: they
+//             are strokes of the shape in progress again, so that a shape drawn slowly, side by
+//             side, is still one shape; if the whole is no shape, the marks are put back (ui.chain)
 // The shapes are the model's vocabulary (engine.vocabulary()): closed outlines (circle, star,
 // heart...) and open marks (line, arrow), whose clean result is an open path (a line's two
 // ends; an arrow's tail, tip, barb, tip, barb) and is kept and drawn as that path. An open
@@ -30,6 +30,7 @@ import { TeachPanel } from './teach_panel.js';
 import { openEarly as openTaughtStore } from './taught_store.js';
 
 const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
+const CHAIN_MARKS = 4;        // the open marks corrected last that a later stroke may reopen (a box's sides)
 const GHOST_INTERVAL_MS = 60; // completion is cheap, but 60 ms is as fast as the eye needs
 const GHOST_MIN_LENGTH = 60;  // CSS px: shorter strokes say too little about the shape
 const GHOST_MIN_POINTS = 8;
@@ -82,7 +83,7 @@ const ui = {
   current: null,    // points of the stroke being drawn
   group: null,      // { ids: [item ids], timer, reopened } open strokes that may still become one shape
                     // (reopened: { marks, ids }, the open marks it reopened and their strokes' raw ids)
-  chain: [],        // ids of the open marks corrected last, in order, each continuing the one before
+  chain: [],        // ids of the open marks corrected last (at most CHAIN_MARKS), in order
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
   holdArmed: false,
@@ -236,7 +237,13 @@ function correctIds(ids, t0, { chained = false } = {}) {
     ...styleOf(items[0]),
   };
   drawing.replace(items.map((it) => it.id), [shape], 'correction');
-  if (!shape.closed && chained) ui.chain.push(shape.id);
+  if (!shape.closed && chained) {
+    // The chain goes on when its marks are the items just before this one, else starts anew.
+    const at = drawing.items.findIndex((it) => it.id === shape.id);
+    const before = drawing.items.slice(Math.max(0, at - ui.chain.length), at).map((it) => it.id);
+    const goesOn = before.length === ui.chain.length && before.every((id, i) => id === ui.chain[i]);
+    ui.chain = [...(goesOn ? ui.chain : []), shape.id].slice(-CHAIN_MARKS);
+  }
   ui.faint = { id: shape.id, strokes };
   if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
   ui.latencyStart = t0;
@@ -258,7 +265,6 @@ function settleGroup(t0) {
 // stroke (ui.chain). When the group reopened marks and the whole is no shape, the marks are put
 // back as they were (one step), then the strokes after them are corrected.
 function correctGroup(g, t0) {
-  ui.chain = [];
   if (correctIds(g.ids, t0, { chained: true }) || !g.reopened) return;
   const { marks, ids } = g.reopened;
   if (!ids.every((id) => drawing.get(id))) return;

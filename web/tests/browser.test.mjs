@@ -322,6 +322,23 @@ test('a triangle drawn side by side, pausing after each side, is one triangle; t
   await page.close();
 });
 
+test('a box drawn top, bottom, then its sides, pausing after each, is one square', async () => {
+  const rand = rng(SEED * 100 + 22);
+  const page = await suite.open();
+  const where = { cx: 450, cy: 330, size: 260 };
+  // The square's perimeter runs clockwise from its top-left corner: top 0-0.25, right, bottom, left.
+  const side = (from, to) => sloppy('square', where.cx, where.cy, where.size, { rand, start: 0, from, to, n: 40 });
+  for (const [from, to] of [[0, 0.25], [0.75, 0.5], [1, 0.75], [0.25, 0.5]]) {
+    await drawStroke(page, from < to ? side(from, to) : side(to, from).reverse());
+    await page.waitForTimeout(900); // past the pause after every side
+  }
+  const items = await settled(page);
+  assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', 'square', 4]], JSON.stringify(items.map((i) => [i.kind, i.shape, i.confidence])));
+  await checkShape(page, items[0], 'square', where, 'box drawn top, bottom, sides');
+  noPageErrors(page);
+  await page.close();
+});
+
 test('an arrow whose shaft rests before its head is drawn is still one arrow', async () => {
   const rand = rng(SEED * 100 + 21);
   const page = await suite.open();
