@@ -455,14 +455,15 @@ std::optional<Point2> v_tip(const Stroke& stroke) {
   return tip;
 }
 
-// Whether `next` starts on the last kOverlapShare of `s` (within kOnInk of the size of that ink)
-// and runs on the way `s` ran there (within kOverlapTurnDeg): the next stroke of a shape sketched
-// in overlapping strokes, begun back along the last one (each arc of a circle drawn so). Each
-// stroke either way round, so that either end of either stroke may be the one.
+// Whether the next stroke (`b`: taken at kOverlapSamples even steps) starts on the last
+// kOverlapShare of `s` (within kOnInk of the size of that ink) and runs on the way `s` ran there
+// (within kOverlapTurnDeg): the next stroke of a shape sketched in overlapping strokes, begun
+// back along the last one (each arc of a circle drawn so). Each stroke either way round, so
+// that either end of either stroke may be the one.
 constexpr int kOverlapSamples = 40;
 constexpr double kOverlapShare = 0.5, kOnInk = 0.05, kOverlapTurnDeg = 45;
-bool runs_on_from(const Stroke& s, const Stroke& next, double size) {
-  const Polyline a = resample_open(positions(s), kOverlapSamples + 1), b = resample_open(positions(next), kOverlapSamples + 1);
+bool runs_on_from(const Stroke& s, const Polyline& b, double size) {
+  const Polyline a = resample_open(positions(s), kOverlapSamples + 1);
   const int from = static_cast<int>((1 - kOverlapShare) * kOverlapSamples), ahead = kOverlapSamples / 10;
   for (bool a_reversed : {false, true})
     for (bool b_reversed : {false, true}) {
@@ -505,8 +506,9 @@ bool continues_group(const std::vector<Stroke>& group, const Stroke& next, const
     for (Point2 a : {first(s), last(s)})
       for (Point2 b : meets) gap = std::min(gap, distance(a, b));
   if (gap < rule.join_distance * size) return true;
+  const Polyline steps = resample_open(positions(next), kOverlapSamples + 1);
   for (const Stroke& s : group)
-    if (runs_on_from(s, next, size)) return true;
+    if (runs_on_from(s, steps, size)) return true;
   return false;
 }
 

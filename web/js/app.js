@@ -273,6 +273,11 @@ function correctGroup(g, t0) {
   correctIds(g.ids.filter((id) => !ids.includes(id)), t0, { chained: true });
 }
 
+// A shape's strokes as drawn, as new raw items in its style (a revert, a reopened mark).
+function rawItemsOf(shape, strokes) {
+  return strokes.map((points) => ({ id: drawing.newId(), kind: 'raw', points, ...styleOf(shape) }));
+}
+
 // The open marks corrected last, as the drawing's last items in order, unchanged; else none.
 function chainedMarks() {
   const n = ui.chain.length, tail = drawing.items.slice(-n);
@@ -289,7 +294,7 @@ function reopenChain(item) {
   if (!marks.length) return false;
   const sources = marks.flatMap((m) => m.source);
   if (!guarded(() => engine.continuesGroup(sources, item.points), false)) return false;
-  const reopened = marks.map((m) => m.source.map((points) => ({ id: drawing.newId(), kind: 'raw', points, ...styleOf(m) })));
+  const reopened = marks.map((m) => rawItemsOf(m, m.source));
   drawing.replace(marks.map((m) => m.id), [...reopened.flat(), item], 'stroke');
   ui.chain = [];
   ui.faint = null;
@@ -572,7 +577,7 @@ function revert() {
   const shape = f && drawing.get(f.id);
   if (!shape) return flash('Nothing to revert');
   cancelGroup();
-  const raws = (shape.source || f.strokes).map((points) => ({ id: drawing.newId(), kind: 'raw', points, ...styleOf(shape) }));
+  const raws = rawItemsOf(shape, shape.source || f.strokes);
   drawing.replace([shape.id], raws, 'revert');
   ui.faint = null;
   flash('Reverted to the stroke as drawn');
