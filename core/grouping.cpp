@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "clean_outline.hpp"
 #include "errors.hpp"
 
 namespace gancnmp {
@@ -531,6 +532,25 @@ std::vector<std::vector<int>> group_strokes(const std::vector<Stroke>& strokes, 
   return groups;
 }
 
+namespace {
+// Whether every corner of a closed result (trajectory_corners) lies within kCornerInkReach of its
+// extent of a point of the strokes `members` of `strokes`: strokes drawn apart that are one
+// polygon meet at its corners, marks along its sides (a dashed outline, the corners of an
+// octagon, which lie on a square turned 45 degrees) do not.
+bool corners_drawn_by(const Polyline& outline, const std::vector<Stroke>& strokes, const std::vector<int>& members) {
+  const double reach = kCornerInkReach * extent(outline);
+  const Polyline loop = resample_closed(outline, 200);
+  for (const double at : trajectory_corners(outline, true)) {
+    const Point2 corner = point_on_loop(loop, at);
+    bool near = false;
+    for (const int m : members)
+      for (const StrokePoint& p : strokes[static_cast<std::size_t>(m)]) near = near || distance(corner, {p.x, p.y}) <= reach;
+    if (!near) return false;
+  }
+  return true;
+}
+}  // namespace
+
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o,
                                           const GroupingRule& rule) {
   std::vector<DrawingShape> out;
@@ -558,26 +578,66 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
   // enough of one), that together are one, standing for all their strokes (and the same shape
   // as the one that was), are that shape; soon enough after each other, as group_strokes asks
   // of a shape's strokes. (Two shapes side by side, a house's roof and body, stay two.)
+  // Longer runs of open marks, up to kMergedRun groups (a hexagon's top, its bottom, then its
+  // sides in two runs), are one shape the same way, the longest such run first, when its
+  // corners are drawn (corners_drawn_by) and the open groups drawn soon before and after it (up
+  // to kMergedRun each way) do not take the shape away: joined on one by one, it is still that
+  // shape, for all the strokes or some. (Else the run was part of something more: four of the
+  // eight sides of an octagon drawn side by side are a square, five or six a hexagon, and the
+  // last three lines of a hash sign a square.)
   std::vector<std::vector<int>> groups = group_strokes(strokes, rule);
   std::vector<DrawingShape> wholes;
   for (const std::vector<int>& g : groups) wholes.push_back(correct_one(g));
   auto closed_shape = [](const DrawingShape& d) { return d.result && d.result->closed && d.result->confidence >= kConfident; };
+  auto soon_after = [&](std::size_t g) {  // group g + 1 begun soon after group g ended
+    const double t_end = strokes[groups[g].back()].back().t, t_next = strokes[groups[g + 1].front()].front().t;
+    return !(std::isfinite(t_end) && std::isfinite(t_next) && t_next - t_end > rule.max_pause_ms);
+  };
+  auto strokes_of = [&](std::size_t from, std::size_t to) {
+    std::vector<int> run;
+    for (std::size_t k = from; k <= to; ++k) run.insert(run.end(), groups[k].begin(), groups[k].end());
+    return run;
+  };
   for (std::size_t i = 0; i + 1 < groups.size();) {
-    std::vector<int> both = groups[i];
-    both.insert(both.end(), groups[i + 1].begin(), groups[i + 1].end());
-    const double t_end = strokes[groups[i].back()].back().t, t_next = strokes[groups[i + 1].front()].front().t;
-    const bool soon = !(std::isfinite(t_end) && std::isfinite(t_next) && t_next - t_end > rule.max_pause_ms);
-    const bool first_closed = closed_shape(wholes[i]), second_closed = closed_shape(wholes[i + 1]);
-    if (soon && both.size() <= kMaxGroupStrokes && !(first_closed && second_closed)) {
-      DrawingShape merged = correct_one(both);
-      const std::string& was = first_closed ? wholes[i].result->shape : second_closed ? wholes[i + 1].result->shape : "";
-      if (closed_shape(merged) && merged.result->strokes.empty() && (was.empty() || merged.result->shape == was)) {
-        groups[i] = std::move(both), wholes[i] = std::move(merged);
-        groups.erase(groups.begin() + static_cast<long>(i) + 1), wholes.erase(wholes.begin() + static_cast<long>(i) + 1);
-        continue;  // (and the next group after it, if that completes it further)
-      }
+    // How far a run from group i may reach: each group soon after the one before, within the
+    // strokes a group may have; open marks only beyond a pair.
+    std::size_t last = i, count = groups[i].size();
+    int closed = closed_shape(wholes[i]) ? 1 : 0;
+    while (last + 1 < groups.size() && last + 1 - i < kMergedRun && soon_after(last) &&
+           count + groups[last + 1].size() <= kMaxGroupStrokes) {
+      const int closed_next = closed + (closed_shape(wholes[last + 1]) ? 1 : 0);
+      if (closed_next > (last + 1 - i == 1 ? 1 : 0)) break;
+      closed = closed_next, count += groups[last + 1].size(), ++last;
     }
-    ++i;
+    bool merged_run = false;
+    for (std::size_t j = last; j > i && !merged_run; --j) {  // the longest run first
+      std::string was;
+      for (std::size_t k = i; k <= j; ++k)
+        if (closed_shape(wholes[k])) was = wholes[k].result->shape;
+      DrawingShape merged = correct_one(strokes_of(i, j));
+      if (!(closed_shape(merged) && merged.result->strokes.empty() && (was.empty() || merged.result->shape == was))) continue;
+      // (a run of three groups or more: its corners drawn, and the open groups drawn soon before
+      // and after it joined on one by one, still that shape)
+      bool kept = j - i < 2 || corners_drawn_by(merged.result->points, strokes, strokes_of(i, j));
+      auto holds = [&](std::size_t from, std::size_t to) {
+        const DrawingShape on = correct_one(strokes_of(from, to));
+        return closed_shape(on) && on.result->shape == merged.result->shape;
+      };
+      for (std::size_t e = j + 1; j - i >= 2 && kept && e < groups.size() && e - j <= kMergedRun && soon_after(e - 1) &&
+                                  !closed_shape(wholes[e]) && strokes_of(i, e).size() <= kMaxGroupStrokes;
+           ++e)
+        kept = holds(i, e);
+      for (std::size_t b = i; j - i >= 2 && kept && b > 0 && i - (b - 1) <= kMergedRun && soon_after(b - 1) &&
+                              !closed_shape(wholes[b - 1]) && strokes_of(b - 1, j).size() <= kMaxGroupStrokes;
+           --b)
+        kept = holds(b - 1, j);
+      if (!kept) continue;
+      groups[i] = strokes_of(i, j), wholes[i] = std::move(merged);
+      groups.erase(groups.begin() + static_cast<long>(i) + 1, groups.begin() + static_cast<long>(j) + 1);
+      wholes.erase(wholes.begin() + static_cast<long>(i) + 1, wholes.begin() + static_cast<long>(j) + 1);
+      merged_run = true;
+    }
+    if (!merged_run) ++i;  // (merged: the groups after it may complete it further)
   }
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     const std::vector<int>& g = groups[gi];

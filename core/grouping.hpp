@@ -103,6 +103,10 @@ struct DrawingShape {
 // stroke instead. Results below kConfident are for the caller to leave as drawn.
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes,
                                           const ShapeOptions& o = {}, const GroupingRule& rule = {});
+// How many groups in a row correct_drawing weighs as one shape drawn out of order, and how near
+// the ink (of the shape's extent) the corners of such a shape of three groups or more lie.
+constexpr std::size_t kMergedRun = 4;
+constexpr double kCornerInkReach = 0.08;
 
 // Correct / complete a group of strokes as one shape. correct_group: when its outline strokes
 // (outline_strokes, fewer than all) are confidently a shape, and the whole group is no

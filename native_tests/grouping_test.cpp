@@ -11,6 +11,7 @@
 #include "rng.hpp"
 #include "shapes.hpp"
 #include "test_support.hpp"
+#include "written_marks.hpp"
 
 namespace gancnmp {
 namespace {
@@ -505,6 +506,58 @@ TEST(Grouping, ABoxDrawnTopBottomThenItsSidesIsOneSquare) {
   ASSERT_TRUE(two[0].result && two[1].result);
   EXPECT_EQ(two[0].result->shape, "square");
   EXPECT_EQ(two[1].result->shape, "line");
+}
+
+// A hexagon drawn side by side out of order (its top, its bottom, then its sides two at a time,
+// pausing after each): grouping in drawing order makes four groups (the top, the bottom, each
+// pair of sides), and no two of them one after the other are a closed shape, so the drawing was
+// six lines. Up to kMergedRun groups in a row that together are one closed shape are that shape.
+// But not where the run is part of something more: an octagon drawn long sides first, then its
+// corners, stays eight lines (its first four sides are a square whose corners nobody drew), and
+// a hash sign's last three lines are no square (the first line, drawn just before, joined on
+// takes the square away; realeval --written's hash signs).
+TEST(Grouping, AHexagonDrawnSideBySideOutOfOrderIsOneHexagon) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  std::vector<Point2> corner;
+  for (int k = 0; k < 6; ++k) corner.push_back({300 + 100 * std::cos(k * 3.14159265358979 / 3), 300 - 100 * std::sin(k * 3.14159265358979 / 3)});
+  // top, bottom, then the left pair and the right pair, or the right pair first
+  for (const std::vector<int>& sides : {std::vector<int>{1, 4, 2, 3, 0, 5}, std::vector<int>{1, 4, 0, 5, 2, 3}}) {
+    std::vector<Stroke> hexagon;
+    for (std::size_t i = 0; i < sides.size(); ++i)
+      hexagon.push_back(segment_stroke({corner[sides[i]], corner[(sides[i] + 1) % 6]}, 700.0 * i));
+    ASSERT_EQ(group_strokes(hexagon).size(), 4u);
+    const std::vector<DrawingShape> d = correct_drawing(model, hexagon);
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d[0].strokes, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+    ASSERT_TRUE(d[0].result);
+    EXPECT_EQ(d[0].result->shape, "hexagon");
+    EXPECT_GE(d[0].result->confidence, kConfident);
+  }
+
+  // (a 300 px box, its corners cut 0.2 of its side off, each side 6 px short of them)
+  const double c = 60, g = 6, s = 300;
+  const std::vector<std::pair<Point2, Point2>> octagon = {
+      {{c + g, 0}, {s - c - g, 0}}, {{c + g, s}, {s - c - g, s}}, {{s, c + g}, {s, s - c - g}}, {{0, c + g}, {0, s - c - g}},
+      {{s - c + g, g}, {s - g, c - g}}, {{c - g, g}, {g, c - g}}, {{g, s - c + g}, {c - g, s - g}}, {{s - g, s - c + g}, {s - c + g, s - g}}};
+  std::vector<Stroke> sides;
+  for (const auto& [a, b] : octagon) sides.push_back(segment_stroke({{100 + a.x, 100 + a.y}, {100 + b.x, 100 + b.y}}, 500.0 * sides.size()));
+  for (const DrawingShape& d : correct_drawing(model, sides)) {
+    EXPECT_EQ(d.strokes.size(), 1u);
+    ASSERT_TRUE(d.result);
+    EXPECT_EQ(d.result->shape, "line");
+  }
+
+  int hashes = 0;
+  for (const std::uint64_t seed : {1, 2, 3})
+    for (const cli::WrittenMark& mark : cli::written_marks(seed)) {
+      if (mark.name != "hash") continue;
+      for (const Drawing& hash : mark.drawings) {
+        ++hashes;
+        for (const DrawingShape& d : correct_drawing(model, hash))
+          EXPECT_FALSE(d.result && d.result->closed && d.result->confidence >= kConfident) << "seed " << seed;
+      }
+    }
+  EXPECT_EQ(hashes, 18);
 }
 
 // A circle sketched in four arcs, each begun 45 degrees back along the one before (either way
