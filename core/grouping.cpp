@@ -134,9 +134,12 @@ std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes) {
   const int may_miss = static_cast<int>((1 - kRetraceShare) * kRetraceSamples);
   for (std::size_t i : longest_first) {
     int missed = 0;  // points away from every stroke kept; past may_miss it is no retrace
+    // (near for its own size too: a small arrowhead drawn at a shaft's end lies within the
+    // group's reach of it, but turns away from it by half its own size)
+    const double reach = std::min(near, kRetraceOwnShare * extent(even[i]));
     for (const Point2& p : even[i]) {
       bool along = false;
-      for (std::size_t k = 0; k < kept.size() && !along; ++k) along = distance_to_polyline(p, even[kept[k]]) <= near;
+      for (std::size_t k = 0; k < kept.size() && !along; ++k) along = distance_to_polyline(p, even[kept[k]]) <= reach;
       if (!along && ++missed > may_miss) break;
     }
     if (!kept.empty() && missed <= may_miss)
@@ -699,6 +702,10 @@ ShapeResult correct_group(const Model& model, const std::vector<Stroke>& strokes
   // of the other three, whose ends run past it, and one side alone was a line, more sure of
   // itself than the box was a square.)
   if (!r.closed && has_big_stroke_left_out(strokes, outline)) return whole;
+  // Nor is a small stroke at an open mark a decoration when, drawn in, it makes the group
+  // another open mark (a small head, two barbs or a V, at a shaft's end: the shaft alone was a
+  // line, as sure of itself as the whole was an arrow).
+  if (!r.closed && !whole.closed && whole.confidence >= kConfident && whole.shape != r.shape) return whole;
   r.strokes = outline;
   return r;
 }

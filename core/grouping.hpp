@@ -46,7 +46,7 @@ constexpr double kChainStartSlack = 0.01, kOvershootShare = 0.3;
 // sends the chain back along the shape: as much ink again as an open mark's path, and a closed
 // outline doubled back on itself.
 std::vector<char> retraced_strokes(const std::vector<Stroke>& strokes);
-constexpr double kRetraceDistance = 0.08, kRetraceShare = 0.9;
+constexpr double kRetraceDistance = 0.08, kRetraceShare = 0.9, kRetraceOwnShare = 0.3;
 constexpr int kRetraceSamples = 32;
 
 // The strokes of a group that draw its outline (indices, in order): all but the marks that

@@ -238,6 +238,34 @@ TEST(Grouping, AnArrowDrawnAsAShaftAndAOneStrokeHeadIsOneShape) {
   EXPECT_GE(styles, 1);
 }
 
+// An arrow whose head is small (barbs 8-12.5% of its length, at 35 degrees to the shaft), drawn
+// as a shaft and a V or a shaft and two barbs, is one arrow, as it is drawn in one stroke. The
+// head lay within a retrace's reach of the group's size of the shaft (8% of the extent), so it
+// was left out of the chain as the shaft drawn over again, and the shaft alone was a line, as
+// sure of itself as the whole was an arrow; a retrace now runs within 0.3 of its own size of the
+// ink too, and the whole arrow wins over its shaft alone.
+TEST(Grouping, AnArrowWithASmallHeadInSeveralStrokesIsOneArrow) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  for (const double head : {0.08, 0.1, 0.125})
+    for (const double turn : {0.0, 30.0, 150.0}) {
+      const double a = 35 * 3.14159265358979 / 180, b = head * 300;
+      auto at = [&](double x, double y) { return turned_about({x, y}, {250, 300}, turn * 3.14159265358979 / 180); };
+      const Point2 tail = at(100, 300), tip = at(400, 300), barb1 = at(400 - b * std::cos(a), 300 - b * std::sin(a)),
+                   barb2 = at(400 - b * std::cos(a), 300 + b * std::sin(a));
+      const std::vector<std::vector<Stroke>> drawings = {
+          {segment_stroke({tail, tip}, 0), segment_stroke({barb1, tip, barb2}, 800)},
+          {segment_stroke({tail, tip}, 0), segment_stroke({tip, barb1}, 800), segment_stroke({tip, barb2}, 1200)}};
+      for (const std::vector<Stroke>& arrow : drawings) {
+        const std::vector<DrawingShape> d = correct_drawing(model, arrow);
+        ASSERT_EQ(d.size(), 1u) << head << " " << turn << " " << arrow.size();
+        ASSERT_TRUE(d[0].result);
+        EXPECT_EQ(d[0].result->shape, "arrow") << head << " " << turn << " " << arrow.size();
+        EXPECT_GE(d[0].result->confidence, kConfident) << head << " " << turn << " " << arrow.size();
+        EXPECT_EQ(d[0].strokes.size(), arrow.size());
+      }
+    }
+}
+
 // A human-like drawing of `name`, upright, its strokes; the generator's own.
 std::vector<Stroke> drawn(const char* name, std::uint64_t seed, double roughness = 0.7) {
   const Vocabulary builtin = builtin_vocabulary();
