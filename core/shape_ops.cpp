@@ -583,6 +583,33 @@ void take_open_mark_drawn_closed(const Model& model, const StrokePoser& poser, c
   r = std::move(mark);
 }
 
+// Whether the ink spreads to both sides of an open result's first stretch (from its first
+// point, the tail, towards its point farthest from there, the tip), within kTailShare of that
+// length of the tail (a big head's barb may run back beside the shaft), by more than
+// kTailSpread of it each way, over kTailSamples of the ink's
+// kInkSamples even steps or more each way: a head drawn at the tail too. (A hook, a wobble, a
+// pen set down askew go one way or stay within it, a device's noise is a step or two wide; the
+// smallest head the generator draws at the tip spreads 0.11 of the length each way, a head a
+// tenth of the length at 30 degrees 0.05, over a third of its barbs.)
+constexpr double kTailShare = 0.25, kTailSpread = 0.03;
+constexpr int kInkSamples = 256, kTailSamples = 4;
+bool headed_at_tail(const Polyline& drawn, const Polyline& result) {
+  if (result.size() < 2) return false;
+  const Point2 tail = result.front();
+  Point2 tip = tail;
+  for (const Point2& q : result)
+    if (distance(q, tail) > distance(tip, tail)) tip = q;
+  const double length = distance(tip, tail);
+  if (!(length > 0)) return false;
+  const Point2 along{(tip.x - tail.x) / length, (tip.y - tail.y) / length};
+  int left = 0, right = 0;
+  for (const Point2& q : resample_open(drawn, kInkSamples)) {
+    const double v = (along.x * (q.y - tail.y) - along.y * (q.x - tail.x)) / length;
+    if (distance(q, tail) < kTailShare * length) left += v > kTailSpread, right += v < -kTailSpread;
+  }
+  return left >= kTailSamples && right >= kTailSamples;
+}
+
 struct Choice {
   Pose pose;
   Polyline mu, sigma;
@@ -749,6 +776,9 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
     r.fit_error = worst_stretch(p.loop.points, mu);
   const double closure_gap = poser.closure_gap_for(spec, mu_target, p.loop);  // (none for a missing side)
   r.confidence = spec.closed && p.loop.aspect < kMinAspect ? 0.0 : confidence_from_fit(r.fit_error, closure_gap, spec.closed);
+  // A mark with a head at one end (an arrow: no symmetry) has none at its other; the result
+  // would drop it (a double-headed arrow with small heads was an arrow, one head gone).
+  if (!spec.closed && o.decisive && spec.symmetry == 1 && r.confidence > 0 && headed_at_tail(line, r.points)) r.confidence = 0;
   if (spec.closed && r.confidence > 0 && target_dent(model.targets[p.shape][p.outline]) < kConvexDent) {
     const double dent = sparse_dent(p.loop.points);
     const bool round = !polygon_target(mu_target);

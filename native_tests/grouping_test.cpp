@@ -266,6 +266,24 @@ TEST(Grouping, AnArrowWithASmallHeadInSeveralStrokesIsOneArrow) {
     }
 }
 
+// A double-headed arrow is not in the vocabulary: with small heads (a tenth to a sixth of its
+// length) it was an arrow, 0.60-0.84 sure, its tail's head dropped. Ink spreading to both sides
+// of an arrow's tail is a head there: no arrow (a single-headed one with a hook at its tail is
+// still one, ShippedModel's arrows). Drawn in three strokes, the shaft may be a line on its own.
+TEST(Grouping, ADoubleHeadedArrowIsNoArrow) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  for (const double head : {0.1, 0.15, 0.25}) {
+    const double a = 30 * 3.14159265358979 / 180, b = head * 300, dx = b * std::cos(a), dy = b * std::sin(a);
+    const Point2 tail{100, 300}, tip{400, 300};
+    const Stroke one = segment_stroke({{100 + dx, 300 - dy}, tail, {100 + dx, 300 + dy}, tail, tip, {400 - dx, 300 - dy}, tip, {400 - dx, 300 + dy}}, 0);
+    EXPECT_LT(correct(model, one).confidence, kConfident) << head;
+    const std::vector<Stroke> three = {segment_stroke({tail, tip}, 0), segment_stroke({{400 - dx, 300 - dy}, tip, {400 - dx, 300 + dy}}, 800),
+                                       segment_stroke({{100 + dx, 300 - dy}, tail, {100 + dx, 300 + dy}}, 1600)};
+    for (const DrawingShape& d : correct_drawing(model, three))
+      EXPECT_FALSE(d.result && d.result->shape == "arrow" && d.result->confidence >= kConfident) << head;
+  }
+}
+
 // A human-like drawing of `name`, upright, its strokes; the generator's own.
 std::vector<Stroke> drawn(const char* name, std::uint64_t seed, double roughness = 0.7) {
   const Vocabulary builtin = builtin_vocabulary();
