@@ -12,6 +12,8 @@
 //             drawn after the pause; a box's top and bottom, then a side) reopens them: they
 //             are strokes of the shape in progress again, so that a shape drawn slowly, side by
 //             side, is still one shape; if the whole is no shape, the marks are put back (ui.chain)
+//          -> open strokes drawn soon after a closed shape that are that shape with it (the side
+//             it was closed with before it was drawn) join it (joinLastShape)
 // The shapes are the model's vocabulary (engine.vocabulary()): closed outlines (circle, star,
 // heart...) and open marks (line, arrow), whose clean result is an open path (a line's two
 // ends; an arrow's tail, tip, barb, tip, barb) and is kept and drawn as that path. An open
@@ -31,6 +33,7 @@ import { openEarly as openTaughtStore } from './taught_store.js';
 
 const GROUP_PAUSE_MS = 700;   // a pause this long after an open stroke ends the shape in progress
 const CHAIN_MARKS = 4;        // the open marks corrected last that a later stroke may reopen (a box's sides)
+const JOIN_SHAPE_MS = 2000;   // open strokes begun this soon after a closed shape may be its own (joinLastShape)
 const GHOST_INTERVAL_MS = 60; // completion is cheap, but 60 ms is as fast as the eye needs
 const GHOST_MIN_LENGTH = 60;  // CSS px: shorter strokes say too little about the shape
 const GHOST_MIN_POINTS = 8;
@@ -84,6 +87,7 @@ const ui = {
   group: null,      // { ids: [item ids], timer, reopened } open strokes that may still become one shape
                     // (reopened: { marks, ids }, the open marks it reopened and their strokes' raw ids)
   chain: [],        // ids of the open marks corrected last (at most CHAIN_MARKS), in order
+  lastClosed: null, // { id, at } the closed shape made last and when (performance.now())
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
   holdArmed: false,
@@ -219,24 +223,9 @@ function correctIds(ids, t0, { chained = false } = {}) {
     if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
     return false;
   }
-  const raw = strokes.length === 1 ? strokes[0] : concatStrokes(strokes);
-  // Open marks stay open paths: at full strength exactly the clean path (straight shaft,
-  // symmetric head), never blended into a loop.
-  const b = r.closed ? blend(raw, r.points, r.sigma, settings.strength) : blendOpen(raw, r.points, r.sigma, settings.strength);
-  const shape = {
-    id: drawing.newId(),
-    kind: 'shape',
-    points: b.points,
-    sigma: b.sigma,
-    shape: r.shape,
-    confidence: r.confidence,
-    closed: r.closed,
-    angleDeg: r.angleDeg,
-    via: strokes.length > 1 ? 'group' : 'correct',
-    source: strokes,
-    ...styleOf(items[0]),
-  };
+  const shape = shapeItem(r, strokes, items[0]);
   drawing.replace(items.map((it) => it.id), [shape], 'correction');
+  if (shape.closed) ui.lastClosed = { id: shape.id, at: performance.now() };
   if (!shape.closed && chained) {
     // The chain goes on when its marks are the items just before this one, else starts anew.
     const at = drawing.items.findIndex((it) => it.id === shape.id);
@@ -248,6 +237,50 @@ function correctIds(ids, t0, { chained = false } = {}) {
   if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
   ui.latencyStart = t0;
   flash(`${r.shape} · ${pct}%${strokes.length > 1 ? ` · ${strokes.length} strokes` : ''} — R reverts`);
+  return true;
+}
+
+// The drawing's item for a correction `r` of `strokes`, in the style of `like`.
+function shapeItem(r, strokes, like) {
+  const raw = strokes.length === 1 ? strokes[0] : concatStrokes(strokes);
+  // Open marks stay open paths: at full strength exactly the clean path (straight shaft,
+  // symmetric head), never blended into a loop.
+  const b = r.closed ? blend(raw, r.points, r.sigma, settings.strength) : blendOpen(raw, r.points, r.sigma, settings.strength);
+  return {
+    id: drawing.newId(),
+    kind: 'shape',
+    points: b.points,
+    sigma: b.sigma,
+    shape: r.shape,
+    confidence: r.confidence,
+    closed: r.closed,
+    angleDeg: r.angleDeg,
+    via: strokes.length > 1 ? 'group' : 'correct',
+    source: strokes,
+    ...styleOf(like),
+  };
+}
+
+// Open strokes begun soon after a closed shape was made, right after it, that are the same shape
+// with it, standing for all their strokes (the side a hexagon drawn side by side was closed
+// with before it was drawn), are that shape: it replaces them both (one step), as `gancnmp
+// group` joins two groups that together are one closed shape. True if it did.
+function joinLastShape(g, t0) {
+  const last = ui.lastClosed;
+  if (settings.snap !== 'auto' || g.reopened || !last || !(g.began - last.at <= JOIN_SHAPE_MS)) return false;
+  const items = g.ids.map((id) => drawing.get(id));
+  if (!items.length || !items.every((it) => it && it.kind === 'raw')) return false;
+  const shape = drawing.items[drawing.items.findIndex((it) => it.id === items[0].id) - 1];
+  if (!shape || shape.id !== last.id || shape.kind !== 'shape' || !Array.isArray(shape.source)) return false;
+  const strokes = [...shape.source, ...items.map((it) => it.points)];
+  const r = guarded(() => engine.correct(strokes), null);
+  if (!r || r.shape !== shape.shape || !r.closed || r.strokes || !(r.confidence >= settings.threshold)) return false;
+  const merged = shapeItem(r, strokes, shape);
+  drawing.replace([shape.id, ...g.ids], [merged], 'correction');
+  ui.lastClosed = { id: merged.id, at: last.at };
+  ui.faint = { id: merged.id, strokes };
+  ui.latencyStart = t0;
+  flash(`${r.shape} · ${Math.round(r.confidence * 100)}% · ${strokes.length} strokes — R reverts`);
   return true;
 }
 
@@ -265,7 +298,7 @@ function settleGroup(t0) {
 // stroke (ui.chain). When the group reopened marks and the whole is no shape, the marks are put
 // back as they were (one step), then the strokes after them are corrected.
 function correctGroup(g, t0) {
-  if (correctIds(g.ids, t0, { chained: true }) || !g.reopened) return;
+  if (joinLastShape(g, t0) || correctIds(g.ids, t0, { chained: true }) || !g.reopened) return;
   const { marks, ids } = g.reopened;
   if (!ids.every((id) => drawing.get(id))) return;
   drawing.replace(ids, marks, 'correction');
@@ -428,7 +461,7 @@ function routeStroke(item, { heldStill, upTime }, added = false) {
   else {
     if (!added) drawing.add(item);
     if (joined) ui.group.ids.push(item.id);
-    else ui.group = { ids: [item.id], timer: null };
+    else ui.group = { ids: [item.id], timer: null, began: upTime - (points.at(-1)?.[2] ?? 0) };
   }
 
   const closed = guarded(() => engine.groupIsClosed(groupStrokes()), false);

@@ -339,6 +339,27 @@ test('a box drawn top, bottom, then its sides, pausing after each, is one square
   await page.close();
 });
 
+test('a hexagon drawn top, bottom, then its sides, pausing after each, is one hexagon', async () => {
+  const rand = rng(SEED * 100 + 23);
+  const page = await suite.open();
+  const where = { cx: 450, cy: 330, size: 260 };
+  // The hexagon's perimeter runs from its east corner, counter-clockwise as seen: a sixth a side.
+  const side = (k) => sloppy('hexagon', where.cx, where.cy, where.size, { rand, start: 0, from: k / 6, to: (k + 1) / 6, n: 30 });
+  for (const k of [1, 4, 2, 3, 5, 0]) {  // top, bottom, the left two, the right two
+    await drawStroke(page, side(k));
+    await page.waitForTimeout(900); // past the pause after every side
+  }
+  const items = await settled(page);
+  assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', 'hexagon', 6]], JSON.stringify(items.map((i) => [i.kind, i.shape, i.confidence])));
+  await checkShape(page, items[0], 'hexagon', where, 'hexagon drawn top, bottom, sides');
+  // A line drawn on from its east corner, soon after, is a line of its own beside it.
+  await drawStroke(page, sloppy('line', where.cx + 230, where.cy, 200, { rand, n: 40 }));
+  const after = await settled(page);
+  assert.deepEqual(after.map((i) => [i.shape, i.source.length]), [['hexagon', 6], ['line', 1]], JSON.stringify(after.map((i) => [i.kind, i.shape, i.confidence])));
+  noPageErrors(page);
+  await page.close();
+});
+
 test('an arrow whose shaft rests before its head is drawn is still one arrow', async () => {
   const rand = rng(SEED * 100 + 21);
   const page = await suite.open();
