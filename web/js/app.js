@@ -296,12 +296,15 @@ function settleGroup(t0) {
 
 // Corrects the shape in progress; its open mark, if it is one, may be reopened by the next
 // stroke (ui.chain). When the group reopened marks and the whole is no shape, the marks are put
-// back as they were (one step), then the strokes after them are corrected.
+// back as they were (in the reopening stroke's step, if nothing came after it), then the strokes
+// after them are corrected.
 function correctGroup(g, t0) {
   if (joinLastShape(g, t0) || correctIds(g.ids, t0, { chained: true }) || !g.reopened) return;
-  const { marks, ids } = g.reopened;
+  const { marks, ids, step } = g.reopened;
   if (!ids.every((id) => drawing.get(id))) return;
-  drawing.replace(ids, marks, 'correction');
+  // Put back within the reopening stroke's own step when nothing came after it: undo then takes
+  // the stroke back, not the marks' strokes as drawn.
+  if (!drawing.amendLast(step, ids, marks)) drawing.replace(ids, marks, 'correction');
   ui.chain = marks.map((m) => m.id);
   correctIds(g.ids.filter((id) => !ids.includes(id)), t0, { chained: true });
 }
@@ -332,7 +335,7 @@ function reopenChain(item) {
   ui.chain = [];
   ui.faint = null;
   const ids = reopened.flat().map((it) => it.id);
-  ui.group = { ids: [...ids, item.id], timer: null, reopened: { marks, ids } };
+  ui.group = { ids: [...ids, item.id], timer: null, reopened: { marks, ids, step: drawing.lastStep() } };
   return true;
 }
 

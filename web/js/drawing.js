@@ -72,12 +72,31 @@ export class Drawing {
 
   // Replaces the items with the given ids by `replacement` (inserted where the first was).
   replace(ids, replacement, label) {
+    this.commit(label, this.replaced(ids, replacement));
+  }
+
+  // The last step taken (undo takes it back), to name it to amendLast later.
+  lastStep() {
+    return this.undoStack.length ? this.undoStack[this.undoStack.length - 1] : null;
+  }
+
+  // replace() folded into the last step when that is still `step` (nothing done since): no
+  // step of its own, so that undo goes from here to where `step` began. True if it did.
+  amendLast(step, ids, replacement) {
+    if (!step || this.lastStep() !== step) return false;
+    this.items = this.replaced(ids, replacement);
+    this.redoStack = [];
+    this.emit(step.label);
+    return true;
+  }
+
+  replaced(ids, replacement) {
     const drop = new Set(ids);
     const at = this.items.findIndex((it) => drop.has(it.id));
     const kept = this.items.filter((it) => !drop.has(it.id));
     const insertAt = at < 0 ? kept.length : this.items.slice(0, at).filter((it) => !drop.has(it.id)).length;
     kept.splice(insertAt, 0, ...replacement);
-    this.commit(label, kept);
+    return kept;
   }
 
   // Puts the changed items (a Map id -> item) in place of the ones with their ids.

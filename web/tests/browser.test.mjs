@@ -309,6 +309,15 @@ test('a triangle drawn side by side, pausing after each side, is one triangle; t
   await drawStroke(page, side(1 / 3, 2 / 3));
   await page.waitForTimeout(900); // the two sides are no shape together: each is its line again
   assert.deepEqual(await kinds(), [['shape', 'line', 1], ['shape', 'line', 1]]);
+  // Undo takes back the second line's correction, then its stroke: the first line was put back
+  // within the stroke's step, never shown as drawn. Redo brings both back.
+  await page.keyboard.press('Control+z');
+  assert.deepEqual(await kinds(), [['shape', 'line', 1], ['raw', null, 0]]);
+  await page.keyboard.press('Control+z');
+  assert.deepEqual(await kinds(), [['shape', 'line', 1]]);
+  await page.keyboard.press('Control+Shift+z');
+  await page.keyboard.press('Control+Shift+z');
+  assert.deepEqual(await kinds(), [['shape', 'line', 1], ['shape', 'line', 1]]);
   await drawStroke(page, side(2 / 3, 1.02)); // the last side closes it: one triangle at once
   const items = await settled(page);
   assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', 'triangle', 3]]);

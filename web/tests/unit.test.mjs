@@ -82,6 +82,24 @@ test('undo and redo walk the history; a new action drops the redo branch', () =>
   assert.equal(d.undo(), null);
 });
 
+test('amendLast folds a replace into the last step while it is still the last one, and no further', () => {
+  const d = new Drawing();
+  const line = { id: d.newId(), kind: 'shape', shape: 'line', points: [[0, 0], [1, 0]] };
+  d.add(line, 'correction');
+  const raw = { id: d.newId(), kind: 'raw', points: [[0, 0], [1, 0]] }, next = { id: d.newId(), kind: 'raw', points: [[1, 0], [1, 1]] };
+  d.replace([line.id], [raw, next], 'stroke'); // a stroke reopening the line: its stroke as drawn again
+  const step = d.lastStep();
+  assert.equal(d.amendLast(step, [raw.id], [line]), true); // the line put back within that step
+  assert.deepEqual(d.items, [line, next]);
+  assert.equal(d.undo(), 'stroke');
+  assert.deepEqual(d.items, [line]); // the stroke taken back at once: the line never shown as drawn
+  d.redo();
+  d.add({ id: d.newId(), kind: 'raw', points: [[2, 2]] });
+  assert.equal(d.amendLast(step, [line.id], []), false); // a step came after it: left alone
+  assert.equal(d.items.length, 3);
+  assert.equal(d.amendLast(null, [line.id], []), false);
+});
+
 test('a saved drawing round-trips; bad files are refused with a message that says where', () => {
   const items = [
     { id: 7, kind: 'raw', points: [[1, 2, 0], [3, 4, 16]] },
