@@ -601,6 +601,22 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
     for (std::size_t k = from; k <= to; ++k) run.insert(run.end(), groups[k].begin(), groups[k].end());
     return run;
   };
+  // Whether a run of three groups or more (i..j), together `shape`, is that shape drawn out of
+  // order, not part of something more: its corners drawn, and the open groups drawn soon before
+  // and after it, joined on one by one, still that shape.
+  auto run_stands = [&](std::size_t i, std::size_t j, const ShapeResult& shape) {
+    if (!corners_drawn_by(shape.points, strokes, strokes_of(i, j))) return false;
+    auto still = [&](std::size_t from, std::size_t to) {
+      if (strokes_of(from, to).size() > kMaxGroupStrokes) return true;  // (no more may join)
+      const DrawingShape on = correct_one(strokes_of(from, to));
+      return closed_shape(on) && on.result->shape == shape.shape;
+    };
+    for (std::size_t e = j + 1; e < groups.size() && e - j <= kMergedRun && soon_after(e - 1) && !closed_shape(wholes[e]); ++e)
+      if (!still(i, e)) return false;
+    for (std::size_t b = i; b > 0 && i - (b - 1) <= kMergedRun && soon_after(b - 1) && !closed_shape(wholes[b - 1]); --b)
+      if (!still(b - 1, j)) return false;
+    return true;
+  };
   for (std::size_t i = 0; i + 1 < groups.size();) {
     // How far a run from group i may reach: each group soon after the one before, within the
     // strokes a group may have; open marks only beyond a pair.
@@ -619,22 +635,7 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
         if (closed_shape(wholes[k])) was = wholes[k].result->shape;
       DrawingShape merged = correct_one(strokes_of(i, j));
       if (!(closed_shape(merged) && merged.result->strokes.empty() && (was.empty() || merged.result->shape == was))) continue;
-      // (a run of three groups or more: its corners drawn, and the open groups drawn soon before
-      // and after it joined on one by one, still that shape)
-      bool kept = j - i < 2 || corners_drawn_by(merged.result->points, strokes, strokes_of(i, j));
-      auto holds = [&](std::size_t from, std::size_t to) {
-        const DrawingShape on = correct_one(strokes_of(from, to));
-        return closed_shape(on) && on.result->shape == merged.result->shape;
-      };
-      for (std::size_t e = j + 1; j - i >= 2 && kept && e < groups.size() && e - j <= kMergedRun && soon_after(e - 1) &&
-                                  !closed_shape(wholes[e]) && strokes_of(i, e).size() <= kMaxGroupStrokes;
-           ++e)
-        kept = holds(i, e);
-      for (std::size_t b = i; j - i >= 2 && kept && b > 0 && i - (b - 1) <= kMergedRun && soon_after(b - 1) &&
-                              !closed_shape(wholes[b - 1]) && strokes_of(b - 1, j).size() <= kMaxGroupStrokes;
-           --b)
-        kept = holds(b - 1, j);
-      if (!kept) continue;
+      if (j - i >= 2 && !run_stands(i, j, *merged.result)) continue;
       groups[i] = strokes_of(i, j), wholes[i] = std::move(merged);
       groups.erase(groups.begin() + static_cast<long>(i) + 1, groups.begin() + static_cast<long>(j) + 1);
       wholes.erase(wholes.begin() + static_cast<long>(i) + 1, wholes.begin() + static_cast<long>(j) + 1);
