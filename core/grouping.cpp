@@ -601,14 +601,15 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
     for (std::size_t k = from; k <= to; ++k) run.insert(run.end(), groups[k].begin(), groups[k].end());
     return run;
   };
-  // Whether a run of three groups or more (i..j), together `shape`, is that shape drawn out of
-  // order, not part of something more: its corners drawn, and the open groups drawn soon before
-  // and after it, joined on one by one, still that shape.
-  auto run_stands = [&](std::size_t i, std::size_t j, const ShapeResult& shape) {
-    if (!corners_drawn_by(shape.points, strokes, strokes_of(i, j))) return false;
+  // Whether a run of three groups or more (i..j, its strokes `run`), together `shape`, is that
+  // shape drawn out of order, not part of something more: its corners drawn, and the open groups
+  // drawn soon before and after it, joined on one by one, still that shape.
+  auto run_stands = [&](std::size_t i, std::size_t j, const std::vector<int>& run, const ShapeResult& shape) {
+    if (!corners_drawn_by(shape.points, strokes, run)) return false;
     auto still = [&](std::size_t from, std::size_t to) {
-      if (strokes_of(from, to).size() > kMaxGroupStrokes) return true;  // (no more may join)
-      const DrawingShape on = correct_one(strokes_of(from, to));
+      const std::vector<int> on_run = strokes_of(from, to);
+      if (on_run.size() > kMaxGroupStrokes) return true;  // (no more may join)
+      const DrawingShape on = correct_one(on_run);
       return closed_shape(on) && on.result->shape == shape.shape;
     };
     for (std::size_t e = j + 1; e < groups.size() && e - j <= kMergedRun && soon_after(e - 1) && !closed_shape(wholes[e]); ++e)
@@ -633,10 +634,11 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
       std::string was;
       for (std::size_t k = i; k <= j; ++k)
         if (closed_shape(wholes[k])) was = wholes[k].result->shape;
-      DrawingShape merged = correct_one(strokes_of(i, j));
+      std::vector<int> run = strokes_of(i, j);
+      DrawingShape merged = correct_one(run);
       if (!(closed_shape(merged) && merged.result->strokes.empty() && (was.empty() || merged.result->shape == was))) continue;
-      if (j - i >= 2 && !run_stands(i, j, *merged.result)) continue;
-      groups[i] = strokes_of(i, j), wholes[i] = std::move(merged);
+      if (j - i >= 2 && !run_stands(i, j, run, *merged.result)) continue;
+      groups[i] = std::move(run), wholes[i] = std::move(merged);
       groups.erase(groups.begin() + static_cast<long>(i) + 1, groups.begin() + static_cast<long>(j) + 1);
       wholes.erase(wholes.begin() + static_cast<long>(i) + 1, wholes.begin() + static_cast<long>(j) + 1);
       merged_run = true;
