@@ -233,11 +233,18 @@ function correctIds(ids, t0, { chained = false } = {}) {
     const goesOn = before.length === ui.chain.length && before.every((id, i) => id === ui.chain[i]);
     ui.chain = [...(goesOn ? ui.chain : []), shape.id].slice(-CHAIN_MARKS);
   }
-  ui.faint = { id: shape.id, strokes };
+  showCorrection(shape, ids, t0);
+  return true;
+}
+
+// A correction just made (`shape`, in place of the items `ids`): its strokes as drawn shown
+// faintly, a ghost for one of them dropped, the latency timed, and a word of it.
+function showCorrection(shape, ids, t0) {
+  ui.faint = { id: shape.id, strokes: shape.source };
   if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
   ui.latencyStart = t0;
-  flash(`${r.shape} · ${pct}%${strokes.length > 1 ? ` · ${strokes.length} strokes` : ''} — R reverts`);
-  return true;
+  const n = shape.source.length;
+  flash(`${shape.shape} · ${Math.round(shape.confidence * 100)}%${n > 1 ? ` · ${n} strokes` : ''} — R reverts`);
 }
 
 // The drawing's item for a correction `r` of `strokes`, in the style of `like`.
@@ -278,9 +285,7 @@ function joinLastShape(g, t0) {
   const merged = shapeItem(r, strokes, shape);
   drawing.replace([shape.id, ...g.ids], [merged], 'correction');
   ui.lastClosed = { id: merged.id, at: last.at };
-  ui.faint = { id: merged.id, strokes };
-  ui.latencyStart = t0;
-  flash(`${r.shape} · ${Math.round(r.confidence * 100)}% · ${strokes.length} strokes — R reverts`);
+  showCorrection(merged, g.ids, t0);
   return true;
 }
 

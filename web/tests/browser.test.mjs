@@ -331,19 +331,26 @@ test('a triangle drawn side by side, pausing after each side, is one triangle; t
   await page.close();
 });
 
+// Draws `strokes` with a pause after each (past the page's pause for a continuation), then
+// checks that they came out as one `shape` of all of them, where it was drawn.
+async function oneShapeDrawnSlowly(page, strokes, shape, where, label) {
+  for (const stroke of strokes) {
+    await drawStroke(page, stroke);
+    await page.waitForTimeout(900);
+  }
+  const items = await settled(page);
+  assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', shape, strokes.length]], JSON.stringify(items.map((i) => [i.kind, i.shape, i.confidence])));
+  await checkShape(page, items[0], shape, where, label);
+}
+
 test('a box drawn top, bottom, then its sides, pausing after each, is one square', async () => {
   const rand = rng(SEED * 100 + 22);
   const page = await suite.open();
   const where = { cx: 450, cy: 330, size: 260 };
   // The square's perimeter runs clockwise from its top-left corner: top 0-0.25, right, bottom, left.
   const side = (from, to) => sloppy('square', where.cx, where.cy, where.size, { rand, start: 0, from, to, n: 40 });
-  for (const [from, to] of [[0, 0.25], [0.75, 0.5], [1, 0.75], [0.25, 0.5]]) {
-    await drawStroke(page, from < to ? side(from, to) : side(to, from).reverse());
-    await page.waitForTimeout(900); // past the pause after every side
-  }
-  const items = await settled(page);
-  assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', 'square', 4]], JSON.stringify(items.map((i) => [i.kind, i.shape, i.confidence])));
-  await checkShape(page, items[0], 'square', where, 'box drawn top, bottom, sides');
+  const sides = [[0, 0.25], [0.75, 0.5], [1, 0.75], [0.25, 0.5]].map(([from, to]) => (from < to ? side(from, to) : side(to, from).reverse()));
+  await oneShapeDrawnSlowly(page, sides, 'square', where, 'box drawn top, bottom, sides');
   noPageErrors(page);
   await page.close();
 });
@@ -354,13 +361,8 @@ test('a hexagon drawn top, bottom, then its sides, pausing after each, is one he
   const where = { cx: 450, cy: 330, size: 260 };
   // The hexagon's perimeter runs from its east corner, counter-clockwise as seen: a sixth a side.
   const side = (k) => sloppy('hexagon', where.cx, where.cy, where.size, { rand, start: 0, from: k / 6, to: (k + 1) / 6, n: 30 });
-  for (const k of [1, 4, 2, 3, 5, 0]) {  // top, bottom, the left two, the right two
-    await drawStroke(page, side(k));
-    await page.waitForTimeout(900); // past the pause after every side
-  }
-  const items = await settled(page);
-  assert.deepEqual(items.map((i) => [i.kind, i.shape, i.source.length]), [['shape', 'hexagon', 6]], JSON.stringify(items.map((i) => [i.kind, i.shape, i.confidence])));
-  await checkShape(page, items[0], 'hexagon', where, 'hexagon drawn top, bottom, sides');
+  // top, bottom, the left two, the right two
+  await oneShapeDrawnSlowly(page, [1, 4, 2, 3, 5, 0].map(side), 'hexagon', where, 'hexagon drawn top, bottom, sides');
   // A line drawn on from its east corner, soon after, is a line of its own beside it.
   await drawStroke(page, sloppy('line', where.cx + 230, where.cy, 200, { rand, n: 40 }));
   const after = await settled(page);
