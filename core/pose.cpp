@@ -86,6 +86,16 @@ constexpr double kDentSlack = 0.06, kDentWeight = 0.2, kDentEnough = 0.13;
 // pose's frame), not anywhere: a shaking hand dents a loop here and there, a heart's notch is
 // at the top.
 constexpr double kDentReach = 0.08;
+// A stroke with no notch at all there (it dents less than kNotchDrawn) pays kNotchWeight times
+// the shortfall more: the slope above weighs a shallow notch, this a missing one. A triangle
+// with one side bulged round (a lobe) and a hook or a loop at a corner, turned, was a confident
+// heart (0.91-0.93) denting 0.000-0.016 where the notch is: 3 of the real triangles' 576 turns
+// and one upright (realeval seeds 1-3: turned right class +0.3-0.5 points, named rightly +0.2,
+// no other change; under every perturbation the same or better). Human-like hearts dent 0.05 or
+// more 99 times in 100 at roughness 2; of 3360 hearts drawn with round lobes, shallow notches
+// and tilts 2538 stay hearts (2566 without; the 28 are tilted hearts whose lobes are 0.25 apart:
+// hardly a notch), at 0.025 and weight 1 2429, at 0.05 and weight 0.5 2300.
+constexpr double kNotchDrawn = 0.01, kNotchWeight = 3;
 // And its corners: a stroke whose share of turning at corners (corner_share) differs from the
 // shape's outline by more than kCornerSlack costs kCornerWeight times the excess. Drawn circles
 // put 0.42-0.57 of their turning in the sharpest quarter of the loop, drawn polygons 0.65-0.9
@@ -234,7 +244,13 @@ double dent_prior(const Polyline& loop, const Polyline& target) {
   // least 0) could cost, so the stroke's hull is not wrapped (5% of correct()'s work outside
   // the network went there).
   if (!(asked > 0)) return 0.0;
-  return kDentWeight * std::max(0.0, asked - dent_near(loop, features_of(target).deepest * loop.size() / target.size()));
+  const double notch = notch_dent(loop, target);
+  return kDentWeight * std::max(0.0, asked - notch) + kNotchWeight * std::max(0.0, kNotchDrawn - notch);
+}
+
+double notch_dent(const Polyline& loop, const Polyline& target) {
+  if (target.empty() || features_of(target).dent <= kDentSlack) return 0.0;  // (asks for no dent)
+  return dent_near(loop, features_of(target).deepest * loop.size() / target.size());
 }
 
 namespace {

@@ -105,6 +105,9 @@ double sparse_dent(const Polyline& loop);
 double dent_near(const Polyline& loop, std::size_t at);
 // How deep a shape's target dents (its clean outline in the canonical frame; 0 when convex).
 double target_dent(const Polyline& target);
+// How deep a loop dents where the shape's target dents deepest (dent_near there: a heart's
+// notch), both in the pose's frame; 0 for a target that asks for no dent (a convex one).
+double notch_dent(const Polyline& loop, const Polyline& target);
 // Its longest straight side (longest_straight_share at kStraightSteps, kStraightReach:
 // smoothness.hpp), what straight_side_factor weighs a stroke's against.
 double target_straight_share(const Polyline& target);

@@ -421,7 +421,7 @@ TEST(PoseSearch, PriorsFavourUprightAndTheRightKind) {
   EXPECT_GT(closure_prior(line, 0.0), 0.1);
 }
 
-// A heart needs its notch drawn: a triangle's loop (no dent) costs a quarter of a poor fit on
+// A heart needs its notch drawn: a triangle's loop (no dent) costs about half of a poor fit on
 // the heart, a heart's or a star's own loop nothing; a dent the shape lacks costs nothing here
 // (the distance sees it).
 TEST(PoseSearch, AStrokeMustDentAsDeepAsTheShapeDoes) {
@@ -429,8 +429,12 @@ TEST(PoseSearch, AStrokeMustDentAsDeepAsTheShapeDoes) {
   const Polyline& star = targets()[vocabulary().find("star")][0];
   const Polyline& triangle = targets()[vocabulary().find("triangle")][0];
   // A loop without a dent pays the whole of what is asked of one, 0.13 (kDentEnough), not
-  // the heart's own 0.24 less the 0.06 slack: 0.2 x 0.13.
-  EXPECT_NEAR(dent_prior(triangle, heart), 0.2 * 0.13, 1e-12);
+  // the heart's own 0.24 less the 0.06 slack: 0.2 x 0.13; and for no notch at all, less than
+  // 0.01 (kNotchDrawn) deep, 3 x 0.01 more.
+  EXPECT_NEAR(dent_prior(triangle, heart), 0.2 * 0.13 + 3 * 0.01, 1e-12);
+  EXPECT_NEAR(notch_dent(triangle, heart), 0, 1e-9);
+  EXPECT_EQ(notch_dent(heart, triangle), 0);  // (a convex target has no notch)
+  EXPECT_GT(notch_dent(heart, heart), 0.2);
   EXPECT_EQ(dent_prior(heart, heart), 0);
   EXPECT_EQ(dent_prior(star, star), 0);
   EXPECT_EQ(dent_prior(heart, triangle), 0);
@@ -453,7 +457,7 @@ TEST(PoseSearch, AStrokeMustDentAsDeepAsTheShapeDoes) {
   };
   const Polyline dented_below = pushed_in_at(circle.size() / 2), dented_above = pushed_in_at(0);
   EXPECT_GT(sparse_dent(dented_below), 0.13);
-  EXPECT_NEAR(dent_prior(dented_below, heart), 0.2 * 0.13, 1e-12);
+  EXPECT_NEAR(dent_prior(dented_below, heart), 0.2 * 0.13 + 3 * 0.01, 1e-12);
   EXPECT_GT(dent_near(dented_above, 0), 0.13);
   EXPECT_EQ(dent_prior(dented_above, heart), 0);
 }

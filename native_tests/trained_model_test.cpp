@@ -959,6 +959,29 @@ TEST_P(ShippedModel, NeverRoundsAFatHeartIntoACircle) {
   EXPECT_EQ(circles, 0);
 }
 
+// A triangle drawn with one side a round bulge and a hook where the pen stopped (the outline
+// of a Quick, Draw! triangle, simplified): the bulge is a lobe, but nothing dents where a
+// heart's notch would be. Before kNotchDrawn (pose.cpp) it was a heart at 21 of these 24
+// turns; now a triangle 14 times, never a heart.
+TEST_P(ShippedModel, ATriangleWithARoundSideIsNoHeartAtAnyTurn) {
+  SKIP_UNLESS_KNOWN(heart, "heart");
+  const Polyline drawn = {{899, 111}, {555, 557}, {994, 563}, {1087, 532}, {1163, 483}, {1209, 423}, {1229, 361},
+                          {1221, 319}, {1185, 273}, {1128, 229}, {1039, 182}, {955, 152}, {868, 130}, {893, 114}};
+  Polyline up;  // (y up, about the origin, as on_screen wants it)
+  for (const Point2& q : drawn) up.push_back({(q.x - 890) / 340, -(q.y - 340) / 340});
+  const Polyline stroke = resample_open(up, 120);
+  int hearts = 0, triangles = 0;
+  for (double turn = 0; turn < 360; turn += 15) {
+    const ShapeResult r = correct(model(), as_stroke(on_screen(stroke, turn)));
+    expect_sane(r, model());
+    hearts += r.shape == "heart" && r.confidence >= 0.5;
+    triangles += r.shape == "triangle" && r.confidence >= 0.5;
+  }
+  std::printf("[ %s ] a triangle with a round side, 24 turns: %d triangles, %d hearts\n", GetParam(), triangles, hearts);
+  EXPECT_EQ(hearts, 0);
+  EXPECT_GE(triangles, 10);
+}
+
 // Two V's, the second drawn the same way round as the first: joined into one rhombus.
 std::vector<Stroke> two_vs(double width, double height) {
   Stroke v1, v2;
