@@ -7,6 +7,7 @@ add_library(gancnmp_core STATIC
   pose.cpp
   missing_side.cpp
   open_fit.cpp
+  sharp_corners.cpp
   shapes.cpp
   cnmp.cpp
   cnmp_inference.cpp

@@ -10,6 +10,7 @@
 #include "completion_fit.hpp"
 #include "errors.hpp"
 #include "open_fit.hpp"
+#include "sharp_corners.hpp"
 #include "ordered_match.hpp"
 #include "pose.hpp"
 #include "smoothness.hpp"
@@ -731,8 +732,10 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   r.closed = spec.closed;
   r.angle_deg = normal_deg(p.turn_deg);
   const Polyline style = spec.closed && o.decisive ? clean_style_path(spec, p.outline, mu, poser, p.loop.frame) : Polyline{};
+  std::optional<Frame> corners_frame;  // closed decisive results drawn as the sampled outline
   if (spec.closed) {
     const Frame f = refit_frame(p.loop.frame, mu, p.loop.points);
+    if (o.decisive && style.empty()) corners_frame = f;
     to_user(mu, c.sigma, [&](Point2 q) { return from_model(f, q); }, 2 * f.hx, 2 * f.hy, p.loop.user_start,
             p.loop.reversed, r);
     if (!style.empty()) {  // its corners as the path joins them, the sigma where each lies in time
@@ -857,6 +860,8 @@ ShapeResult correct_joined(const Model& model, const Stroke& raw, const std::vec
   }
   if (o.decisive) judge_taught_marks(model, poses, c, line, parts, o.y_down, r);
   else if (o.clean_network_output) r.points = o.clean_network_output(r.points, r.closed);
+  if (corners_frame && r.closed && r.shape == spec.name)  // (not replaced by an open mark)
+    sharpen_corners(spec.outlines[p.outline], *corners_frame, r.points);
   return r;
 }
 

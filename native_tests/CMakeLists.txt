@@ -14,6 +14,7 @@ add_executable(gancnmp_tests
   open_fit_test.cpp
   smoothness_test.cpp
   clean_outline_test.cpp
+  sharp_corners_test.cpp
   model_file_test.cpp
   bad_input_test.cpp
   json_lines_test.cpp

@@ -27,6 +27,7 @@
 #include "rng.hpp"
 #include "shape_ops.hpp"
 #include "shapes.hpp"
+#include "sharp_corners.hpp"
 #include "test_support.hpp"
 #include "training.hpp"
 
@@ -123,6 +124,37 @@ TEST_P(ShippedModel, CorrectsHumanLikeDrawingsOfEveryShapeAsThatShapeWhereTheyWe
     // for the paper's four shapes: measured 4/36 arrows (their heads are drawn narrower or wider
     // than the clean one), 16/39 stars, 18/40 lines, 28-36 for the others.)
     if (!out_errors.empty()) EXPECT_LT(median(out_errors), 0.05);
+  }
+}
+
+// A polygon comes out with its corners drawn exactly: as many points turn at all as the outline
+// has vertices, and their turns sum to one round; every other point lies straight on a side.
+// (The outline sampled at the model's clock times cut each corner by a chord: a square had
+// eight points turning about 45 degrees, 4% of its side apart.)
+TEST_P(ShippedModel, ItsPolygonsHaveSharpCornersNotCutOnes) {
+  const Model& m = model();
+  for (const char* name : {"square", "triangle", "hexagon"}) {
+    const int s = m.vocabulary.find(name);
+    if (s < 0) continue;
+    const std::size_t sides = outline_vertices(m.vocabulary.shapes[s].outlines[0]).corners.size();
+    Rng rng(77 + s);
+    int checked = 0;
+    for (int i = 0; i < 12; ++i) {
+      const HumanDrawing h = drawing_at(m.vocabulary, s, 37.0 * i, rng.uniform(0.5, 1.0), rng);
+      const ShapeResult r = correct(m, h.joined());
+      if (r.shape != name) continue;
+      ++checked;
+      const std::size_t n = r.points.size() - 1;  // (the last repeats the first)
+      std::size_t turning = 0;
+      double round = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double turn = signed_turn_deg(r.points[(k + n - 1) % n], r.points[k], r.points[k + 1]);
+        if (std::fabs(turn) > 1e-6) ++turning, round += turn;
+      }
+      EXPECT_EQ(turning, sides) << name << " drawn at " << 37.0 * i << " degrees";
+      EXPECT_NEAR(std::fabs(round), 360, 0.5) << name;
+    }
+    EXPECT_GE(checked, 9) << name;
   }
 }
 

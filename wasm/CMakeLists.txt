@@ -48,7 +48,7 @@ target_compile_options(gancnmp_core PUBLIC ${_gancnmp_eh})
 # whole core at -Os made auto-correct ten times slower in node; open_fit, the lines' and arrows'
 # bent outlines, at -Os made correct() on an arrow 1.6 times slower: wasm/README.md, Size).
 set(_gancnmp_for_size model_file vocabulary shapes stroke_json json_reader json_tree json_writer grouping classify
-    smoothness teach training ordered_match missing_side clean_outline denoise)
+    smoothness teach training ordered_match missing_side clean_outline denoise sharp_corners)
 list(TRANSFORM _gancnmp_for_size REPLACE "(.+)" "${PROJECT_SOURCE_DIR}/core/\\1.cpp")
 set_source_files_properties(${_gancnmp_for_size} DIRECTORY ${PROJECT_SOURCE_DIR}/core PROPERTIES COMPILE_OPTIONS -Os)
 

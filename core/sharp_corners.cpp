@@ -1,0 +1,67 @@
+// outline_vertices and sharpen_corners (sharp_corners.hpp). A file of its own so that the page's
+// WASM module can build it for size (wasm/CMakeLists.txt): it runs once per result.
+#include "sharp_corners.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+
+namespace gancnmp {
+
+OutlineVertices outline_vertices(const Polyline& reference) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Point2& q : reference)
+    x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  OutlineVertices v;
+  if (reference.size() < 3 || !(x1 > x0) || !(y1 > y0)) return v;
+  const bool repeats = distance(reference.front(), reference.back()) <= 1e-9 * std::max(x1 - x0, y1 - y0);
+  for (std::size_t i = 0; i + (repeats ? 1 : 0) < reference.size(); ++i)
+    v.points.push_back({(reference[i].x - x0) / (x1 - x0) - 0.5, (reference[i].y - y0) / (y1 - y0) - 0.5});
+  const std::size_t n = v.points.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::fabs(signed_turn_deg(v.points[(i + n - 1) % n], v.points[i], v.points[(i + 1) % n])) >= kSharpCornerDeg)
+      v.corners.push_back(i);
+  return v;
+}
+
+void sharpen_corners(const Polyline& reference, const Frame& frame, Polyline& points) {
+  const OutlineVertices v = outline_vertices(reference);
+  if (v.corners.empty() || points.size() < 4) return;
+  Polyline framed;
+  for (const Point2& q : v.points) framed.push_back(from_model(frame, q));
+  const std::size_t m = framed.size();
+  const bool loop = distance(points.front(), points.back()) == 0;
+  const std::size_t n = points.size() - (loop ? 1 : 0);
+  auto squared = [](Point2 a, Point2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); };
+  auto onto_segment = [](Point2 p, Point2 a, Point2 b) {
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const double s = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    return Point2{a.x + s * dx, a.y + s * dy};
+  };
+  auto onto_nearer = [&](Point2 p, Point2 a, Point2 b, Point2 c) {  // of the segments a-b and b-c
+    const Point2 first = onto_segment(p, a, b), second = onto_segment(p, b, c);
+    return squared(p, first) <= squared(p, second) ? first : second;
+  };
+  if (v.polygon())
+    for (std::size_t i = 0; i < n; ++i) {
+      Point2 best = points[i];
+      double best_d2 = INFINITY;
+      for (std::size_t k = 0; k < m; ++k) {
+        const Point2 q = onto_segment(points[i], framed[k], framed[(k + 1) % m]);
+        if (squared(points[i], q) < best_d2) best_d2 = squared(points[i], q), best = q;
+      }
+      points[i] = best;
+    }
+  for (const std::size_t c : v.corners) {
+    const Point2 corner = framed[c], before = framed[(c + m - 1) % m], after = framed[(c + 1) % m];
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (squared(points[i], corner) < squared(points[nearest], corner)) nearest = i;
+    points[nearest] = corner;
+    for (const std::size_t i : {(nearest + n - 1) % n, (nearest + 1) % n})
+      points[i] = onto_nearer(points[i], before, corner, after);
+  }
+  if (loop) points.back() = points.front();
+}
+
+}  // namespace gancnmp
