@@ -45,6 +45,14 @@ struct TrainingInfo {
   double lr_final = 1e-5;
   double gan_weight = 1.0;
   double curvature_weight = 0;  // weight of curvature_loss (losses.hpp) added to L_rec; 0: the paper's
+  // Instance noise: the standard deviation (model frame, whose box is [-0.5, 0.5]) of Gaussian
+  // noise added to the points of every input of D, real and generated, in L_D and L_G. It goes
+  // linearly from instance_noise at the first step to instance_noise_final at the last (equal:
+  // constant). Blurring both distributions alike makes them overlap, so D cannot separate them
+  // by detail finer than the noise, and its input gradient, which the generator follows, is
+  // smoothed over that scale. 0 and 0: the paper's, none.
+  double instance_noise = 0;
+  double instance_noise_final = 0;
   double d_lr = 1e-4;  // the discriminator's Adam rate, constant (the paper's); faster kills its ReLUs
   double partial_prob = 0.3;
   int pool_per_class = 1024;

@@ -64,6 +64,17 @@ Mat<float> to_windows(const Mat<float>& points, int T) {
   return w;
 }
 
+double instance_noise_at(const TrainingInfo& training, long long step) {
+  const double total = std::max<long long>(training.steps, 1);
+  const double p = std::min(1.0, static_cast<double>(step) / total);
+  return training.instance_noise + (training.instance_noise_final - training.instance_noise) * p;
+}
+
+void add_instance_noise(Mat<float>& inputs, int point_columns, double sd, Rng& rng) {
+  for (Eigen::Index r = 0; r < inputs.rows(); ++r)
+    for (int c = 0; c < point_columns; ++c) inputs(r, c) += static_cast<float>(sd * rng.normal());
+}
+
 Polyline canonical_observation(const Vocabulary& vocabulary, const Targets& targets, const Polyline& line, bool y_down,
                                int shape, int outline, int M) {
   const StrokePoser poser(line, y_down);
@@ -235,6 +246,12 @@ StepLosses Trainer::step() {
     const int classes = D_.shape.classes;
     to_windows_into(gcache_.mu, T, fake_, classes, &batch_shape_);
     to_windows_into(target_, T, real_, classes, &batch_shape_);
+    // No draw at all without noise: a run without it takes the Rng's numbers as before.
+    // Noise on a generated input leaves its gradient as it is (d(x + n)/dx = 1).
+    if (const double sd = instance_noise_at(training_, state_.step); sd > 0) {
+      add_instance_noise(fake_, 2 * T, sd, rng_);
+      add_instance_noise(real_, 2 * T, sd, rng_);
+    }
     // Discriminator step on L_D = BCE(D(fake), 0) + BCE(D(real), 1); fake is treated as constant.
     D_.zero_grad();
     discriminator_forward(D_, fake_, dcache_);

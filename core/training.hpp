@@ -11,6 +11,9 @@
 //   2. L_rec = Gaussian NLL of the clean target under (mu, sigma);
 //   3. gan mode: D is stepped on L_D (generated means vs real windows), then the generator
 //      on L_rec + gan_weight * L_G through D (D's own gradients from that pass are dropped).
+//      With instance noise (TrainingInfo::instance_noise) both D's generated and its real
+//      inputs get Gaussian noise first, drawn from the trainer's Rng after the batch (so a
+//      checkpoint resumes exactly); the same noisy generated inputs go through L_D and L_G.
 // With an outline discriminator (ModelConfig::discriminator_input) the queries of step 1 are
 // all M timesteps of each drawing instead of a window, and D judges the whole generated
 // outline against the drawing's clean target, each given the drawing's class: the real
@@ -108,5 +111,12 @@ Model untrained_model(std::uint64_t seed = 1);
 
 // Windows [B*T, 2] -> discriminator input [B, 2*T] as [x0, y0, x1, y1, ...].
 Mat<float> to_windows(const Mat<float>& points, int T);
+
+// The instance noise's standard deviation at `step` of a run of training.steps: linear from
+// training.instance_noise to training.instance_noise_final, as current_lr() runs over the steps.
+double instance_noise_at(const TrainingInfo& training, long long step);
+// Adds N(0, sd^2) noise from rng to the first `point_columns` columns of each row of D's inputs
+// (the points; an outline discriminator's class one-hot after them stays exact), row by row.
+void add_instance_noise(Mat<float>& inputs, int point_columns, double sd, Rng& rng);
 
 }  // namespace gancnmp

@@ -96,6 +96,40 @@ TEST(ModelFile, CheckpointKeepsTheOptimiserState) {
   }
 }
 
+TEST(ModelFile, InstanceNoiseIsStoredResumesExactlyAndIsAbsentFromAFileWithout) {
+  TrainingInfo info;
+  info.steps = 8;
+  info.pool_per_class = 2;
+  info.instance_noise = 0.03;
+  info.instance_noise_final = 0.01;
+  Trainer t(ModelConfig{}, info);
+  for (int i = 0; i < 4; ++i) t.step();
+  const LoadedModel cp = model_from_json(model_to_json(t.snapshot(), &t.optimizer_state()));
+  EXPECT_EQ(cp.model.training.instance_noise, 0.03);
+  EXPECT_EQ(cp.model.training.instance_noise_final, 0.01);
+  ASSERT_TRUE(cp.checkpoint.has_value());
+  // The noise is the trainer's Rng's, which the checkpoint holds: the resumed run draws the
+  // same noise and so gives exactly the losses of the run straight through.
+  Trainer resumed(ModelConfig{}, cp.model.training);
+  resumed.restore(cp.model, *cp.checkpoint);
+  for (int i = 0; i < 4; ++i) {
+    const StepLosses a = t.step(), b = resumed.step();
+    EXPECT_EQ(a.rec, b.rec);
+    EXPECT_EQ(a.d, b.d);
+    EXPECT_EQ(a.g, b.g);
+  }
+  EXPECT_EQ(t.snapshot().discriminator->params, resumed.snapshot().discriminator->params);
+
+  // Without noise the fields are not written (the file is the one written before they
+  // existed), and a file without them reads as none.
+  const json plain = json::parse(model_to_json(tiny_trained_model("gan")));
+  EXPECT_FALSE(plain["training"].contains("instance_noise"));
+  EXPECT_FALSE(plain["training"].contains("instance_noise_final"));
+  const Model old = model_from_json(plain.dump()).model;
+  EXPECT_EQ(old.training.instance_noise, 0.0);
+  EXPECT_EQ(old.training.instance_noise_final, 0.0);
+}
+
 TEST(ModelFile, AnOutlineDiscriminatorIsStoredAndResumesExactlyAndWindowIsTheDefault) {
   ModelConfig config;
   config.discriminator_input = DiscriminatorInput::outline;
@@ -254,6 +288,10 @@ TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
        "architecture.encoder"},
       {"negative curvature weight", [](json& j) { j["training"]["curvature_weight"] = -1; },
        "training.curvature_weight"},
+      {"negative instance noise", [](json& j) { j["training"]["instance_noise"] = -0.1; },
+       "training.instance_noise: must be a finite number in [0, 1]"},
+      {"instance noise beyond the frame", [](json& j) { j["training"]["instance_noise_final"] = 2; },
+       "training.instance_noise_final"},
   };
   expect_each_refused(good, cases);
   for (const std::string& text : {std::string(""), std::string("{"), std::string("[1,2]"), std::string("null"),

@@ -71,5 +71,71 @@ TEST(Training, GanModeTrainsTheDiscriminatorToo) {
   ASSERT_TRUE(m.discriminator.has_value());
 }
 
+// Instance noise (TrainingInfo::instance_noise) must reach D's inputs: the first step's batch
+// and generator output are the same with it or without (the noise is drawn after them), so
+// L_rec is equal and L_D and L_G differ only because D saw blurred inputs. At 0 it is not
+// drawn at all: the run is the noiseless one exactly.
+TEST(Training, InstanceNoiseChangesDsLossesOnTheSameBatchAndNoneIsTheRunWithout) {
+  TrainingInfo info;
+  info.steps = 10;
+  info.pool_per_class = 4;
+  ModelConfig config;
+  Trainer plain(config, info);
+  TrainingInfo zero = info;
+  zero.instance_noise = 0;
+  zero.instance_noise_final = 0;
+  Trainer none(config, zero);
+  TrainingInfo noisy = info;
+  noisy.instance_noise = 0.05;
+  Trainer blurred(config, noisy);
+  const StepLosses p = plain.step(), z = none.step(), b = blurred.step();
+  EXPECT_EQ(b.rec, p.rec);
+  EXPECT_NE(b.d, p.d);
+  EXPECT_NE(b.g, p.g);
+  EXPECT_EQ(z.d, p.d);
+  EXPECT_EQ(z.g, p.g);
+  for (int i = 0; i < 4; ++i) {
+    const StepLosses pi = plain.step(), zi = none.step();
+    EXPECT_EQ(zi.rec, pi.rec);
+    EXPECT_EQ(zi.d, pi.d);
+    EXPECT_EQ(zi.g, pi.g);
+  }
+  EXPECT_EQ(none.snapshot().cnmp.params, plain.snapshot().cnmp.params);
+  EXPECT_EQ(none.snapshot().discriminator->params, plain.snapshot().discriminator->params);
+}
+
+TEST(Training, InstanceNoiseGoesLinearlyToItsFinalValueOverTheRun) {
+  TrainingInfo info;
+  info.steps = 1000;
+  info.instance_noise = 0.04;
+  info.instance_noise_final = 0.01;
+  EXPECT_DOUBLE_EQ(instance_noise_at(info, 0), 0.04);
+  EXPECT_DOUBLE_EQ(instance_noise_at(info, 500), 0.025);
+  EXPECT_DOUBLE_EQ(instance_noise_at(info, 1000), 0.01);
+  EXPECT_DOUBLE_EQ(instance_noise_at(info, 5000), 0.01);  // a fine-tune past the planned steps
+  info.instance_noise_final = 0.04;
+  EXPECT_DOUBLE_EQ(instance_noise_at(info, 700), 0.04);
+  EXPECT_DOUBLE_EQ(instance_noise_at(TrainingInfo{}, 3), 0.0);
+}
+
+// The points get noise of the asked spread; an outline discriminator's class one-hot after
+// them does not (a blurred class would be another class's input).
+TEST(Training, InstanceNoiseBlursThePointsAndLeavesTheClassExact) {
+  const int rows = 400, points = 22, classes = 9;
+  Mat<float> in = Mat<float>::Zero(rows, points + classes);
+  for (int r = 0; r < rows; ++r) in(r, points + r % classes) = 1;
+  const Mat<float> before = in;
+  Rng rng(7);
+  add_instance_noise(in, points, 0.1, rng);
+  double sum = 0, sq = 0;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < points; ++c) sum += in(r, c), sq += in(r, c) * in(r, c);
+    for (int c = points; c < points + classes; ++c) EXPECT_EQ(in(r, c), before(r, c));
+  }
+  const double n = rows * points, mean = sum / n, sd = std::sqrt(sq / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 0.01);
+  EXPECT_NEAR(sd, 0.1, 0.005);
+}
+
 }  // namespace
 }  // namespace gancnmp

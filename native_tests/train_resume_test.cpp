@@ -172,5 +172,27 @@ TEST(TrainResume, AnOutlineDiscriminatorRunStoppedAndResumedEndsAsTheRunStraight
   fs::remove_all(dir);
 }
 
+// The instance noise is one of the settings a checkpoint was made with: --resume with
+// another is refused and names the one stored, with the same one it continues.
+TEST(TrainResume, ResumingWithOtherInstanceNoiseIsRefused) {
+  std::string tmpl = (fs::temp_directory_path() / "gancnmp-noise-XXXXXX").string();
+  const fs::path dir = ::mkdtemp(tmpl.data());
+  const fs::path out = dir / "m.json";
+  auto args = [&](const char* noise, long long steps) {
+    return std::vector<std::string>{"train", "--instance-noise", noise, "--steps", std::to_string(steps), "--pool",
+                                    "2", "--batch", "4", "--quiet", "--out", out.string()};
+  };
+  ASSERT_EQ(wait_exit(spawn(args("0.02", 40), dir / "err0.txt")), 0) << slurp(dir / "err0.txt");
+  std::vector<std::string> other = args("0.03", 40);
+  other.push_back("--resume");
+  EXPECT_NE(wait_exit(spawn(other, dir / "err1.txt")), 0);
+  EXPECT_NE(slurp(dir / "err1.txt").find("instance noise 0.02 to 0"), std::string::npos) << slurp(dir / "err1.txt");
+  std::vector<std::string> same = args("0.02", 40);
+  same.push_back("--resume");
+  EXPECT_EQ(wait_exit(spawn(same, dir / "err2.txt")), 0) << slurp(dir / "err2.txt");
+  EXPECT_EQ(model_from_json(slurp(out)).model.training.instance_noise, 0.02);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gancnmp

@@ -32,6 +32,9 @@ const char* kHelp =
     "  --gan-weight X         weight of L_G in the generator loss (default 1)\n"
     "  --curvature-weight X   weight of a curvature term (bend as the clean target bends) added to\n"
     "                         L_rec (default 0, the paper's: none)\n"
+    "  --instance-noise S     Gaussian noise of standard deviation S (model frame, box [-0.5, 0.5]) on\n"
+    "                         every input of the discriminator, real and generated (default 0: none)\n"
+    "  --instance-noise-final S  ... going linearly to this at the last step (default 0: annealed away)\n"
     "  --partial-prob X       share of batches observing one stretch of the loop (default 0.3)\n"
     "  --pool N               human-like training strokes per class (default 1024)\n"
     "  --roughness X          their roughness is U(0, X) (default 2; 1 = a typical quick stroke)\n"
@@ -57,11 +60,17 @@ std::string format_eta(double seconds) {
   return buf;
 }
 
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 int cmd_train(const Argv& argv) {
   const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--d-lr", "--gan-weight",
-                      "--curvature-weight", "--partial-prob", "--pool", "--max-obs", "--roughness", "--activation",
+                      "--curvature-weight", "--instance-noise", "--instance-noise-final", "--partial-prob", "--pool", "--max-obs", "--roughness", "--activation",
                       "--time-features", "--discriminator", "--out", "--log", "--checkpoint-every"},
                {"--resume", "--quiet"});
   if (a.help()) {
@@ -83,6 +92,10 @@ int cmd_train(const Argv& argv) {
   info.lr_final = a.number("--lr-final", 1e-5, 0.0, 1.0);
   info.gan_weight = a.number("--gan-weight", 1.0, 0.0, 1000.0);
   info.curvature_weight = a.number("--curvature-weight", 0.0, 0.0, 1000.0);
+  info.instance_noise = a.number("--instance-noise", 0.0, 0.0, 1.0);
+  info.instance_noise_final = a.number("--instance-noise-final", 0.0, 0.0, 1.0);
+  if ((info.instance_noise > 0 || info.instance_noise_final > 0) && info.mode != "gan")
+    throw UsageError("--instance-noise needs --mode gan (a CNMP has no discriminator)");
   info.d_lr = a.number("--d-lr", 1e-4, 0.0, 1.0);
   info.partial_prob = a.number("--partial-prob", 0.3, 0.0, 1.0);
   info.pool_per_class = static_cast<int>(a.integer("--pool", 1024, 1, 100000));
@@ -115,7 +128,8 @@ int cmd_train(const Argv& argv) {
     const CnmpShape& net = loaded.model.config.cnmp;
     if (was.mode != info.mode || was.seed != info.seed || was.batch != info.batch || was.steps != info.steps ||
         was.pool_per_class != info.pool_per_class || loaded.model.config.max_obs != config.max_obs ||
-        was.curvature_weight != info.curvature_weight || net.activation != config.cnmp.activation ||
+        was.curvature_weight != info.curvature_weight || was.instance_noise != info.instance_noise ||
+        was.instance_noise_final != info.instance_noise_final || net.activation != config.cnmp.activation ||
         net.time_features != config.cnmp.time_features ||
         loaded.model.config.discriminator_input != config.discriminator_input)
       throw std::runtime_error("--resume: " + ckpt + " was made with other settings (mode " + was.mode + ", steps " +
@@ -123,7 +137,8 @@ int cmd_train(const Argv& argv) {
                                activation_name(net.activation) + ", time features " +
                                std::to_string(net.time_features) + ", discriminator " +
                                discriminator_input_name(loaded.model.config.discriminator_input) +
-                               "); pass the same flags");
+                               ", instance noise " + short_number(was.instance_noise) + " to " +
+                               short_number(was.instance_noise_final) + "); pass the same flags");
     trainer.restore(loaded.model, *loaded.checkpoint);
     elapsed_before = was.wall_seconds;
     std::fprintf(stderr, "resuming %s from step %lld\n", ckpt.c_str(), trainer.step_count());
