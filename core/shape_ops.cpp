@@ -10,9 +10,9 @@
 #include "completion_fit.hpp"
 #include "errors.hpp"
 #include "open_fit.hpp"
-#include "sharp_corners.hpp"
 #include "ordered_match.hpp"
 #include "pose.hpp"
+#include "sharp_corners.hpp"
 #include "smoothness.hpp"
 #include "vectorised.hpp"
 
