@@ -112,13 +112,7 @@ TEST(ModelFile, InstanceNoiseIsStoredResumesExactlyAndIsAbsentFromAFileWithout) 
   // same noise and so gives exactly the losses of the run straight through.
   Trainer resumed(ModelConfig{}, cp.model.training);
   resumed.restore(cp.model, *cp.checkpoint);
-  for (int i = 0; i < 4; ++i) {
-    const StepLosses a = t.step(), b = resumed.step();
-    EXPECT_EQ(a.rec, b.rec);
-    EXPECT_EQ(a.d, b.d);
-    EXPECT_EQ(a.g, b.g);
-  }
-  EXPECT_EQ(t.snapshot().discriminator->params, resumed.snapshot().discriminator->params);
+  testing_support::expect_the_same_run(t, resumed, 4);
 
   // Without noise the fields are not written (the file is the one written before they
   // existed), and a file without them reads as none.
@@ -150,13 +144,7 @@ TEST(ModelFile, AnOutlineDiscriminatorIsStoredAndResumesExactlyAndWindowIsTheDef
   ASSERT_TRUE(cp.checkpoint.has_value());
   Trainer resumed(config, info);
   resumed.restore(cp.model, *cp.checkpoint);
-  for (int i = 0; i < 4; ++i) {
-    const StepLosses a = t.step(), b = resumed.step();
-    EXPECT_EQ(a.rec, b.rec);
-    EXPECT_EQ(a.d, b.d);
-    EXPECT_EQ(a.g, b.g);
-  }
-  EXPECT_EQ(t.snapshot().discriminator->params, resumed.snapshot().discriminator->params);
+  testing_support::expect_the_same_run(t, resumed, 4);
 
   // A file without the field is the paper's window discriminator; an unknown kind is refused,
   // and so is an outline kind the stored window weights do not fit.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "adam.hpp"
+#include "test_support.hpp"
 #include "training.hpp"
 
 namespace gancnmp {
@@ -94,14 +95,7 @@ TEST(Training, InstanceNoiseChangesDsLossesOnTheSameBatchAndNoneIsTheRunWithout)
   EXPECT_NE(b.g, p.g);
   EXPECT_EQ(z.d, p.d);
   EXPECT_EQ(z.g, p.g);
-  for (int i = 0; i < 4; ++i) {
-    const StepLosses pi = plain.step(), zi = none.step();
-    EXPECT_EQ(zi.rec, pi.rec);
-    EXPECT_EQ(zi.d, pi.d);
-    EXPECT_EQ(zi.g, pi.g);
-  }
-  EXPECT_EQ(none.snapshot().cnmp.params, plain.snapshot().cnmp.params);
-  EXPECT_EQ(none.snapshot().discriminator->params, plain.snapshot().discriminator->params);
+  testing_support::expect_the_same_run(plain, none, 4);
 }
 
 TEST(Training, InstanceNoiseGoesLinearlyToItsFinalValueOverTheRun) {

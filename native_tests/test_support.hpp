@@ -18,6 +18,22 @@ namespace gancnmp::testing_support {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Two training runs that should be one (a run resumed from a checkpoint and the run straight
+// through; a run without a setting and one with it off) give exactly the same losses for
+// `steps` more steps, and the same weights after them.
+inline void expect_the_same_run(Trainer& a, Trainer& b, int steps) {
+  for (int i = 0; i < steps; ++i) {
+    const StepLosses x = a.step(), y = b.step();
+    EXPECT_EQ(x.rec, y.rec);
+    EXPECT_EQ(x.d, y.d);
+    EXPECT_EQ(x.g, y.g);
+  }
+  EXPECT_EQ(a.snapshot().cnmp.params, b.snapshot().cnmp.params);
+  const Model ma = a.snapshot(), mb = b.snapshot();
+  ASSERT_EQ(ma.discriminator.has_value(), mb.discriminator.has_value());
+  if (ma.discriminator) EXPECT_EQ(ma.discriminator->params, mb.discriminator->params);
+}
+
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
