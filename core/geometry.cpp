@@ -173,13 +173,18 @@ Point2 point_on_loop(const Polyline& loop, double s) {
   return loop.empty() ? Point2{} : loop.back();
 }
 
-namespace {
-// The squared distance from p to the segment ab.
-double segment_distance2(Point2 p, Point2 a, Point2 b) {
+Point2 nearest_on_segment(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
   const double u = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  const double ex = p.x - (a.x + u * dx), ey = p.y - (a.y + u * dy);
+  return {a.x + u * dx, a.y + u * dy};
+}
+
+namespace {
+// The squared distance from p to the segment ab.
+double segment_distance2(Point2 p, Point2 a, Point2 b) {
+  const Point2 q = nearest_on_segment(p, a, b);
+  const double ex = p.x - q.x, ey = p.y - q.y;
   return ex * ex + ey * ey;
 }
 }  // namespace

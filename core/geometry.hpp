@@ -95,6 +95,8 @@ double point_noise(const Polyline& line);
 // distance for outputs that follow their input.
 double windowed_curve_distance(const Polyline& a, const Polyline& b, int window);
 
+// The point of the segment ab nearest p (a when the segment has no length).
+Point2 nearest_on_segment(Point2 p, Point2 a, Point2 b);
 // Distance from p to the nearest point of the polyline's segments.
 double distance_to_polyline(Point2 p, const Polyline& line);
 // For each of n points (x[i], y[i]) and the segment from (ax, ay) along (dx, dy), len2 its

@@ -180,6 +180,16 @@ Polyline canonical_target(const ShapeSpec& shape, int outline, int M) {
                       : OpenFramer(dense, /*y_down=*/false).at(0, M).points;
 }
 
+Polyline in_target_frame(const Polyline& reference, const Polyline& path) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Point2& q : reference) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  Polyline out;
+  if (!(x1 > x0) || !(y1 > y0)) return out;
+  out.reserve(path.size());
+  for (const Point2& q : path) out.push_back({(q.x - x0) / (x1 - x0) - 0.5, (q.y - y0) / (y1 - y0) - 0.5});
+  return out;
+}
+
 Targets canonical_targets(const Vocabulary& vocabulary, int M) {
   Targets t;
   for (const ShapeSpec& s : vocabulary.shapes) {

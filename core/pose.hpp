@@ -27,6 +27,11 @@ namespace gancnmp {
 using Targets = std::vector<std::vector<Polyline>>;
 Targets canonical_targets(const Vocabulary& vocabulary, int M);
 Polyline canonical_target(const ShapeSpec& shape, int outline, int M);
+// `path` in the frame a closed outline's target is in: the bounding box of the outline
+// `reference` (the reference pose's, ShapeSpec::outlines) onto [-0.5, 0.5]^2, the same map for
+// each of `path`'s points (the outline's own vertices, or a clean way of drawing it). Empty when
+// the outline's box has no area.
+Polyline in_target_frame(const Polyline& reference, const Polyline& path);
 
 struct Pose {
   int shape = -1, outline = 0;

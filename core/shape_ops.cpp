@@ -549,14 +549,9 @@ Polyline clean_style_path(const ShapeSpec& spec, int outline, const Polyline& ta
     return best;
   const Polyline stroke = poser.closed_points_in(f);
   double best_d = mean_distance_to_curve(stroke, target);
-  // The reference pose's bounding box of the outline maps onto [-0.5, 0.5]^2, as the target's.
-  const Polyline& ref = spec.outlines[outline];
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (const Point2& q : ref) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
   for (const DrawnStyle& style : spec.drawn) {
     if (!style.clean || style.outline != outline) continue;
-    Polyline path;
-    for (const Point2& q : style.strokes[0]) path.push_back({(q.x - x0) / (x1 - x0) - 0.5, (q.y - y0) / (y1 - y0) - 0.5});
+    const Polyline path = in_target_frame(spec.outlines[outline], style.strokes[0]);
     const double d = mean_distance_to_curve(stroke, path);
     if (d < best_d) best_d = d, best = path;
   }

@@ -2,21 +2,18 @@
 // WASM module can build it for size (wasm/CMakeLists.txt): it runs once per result.
 #include "sharp_corners.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <initializer_list>
+
+#include "pose.hpp"
 
 namespace gancnmp {
 
 OutlineVertices outline_vertices(const Polyline& reference) {
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (const Point2& q : reference)
-    x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
   OutlineVertices v;
-  if (reference.size() < 3 || !(x1 > x0) || !(y1 > y0)) return v;
-  const bool repeats = distance(reference.front(), reference.back()) <= 1e-9 * std::max(x1 - x0, y1 - y0);
-  for (std::size_t i = 0; i + (repeats ? 1 : 0) < reference.size(); ++i)
-    v.points.push_back({(reference[i].x - x0) / (x1 - x0) - 0.5, (reference[i].y - y0) / (y1 - y0) - 0.5});
+  if (reference.size() < 3) return v;
+  v.points = in_target_frame(reference, reference);
+  if (v.points.size() > 1 && distance(v.points.front(), v.points.back()) <= 1e-9) v.points.pop_back();  // repeats the first
   const std::size_t n = v.points.size();
   for (std::size_t i = 0; i < n; ++i)
     if (std::fabs(signed_turn_deg(v.points[(i + n - 1) % n], v.points[i], v.points[(i + 1) % n])) >= kSharpCornerDeg)
@@ -33,13 +30,8 @@ void sharpen_corners(const Polyline& reference, const Frame& frame, Polyline& po
   const bool loop = distance(points.front(), points.back()) == 0;
   const std::size_t n = points.size() - (loop ? 1 : 0);
   auto squared = [](Point2 a, Point2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); };
-  auto onto_segment = [](Point2 p, Point2 a, Point2 b) {
-    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-    const double s = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-    return Point2{a.x + s * dx, a.y + s * dy};
-  };
   auto onto_nearer = [&](Point2 p, Point2 a, Point2 b, Point2 c) {  // of the segments a-b and b-c
-    const Point2 first = onto_segment(p, a, b), second = onto_segment(p, b, c);
+    const Point2 first = nearest_on_segment(p, a, b), second = nearest_on_segment(p, b, c);
     return squared(p, first) <= squared(p, second) ? first : second;
   };
   if (v.polygon())
@@ -47,7 +39,7 @@ void sharpen_corners(const Polyline& reference, const Frame& frame, Polyline& po
       Point2 best = points[i];
       double best_d2 = INFINITY;
       for (std::size_t k = 0; k < m; ++k) {
-        const Point2 q = onto_segment(points[i], framed[k], framed[(k + 1) % m]);
+        const Point2 q = nearest_on_segment(points[i], framed[k], framed[(k + 1) % m]);
         if (squared(points[i], q) < best_d2) best_d2 = squared(points[i], q), best = q;
       }
       points[i] = best;

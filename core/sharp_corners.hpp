@@ -13,8 +13,8 @@
 namespace gancnmp {
 
 // A closed outline's vertices (the reference pose's, ShapeSpec::outlines; the last repeating
-// the first left out) in the model frame, where the outline's bounding box maps onto
-// [-0.5, 0.5]^2 as canonical_target frames it, and which of them are corners: they turn
+// the first left out) in the target's frame (in_target_frame, pose.hpp: the outline's bounding
+// box onto [-0.5, 0.5]^2), and which of them are corners: they turn
 // kSharpCornerDeg or more between the segments either side (a polygon's every vertex, a
 // heart's point and notch, none of a circle's). Empty for fewer than three points or no area.
 constexpr double kSharpCornerDeg = 25;
