@@ -344,11 +344,27 @@ CanonicalLoop StrokePoser::frame(const ShapeSpec& shape, double turn_deg, int M)
   return shape.closed ? closed_.at(turn_deg, M) : open_.at(turn_deg, M);
 }
 
+// The turn beside turn_deg that looks like a multiple of snap_deg, exactly (a multiple plus a
+// multiple of the period, not turn_deg plus a rounded step: an upright square's turn is 0, not
+// 1e-14); not the multiple itself: the frame stretches per axis, so a drawn star framed at 0
+// instead of -72 is another fit (tried: turned real stars closer than the stroke 95.7 -> 60.9%
+// of Quick, Draw!'s).
+double snap_turn_deg(const ShapeSpec& shape, double turn_deg) {
+  // Turned by a multiple of its period (360 / symmetry) the shape is itself.
+  const double period = period_of(shape);
+  double best = turn_deg, gap = INFINITY;
+  for (double axis = 0; axis < 360 - 1e-9; axis += shape.snap_deg) {
+    const double looks_so = axis + period * std::round((turn_deg - axis) / period);
+    if (std::fabs(looks_so - turn_deg) < gap) gap = std::fabs(looks_so - turn_deg), best = looks_so;
+  }
+  return gap <= kSnapTolerance ? best : turn_deg;
+}
+
+double snap_step_deg(const ShapeSpec& shape, double turn_deg) { return snap_turn_deg(shape, turn_deg) - turn_deg; }
+
 Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const {
   const int M = static_cast<int>(target.size());
-  double turn = pose.turn_deg;
-  const double nearest = shape.snap_deg * std::round(turn / shape.snap_deg);
-  if (std::fabs(turn - nearest) <= kSnapTolerance) turn = nearest;
+  double turn = snap_turn_deg(shape, pose.turn_deg);
   // Report the turn nearest upright among the equivalent ones that frame the stroke alike (a
   // square at 100 degrees is at 10; a star at 100 stays there, search_period_of).
   if (shape.closed) turn = wrap(turn, search_period_of(shape));

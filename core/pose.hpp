@@ -33,6 +33,15 @@ Polyline canonical_target(const ShapeSpec& shape, int outline, int M);
 // the outline's box has no area.
 Polyline in_target_frame(const Polyline& reference, const Polyline& path);
 
+// Snapping a closed shape's turn onto an axis (ShapeSpec::snap_deg): the shape framed at a turn
+// looks as it does at that turn plus any multiple of its period (360 / symmetry), so a star
+// framed at -71.3 degrees is the star at 0.7, 0.7 from upright. snap_step_deg: the turn from
+// `turn_deg` to the nearest turn that looks like a multiple of snap_deg, when it is within
+// kSnapTolerance (else 0); snap_turn_deg: turn_deg plus that step (-72 for the star). For a
+// symmetry that divides 4 these are the nearest multiples of snap_deg.
+double snap_step_deg(const ShapeSpec& shape, double turn_deg);
+double snap_turn_deg(const ShapeSpec& shape, double turn_deg);
+
 struct Pose {
   int shape = -1, outline = 0;
   double turn_deg = 0;    // counter-clockwise as seen
@@ -61,8 +70,7 @@ class StrokePoser {
   Polyline closed_points_in(const Frame& frame) const { return closed_.points_in(frame); }
   // An open stroke's own points in a frame (OpenFramer::points_in).
   Polyline open_points_in(const Frame& frame) const { return open_.points_in(frame); }
-  // The same pose at the turn snapped to the nearest multiple of the shape's snap_deg when
-  // within kSnapTolerance of it (the loop, distance and score recomputed).
+  // The same pose at the turn snapped (snap_turn_deg; the loop, distance and score recomputed).
   Pose snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const;
   // The gap between the stroke's ends that a pose of `shape`'s outline `target` pays for
   // (closure_prior, the confidence): none for a polygon's outline when the gap is the one side

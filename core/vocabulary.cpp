@@ -177,6 +177,10 @@ Vocabulary builtin_vocabulary() {
   v.shapes.push_back(closed_shape("hexagon", {regular(6, 0)}, 2, true));
   v.shapes.push_back(closed_shape("star", {star_outline()}, 5, true, {{0, {pentagram()}, true}, {0, {star_outline()}}},
                                   -0.012));
+  // A star snaps point up or point down (its period, 72 degrees, and 180 meet every 36), not
+  // sideways too: with 90 it would look axis-aligned every 18 degrees and nearly every star
+  // would snap.
+  v.shapes.back().snap_deg = 180;
   // A heart from the notch round both lobes, or as two strokes from the notch to the point.
   v.shapes.push_back(closed_shape("heart", {heart_curve(0, 2 * kPi)}, 1, true,
                                   {{0, {heart_curve(0, 2 * kPi)}},

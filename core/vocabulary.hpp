@@ -48,7 +48,8 @@ struct ShapeSpec {
   // (a diamond is a square turned 45 degrees only when drawn so).
   bool turns = true;
   // A result turned within kSnapTolerance degrees of a multiple of this is turned onto it
-  // (90: upright or sideways; 45 for lines and arrows, as diagram tools do).
+  // (90: upright or sideways; 45 for lines and arrows, as diagram tools do; 180 for a star,
+  // point up or down), or of a turn that looks like one (snap_turn_deg, pose.hpp).
   double snap_deg = 90;
   // How readily a stroke is taken for this shape: added to its pose score (pose.hpp; the units
   // of a model-frame distance, where a good fit is 0.01-0.03). Negative for shapes people draw

@@ -337,6 +337,33 @@ TEST(PoseSearch, ASharpTriangleBetweenTheGridTurnsIsFoundAtItsTurn) {
   }
 }
 
+// A shape whose symmetry divides a quarter turn's snaps onto the nearest multiple of its
+// snap_deg, as it always did; a star's turn onto any that looks like a multiple of 180.
+TEST(PoseSearch, SnapStepsGoToTheNearestTurnThatLooksLikeAnAxis) {
+  for (const char* name : {"circle", "square", "triangle", "hexagon", "heart", "line", "arrow"}) {
+    const ShapeSpec& spec = vocabulary().shapes[vocabulary().find(name)];
+    for (double turn = -200; turn <= 400; turn += 0.75) {
+      const double nearest = spec.snap_deg * std::round(turn / spec.snap_deg);
+      const double step = std::fabs(nearest - turn) <= kSnapTolerance ? nearest - turn : 0.0;
+      ASSERT_NEAR(snap_step_deg(spec, turn), step, 1e-9) << name << " at " << turn;
+      ASSERT_NEAR(snap_turn_deg(spec, turn), turn + step, 1e-9) << name << " at " << turn;
+    }
+  }
+  const ShapeSpec& star = vocabulary().shapes[vocabulary().find("star")];
+  ASSERT_EQ(star.symmetry, 5);
+  ASSERT_EQ(star.snap_deg, 180);
+  int snapped = 0;
+  for (double turn = 0; turn < 360; turn += 0.5) {
+    const double step = snap_step_deg(star, turn);
+    if (step == 0) continue;
+    ++snapped;
+    EXPECT_LE(std::fabs(step), kSnapTolerance);
+    const double in_period = std::fmod(turn + step + 720, 72);  // point up (0) or down (36)
+    EXPECT_TRUE(std::fabs(in_period) < 1e-9 || std::fabs(in_period - 36) < 1e-9 || std::fabs(in_period - 72) < 1e-9) << turn;
+  }
+  EXPECT_EQ(snapped, 10 * 32);  // within 8 degrees either side of each of the 10 axes (on one, no step)
+}
+
 struct SnapCase {
   const char* shape;
   double turn_deg;
@@ -351,6 +378,9 @@ TEST(PoseSearch, SnappedTurnsNearAMultipleOfSnapDegOntoItAndLeavesTwentyDegreesA
       {"square", 110, 20, false}, {"heart", 186, 180, true}, {"heart", 20, 20, false},  {"line", 5, 0, true},
       {"line", 40, 45, true},     {"line", 93, 90, true},    {"line", 20, 20, false},   {"line", 160, 160, false},
       {"arrow", 220, 225, true},  {"arrow", -130, -135, true}, {"arrow", 20, 20, false}, {"hexagon", 20, 20, false},
+      // A star looks as it does a fifth of a round on (72 degrees): at 75 it is 3 from point
+      // up, at 40 4 from point down (36 = 180 - 2 x 72); sideways (18) is no axis of it.
+      {"star", 75, 72, true},     {"star", -69, -72, true},  {"star", 40, 36, true},    {"star", 20, 20, false},
   };
   for (const SnapCase& c : cases) {
     SCOPED_TRACE(std::string(c.shape) + " at " + std::to_string(c.turn_deg));

@@ -363,6 +363,24 @@ TEST_P(ShippedModel, ANearlyHorizontalLineSnapsExactlyHorizontal) {
   EXPECT_NEAR(r.points[0].y, 300 - 100 * std::sin(5 * kPi / 180), 1e-6);  // through the middle of the stroke
 }
 
+// A star looks the same a fifth of a round on, so one drawn 3 degrees off upright may be framed
+// at 75 or -69: it snaps onto the turn that looks upright (or point down, 36 on) all the same,
+// and one drawn 20 degrees off does not.
+TEST_P(ShippedModel, AStarDrawnNearlyUprightOrPointDownSnapsAtWhateverTurnItIsFramed) {
+  SKIP_UNLESS_KNOWN(star, "star");
+  Rng rng(72);
+  for (double turn : {3.0, 75.0, -69.0, 40.0, 141.0}) {
+    const HumanDrawing h = drawing_at(model().vocabulary, star, turn, 0.3, rng);
+    const ShapeResult r = correct(model(), h.joined());
+    expect_sane(r, model());
+    ASSERT_EQ(r.shape, "star") << turn;
+    EXPECT_NEAR(angle_gap(r.angle_deg, 0, 36), 0, 1e-9) << turn << ": " << r.angle_deg;
+  }
+  const ShapeResult r = correct(model(), drawing_at(model().vocabulary, star, 20, 0.3, rng).joined());
+  ASSERT_EQ(r.shape, "star");
+  EXPECT_GT(std::fabs(angle_gap(r.angle_deg, 0, 36)), 5) << r.angle_deg;
+}
+
 TEST_P(ShippedModel, ALineAt40DegreesSnapsTo45) {
   SKIP_UNLESS_KNOWN(line, "line");
   Rng rng(40);
