@@ -22,7 +22,8 @@ const char* kHelp =
     "  place/size/aspect/turn, one or several strokes, uneven speed, wobble):\n"
     "    correct: the shape named, median shape error\n"
     "             (output vs true shape, fraction of its size) against the raw stroke's error\n"
-    "    complete: class accuracy from the first 50-80% of each stroke\n"
+    "    complete: class accuracy from the first 50-80% of each closed shape drawn in one stroke\n"
+    "              ('-' for shapes never so drawn: lines, arrows)\n"
     "  (real drawings: gancnmp realeval)\n";
 
 }  // namespace
@@ -46,10 +47,10 @@ int cmd_eval(const Argv& argv) {
   std::printf("human-like drawings, roughness %.2f, %d per shape (any turn half the time)\n", ho.roughness, n);
   std::printf("%-9s %8s %10s %10s %10s %8s %9s\n", "shape", "correct", "err_out", "err_raw", "complete", "conf_med",
               "turn_err");
-  int total_ok = 0, total_cok = 0, total_closed = 0;
+  int total_ok = 0, total_cok = 0, total_completed = 0;
   for (int c = 0; c < shapes; ++c) {
     const ShapeSpec& spec = vocab.shapes[c];
-    int ok = 0, cok = 0;
+    int ok = 0, cok = 0, completed = 0;  // completed: single-stroke closed drawings, the ones completed
     std::vector<double> err_out, err_raw, conf, turn_err;
     for (int i = 0; i < n; ++i) {
       const HumanDrawing h = human_like_drawing(vocab, c, rng, ho);
@@ -65,19 +66,24 @@ int cmd_eval(const Argv& argv) {
       if (spec.closed && h.strokes.size() == 1) {
         const ShapeResult cr = complete(model, head_of_stroke(stroke, rng.uniform(0.5, 0.8)));
         cok += cr.shape == spec.name;
+        ++completed;
       }
     }
-    total_ok += ok, total_cok += cok, total_closed += spec.closed ? n : 0;
-    std::printf("%-9s %7.1f%% %10.4f %10.4f %9.1f%% %8.3f %9.1f\n", spec.name.c_str(), 100.0 * ok / n, median(err_out),
-                median(err_raw), spec.closed ? 100.0 * cok / n : NAN, median(conf), median(turn_err));
+    total_ok += ok, total_cok += cok, total_completed += completed;
+    // Of the drawings completed (a heart in two strokes, a line or an arrow is not: "-").
+    char complete_cell[16] = "-";
+    if (completed > 0) std::snprintf(complete_cell, sizeof complete_cell, "%.1f%%", 100.0 * cok / completed);
+    std::printf("%-9s %7.1f%% %10.4f %10.4f %10s %8.3f %9.1f\n", spec.name.c_str(), 100.0 * ok / n, median(err_out),
+                median(err_raw), complete_cell, median(conf), median(turn_err));
     report["synthetic"][spec.name] = {{"correct_accuracy", double(ok) / n}, {"median_error_out", median(err_out)},
-                                      {"median_error_raw", median(err_raw)}, {"complete_accuracy", double(cok) / n},
+                                      {"median_error_raw", median(err_raw)},
+                                      {"complete_accuracy", completed > 0 ? nlohmann::json(double(cok) / completed) : nlohmann::json()},
                                       {"median_confidence", median(conf)}, {"median_turn_error_deg", median(turn_err)}};
   }
   std::printf("%-9s %7.1f%% %21s %9.1f%%\n", "all", 100.0 * total_ok / (shapes * n), "",
-              100.0 * total_cok / std::max(1, total_closed));
+              100.0 * total_cok / std::max(1, total_completed));
   report["synthetic"]["all"] = {{"correct_accuracy", total_ok / double(shapes * n)},
-                                {"complete_accuracy", total_cok / double(std::max(1, total_closed))}};
+                                {"complete_accuracy", total_cok / double(std::max(1, total_completed))}};
   if (a.has("--json")) write_file_atomic(a.str("--json"), report.dump(1));
   return 0;
 }
