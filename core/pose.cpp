@@ -124,6 +124,10 @@ constexpr int kCrossingSteps = 48;
 // (corner_share): clean polygons 0.97-1; a star 0.87 (its outline turns both ways, which the
 // missing side's drawn sides may not), a heart 0.6, a circle 0.25.
 constexpr double kPolygonCornerShare = 0.9;
+// A polygon outline's vertex turns at least this much (radians; the 25 degrees of
+// sharp_corners.hpp's corners): a circle's samples turn 3.75 degrees.
+constexpr double kDegree = 3.14159265358979323846 / 180;
+constexpr double kPolygonVertexTurn = 25 * kDegree;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
 double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
@@ -344,14 +348,55 @@ CanonicalLoop StrokePoser::frame(const ShapeSpec& shape, double turn_deg, int M)
   return shape.closed ? closed_.at(turn_deg, M) : open_.at(turn_deg, M);
 }
 
+namespace {
+// How many times a polygon outline (every vertex a corner) looks the same in one round: a
+// regular hexagon 6, a star 5, a square 4, an isosceles triangle 1; 0 for a curve (a circle
+// sampled at 96 points would be 96). Its vertices turned about their centroid by a round over
+// that land on its vertices.
+int polygon_turn_order(const Polyline& reference) {
+  Polyline v = reference;
+  if (v.size() > 1 && distance(v.front(), v.back()) < 1e-12) v.pop_back();
+  const std::size_t n = v.size();
+  if (n < 3) return 0;
+  Point2 c{0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 a = v[(i + n - 1) % n], b = v[i], d = v[(i + 1) % n];
+    const double turn = std::fabs(std::remainder(std::atan2(d.y - b.y, d.x - b.x) - std::atan2(b.y - a.y, b.x - a.x), 360 * kDegree));
+    if (turn < kPolygonVertexTurn) return 0;
+    c.x += b.x / static_cast<double>(n), c.y += b.y / static_cast<double>(n);
+  }
+  double extent = 0;
+  for (const Point2& q : v) extent = std::max(extent, distance(q, c));
+  for (std::size_t k = n; k >= 2; --k) {
+    if (n % k != 0) continue;
+    bool same = true;
+    for (std::size_t i = 0; i < n && same; ++i) {
+      const Point2 q = turned_about(v[i], c, 360 * kDegree / static_cast<double>(k));
+      double nearest = INFINITY;
+      for (const Point2& w : v) nearest = std::min(nearest, distance(q, w));
+      same = nearest <= 1e-6 * extent;
+    }
+    if (same) return static_cast<int>(k);
+  }
+  return 1;
+}
+}  // namespace
+
+double snap_period_of(const ShapeSpec& shape, int outline) {
+  // The outline's own order when the shape's symmetry divides it (a hexagon's 6 over its 2);
+  // else the shape's (a circle's 4, a taught shape's).
+  const int order = shape.closed && outline >= 0 && outline < static_cast<int>(shape.outlines.size())
+                        ? polygon_turn_order(shape.outlines[outline]) : 0;
+  return order > 0 && order % shape.symmetry == 0 ? 360.0 / order : period_of(shape);
+}
+
 // The turn beside turn_deg that looks like a multiple of snap_deg, exactly (a multiple plus a
 // multiple of the period, not turn_deg plus a rounded step: an upright square's turn is 0, not
 // 1e-14); not the multiple itself: the frame stretches per axis, so a drawn star framed at 0
 // instead of -72 is another fit (tried: turned real stars closer than the stroke 95.7 -> 60.9%
 // of Quick, Draw!'s).
-double snap_turn_deg(const ShapeSpec& shape, double turn_deg) {
-  // Turned by a multiple of its period (360 / symmetry) the shape is itself.
-  const double period = period_of(shape);
+double snap_turn_deg(const ShapeSpec& shape, int outline, double turn_deg) {
+  const double period = snap_period_of(shape, outline);
   double best = turn_deg, gap = INFINITY;
   for (double axis = 0; axis < 360 - 1e-9; axis += shape.snap_deg) {
     const double looks_so = axis + period * std::round((turn_deg - axis) / period);
@@ -360,11 +405,13 @@ double snap_turn_deg(const ShapeSpec& shape, double turn_deg) {
   return gap <= kSnapTolerance ? best : turn_deg;
 }
 
-double snap_step_deg(const ShapeSpec& shape, double turn_deg) { return snap_turn_deg(shape, turn_deg) - turn_deg; }
+double snap_step_deg(const ShapeSpec& shape, int outline, double turn_deg) {
+  return snap_turn_deg(shape, outline, turn_deg) - turn_deg;
+}
 
 Pose StrokePoser::snapped(const Pose& pose, const ShapeSpec& shape, const Polyline& target) const {
   const int M = static_cast<int>(target.size());
-  double turn = snap_turn_deg(shape, pose.turn_deg);
+  double turn = snap_turn_deg(shape, pose.outline, pose.turn_deg);
   // Report the turn nearest upright among the equivalent ones that frame the stroke alike (a
   // square at 100 degrees is at 10; a star at 100 stays there, search_period_of).
   if (shape.closed) turn = wrap(turn, search_period_of(shape));

@@ -33,14 +33,18 @@ Polyline canonical_target(const ShapeSpec& shape, int outline, int M);
 // the outline's box has no area.
 Polyline in_target_frame(const Polyline& reference, const Polyline& path);
 
-// Snapping a closed shape's turn onto an axis (ShapeSpec::snap_deg): the shape framed at a turn
-// looks as it does at that turn plus any multiple of its period (360 / symmetry), so a star
-// framed at -71.3 degrees is the star at 0.7, 0.7 from upright. snap_step_deg: the turn from
-// `turn_deg` to the nearest turn that looks like a multiple of snap_deg, when it is within
+// Snapping a closed shape's turn onto an axis (ShapeSpec::snap_deg): the clean shape turned by
+// its period looks the same, so a star framed at -71.3 degrees is the star at 0.7, 0.7 from
+// upright, and a hexagon framed at 64 is one at 4. snap_period_of: the outline's own period
+// (360 over how many times a polygon outline looks the same in a round: a regular hexagon 60,
+// a star 72, a square 90, an isosceles triangle 360) when the shape's symmetry divides that
+// count, else 360 / symmetry (a circle's outline, sampled, is no polygon). snap_step_deg: the
+// turn from `turn_deg` to the nearest turn that looks like a multiple of snap_deg, when within
 // kSnapTolerance (else 0); snap_turn_deg: turn_deg plus that step (-72 for the star). For a
-// symmetry that divides 4 these are the nearest multiples of snap_deg.
-double snap_step_deg(const ShapeSpec& shape, double turn_deg);
-double snap_turn_deg(const ShapeSpec& shape, double turn_deg);
+// period that divides 90 these are the nearest multiples of snap_deg.
+double snap_period_of(const ShapeSpec& shape, int outline);
+double snap_step_deg(const ShapeSpec& shape, int outline, double turn_deg);
+double snap_turn_deg(const ShapeSpec& shape, int outline, double turn_deg);
 
 struct Pose {
   int shape = -1, outline = 0;

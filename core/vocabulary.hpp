@@ -49,7 +49,8 @@ struct ShapeSpec {
   bool turns = true;
   // A result turned within kSnapTolerance degrees of a multiple of this is turned onto it
   // (90: upright or sideways; 45 for lines and arrows, as diagram tools do; 180 for a star,
-  // point up or down), or of a turn that looks like one (snap_turn_deg, pose.hpp).
+  // point up or down), or of a turn that looks like one (snap_turn_deg, pose.hpp: a polygon
+  // outline turned by its own period, a regular hexagon's 60 degrees, looks the same).
   double snap_deg = 90;
   // How readily a stroke is taken for this shape: added to its pose score (pose.hpp; the units
   // of a model-frame distance, where a good fit is 0.01-0.03). Negative for shapes people draw

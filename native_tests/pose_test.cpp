@@ -337,31 +337,41 @@ TEST(PoseSearch, ASharpTriangleBetweenTheGridTurnsIsFoundAtItsTurn) {
   }
 }
 
-// A shape whose symmetry divides a quarter turn's snaps onto the nearest multiple of its
-// snap_deg, as it always did; a star's turn onto any that looks like a multiple of 180.
+// A shape whose clean outline looks the same only every quarter turn or less often snaps onto
+// the nearest multiple of its snap_deg, as it always did; a star's turn onto any that looks like
+// a multiple of 180 (point up or down), a hexagon's onto any that looks like a multiple of 90
+// (a side level or upright).
 TEST(PoseSearch, SnapStepsGoToTheNearestTurnThatLooksLikeAnAxis) {
-  for (const char* name : {"circle", "square", "triangle", "hexagon", "heart", "line", "arrow"}) {
-    const ShapeSpec& spec = vocabulary().shapes[vocabulary().find(name)];
-    for (double turn = -200; turn <= 400; turn += 0.75) {
-      const double nearest = spec.snap_deg * std::round(turn / spec.snap_deg);
-      const double step = std::fabs(nearest - turn) <= kSnapTolerance ? nearest - turn : 0.0;
-      ASSERT_NEAR(snap_step_deg(spec, turn), step, 1e-9) << name << " at " << turn;
-      ASSERT_NEAR(snap_turn_deg(spec, turn), turn + step, 1e-9) << name << " at " << turn;
+  for (const char* name : {"circle", "square", "triangle", "diamond", "heart", "line", "arrow"}) {
+    const int s = vocabulary().find(name);
+    const ShapeSpec& spec = vocabulary().shapes[s];
+    for (int outline = 0; outline < static_cast<int>(spec.outlines.size()); ++outline)
+      for (double turn = -200; turn <= 400; turn += 0.75) {
+        const double nearest = spec.snap_deg * std::round(turn / spec.snap_deg);
+        const double step = std::fabs(nearest - turn) <= kSnapTolerance ? nearest - turn : 0.0;
+        ASSERT_NEAR(snap_step_deg(spec, outline, turn), step, 1e-9) << name << " at " << turn;
+        ASSERT_NEAR(snap_turn_deg(spec, outline, turn), turn + step, 1e-9) << name << " at " << turn;
+      }
+  }
+  struct Looks {
+    const char* name;
+    double period, axes_deg;  // the outline's own period; the turns that look axis-aligned, every axes_deg
+  };
+  for (const Looks& l : {Looks{"star", 72, 36}, Looks{"hexagon", 60, 30}}) {
+    SCOPED_TRACE(l.name);
+    const ShapeSpec& spec = vocabulary().shapes[vocabulary().find(l.name)];
+    EXPECT_EQ(snap_period_of(spec, 0), l.period);
+    int snapped = 0;
+    for (double turn = 0; turn < 360; turn += 0.5) {
+      const double step = snap_step_deg(spec, 0, turn);
+      if (step == 0) continue;
+      ++snapped;
+      EXPECT_LE(std::fabs(step), kSnapTolerance);
+      const double off_axis = std::remainder(turn + step, l.axes_deg);
+      EXPECT_EQ(off_axis, 0.0) << turn;  // exactly
     }
+    EXPECT_EQ(snapped, static_cast<int>(360 / l.axes_deg) * 32);  // 8 degrees either side of each axis (on one, no step)
   }
-  const ShapeSpec& star = vocabulary().shapes[vocabulary().find("star")];
-  ASSERT_EQ(star.symmetry, 5);
-  ASSERT_EQ(star.snap_deg, 180);
-  int snapped = 0;
-  for (double turn = 0; turn < 360; turn += 0.5) {
-    const double step = snap_step_deg(star, turn);
-    if (step == 0) continue;
-    ++snapped;
-    EXPECT_LE(std::fabs(step), kSnapTolerance);
-    const double in_period = std::fmod(turn + step + 720, 72);  // point up (0) or down (36)
-    EXPECT_TRUE(std::fabs(in_period) < 1e-9 || std::fabs(in_period - 36) < 1e-9 || std::fabs(in_period - 72) < 1e-9) << turn;
-  }
-  EXPECT_EQ(snapped, 10 * 32);  // within 8 degrees either side of each of the 10 axes (on one, no step)
 }
 
 struct SnapCase {
@@ -378,6 +388,9 @@ TEST(PoseSearch, SnappedTurnsNearAMultipleOfSnapDegOntoItAndLeavesTwentyDegreesA
       {"square", 110, 20, false}, {"heart", 186, 180, true}, {"heart", 20, 20, false},  {"line", 5, 0, true},
       {"line", 40, 45, true},     {"line", 93, 90, true},    {"line", 20, 20, false},   {"line", 160, 160, false},
       {"arrow", 220, 225, true},  {"arrow", -130, -135, true}, {"arrow", 20, 20, false}, {"hexagon", 20, 20, false},
+      // A regular hexagon looks the same every 60 degrees: at 64 it is 4 from level, at 93 3
+      // from a side upright (90 = 30 + 60; reported as -90, the same hexagon framed alike).
+      {"hexagon", 64, 60, true},  {"hexagon", 93, -90, true},
       // A star looks as it does a fifth of a round on (72 degrees): at 75 it is 3 from point
       // up, at 40 4 from point down (36 = 180 - 2 x 72); sideways (18) is no axis of it.
       {"star", 75, 72, true},     {"star", -69, -72, true},  {"star", 40, 36, true},    {"star", 20, 20, false},

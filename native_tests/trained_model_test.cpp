@@ -381,6 +381,19 @@ TEST_P(ShippedModel, AStarDrawnNearlyUprightOrPointDownSnapsAtWhateverTurnItIsFr
   EXPECT_GT(std::fabs(angle_gap(r.angle_deg, 0, 36)), 5) << r.angle_deg;
 }
 
+// So does a hexagon, every 60 degrees: drawn a few degrees off a side level (0, 60) or upright
+// (30, 90), it snaps so, wherever it is framed.
+TEST_P(ShippedModel, AHexagonDrawnNearlyLevelSnapsAtWhateverTurnItIsFramed) {
+  SKIP_UNLESS_KNOWN(hexagon, "hexagon");
+  Rng rng(60);
+  for (double turn : {4.0, 63.0, -57.0, 33.0, 86.0}) {
+    const ShapeResult r = correct(model(), drawing_at(model().vocabulary, hexagon, turn, 0.3, rng).joined());
+    expect_sane(r, model());
+    ASSERT_EQ(r.shape, "hexagon") << turn;
+    EXPECT_NEAR(angle_gap(r.angle_deg, 0, 30), 0, 1e-9) << turn << ": " << r.angle_deg;
+  }
+}
+
 TEST_P(ShippedModel, ALineAt40DegreesSnapsTo45) {
   SKIP_UNLESS_KNOWN(line, "line");
   Rng rng(40);

@@ -75,6 +75,7 @@ struct PlacedIdeal {
   Polyline points;
   Point2 centre;
   double turn_deg = 0;
+  int outline = 0;  // which of the shape's outlines
 };
 inline PlacedIdeal placed_ideal(const Vocabulary& vocabulary, const Polyline& stroke, int shape, bool y_down) {
   const Targets targets = canonical_targets(vocabulary, 100);
@@ -84,6 +85,7 @@ inline PlacedIdeal placed_ideal(const Vocabulary& vocabulary, const Polyline& st
       // A closed outline as the model frames it; an open mark as its clean path.
       const ShapeSpec& spec = vocabulary.shapes[shape];
       PlacedIdeal out;
+      out.outline = p.outline;
       if (spec.closed) {
         for (const Point2& q : canonical_target(spec, p.outline, 400)) out.points.push_back(from_model(p.loop.frame, q));
         out.centre = from_model(p.loop.frame, {0, 0});

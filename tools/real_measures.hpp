@@ -175,7 +175,7 @@ inline TurnedOutcome measure_turned(const Model& model, const Stroke& stroke, co
   // it (y down: turning by deg turns it clockwise as seen). The stroke is judged against the
   // true shape as drawn. (Against the unsnapped truth, every snapped line lost to its stroke:
   // turned Quick, Draw! lines closer 68.9%, each miss a snapped one.)
-  const double off = snap_step_deg(model.vocabulary.shapes[index], truth.turn_deg - deg);
+  const double off = snap_step_deg(model.vocabulary.shapes[index], truth.outline, truth.turn_deg - deg);
   Polyline snapped;
   for (const Point2& p : truth.points) snapped.push_back(off != 0 ? turned_about(p, truth.centre, -off * M_PI / 180) : p);
   for (const Point2& p : snapped) out.truth.push_back(turned_about(p, centre, deg * M_PI / 180));
