@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "missing_side.hpp"
+#include "sharp_corners.hpp"
 #include "smoothness.hpp"
 #include "shapes.hpp"
 #include "vectorised.hpp"
@@ -124,10 +125,6 @@ constexpr int kCrossingSteps = 48;
 // (corner_share): clean polygons 0.97-1; a star 0.87 (its outline turns both ways, which the
 // missing side's drawn sides may not), a heart 0.6, a circle 0.25.
 constexpr double kPolygonCornerShare = 0.9;
-// A polygon outline's vertex turns at least this much (radians; the 25 degrees of
-// sharp_corners.hpp's corners): a circle's samples turn 3.75 degrees.
-constexpr double kDegree = 3.14159265358979323846 / 180;
-constexpr double kPolygonVertexTurn = 25 * kDegree;
 
 double wrap(double deg, double period) { return deg - period * std::round(deg / period); }
 double period_of(const ShapeSpec& s) { return 360.0 / s.symmetry; }
@@ -348,45 +345,11 @@ CanonicalLoop StrokePoser::frame(const ShapeSpec& shape, double turn_deg, int M)
   return shape.closed ? closed_.at(turn_deg, M) : open_.at(turn_deg, M);
 }
 
-namespace {
-// How many times a polygon outline (every vertex a corner) looks the same in one round: a
-// regular hexagon 6, a star 5, a square 4, an isosceles triangle 1; 0 for a curve (a circle
-// sampled at 96 points would be 96). Its vertices turned about their centroid by a round over
-// that land on its vertices.
-int polygon_turn_order(const Polyline& reference) {
-  Polyline v = reference;
-  if (v.size() > 1 && distance(v.front(), v.back()) < 1e-12) v.pop_back();
-  const std::size_t n = v.size();
-  if (n < 3) return 0;
-  Point2 c{0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2 a = v[(i + n - 1) % n], b = v[i], d = v[(i + 1) % n];
-    const double turn = std::fabs(std::remainder(std::atan2(d.y - b.y, d.x - b.x) - std::atan2(b.y - a.y, b.x - a.x), 360 * kDegree));
-    if (turn < kPolygonVertexTurn) return 0;
-    c.x += b.x / static_cast<double>(n), c.y += b.y / static_cast<double>(n);
-  }
-  double extent = 0;
-  for (const Point2& q : v) extent = std::max(extent, distance(q, c));
-  for (std::size_t k = n; k >= 2; --k) {
-    if (n % k != 0) continue;
-    bool same = true;
-    for (std::size_t i = 0; i < n && same; ++i) {
-      const Point2 q = turned_about(v[i], c, 360 * kDegree / static_cast<double>(k));
-      double nearest = INFINITY;
-      for (const Point2& w : v) nearest = std::min(nearest, distance(q, w));
-      same = nearest <= 1e-6 * extent;
-    }
-    if (same) return static_cast<int>(k);
-  }
-  return 1;
-}
-}  // namespace
-
 double snap_period_of(const ShapeSpec& shape, int outline) {
   // The outline's own order when the shape's symmetry divides it (a hexagon's 6 over its 2);
   // else the shape's (a circle's 4, a taught shape's).
   const int order = shape.closed && outline >= 0 && outline < static_cast<int>(shape.outlines.size())
-                        ? polygon_turn_order(shape.outlines[outline]) : 0;
+                        ? outline_turn_order(shape.outlines[outline]) : 0;
   return order > 0 && order % shape.symmetry == 0 ? 360.0 / order : period_of(shape);
 }
 

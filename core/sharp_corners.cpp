@@ -21,6 +21,30 @@ OutlineVertices outline_vertices(const Polyline& reference) {
   return v;
 }
 
+int outline_turn_order(const Polyline& reference) {
+  if (!outline_vertices(reference).polygon()) return 0;
+  const Polyline& v = reference;
+  const std::size_t n = v.size() - (distance(v.front(), v.back()) <= 1e-9 ? 1 : 0);
+  Point2 c{0, 0};
+  for (std::size_t i = 0; i < n; ++i) c.x += v[i].x / static_cast<double>(n), c.y += v[i].y / static_cast<double>(n);
+  const double tolerance = 1e-6 * distance(v[0], c);
+  for (std::size_t k = n; k >= 2; --k) {
+    if (n % k != 0) continue;
+    const double a = 2 * 3.14159265358979323846 / static_cast<double>(k), cs = std::cos(a), sn = std::sin(a);
+    std::size_t landed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 q{c.x + cs * (v[i].x - c.x) - sn * (v[i].y - c.y), c.y + sn * (v[i].x - c.x) + cs * (v[i].y - c.y)};
+      for (std::size_t j = 0; j < n; ++j)
+        if (distance(q, v[j]) <= tolerance) {
+          ++landed;
+          break;
+        }
+    }
+    if (landed == n) return static_cast<int>(k);
+  }
+  return 1;
+}
+
 void sharpen_corners(const Polyline& reference, const Frame& frame, Polyline& points) {
   const OutlineVertices v = outline_vertices(reference);
   if (v.corners.empty() || points.size() < 4) return;

@@ -24,6 +24,11 @@ struct OutlineVertices {
   bool polygon() const { return !corners.empty() && corners.size() == points.size(); }
 };
 OutlineVertices outline_vertices(const Polyline& reference);
+// How many times a polygon outline (every vertex a corner), in its reference pose, looks the
+// same in one round: its vertices turned about their centroid by a round over that land on its
+// vertices. A regular hexagon 6, a star 5, a square 4, an isosceles triangle 1; 0 for an outline
+// that is no polygon (a circle sampled at 96 points would be 96). (The snap's period, pose.hpp.)
+int outline_turn_order(const Polyline& reference);
 
 // A closed result's `points` (the target sampled, shifted to where the pen started, placed by
 // `frame`: each falls beside a corner, not on it, and the one between the two samples either

@@ -56,6 +56,32 @@ TEST(SharpCorners, FindsAPolygonsVerticesAsCornersAndACirclesAsNone) {
   EXPECT_TRUE(outline_vertices({{0, 0}, {1, 0}, {2, 0}}).points.empty());  // no area
 }
 
+// The turns a polygon outline looks the same at (the snap's period, pose.hpp), counted.
+TEST(SharpCorners, CountsHowOftenAPolygonLooksTheSameInARound) {
+  auto regular = [](int n, double first_deg, double centre_x) {
+    Polyline p;
+    for (int k = 0; k <= n; ++k) {
+      const double a = (first_deg + 360.0 * k / n) * M_PI / 180;
+      p.push_back({centre_x + std::cos(a), std::sin(a)});
+    }
+    return p;
+  };
+  EXPECT_EQ(outline_turn_order(regular(6, 0, 0)), 6);
+  EXPECT_EQ(outline_turn_order(regular(6, 0, 5)), 6);  // about its own centre, wherever it is
+  EXPECT_EQ(outline_turn_order(regular(3, 90, 0)), 3);
+  EXPECT_EQ(outline_turn_order({{-1, 1}, {1, 1}, {1, -1}, {-1, -1}, {-1, 1}}), 4);
+  EXPECT_EQ(outline_turn_order({{-2, 1}, {2, 1}, {2, -1}, {-2, -1}, {-2, 1}}), 2);  // a rectangle
+  EXPECT_EQ(outline_turn_order({{0, 1}, {1, -1}, {-1, -1}, {0, 1}}), 1);            // isosceles
+  EXPECT_EQ(outline_turn_order({{0, 1}, {1, 0.3}, {0, -1}, {-1, 0.3}, {0, 1}}), 1);  // a kite
+  Polyline star;
+  for (int k = 0; k <= 10; ++k) {
+    const double a = (90 + 36.0 * k) * M_PI / 180, r = k % 2 ? 0.38 : 1.0;
+    star.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  EXPECT_EQ(outline_turn_order(star), 5);
+  EXPECT_EQ(outline_turn_order(regular(96, 0, 0)), 0);  // no polygon: a circle's samples are no corners
+}
+
 TEST(SharpCorners, PutsASquaresAndATrianglesCutCornersBack) {
   const Frame f = box_frame();
   for (const Polyline& outline : {Polyline{{-1, 1}, {1, 1}, {1, -1}, {-1, -1}, {-1, 1}},
