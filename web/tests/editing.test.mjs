@@ -631,10 +631,12 @@ test('a 2,000-stroke drawing pans and zooms with no frame over 50 ms of the page
   const ups = [];
   for (let k = 0; k < 5; k++) {
     await page.keyboard.press('0');
-    const seen = await page.evaluate(() => window.app.lastLatencyMs);
+    // Cleared first: performance.now() is coarsened to 0.1 ms here, so two pen-ups in a row can
+    // take the same time, and a latency that did not change would be waited for in vain.
+    await page.evaluate(() => { window.app.lastLatencyMs = null; });
     await suite.browser.browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] });
     await drawStroke(page, sloppy('square', 300 + 150 * k, 250 + 60 * (k % 3), 140, { rand, wobble: 0.015 }));
-    await page.waitForFunction((t) => window.app.lastLatencyMs !== t && !window.app.state.drawing && !window.app.state.group.length, seen);
+    await page.waitForFunction(() => window.app.lastLatencyMs !== null && !window.app.state.drawing && !window.app.state.group.length);
     await page.waitForTimeout(600);
     const trace = await suite.browser.browser.stopTracing();
     assert.equal(await page.evaluate(() => window.app.drawing.items.at(-1).shape), 'square');
