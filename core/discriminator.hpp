@@ -69,6 +69,36 @@ template <class S>
 void discriminator_backward(Discriminator<S>& d, const Mat<S>& inputs, DiscriminatorCache<S>& cache,
                             const Mat<S>& d_logits, Mat<S>* d_inputs);
 
+// The R1 gradient penalty (Mescheder et al. 2018) on D's real inputs: with g_n = d logit / d x_n,
+// the gradient of D's logit for row n with respect to that row's points' columns (not an
+// outline D's class one-hot, which is no direction the generator can move),
+//   P = (gamma / 2) * mean_n ||g_n||^2.
+// D is a ReLU MLP, so away from its kinks the masks m_k = [a_k > 0] are fixed and g is linear in
+// each weight matrix. With z_k the pre-activation of layer k (k = 0 .. L-1, the last the logit):
+//   forward   delta_{L-1} = 1                        [N, 1]     delta_k = d logit / d z_k
+//             delta_k = (delta_{k+1} W_{k+1}^T) . m_k [N, out_k]
+//             g = delta_0 W_0^T                      [N, in]    (the points' columns kept)
+//   backward  (double backprop, the masks constant) with eps_{-1} = dP/dg = gamma / N * g
+//             (0 in the class's columns), eps_k = (eps_{k-1} W_k) . m_k:
+//             dP/dW_k = eps_{k-1}^T delta_k,  dP/db_k = 0 (a bias moves no slope)
+// eps is the penalty's gradient pushed forward through D as an input would be, delta the logit's
+// pulled back: each weight's gradient pairs the two, as a dense layer's pairs input and dY.
+template <class S> struct GradientPenaltyCache {
+  DiscriminatorCache<S> d;     // the forward's activations: their signs are the ReLU masks
+  std::vector<Mat<S>> deltas;  // deltas[k] [N, out_k]
+  Mat<S> g;                    // [N, point_columns]
+  Vec<S> norms2;               // ||g_n||^2 [N]
+  Mat<S> eps, eps_next;        // the backward's eps_{k-1}, eps_k
+};
+
+// inputs [N, shape.input_width()] -> P; fills the cache for the backward.
+template <class S>
+S gradient_penalty_forward(const Discriminator<S>& d, const Mat<S>& inputs, int point_columns, S gamma,
+                           GradientPenaltyCache<S>& cache);
+// Adds dP/dparams to d.grads.
+template <class S>
+void gradient_penalty_backward(Discriminator<S>& d, int point_columns, S gamma, GradientPenaltyCache<S>& cache);
+
 extern template struct Discriminator<float>;
 extern template struct Discriminator<double>;
 

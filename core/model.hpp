@@ -53,6 +53,10 @@ struct TrainingInfo {
   // smoothed over that scale. 0 and 0: the paper's, none.
   double instance_noise = 0;
   double instance_noise_final = 0;
+  // The R1 gradient penalty's gamma: (gamma / 2) * E_real ||d logit_D / d x||^2 over the points
+  // of D's real inputs, added to L_D (gradient_penalty_forward, discriminator.hpp). It bounds
+  // the input gradient the generator follows where the real outlines are. 0: the paper's, none.
+  double gradient_penalty = 0;
   double d_lr = 1e-4;  // the discriminator's Adam rate, constant (the paper's); faster kills its ReLUs
   double partial_prob = 0.3;
   int pool_per_class = 1024;

@@ -162,6 +162,17 @@ std::string bound_text(double v) {
   return sign + d.substr(0, e + 1) + "." + d.substr(e + 1);
 }
 
+// Training settings added after the first models, each written only when it is not 0 (so that a
+// model trained without it is the file it was before) and read as 0 where absent.
+struct OptionalSetting {
+  const char* key;
+  double TrainingInfo::*field;
+  double hi;  // the largest value a file may give (the least is 0)
+};
+constexpr OptionalSetting kOptionalSettings[] = {{"instance_noise", &TrainingInfo::instance_noise, 1},
+                                                 {"instance_noise_final", &TrainingInfo::instance_noise_final, 1},
+                                                 {"gradient_penalty", &TrainingInfo::gradient_penalty, 1e3}};
+
 double number(const Value& obj, const std::string& where, const char* key, double lo, double hi) {
   const Value v = field(obj, where, key);
   if (!v.is_number()) fail(where + "." + key, "must be a number");
@@ -370,11 +381,8 @@ std::string model_to_json(const Model& m, const OptimizerState* checkpoint, Weig
                    {"d_lr", t.d_lr}, {"partial_prob", t.partial_prob},
                    {"pool_per_class", t.pool_per_class}, {"max_roughness", t.max_roughness},
                    {"wall_seconds", t.wall_seconds}};
-  // Only when there is any, so that a model trained without it is the file it was before.
-  if (t.instance_noise > 0 || t.instance_noise_final > 0) {
-    j["training"]["instance_noise"] = t.instance_noise;
-    j["training"]["instance_noise_final"] = t.instance_noise_final;
-  }
+  for (const OptionalSetting& s : kOptionalSettings)
+    if (t.*s.field > 0) j["training"][s.key] = t.*s.field;
   j["weights"] = {{"cnmp", {{"encoder", layers_json(m.cnmp.params, m.cnmp.encoder, as)},
                             {"decoder", layers_json(m.cnmp.params, m.cnmp.decoder, as)}}}};
   if (m.discriminator) j["weights"]["discriminator"] = layers_json(m.discriminator->params, m.discriminator->layers, as);
@@ -461,9 +469,8 @@ LoadedModel model_from_json(const std::string& text) {
   // Added after the first models were trained: optional, with the value they were trained with.
   m.training.d_lr = t.contains("d_lr") ? number(t, "training", "d_lr", 0, 10) : m.training.lr;
   if (t.contains("curvature_weight")) m.training.curvature_weight = number(t, "training", "curvature_weight", 0, 1e3);
-  if (t.contains("instance_noise")) m.training.instance_noise = number(t, "training", "instance_noise", 0, 1);
-  if (t.contains("instance_noise_final"))
-    m.training.instance_noise_final = number(t, "training", "instance_noise_final", 0, 1);
+  for (const OptionalSetting& s : kOptionalSettings)
+    if (t.contains(s.key)) m.training.*s.field = number(t, "training", s.key, 0, s.hi);
   m.training.partial_prob = number(t, "training", "partial_prob", 0, 1);
   m.training.pool_per_class = static_cast<int>(integer(t, "training", "pool_per_class", 1, 1 << 20));
   m.training.max_roughness = number(t, "training", "max_roughness", 0, 10);

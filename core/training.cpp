@@ -260,6 +260,10 @@ StepLosses Trainer::step() {
     discriminator_forward(D_, real_, dcache_);
     losses.d += bce_with_logits(dcache_.logits(), 1.0f, &d_logits_);
     discriminator_backward(D_, real_, dcache_, d_logits_, static_cast<Mat<float>*>(nullptr));
+    if (const auto gamma = static_cast<float>(training_.gradient_penalty); gamma > 0) {
+      losses.penalty = gradient_penalty_forward(D_, real_, 2 * T, gamma, pcache_);
+      gradient_penalty_backward(D_, 2 * T, gamma, pcache_);
+    }
     state_.discriminator.step(D_.params, D_.grads);
 
     // Generator: L_G = BCE(D(fake), 1) through the updated D, into dL/dmu.

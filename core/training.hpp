@@ -14,6 +14,8 @@
 //      With instance noise (TrainingInfo::instance_noise) both D's generated and its real
 //      inputs get Gaussian noise first, drawn from the trainer's Rng after the batch (so a
 //      checkpoint resumes exactly); the same noisy generated inputs go through L_D and L_G.
+//      With a gradient penalty (TrainingInfo::gradient_penalty) D's step is on L_D + R1, the
+//      penalty on its real inputs' gradient (no random numbers: it resumes as the run without).
 // With an outline discriminator (ModelConfig::discriminator_input) the queries of step 1 are
 // all M timesteps of each drawing instead of a window, and D judges the whole generated
 // outline against the drawing's clean target, each given the drawing's class: the real
@@ -31,6 +33,7 @@ namespace gancnmp {
 
 struct StepLosses {
   double rec = 0, d = 0, g = 0;
+  double penalty = 0;  // the R1 gradient penalty added to L_D (not in d), 0 without it
 };
 
 // Everything that changes during training, beyond the weights (for exact resume).
@@ -92,6 +95,7 @@ class Trainer {
   Mat<float> target_;  // [B*T, 2]
   CnmpCache<float> gcache_;
   DiscriminatorCache<float> dcache_;
+  GradientPenaltyCache<float> pcache_;
   Mat<float> d_mu_, d_sigma_;           // dL/dmu, dL/dsigma [B*T, 2]
   Mat<float> d_curv_;                   // dL_curv/dmu [B*T, 2], with a curvature weight
   Mat<float> fake_, real_;              // D's inputs [B, 2T (+ classes)] of generated means and of targets

@@ -370,5 +370,62 @@ TEST(Gradients, OutlineDiscriminatorGivenItsClassMatchesFiniteDifferences) {
   }
 }
 
+// The R1 penalty on a D whose one live path is logit = c relu(relu(relu(a x + b y + k u))) with
+// u an outline's class one-hot column: where a x + b y + k u > 0 its input gradient over the
+// points is c (a, b), elsewhere 0; the class's column k is left out of ||g||^2.
+TEST(Gradients, GradientPenaltyIsHalfGammaTimesTheMeanSquaredSlopeOverThePointsByHand) {
+  Discriminator<double> d(DiscriminatorShape{DiscriminatorInput::outline, 1, 1});  // input [x, y, u]
+  ASSERT_EQ(d.layers.size(), 4u);
+  std::fill(d.params.begin(), d.params.end(), 0.0);
+  const double a = 3, b = 4, c = 0.5, k = 7;
+  auto W = [&](int l) { return dense_view(d.params, d.layers[l]).W; };
+  W(0)(0, 0) = a, W(0)(1, 0) = b, W(0)(2, 0) = k;
+  W(1)(0, 0) = 1, W(2)(0, 0) = 1, W(3)(0, 0) = c;
+  MatD in(3, 3);
+  in << 0.1, 0.2, 0,  // 1.1 > 0: slope c (a, b), ||g||^2 = c^2 (a^2 + b^2) = 6.25
+      -0.4, -0.3, 0,  // < 0: no slope
+      -0.4, -0.3, 1;  // the class lifts it above 0: the slope over the points is c (a, b) again
+  GradientPenaltyCache<double> cache;
+  const double gamma = 2;
+  EXPECT_NEAR(gradient_penalty_forward(d, in, 2, gamma, cache), gamma / 2 * (6.25 + 0 + 6.25) / 3, 1e-12);
+  EXPECT_NEAR(cache.norms2(0), 6.25, 1e-12);
+  EXPECT_EQ(cache.norms2(1), 0.0);
+  EXPECT_NEAR(cache.g(2, 0), c * a, 1e-12);
+  EXPECT_NEAR(cache.g(2, 1), c * b, 1e-12);
+  EXPECT_EQ(cache.g.cols(), 2);
+  // dP/dc = gamma / 2 * mean 2 c (a^2 + b^2) over the live rows; no bias, nor the class's weight k, moves it.
+  d.zero_grad();
+  gradient_penalty_backward(d, 2, gamma, cache);
+  EXPECT_NEAR(dense_view(d.grads, d.layers[3]).W(0, 0), gamma / 2 * 2 * (2 * c * 25) / 3, 1e-12);
+  EXPECT_NEAR(dense_view(d.grads, d.layers[0]).W(0, 0), gamma / 2 * 2 * (2 * c * c * a) / 3, 1e-12);
+  EXPECT_EQ(dense_view(d.grads, d.layers[0]).W(2, 0), 0.0);
+  for (const DenseLayout& l : d.layers) EXPECT_EQ(dense_view(d.grads, l).b.squaredNorm(), 0.0);
+}
+
+// Double backprop by hand, against central differences of the penalty itself, for the window D
+// and for an outline D given its class (whose one-hot columns are no part of the slope).
+TEST(Gradients, GradientPenaltyMatchesFiniteDifferencesForBothDiscriminators) {
+  for (const DiscriminatorShape& shape :
+       {DiscriminatorShape{DiscriminatorInput::window, 3, 0}, DiscriminatorShape{DiscriminatorInput::outline, 4, 3}}) {
+    Discriminator<double> d(shape);
+    Rng rng(11);
+    d.init(rng);
+    const int points = 2 * shape.points;
+    MatD in = MatD::Random(6, shape.input_width());
+    for (int r = 0; r < in.rows(); ++r)
+      for (int c = 0; c < shape.classes; ++c) in(r, points + c) = r % shape.classes == c ? 1.0 : 0.0;
+    const double gamma = 10;
+    auto loss = [&] {
+      GradientPenaltyCache<double> c;
+      return gradient_penalty_forward(d, in, points, gamma, c);
+    };
+    GradientPenaltyCache<double> cache;
+    ASSERT_GT(gradient_penalty_forward(d, in, points, gamma, cache), 0.0);
+    d.zero_grad();
+    gradient_penalty_backward(d, points, gamma, cache);
+    expect_gradient(loss, d.params.data(), d.params.size(), d.grads, 1e-4, discriminator_input_name(shape.input));
+  }
+}
+
 }  // namespace
 }  // namespace gancnmp

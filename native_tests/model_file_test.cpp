@@ -124,6 +124,25 @@ TEST(ModelFile, InstanceNoiseIsStoredResumesExactlyAndIsAbsentFromAFileWithout) 
   EXPECT_EQ(old.training.instance_noise_final, 0.0);
 }
 
+TEST(ModelFile, AGradientPenaltyIsStoredResumesExactlyAndIsAbsentFromAFileWithout) {
+  TrainingInfo info;
+  info.steps = 8;
+  info.pool_per_class = 2;
+  info.gradient_penalty = 10;
+  Trainer t(ModelConfig{}, info);
+  for (int i = 0; i < 4; ++i) t.step();
+  const LoadedModel cp = model_from_json(model_to_json(t.snapshot(), &t.optimizer_state()));
+  EXPECT_EQ(cp.model.training.gradient_penalty, 10.0);
+  ASSERT_TRUE(cp.checkpoint.has_value());
+  Trainer resumed(ModelConfig{}, cp.model.training);
+  resumed.restore(cp.model, *cp.checkpoint);
+  testing_support::expect_the_same_run(t, resumed, 4);
+
+  const json plain = json::parse(model_to_json(tiny_trained_model("gan")));
+  EXPECT_FALSE(plain["training"].contains("gradient_penalty"));
+  EXPECT_EQ(model_from_json(plain.dump()).model.training.gradient_penalty, 0.0);
+}
+
 TEST(ModelFile, AnOutlineDiscriminatorIsStoredAndResumesExactlyAndWindowIsTheDefault) {
   ModelConfig config;
   config.discriminator_input = DiscriminatorInput::outline;
@@ -280,6 +299,10 @@ TEST(ModelFile, EveryKindOfBrokenFileIsRefusedWithAClearMessage) {
        "training.instance_noise: must be a finite number in [0, 1]"},
       {"instance noise beyond the frame", [](json& j) { j["training"]["instance_noise_final"] = 2; },
        "training.instance_noise_final"},
+      {"negative gradient penalty", [](json& j) { j["training"]["gradient_penalty"] = -1; },
+       "training.gradient_penalty: must be a finite number in [0, 1000]"},
+      {"gradient penalty not a number", [](json& j) { j["training"]["gradient_penalty"] = "10"; },
+       "training.gradient_penalty: must be a number"},
   };
   expect_each_refused(good, cases);
   for (const std::string& text : {std::string(""), std::string("{"), std::string("[1,2]"), std::string("null"),

@@ -131,5 +131,34 @@ TEST(Training, InstanceNoiseBlursThePointsAndLeavesTheClassExact) {
   EXPECT_NEAR(sd, 0.1, 0.005);
 }
 
+// The gradient penalty is added to D's step only: the first step's L_rec and L_D are those of
+// the run without it (D's losses are taken before its update), its penalty is positive, and
+// D's weights after the step differ. At 0 it is not computed: the run is the one without.
+TEST(Training, GradientPenaltyChangesDsStepOnTheSameBatchAndZeroIsTheRunWithout) {
+  for (const DiscriminatorInput input : {DiscriminatorInput::window, DiscriminatorInput::outline}) {
+    TrainingInfo info;
+    info.steps = 10;
+    info.pool_per_class = 4;
+    ModelConfig config;
+    config.discriminator_input = input;
+    Trainer plain(config, info);
+    TrainingInfo zero = info;
+    zero.gradient_penalty = 0;
+    Trainer none(config, zero);
+    TrainingInfo penalised = info;
+    penalised.gradient_penalty = 10;
+    Trainer r1(config, penalised);
+    const StepLosses p = plain.step(), z = none.step(), q = r1.step();
+    EXPECT_EQ(q.rec, p.rec);
+    EXPECT_EQ(q.d, p.d);
+    EXPECT_GT(q.penalty, 0.0);
+    EXPECT_EQ(p.penalty, 0.0);
+    EXPECT_NE(r1.snapshot().discriminator->params, plain.snapshot().discriminator->params);
+    EXPECT_NE(r1.step().g, plain.step().g);
+    none.step();
+    testing_support::expect_the_same_run(plain, none, 3);
+  }
+}
+
 }  // namespace
 }  // namespace gancnmp

@@ -194,5 +194,31 @@ TEST(TrainResume, ResumingWithOtherInstanceNoiseIsRefused) {
   fs::remove_all(dir);
 }
 
+// The gradient penalty is one of the settings a checkpoint was made with, and needs a GAN.
+TEST(TrainResume, ResumingWithAnotherGradientPenaltyIsRefused) {
+  std::string tmpl = (fs::temp_directory_path() / "gancnmp-r1-XXXXXX").string();
+  const fs::path dir = ::mkdtemp(tmpl.data());
+  const fs::path out = dir / "m.json";
+  auto args = [&](const char* gamma) {
+    return std::vector<std::string>{"train", "--gradient-penalty", gamma, "--steps", "40", "--pool",
+                                    "2", "--batch", "4", "--quiet", "--out", out.string()};
+  };
+  ASSERT_EQ(wait_exit(spawn(args("10"), dir / "err0.txt")), 0) << slurp(dir / "err0.txt");
+  std::vector<std::string> other = args("1");
+  other.push_back("--resume");
+  EXPECT_NE(wait_exit(spawn(other, dir / "err1.txt")), 0);
+  EXPECT_NE(slurp(dir / "err1.txt").find("gradient penalty 10"), std::string::npos) << slurp(dir / "err1.txt");
+  std::vector<std::string> same = args("10");
+  same.push_back("--resume");
+  EXPECT_EQ(wait_exit(spawn(same, dir / "err2.txt")), 0) << slurp(dir / "err2.txt");
+  EXPECT_EQ(model_from_json(slurp(out)).model.training.gradient_penalty, 10.0);
+  std::vector<std::string> cnmp = args("10");
+  cnmp.insert(cnmp.begin() + 1, {"--mode", "cnmp"});
+  EXPECT_NE(wait_exit(spawn(cnmp, dir / "err3.txt")), 0);
+  EXPECT_NE(slurp(dir / "err3.txt").find("--gradient-penalty needs --mode gan"), std::string::npos)
+      << slurp(dir / "err3.txt");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gancnmp

@@ -35,6 +35,8 @@ const char* kHelp =
     "  --instance-noise S     Gaussian noise of standard deviation S (model frame, box [-0.5, 0.5]) on\n"
     "                         every input of the discriminator, real and generated (default 0: none)\n"
     "  --instance-noise-final S  ... going linearly to this at the last step (default 0: annealed away)\n"
+    "  --gradient-penalty G   R1 penalty (G/2) E ||d logit_D / d x||^2 over the discriminator's real\n"
+    "                         inputs, added to L_D (default 0: none)\n"
     "  --partial-prob X       share of batches observing one stretch of the loop (default 0.3)\n"
     "  --pool N               human-like training strokes per class (default 1024)\n"
     "  --roughness X          their roughness is U(0, X) (default 2; 1 = a typical quick stroke)\n"
@@ -70,8 +72,9 @@ std::string short_number(double v) {
 
 int cmd_train(const Argv& argv) {
   const Args a(argv, {"--mode", "--steps", "--batch", "--seed", "--lr", "--lr-final", "--d-lr", "--gan-weight",
-                      "--curvature-weight", "--instance-noise", "--instance-noise-final", "--partial-prob", "--pool", "--max-obs", "--roughness", "--activation",
-                      "--time-features", "--discriminator", "--out", "--log", "--checkpoint-every"},
+                      "--curvature-weight", "--instance-noise", "--instance-noise-final", "--gradient-penalty",
+                      "--partial-prob", "--pool", "--max-obs", "--roughness", "--activation", "--time-features",
+                      "--discriminator", "--out", "--log", "--checkpoint-every"},
                {"--resume", "--quiet"});
   if (a.help()) {
     std::fputs(kHelp, stdout);
@@ -96,6 +99,9 @@ int cmd_train(const Argv& argv) {
   info.instance_noise_final = a.number("--instance-noise-final", 0.0, 0.0, 1.0);
   if ((info.instance_noise > 0 || info.instance_noise_final > 0) && info.mode != "gan")
     throw UsageError("--instance-noise needs --mode gan (a CNMP has no discriminator)");
+  info.gradient_penalty = a.number("--gradient-penalty", 0.0, 0.0, 1000.0);
+  if (info.gradient_penalty > 0 && info.mode != "gan")
+    throw UsageError("--gradient-penalty needs --mode gan (a CNMP has no discriminator)");
   info.d_lr = a.number("--d-lr", 1e-4, 0.0, 1.0);
   info.partial_prob = a.number("--partial-prob", 0.3, 0.0, 1.0);
   info.pool_per_class = static_cast<int>(a.integer("--pool", 1024, 1, 100000));
@@ -129,7 +135,8 @@ int cmd_train(const Argv& argv) {
     if (was.mode != info.mode || was.seed != info.seed || was.batch != info.batch || was.steps != info.steps ||
         was.pool_per_class != info.pool_per_class || loaded.model.config.max_obs != config.max_obs ||
         was.curvature_weight != info.curvature_weight || was.instance_noise != info.instance_noise ||
-        was.instance_noise_final != info.instance_noise_final || net.activation != config.cnmp.activation ||
+        was.instance_noise_final != info.instance_noise_final || was.gradient_penalty != info.gradient_penalty ||
+        net.activation != config.cnmp.activation ||
         net.time_features != config.cnmp.time_features ||
         loaded.model.config.discriminator_input != config.discriminator_input)
       throw std::runtime_error("--resume: " + ckpt + " was made with other settings (mode " + was.mode + ", steps " +
@@ -138,7 +145,8 @@ int cmd_train(const Argv& argv) {
                                std::to_string(net.time_features) + ", discriminator " +
                                discriminator_input_name(loaded.model.config.discriminator_input) +
                                ", instance noise " + short_number(was.instance_noise) + " to " +
-                               short_number(was.instance_noise_final) + "); pass the same flags");
+                               short_number(was.instance_noise_final) + ", gradient penalty " +
+                               short_number(was.gradient_penalty) + "); pass the same flags");
     trainer.restore(loaded.model, *loaded.checkpoint);
     elapsed_before = was.wall_seconds;
     std::fprintf(stderr, "resuming %s from step %lld\n", ckpt.c_str(), trainer.step_count());
