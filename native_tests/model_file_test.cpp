@@ -96,23 +96,33 @@ TEST(ModelFile, CheckpointKeepsTheOptimiserState) {
   }
 }
 
-TEST(ModelFile, InstanceNoiseIsStoredResumesExactlyAndIsAbsentFromAFileWithout) {
-  TrainingInfo info;
+// A run with a training setting of `info`'s, stopped after 4 of 8 steps and written with its
+// checkpoint: the file read back (for the caller to find the setting in), after checking that
+// the run resumed from it is the run straight through.
+Model stopped_and_resumed(TrainingInfo info) {
   info.steps = 8;
   info.pool_per_class = 2;
-  info.instance_noise = 0.03;
-  info.instance_noise_final = 0.01;
   Trainer t(ModelConfig{}, info);
   for (int i = 0; i < 4; ++i) t.step();
   const LoadedModel cp = model_from_json(model_to_json(t.snapshot(), &t.optimizer_state()));
-  EXPECT_EQ(cp.model.training.instance_noise, 0.03);
-  EXPECT_EQ(cp.model.training.instance_noise_final, 0.01);
-  ASSERT_TRUE(cp.checkpoint.has_value());
+  EXPECT_TRUE(cp.checkpoint.has_value());
+  if (cp.checkpoint) {
+    Trainer resumed(ModelConfig{}, cp.model.training);
+    resumed.restore(cp.model, *cp.checkpoint);
+    testing_support::expect_the_same_run(t, resumed, 4);
+  }
+  return cp.model;
+}
+
+TEST(ModelFile, InstanceNoiseIsStoredResumesExactlyAndIsAbsentFromAFileWithout) {
+  TrainingInfo info;
+  info.instance_noise = 0.03;
+  info.instance_noise_final = 0.01;
   // The noise is the trainer's Rng's, which the checkpoint holds: the resumed run draws the
   // same noise and so gives exactly the losses of the run straight through.
-  Trainer resumed(ModelConfig{}, cp.model.training);
-  resumed.restore(cp.model, *cp.checkpoint);
-  testing_support::expect_the_same_run(t, resumed, 4);
+  const Model m = stopped_and_resumed(info);
+  EXPECT_EQ(m.training.instance_noise, 0.03);
+  EXPECT_EQ(m.training.instance_noise_final, 0.01);
 
   // Without noise the fields are not written (the file is the one written before they
   // existed), and a file without them reads as none.
@@ -126,17 +136,8 @@ TEST(ModelFile, InstanceNoiseIsStoredResumesExactlyAndIsAbsentFromAFileWithout) 
 
 TEST(ModelFile, AGradientPenaltyIsStoredResumesExactlyAndIsAbsentFromAFileWithout) {
   TrainingInfo info;
-  info.steps = 8;
-  info.pool_per_class = 2;
   info.gradient_penalty = 10;
-  Trainer t(ModelConfig{}, info);
-  for (int i = 0; i < 4; ++i) t.step();
-  const LoadedModel cp = model_from_json(model_to_json(t.snapshot(), &t.optimizer_state()));
-  EXPECT_EQ(cp.model.training.gradient_penalty, 10.0);
-  ASSERT_TRUE(cp.checkpoint.has_value());
-  Trainer resumed(ModelConfig{}, cp.model.training);
-  resumed.restore(cp.model, *cp.checkpoint);
-  testing_support::expect_the_same_run(t, resumed, 4);
+  EXPECT_EQ(stopped_and_resumed(info).training.gradient_penalty, 10.0);
 
   const json plain = json::parse(model_to_json(tiny_trained_model("gan")));
   EXPECT_FALSE(plain["training"].contains("gradient_penalty"));
