@@ -64,8 +64,12 @@ int cmd_eval(const Argv& argv) {
       const double period = 360.0 / spec.symmetry, d = r.angle_deg - h.turn_deg;
       turn_err.push_back(std::fabs(d - period * std::round(d / period)));
       if (spec.closed && h.strokes.size() == 1) {
-        const ShapeResult cr = complete(model, head_of_stroke(stroke, rng.uniform(0.5, 0.8)));
-        cok += cr.shape == spec.name;
+        const Stroke head = head_of_stroke(stroke, rng.uniform(0.5, 0.8));
+        try {
+          cok += complete(model, head).shape == spec.name;
+        } catch (const InputError&) {
+          // (a head the product refuses, too short or too small to complete: a miss, not the end of the run)
+        }
         ++completed;
       }
     }
