@@ -40,8 +40,8 @@ Polyline in_target_frame(const Polyline& reference, const Polyline& path);
 // a star 72, a square 90, an isosceles triangle 360) when the shape's symmetry divides that
 // count, else 360 / symmetry (a circle's outline, sampled, is no polygon). snap_step_deg: the
 // turn from `turn_deg` to the nearest turn that looks like a multiple of snap_deg, when within
-// kSnapTolerance (else 0); snap_turn_deg: turn_deg plus that step (-72 for the star). For a
-// period that divides 90 these are the nearest multiples of snap_deg.
+// kSnapTolerance (else 0); snap_turn_deg: turn_deg plus that step (-72 for the star). When the
+// period is a multiple of snap_deg (a square's, a line's) these are the nearest multiples of it.
 double snap_period_of(const ShapeSpec& shape, int outline);
 double snap_step_deg(const ShapeSpec& shape, int outline, double turn_deg);
 double snap_turn_deg(const ShapeSpec& shape, int outline, double turn_deg);
