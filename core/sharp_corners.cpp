@@ -22,9 +22,12 @@ OutlineVertices outline_vertices(const Polyline& reference) {
 }
 
 int outline_turn_order(const Polyline& reference) {
-  if (!outline_vertices(reference).polygon()) return 0;
+  const OutlineVertices vertices = outline_vertices(reference);
+  if (!vertices.polygon()) return 0;
+  // The reference's own points (turned about their centroid in their pose, not the target
+  // frame's stretch), as many as outline_vertices kept: a last repeating the first left out.
   const Polyline& v = reference;
-  const std::size_t n = v.size() - (distance(v.front(), v.back()) <= 1e-9 ? 1 : 0);
+  const std::size_t n = vertices.points.size();
   Point2 c{0, 0};
   for (std::size_t i = 0; i < n; ++i) c.x += v[i].x / static_cast<double>(n), c.y += v[i].y / static_cast<double>(n);
   const double tolerance = 1e-6 * distance(v[0], c);
