@@ -41,6 +41,17 @@ void layer(Mat<float>& Y, const Mat<float>& X, const Cnmp<float>& net, const std
   if (act && !relu) activation_forward(net.shape.activation, Y);
 }
 
+// Y [B x out] = X [B x in] W + 1 b^T one row (one drawing) at a time: each row's product is a
+// vector times a matrix, which Eigen sums as a matrix-vector product. As one matrix product
+// (B drawings at once) it went through Eigen's blocked GEMM, whose code was 9 KB of the page's
+// module for the once-per-drawing latent and decoder start, where B is 1 or 2.
+template <class DerivedW, class DerivedB>
+void rows_times(Mat<float>& Y, const Mat<float>& X, const Eigen::MatrixBase<DerivedW>& W,
+                const Eigen::MatrixBase<DerivedB>& b) {
+  Y.resize(X.rows(), W.cols());
+  for (Eigen::Index r = 0; r < X.rows(); ++r) Y.row(r).noalias() = X.row(r) * W + b.transpose();
+}
+
 void check(const Cnmp<float>& net, const std::vector<float>& rows) {
   if (rows.size() != net.params.size()) throw std::logic_error("cnmp_inference: the weights of another network");
 }
@@ -79,7 +90,8 @@ void cnmp_encode_sparse(const Cnmp<float>& net, const std::vector<float>& rows, 
     a.h_mean.row(b) = a.h2.middleCols(row, n).rowwise().sum().transpose() / static_cast<float>(n);
     row += n;
   }
-  dense_forward(cache.r, a.h_mean, dense_view(net.params, net.encoder[2]));
+  const auto E3 = dense_view(net.params, net.encoder[2]);
+  rows_times(cache.r, a.h_mean, E3.W, E3.b);
 }
 
 void cnmp_forward_sparse(const Cnmp<float>& net, const std::vector<float>& rows, const CnmpBatch<float>& batch,
@@ -96,8 +108,7 @@ void cnmp_forward_sparse(const Cnmp<float>& net, const std::vector<float>& rows,
   // bias of the f(t) part's product.
   const DenseLayout& first = net.decoder[0];
   const auto D1 = dense_view(net.params, first);
-  cache.shared.noalias() = cache.r * D1.W.topRows(H);
-  cache.shared.rowwise() += D1.b.transpose();
+  rows_times(cache.shared, cache.r, D1.W.topRows(H), D1.b);
   if (K == 0) {
     a.time_in = batch.query_t.transpose();
   } else {
