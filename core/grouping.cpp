@@ -552,7 +552,31 @@ bool corners_drawn_by(const Polyline& outline, const std::vector<Stroke>& stroke
   }
   return true;
 }
+
+// Whether two straight paths (a line's result: its two ends) cross where each is at least
+// kCrossedMiddle of its length from both of its ends.
+bool cross_in_middles(const Polyline& a, const Polyline& b) {
+  const std::optional<Point2> x = segments_cross(a.front(), a.back(), b.front(), b.back());
+  if (!x) return false;
+  auto middle = [&](const Polyline& l) {
+    const double along = distance(l.front(), *x) / std::max(distance(l.front(), l.back()), 1e-12);
+    return along >= kCrossedMiddle && along <= 1 - kCrossedMiddle;
+  };
+  return middle(a) && middle(b);
+}
 }  // namespace
+
+void leave_crossed_lines(std::vector<DrawingShape>& shapes) {
+  // (a straight open mark: its path is its two ends)
+  auto line = [](const DrawingShape& d) { return d.result && !d.result->closed && d.result->points.size() == 2; };
+  std::vector<char> crossed(shapes.size(), 0);
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    for (std::size_t j = i + 1; j < shapes.size(); ++j)
+      if (line(shapes[i]) && line(shapes[j]) && cross_in_middles(shapes[i].result->points, shapes[j].result->points))
+        crossed[i] = crossed[j] = 1;
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    if (crossed[i]) shapes[i].result->confidence = 0;
+}
 
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o,
                                           const GroupingRule& rule) {
@@ -668,6 +692,7 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
       out.push_back(std::move(whole));
     }
   }
+  leave_crossed_lines(out);
   return out;
 }
 

@@ -771,6 +771,50 @@ TEST(Outline, DetailStrokesInsideAnyShapeLeaveItsOutlineTheShape) {
   }
 }
 
+// Lines crossing in their middles are a sign written in strokes (an x, a plus, a hash), left
+// as drawn as the one-stroke x is; a diagram's lines that meet at their ends (an L), end on
+// another (a T), or cross near their ends (a box's sides drawn past its corners, on their own)
+// stay lines. (realeval --written, split column: X, plus, asterisk and hash 0 of 12 -> 12 of 12.)
+TEST(Grouping, LinesCrossingInTheirMiddlesAreASignLeftAsDrawn) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  auto lines = [](const std::vector<std::pair<Point2, Point2>>& ends) {
+    std::vector<Stroke> strokes;
+    for (const auto& [a, b] : ends) strokes.push_back(segment_stroke({a, b}, 400.0 * strokes.size()));
+    return strokes;
+  };
+  auto confident_lines = [&](const std::vector<Stroke>& strokes) {
+    int n = 0;
+    for (const DrawingShape& d : correct_drawing(model, strokes))
+      n += d.result && d.result->shape == "line" && d.result->confidence >= kConfident;
+    return n;
+  };
+  const std::vector<Stroke> x = lines({{{100, 100}, {200, 200}}, {{200, 100}, {100, 200}}});
+  const std::vector<Stroke> plus = lines({{{150, 100}, {150, 200}}, {{100, 150}, {200, 150}}});
+  const std::vector<Stroke> hash = lines({{{130, 100}, {130, 200}}, {{170, 100}, {170, 200}},
+                                          {{100, 130}, {200, 130}}, {{100, 170}, {200, 170}}});
+  for (const std::vector<Stroke>* sign : {&x, &plus, &hash}) {
+    const std::vector<DrawingShape> d = correct_drawing(model, *sign);
+    EXPECT_EQ(d.size(), sign->size());  // each line its own, found and then left
+    EXPECT_EQ(confident_lines(*sign), 0);
+  }
+  EXPECT_EQ(confident_lines(lines({{{100, 100}, {100, 300}}, {{100, 300}, {300, 300}}})), 2);  // an L
+  EXPECT_EQ(confident_lines(lines({{{100, 100}, {300, 100}}, {{200, 100}, {200, 300}}})), 2);  // a T
+  // crossing 10% of each from an end: a corner drawn past
+  EXPECT_EQ(confident_lines(lines({{{80, 100}, {300, 100}}, {{100, 80}, {100, 300}}})), 2);
+  // and the rule itself, on lines' results
+  std::vector<DrawingShape> shapes(2);
+  for (DrawingShape& d : shapes) d.result = ShapeResult{}, d.result->shape = "line", d.result->closed = false, d.result->confidence = 0.9;
+  shapes[0].result->points = {{0, 0}, {10, 10}};
+  shapes[1].result->points = {{10, 0}, {0, 10}};
+  leave_crossed_lines(shapes);
+  EXPECT_EQ(shapes[0].result->confidence, 0);
+  EXPECT_EQ(shapes[1].result->confidence, 0);
+  shapes[1].result->points = {{1, -1}, {1.5, -2}};  // apart: nothing left
+  shapes[0].result->confidence = shapes[1].result->confidence = 0.9;
+  leave_crossed_lines(shapes);
+  EXPECT_EQ(shapes[0].result->confidence, 0.9);
+}
+
 TEST(Grouping, ALongPauseStartsANewShape) {
   const Stroke a = segment_stroke({{0, 0}, {100, 0}}, 0);
   const Stroke b = segment_stroke({{100, 0}, {100, 100}}, 10000);  // 10 s later

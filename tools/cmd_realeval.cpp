@@ -65,7 +65,9 @@ const char* kHelp =
     "  --written: instead, letters, digits and signs written by formula (tools/written_marks.hpp: a D,\n"
     "  a B, an @, an equals sign, ...), each 6 times from --seed: how many the product leaves as drawn\n"
     "  (one stroke: correct, several: correct_group; left when confidence < 0.5), and what the others\n"
-    "  became; with --json, those numbers. Not with --misses or --perturb.\n";
+    "  became; column split: the same writings split into shapes as `gancnmp group` splits a drawing\n"
+    "  (correct_drawing), left when none of its shapes is confident; with --json, those\n"
+    "  numbers. Not with --misses or --perturb.\n";
 
 using nlohmann::json;
 
@@ -360,20 +362,23 @@ json ghosts_clean(const Model& model, const std::vector<RealSet>& sets) {
 json written_eval(const Model& model, std::uint64_t seed, const ShapeOptions& options) {
   std::printf("letters, digits and signs written by formula (tools/written_marks.hpp, seed %llu): left as drawn\n",
               static_cast<unsigned long long>(seed));
-  std::printf("%-36s %7s %6s   %s\n", "mark", "strokes", "left", "corrected as");
-  int left = 0, n = 0;
+  std::printf("%-36s %7s %6s %6s   %s\n", "mark", "strokes", "left", "split", "corrected as");
+  int left = 0, left_split = 0, n = 0;
   json rows = json::array();
   for (const WrittenMark& m : written_marks(seed)) {
-    const auto [mark_left, became] = judge_written(model, m, options);
+    const auto [mark_left, became, mark_left_split] = judge_written(model, m, options);
     std::string as;
     for (const auto& [shape, k] : became) as += " " + shape + " " + std::to_string(k);
-    std::printf("%-36s %7zu %3d/%-2zu  %s\n", m.name.c_str(), m.drawings.front().size(), mark_left, m.drawings.size(), as.c_str());
-    left += mark_left, n += static_cast<int>(m.drawings.size());
+    std::printf("%-36s %7zu %3d/%-2zu %3d/%-2zu  %s\n", m.name.c_str(), m.drawings.front().size(), mark_left,
+                m.drawings.size(), mark_left_split, m.drawings.size(), as.c_str());
+    left += mark_left, left_split += mark_left_split, n += static_cast<int>(m.drawings.size());
     rows.push_back({{"mark", m.name}, {"strokes", m.drawings.front().size()}, {"left", mark_left},
-                    {"drawings", m.drawings.size()}, {"became", became}});
+                    {"left_split", mark_left_split}, {"drawings", m.drawings.size()}, {"became", became}});
   }
-  std::printf("  left as drawn %s of %d\n", pct(n > 0 ? static_cast<double>(left) / n : NAN).c_str(), n);
-  return {{"marks", rows}, {"left", left}, {"drawings", n}};
+  const auto share = [n](int k) { return pct(n > 0 ? static_cast<double>(k) / n : NAN); };
+  std::printf("  left as drawn %s of %d; split into shapes (gancnmp group) %s\n", share(left).c_str(), n,
+              share(left_split).c_str());
+  return {{"marks", rows}, {"left", left}, {"left_split", left_split}, {"drawings", n}};
 }
 
 }  // namespace

@@ -190,6 +190,10 @@ WrittenOutcome judge_written(const Model& model, const WrittenMark& mark, const 
     const std::optional<ShapeResult> r = product_result(model, d, options);
     if (r && r->confidence >= kConfident) ++out.became[r->shape];
     else ++out.left;
+    bool any = false;
+    for (const DrawingShape& shape : correct_drawing(model, d, options))
+      any = any || (shape.result && shape.result->confidence >= kConfident);
+    out.left_split += !any;
   }
   return out;
 }

@@ -31,10 +31,13 @@ std::vector<WrittenMark> written_marks(std::uint64_t seed, int per_glyph = 6);
 
 // What the product does with each writing of a mark, judged as realeval judges a mark to leave
 // alone (product_result: one stroke corrected, several as one shape): left as drawn below
-// kConfident, else counted by the shape it became.
+// kConfident, else counted by the shape it became. And the same writings split into shapes as
+// `gancnmp group` splits a drawing (correct_drawing): left when none of its shapes is
+// confident (a T's two lines, each a line, are not left).
 struct WrittenOutcome {
   int left = 0;
   std::map<std::string, int> became;
+  int left_split = 0;
 };
 WrittenOutcome judge_written(const Model& model, const WrittenMark& mark, const ShapeOptions& options = {});
 

@@ -1,5 +1,6 @@
 #include "adapters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -330,6 +331,27 @@ val group_is_closed(const val& group_flat, const val& group_counts) {
     const bool v = gancnmp::group_is_closed(strokes_from_js(group_flat, group_counts));
     val o = val::object();
     o.set("value", v);
+    return o;
+  });
+}
+
+val crossed_lines(const val& lines_flat, const val& lines_counts) {
+  return guarded([&] {
+    std::vector<DrawingShape> lines;
+    for (const Stroke& ends : strokes_from_js(lines_flat, lines_counts)) {
+      const bool finite = std::all_of(ends.begin(), ends.end(), [](const StrokePoint& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+      if (ends.size() != 2 || !finite)
+        throw InputError("line " + std::to_string(lines.size()) + " must be its two ends, each a finite [x, y]");
+      DrawingShape d;
+      d.result = ShapeResult{};
+      d.result->closed = false, d.result->confidence = 1, d.result->points = positions(ends);
+      lines.push_back(std::move(d));
+    }
+    leave_crossed_lines(lines);
+    val crossed = val::array();
+    for (const DrawingShape& d : lines) crossed.call<void>("push", d.result->confidence == 0);
+    val o = val::object();
+    o.set("value", crossed);
     return o;
   });
 }

@@ -24,6 +24,8 @@
 //   model.toJSON() -> the model file's text, taught shapes and all (the teaching module too)
 //   model.observations(stroke) / model.decode(obs): diagnostics, the halves of correct()
 //   engine.continuesGroup(groupStrokes, stroke) -> bool;  engine.groupIsClosed(strokes) -> bool
+//   engine.crossedLines([[end, end], ...]) -> [bool, ...]: which lines cross another in their
+//     middles (a sign written in strokes: an x, a plus, a hash; to be left as drawn)
 //   model.dispose()
 //
 // A point is [x, y], [x, y, t] or {x, y, t?}; a missing (or null) t is NaN ("unknown").
@@ -373,6 +375,11 @@ class Engine {
   groupIsClosed(groupStrokes) {
     const g = packGroup(groupStrokes);
     return unwrap(this.#mod.groupIsClosed(g.flat, g.counts)).value;
+  }
+
+  crossedLines(lines) {
+    const g = packGroup(lines, 'lines');
+    return unwrap(this.#mod.crossedLines(g.flat, g.counts)).value;
   }
 }
 

@@ -87,6 +87,7 @@ const ui = {
   group: null,      // { ids: [item ids], timer, reopened } open strokes that may still become one shape
                     // (reopened: { marks, ids }, the open marks it reopened and their strokes' raw ids)
   chain: [],        // ids of the open marks corrected last (at most CHAIN_MARKS), in order
+  sign: [],         // ids of the lines put back as drawn last for crossing (crossedSign), in order
   lastClosed: null, // { id, at } the closed shape made last and when (performance.now())
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)
@@ -223,6 +224,7 @@ function correctIds(ids, t0, { chained = false } = {}) {
     if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
     return false;
   }
+  if (crossedSign(r, items)) return false;
   const shape = shapeItem(r, strokes, items[0]);
   drawing.replace(items.map((it) => it.id), [shape], 'correction');
   if (shape.closed) ui.lastClosed = { id: shape.id, at: performance.now() };
@@ -234,6 +236,33 @@ function correctIds(ids, t0, { chained = false } = {}) {
     ui.chain = [...(goesOn ? ui.chain : []), shape.id].slice(-CHAIN_MARKS);
   }
   showCorrection(shape, ids, t0);
+  return true;
+}
+
+// Lines crossing in their middles are a sign written in strokes (an x, a plus, a hash), as
+// `gancnmp group` finds (core/grouping.hpp, leave_crossed_lines): a line just found (`r`, for
+// the raw `items`) that crosses one of the lines drawn just before it (the open marks corrected
+// last, and the lines already put back for crossing) stays as drawn, and so do the corrected
+// lines it crosses, put back as drawn. True if it did. A line is judged by its ends as drawn.
+function crossedSign(r, items) {
+  if (r.closed || r.points.length !== 2 || items.length !== 1) return false;
+  const ends = (pts) => [pts[0], pts[pts.length - 1]];
+  // (a line: an open shape of the vocabulary whose clean path is its two ends)
+  const straight = new Set(engine.vocabulary().filter((v) => !v.closed && v.outline.length === 2).map((v) => v.name));
+  const marks = ui.chain.map((id) => drawing.get(id))
+    .filter((m) => m && m.kind === 'shape' && straight.has(m.shape) && Array.isArray(m.source) && m.source.length === 1);
+  const kept = ui.sign.map((id) => drawing.get(id)).filter((it) => it && it.kind === 'raw');
+  const before = [...marks, ...kept];
+  if (!before.length) return false;
+  const crossed = guarded(() => engine.crossedLines([ends(items[0].points), ...before.map((it) => ends(it.source ? it.source[0] : it.points))]), []);
+  if (!crossed[0]) return false;
+  const putBack = marks.filter((m, i) => crossed[i + 1]);
+  const raws = putBack.map((m) => rawItemsOf(m, m.source)[0]);
+  if (putBack.length) drawing.replace(putBack.map((m) => m.id), raws, 'correction');
+  ui.chain = ui.chain.filter((id) => drawing.get(id));
+  ui.sign = [...kept.map((it) => it.id), ...raws.map((it) => it.id), items[0].id].slice(-CHAIN_MARKS);
+  if (ui.ghost && ui.ghost.forId === items[0].id) ui.ghost = null;
+  flash('Kept as drawn: lines crossing in their middles are a sign (x, +, #)');
   return true;
 }
 

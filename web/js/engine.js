@@ -301,4 +301,9 @@ export class Engine {
   groupIsClosed(groupStrokes) {
     return !!this.wasm.groupIsClosed(groupStrokes.map(pack));
   }
+
+  // Which lines (each [end, end]) cross another in their middles: a sign written in strokes.
+  crossedLines(lines) {
+    return Array.from(this.wasm.crossedLines(lines.map(pack)), Boolean);
+  }
 }

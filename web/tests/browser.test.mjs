@@ -718,6 +718,41 @@ test('a handwritten word stays exactly as written', async () => {
   await page.close();
 });
 
+test('an x, a plus and a hash written in strokes stay as written; two lines meeting at a corner stay lines', async () => {
+  const rand = rng(SEED * 100 + 9);
+  const page = await suite.open();
+  // a straight stroke from a to b, its points a little off the line
+  const line = (a, b) => Array.from({ length: 31 }, (_, i) => [a[0] + (i / 30) * (b[0] - a[0]) + (rand() - 0.5) * 1.5,
+    a[1] + (i / 30) * (b[1] - a[1]) + (rand() - 0.5) * 1.5]);
+  const signs = [
+    [[[150, 150], [250, 250]], [[250, 150], [150, 250]]],                                        // x, quickly
+    [[[400, 140], [400, 260]], [[340, 200], [460, 200]]],                                        // +
+    [[[570, 140], [570, 260]], [[630, 140], [630, 260]], [[530, 180], [670, 180]], [[530, 220], [670, 220]]],  // #
+  ];
+  for (const [k, sign] of signs.entries()) {
+    for (const [i, [a, b]] of sign.entries()) {
+      await drawStroke(page, line(a, b));
+      // the x's second stroke comes before the pause is over; the others' after it (each a line first)
+      if (k > 0 || i === sign.length - 1) await page.waitForTimeout(900);
+    }
+    const items = await settled(page);
+    assert.ok(items.every((it) => it.kind === 'raw'), `sign ${k}: kept as drawn: ${JSON.stringify(items.map((i) => [i.kind, i.shape]))}`);
+  }
+  assert.match(await page.locator('#status').textContent(), /crossing/i);
+  // An L: two lines meeting at their ends, and a T: a line ending on another, stay two lines each.
+  const before = (await settled(page)).length;
+  for (const pair of [[[[150, 400], [150, 550]], [[150, 550], [300, 550]]], [[[400, 400], [600, 400]], [[500, 400], [500, 550]]]]) {
+    for (const [a, b] of pair) {
+      await drawStroke(page, line(a, b));
+      await page.waitForTimeout(900);
+    }
+  }
+  const items = (await settled(page)).slice(before);
+  assert.deepEqual(items.map((i) => [i.kind, i.shape]), [['shape', 'line'], ['shape', 'line'], ['shape', 'line'], ['shape', 'line']]);
+  noPageErrors(page);
+  await page.close();
+});
+
 test('open shapes stay open through export (SVG, JSON), import and reload', async () => {
   const rand = rng(SEED * 100 + 8);
   const page = await suite.open();
