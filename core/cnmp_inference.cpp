@@ -43,7 +43,7 @@ void layer(Mat<float>& Y, const Mat<float>& X, const Cnmp<float>& net, const std
 
 // Y [B x out] = X [B x in] W + 1 b^T one row (one drawing) at a time: each row's product is a
 // vector times a matrix, which Eigen sums as a matrix-vector product. As one matrix product
-// (B drawings at once) it went through Eigen's blocked GEMM, whose code was 9 KB of the page's
+// (B drawings at once) it went through Eigen's blocked GEMM, whose code was 15 KB of the page's
 // module for the once-per-drawing latent and decoder start, where B is 1 or 2.
 template <class DerivedW, class DerivedB>
 void rows_times(Mat<float>& Y, const Mat<float>& X, const Eigen::MatrixBase<DerivedW>& W,
