@@ -566,13 +566,24 @@ bool cross_in_middles(const Polyline& a, const Polyline& b) {
 }
 }  // namespace
 
-void leave_crossed_lines(std::vector<DrawingShape>& shapes) {
-  // (a straight open mark: its path is its two ends)
-  auto line = [](const DrawingShape& d) { return d.result && !d.result->closed && d.result->points.size() == 2; };
+void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
+                         const GroupingRule& rule) {
+  // (a straight open mark of one stroke: its path is its two ends)
+  auto line = [&](const DrawingShape& d) {
+    return d.result && !d.result->closed && d.result->points.size() == 2 && d.strokes.size() == 1 &&
+           static_cast<std::size_t>(d.strokes[0]) < strokes.size();
+  };
+  auto soon_after = [&](const DrawingShape& a, const DrawingShape& b) {
+    const std::size_t i = static_cast<std::size_t>(std::min(a.strokes[0], b.strokes[0]));
+    const std::size_t j = static_cast<std::size_t>(std::max(a.strokes[0], b.strokes[0]));
+    const double pause = strokes[j].front().t - strokes[i].back().t;  // (NaN when either is unknown)
+    return j - i < reach && !(pause > rule.max_pause_ms);
+  };
   std::vector<char> crossed(shapes.size(), 0);
   for (std::size_t i = 0; i < shapes.size(); ++i)
     for (std::size_t j = i + 1; j < shapes.size(); ++j)
-      if (line(shapes[i]) && line(shapes[j]) && cross_in_middles(shapes[i].result->points, shapes[j].result->points))
+      if (line(shapes[i]) && line(shapes[j]) && soon_after(shapes[i], shapes[j]) &&
+          cross_in_middles(shapes[i].result->points, shapes[j].result->points))
         crossed[i] = crossed[j] = 1;
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (crossed[i]) shapes[i].result->confidence = 0;
@@ -692,7 +703,7 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
       out.push_back(std::move(whole));
     }
   }
-  leave_crossed_lines(out);
+  leave_crossed_lines(out, strokes, kMergedRun, rule);
   return out;
 }
 

@@ -103,14 +103,19 @@ struct DrawingShape {
 // stroke instead. Results below kConfident are for the caller to leave as drawn.
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes,
                                           const ShapeOptions& o = {}, const GroupingRule& rule = {});
-// Lines (open results whose path is their two ends) that cross each other in their middles
-// (each at least kCrossedMiddle of its length from both of its ends) are a sign written in
-// strokes: an x, a plus, an asterisk, a hash. They are left as drawn (confidence 0), as the
-// sign written in one stroke is (a unistroke x). A diagram's lines meet at their ends, or one
-// ends on another (a T), and stay lines; so do a box's sides drawn past its corners (crossing
-// within a sixth of each side's ends). correct_drawing does this last, over its shapes; the
-// page over the lines it corrected last (wasm: crossedLines).
-void leave_crossed_lines(std::vector<DrawingShape>& shapes);
+// Lines (open results of one stroke whose path is their two ends) drawn one soon after another
+// that cross each other in their middles (each at least kCrossedMiddle of its length from both
+// of its ends) are a sign written in strokes: an x, a plus, an asterisk, a hash. They are left
+// as drawn (confidence 0), as the sign written in one stroke is (a unistroke x). A diagram's
+// lines meet at their ends, or one ends on another (a T), and stay lines; so do a box's sides
+// drawn past its corners (crossing within a sixth of each side's ends), and lines that cross
+// but were drawn apart (two connectors of a diagram, one drawn later). Soon after: fewer than
+// `reach` strokes of `strokes` (the drawing, in order) apart, and the later one begun within
+// rule.max_pause_ms of the earlier one's end where both times are known. correct_drawing does
+// this last, over its shapes, with reach kMergedRun; the page over the lines it corrected last
+// (wasm: crossedLines, every pair).
+void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
+                         const GroupingRule& rule = {});
 constexpr double kCrossedMiddle = 0.2;
 // How many groups in a row correct_drawing weighs as one shape drawn out of order, and how near
 // the ink (of the shape's extent) the corners of such a shape of three groups or more lie.

@@ -771,10 +771,10 @@ TEST(Outline, DetailStrokesInsideAnyShapeLeaveItsOutlineTheShape) {
   }
 }
 
-// Lines crossing in their middles are a sign written in strokes (an x, a plus, a hash), left
-// as drawn as the one-stroke x is; a diagram's lines that meet at their ends (an L), end on
-// another (a T), or cross near their ends (a box's sides drawn past its corners, on their own)
-// stay lines. (realeval --written, split column: X, plus, asterisk and hash 0 of 12 -> 12 of 12.)
+// Lines drawn one soon after another that cross in their middles are a sign written in
+// strokes (an x, a plus, a hash), left as drawn as the one-stroke x is; a diagram's lines that
+// meet at their ends (an L), end on another (a T), cross near their ends (a box's sides drawn
+// past its corners, on their own) or cross but were drawn apart stay lines. (realeval --written, split column: X, plus, asterisk and hash 0 of 12 -> 12 of 12.)
 TEST(Grouping, LinesCrossingInTheirMiddlesAreASignLeftAsDrawn) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   auto lines = [](const std::vector<std::pair<Point2, Point2>>& ends) {
@@ -801,17 +801,29 @@ TEST(Grouping, LinesCrossingInTheirMiddlesAreASignLeftAsDrawn) {
   EXPECT_EQ(confident_lines(lines({{{100, 100}, {300, 100}}, {{200, 100}, {200, 300}}})), 2);  // a T
   // crossing 10% of each from an end: a corner drawn past
   EXPECT_EQ(confident_lines(lines({{{80, 100}, {300, 100}}, {{100, 80}, {100, 300}}})), 2);
-  // and the rule itself, on lines' results
+  // Two lines of a diagram that cross, drawn apart: four strokes between them, or a pause of 5 s.
+  std::vector<Stroke> apart = lines({{{100, 100}, {200, 200}}, {{400, 100}, {400, 150}}, {{450, 100}, {450, 150}},
+                                     {{500, 100}, {500, 150}}, {{550, 100}, {550, 150}}, {{200, 100}, {100, 200}}});
+  EXPECT_EQ(confident_lines(apart), 6);
+  std::vector<Stroke> later = x;
+  for (StrokePoint& p : later[1]) p.t += 5000;
+  EXPECT_EQ(confident_lines(later), 2);
+
+  // and the rule itself, on lines' results (times unknown: drawn soon enough)
   std::vector<DrawingShape> shapes(2);
   for (DrawingShape& d : shapes) d.result = ShapeResult{}, d.result->shape = "line", d.result->closed = false, d.result->confidence = 0.9;
+  shapes[0].strokes = {0}, shapes[1].strokes = {1};
   shapes[0].result->points = {{0, 0}, {10, 10}};
   shapes[1].result->points = {{10, 0}, {0, 10}};
-  leave_crossed_lines(shapes);
+  const std::vector<Stroke> drawn = {{{0, 0, NAN}, {10, 10, NAN}}, {{10, 0, NAN}, {0, 10, NAN}}};
+  leave_crossed_lines(shapes, drawn, 2);
   EXPECT_EQ(shapes[0].result->confidence, 0);
   EXPECT_EQ(shapes[1].result->confidence, 0);
-  shapes[1].result->points = {{1, -1}, {1.5, -2}};  // apart: nothing left
   shapes[0].result->confidence = shapes[1].result->confidence = 0.9;
-  leave_crossed_lines(shapes);
+  leave_crossed_lines(shapes, drawn, 1);  // fewer than 1 stroke apart: none is
+  EXPECT_EQ(shapes[0].result->confidence, 0.9);
+  shapes[1].result->points = {{1, -1}, {1.5, -2}};  // apart: nothing left
+  leave_crossed_lines(shapes, drawn, 2);
   EXPECT_EQ(shapes[0].result->confidence, 0.9);
 }
 

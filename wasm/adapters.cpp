@@ -338,16 +338,18 @@ val group_is_closed(const val& group_flat, const val& group_counts) {
 val crossed_lines(const val& lines_flat, const val& lines_counts) {
   return guarded([&] {
     std::vector<DrawingShape> lines;
-    for (const Stroke& ends : strokes_from_js(lines_flat, lines_counts)) {
+    const std::vector<Stroke> strokes = strokes_from_js(lines_flat, lines_counts);
+    for (const Stroke& ends : strokes) {
       const bool finite = std::all_of(ends.begin(), ends.end(), [](const StrokePoint& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
       if (ends.size() != 2 || !finite)
         throw InputError("line " + std::to_string(lines.size()) + " must be its two ends, each a finite [x, y]");
       DrawingShape d;
       d.result = ShapeResult{};
       d.result->closed = false, d.result->confidence = 1, d.result->points = positions(ends);
+      d.strokes = {static_cast<int>(lines.size())};
       lines.push_back(std::move(d));
     }
-    leave_crossed_lines(lines);
+    leave_crossed_lines(lines, strokes, strokes.size());  // (the page's lines are its last ones)
     val crossed = val::array();
     for (const DrawingShape& d : lines) crossed.call<void>("push", d.result->confidence == 0);
     val o = val::object();
