@@ -893,7 +893,7 @@ function showVocabulary() {
   );
   const names = shapes.map((s) => s.name);
   $('help-draw').textContent = names.length
-    ? `Draw a ${listOf(names)} — in one stroke or several, at any size and turn. The clean shape replaces it when you lift the pen; the stroke you drew stays faint until your next action. Anything else (a word, a doodle) stays as drawn.`
+    ? `Draw a ${listOf(names)} — in one stroke or several, at any size and turn. The clean shape replaces it when you lift the pen; the stroke you drew stays faint until your next action. Anything else (a word, a sign like x or + in strokes, a doodle) stays as drawn.`
     : 'No model is loaded: strokes stay as drawn.';
 }
 
