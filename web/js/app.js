@@ -244,8 +244,9 @@ function correctIds(ids, t0, { chained = false } = {}) {
 // the raw `items`) that crosses one of the lines drawn just before it (the open marks corrected
 // last, and the lines already put back for crossing) stays as drawn, and so do the corrected
 // lines it crosses, put back as drawn. True if it did. A line is judged by its ends as drawn.
+// Only in auto mode: a stroke held still to snap (hold mode) is corrected as asked.
 function crossedSign(r, items) {
-  if (r.closed || r.points.length !== 2 || items.length !== 1) return false;
+  if (settings.snap !== 'auto' || r.closed || r.points.length !== 2 || items.length !== 1) return false;
   const ends = (pts) => [pts[0], pts[pts.length - 1]];
   // (a line: an open shape of the vocabulary whose clean path is its two ends)
   const straight = new Set(engine.vocabulary().filter((v) => !v.closed && v.outline.length === 2).map((v) => v.name));

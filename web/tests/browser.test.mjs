@@ -749,6 +749,11 @@ test('an x, a plus and a hash written in strokes stay as written; two lines meet
   }
   const items = (await settled(page)).slice(before);
   assert.deepEqual(items.map((i) => [i.kind, i.shape]), [['shape', 'line'], ['shape', 'line'], ['shape', 'line'], ['shape', 'line']]);
+  // In hold mode an x whose strokes are held still to snap is two lines, as asked.
+  await page.click('[data-action="snap"][data-value="hold"]');
+  for (const [a, b] of [[[750, 400], [850, 500]], [[850, 400], [750, 500]]]) await drawStroke(page, line(a, b), { holdMs: 650 });
+  const held = (await settled(page)).slice(before + 4);
+  assert.deepEqual(held.map((i) => [i.kind, i.shape]), [['shape', 'line'], ['shape', 'line']]);
   noPageErrors(page);
   await page.close();
 });
