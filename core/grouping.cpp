@@ -564,6 +564,17 @@ bool cross_in_middles(const Polyline& a, const Polyline& b) {
   };
   return middle(a) && middle(b);
 }
+
+// Whether `end` lies on the straight path `line` (its two ends) within `reach`, at least
+// kCrossedMiddle of its length from both of its ends.
+bool on_middle(Point2 end, const Polyline& line, double reach) {
+  const Point2 a = line.front(), b = line.back();
+  const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
+  if (!(length2 > 0)) return false;
+  const double along = ((end.x - a.x) * dx + (end.y - a.y) * dy) / length2;
+  return along >= kCrossedMiddle && along <= 1 - kCrossedMiddle &&
+         distance(end, {a.x + along * dx, a.y + along * dy}) <= reach;
+}
 }  // namespace
 
 void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
@@ -585,6 +596,20 @@ void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<St
       if (line(shapes[i]) && line(shapes[j]) && soon_after(shapes[i], shapes[j]) &&
           cross_in_middles(shapes[i].result->points, shapes[j].result->points))
         crossed[i] = crossed[j] = 1;
+  // A line whose two ends each join another line at its middle (an H's bar, an I's stem).
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (!line(shapes[i])) continue;
+    const Polyline& bar = shapes[i].result->points;
+    const double reach = kJoinReach * distance(bar.front(), bar.back());
+    std::vector<std::size_t> at[2];  // the lines each end joins
+    for (std::size_t j = 0; j < shapes.size(); ++j)
+      if (j != i && line(shapes[j]) && soon_after(shapes[i], shapes[j]))
+        for (int e = 0; e < 2; ++e)
+          if (on_middle(e ? bar.back() : bar.front(), shapes[j].result->points, reach)) at[e].push_back(j);
+    for (std::size_t a : at[0])
+      for (std::size_t b : at[1])
+        if (a != b) crossed[i] = crossed[a] = crossed[b] = 1;
+  }
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (crossed[i]) shapes[i].result->confidence = 0;
 }

@@ -114,9 +114,13 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
 // rule.max_pause_ms of the earlier one's end where both times are known. correct_drawing does
 // this last, over its shapes, with reach kMergedRun; the page over the lines it corrected last
 // (wasm: crossedLines, every pair).
+// So is a line whose two ends each join another line at its middle (within kJoinReach of its
+// own length, at least kCrossedMiddle of the other's from its ends), with those two: an H's
+// bar, an I's stem between its bars. A T's stem joins one line only, a box's sides meet at
+// their ends, and a line between two boxes joins no line.
 void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
                          const GroupingRule& rule = {});
-constexpr double kCrossedMiddle = 0.2;
+constexpr double kCrossedMiddle = 0.2, kJoinReach = 0.15;
 // How many groups in a row correct_drawing weighs as one shape drawn out of order, and how near
 // the ink (of the shape's extent) the corners of such a shape of three groups or more lie.
 constexpr std::size_t kMergedRun = 4;

@@ -772,10 +772,11 @@ TEST(Outline, DetailStrokesInsideAnyShapeLeaveItsOutlineTheShape) {
 }
 
 // Lines drawn one soon after another that cross in their middles are a sign written in
-// strokes (an x, a plus, a hash), left as drawn as the one-stroke x is; a diagram's lines that
-// meet at their ends (an L), end on another (a T), cross near their ends (a box's sides drawn
-// past its corners, on their own) or cross but were drawn apart stay lines. (realeval --written, split column: X, plus, asterisk and hash 0 of 12 -> 12 of 12.)
-TEST(Grouping, LinesCrossingInTheirMiddlesAreASignLeftAsDrawn) {
+// strokes (an x, a plus, a hash), left as drawn as the one-stroke x is, and so are lines joined
+// at their middles by a line between them (an H, an I); a diagram's lines that meet at their
+// ends (an L), end on another (a T), cross near their ends (a box's sides drawn past its
+// corners, on their own) or cross but were drawn apart stay lines. (realeval --written, split column: X, plus, asterisk and hash 0 of 12 -> 12 of 12.)
+TEST(Grouping, LinesCrossingOrJoinedAtTheirMiddlesAreWritingLeftAsDrawn) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   auto lines = [](const std::vector<std::pair<Point2, Point2>>& ends) {
     std::vector<Stroke> strokes;
@@ -792,13 +793,18 @@ TEST(Grouping, LinesCrossingInTheirMiddlesAreASignLeftAsDrawn) {
   const std::vector<Stroke> plus = lines({{{150, 100}, {150, 200}}, {{100, 150}, {200, 150}}});
   const std::vector<Stroke> hash = lines({{{130, 100}, {130, 200}}, {{170, 100}, {170, 200}},
                                           {{100, 130}, {200, 130}}, {{100, 170}, {200, 170}}});
-  for (const std::vector<Stroke>* sign : {&x, &plus, &hash}) {
+  // and lines joined at their middles by a line between them: an H (stems, then its bar), an I
+  const std::vector<Stroke> h = lines({{{100, 100}, {100, 200}}, {{160, 100}, {160, 200}}, {{102, 150}, {158, 152}}});
+  const std::vector<Stroke> i = lines({{{150, 100}, {150, 200}}, {{120, 100}, {180, 100}}, {{120, 200}, {180, 200}}});
+  for (const std::vector<Stroke>* sign : {&x, &plus, &hash, &h, &i}) {
     const std::vector<DrawingShape> d = correct_drawing(model, *sign);
     EXPECT_EQ(d.size(), sign->size());  // each line its own, found and then left
     EXPECT_EQ(confident_lines(*sign), 0);
   }
   EXPECT_EQ(confident_lines(lines({{{100, 100}, {100, 300}}, {{100, 300}, {300, 300}}})), 2);  // an L
   EXPECT_EQ(confident_lines(lines({{{100, 100}, {300, 100}}, {{200, 100}, {200, 300}}})), 2);  // a T
+  // an H's bar joining only one stem (the other drawn from the bar's end: a T beside an L)
+  EXPECT_EQ(confident_lines(lines({{{100, 100}, {100, 200}}, {{160, 150}, {160, 250}}, {{100, 150}, {160, 150}}})), 3);
   // crossing 10% of each from an end: a corner drawn past
   EXPECT_EQ(confident_lines(lines({{{80, 100}, {300, 100}}, {{100, 80}, {100, 300}}})), 2);
   // Two lines of a diagram that cross, drawn apart: four strokes between them, or a pause of 5 s.

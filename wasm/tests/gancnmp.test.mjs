@@ -67,13 +67,14 @@ describe('module', () => {
     throwsError(() => engine.continuesGroup([l1], 'nope'), 'new stroke must be an array of [x, y] or [x, y, t] points');
   });
 
-  test('crossedLines: lines crossing in their middles (an x, a plus) are a sign, an L and a T are not', () => {
+  test('crossedLines: lines crossing or joined at their middles (an x, a plus, an H) are writing, an L and a T are not', () => {
     const x = [[[0, 0], [100, 100]], [[100, 0], [0, 100]]];
     assert.deepEqual(engine.crossedLines(x), [true, true]);
     assert.deepEqual(engine.crossedLines([[[50, 0], [50, 100]], [[0, 50], [100, 50]], [[300, 0], [400, 0]]]), [true, true, false]);
     assert.deepEqual(engine.crossedLines([[[0, 0], [0, 100]], [[0, 100], [100, 100]]]), [false, false]);  // an L
     assert.deepEqual(engine.crossedLines([[[0, 0], [200, 0]], [[100, 0], [100, 150]]]), [false, false]);  // a T
     assert.deepEqual(engine.crossedLines([[[-10, 0], [100, 0]], [[0, -10], [0, 100]]]), [false, false]);  // a corner drawn past
+    assert.deepEqual(engine.crossedLines([[[0, 0], [0, 100]], [[60, 0], [60, 100]], [[2, 50], [58, 52]]]), [true, true, true]);  // an H
     assert.deepEqual(engine.crossedLines([]), []);
     throwsError(() => engine.crossedLines([[[0, 0]]]), 'line 0 must be its two ends, each a finite [x, y]');
     throwsError(() => engine.crossedLines([[[0, 0], [NaN, 1]]]), 'line 0 must be its two ends, each a finite [x, y]');

@@ -239,11 +239,12 @@ function correctIds(ids, t0, { chained = false } = {}) {
   return true;
 }
 
-// Lines crossing in their middles are a sign written in strokes (an x, a plus, a hash), as
-// `gancnmp group` finds (core/grouping.hpp, leave_crossed_lines): a line just found (`r`, for
-// the raw `items`) that crosses one of the lines drawn just before it (the open marks corrected
-// last, and the lines already put back for crossing) stays as drawn, and so do the corrected
-// lines it crosses, put back as drawn. True if it did. A line is judged by its ends as drawn.
+// Lines crossing in their middles are a sign written in strokes (an x, a plus, a hash), and a
+// line joining two at their middles a letter's (an H's bar), as `gancnmp group` finds
+// (core/grouping.hpp, leave_crossed_lines): a line just found (`r`, for the raw `items`) that is
+// so with the lines drawn just before it (the open marks corrected last, and the lines already
+// put back so) stays as drawn, and so do the corrected lines it crosses or joins, put back as
+// drawn. True if it did. A line is judged by its ends as drawn.
 // Only in auto mode: a stroke held still to snap (hold mode) is corrected as asked.
 function crossedSign(r, items) {
   if (settings.snap !== 'auto' || r.closed || r.points.length !== 2 || items.length !== 1) return false;
@@ -263,7 +264,7 @@ function crossedSign(r, items) {
   ui.chain = ui.chain.filter((id) => drawing.get(id));
   ui.sign = [...kept.map((it) => it.id), ...raws.map((it) => it.id), items[0].id].slice(-CHAIN_MARKS);
   if (ui.ghost && ui.ghost.forId === items[0].id) ui.ghost = null;
-  flash('Kept as drawn: lines crossing in their middles are a sign (x, +, #)');
+  flash('Kept as drawn: lines crossing or joined at their middles are writing (x, +, #, H)');
   return true;
 }
 

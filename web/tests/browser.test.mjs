@@ -718,7 +718,7 @@ test('a handwritten word stays exactly as written', async () => {
   await page.close();
 });
 
-test('an x, a plus and a hash written in strokes stay as written; two lines meeting at a corner stay lines', async () => {
+test('an x, a plus, a hash and an H written in strokes stay as written; an L and a T stay lines', async () => {
   const rand = rng(SEED * 100 + 9);
   const page = await suite.open();
   // a straight stroke from a to b, its points a little off the line
@@ -728,6 +728,7 @@ test('an x, a plus and a hash written in strokes stay as written; two lines meet
     [[[150, 150], [250, 250]], [[250, 150], [150, 250]]],                                        // x, quickly
     [[[400, 140], [400, 260]], [[340, 200], [460, 200]]],                                        // +
     [[[570, 140], [570, 260]], [[630, 140], [630, 260]], [[530, 180], [670, 180]], [[530, 220], [670, 220]]],  // #
+    [[[760, 140], [760, 260]], [[840, 140], [840, 260]], [[762, 200], [838, 202]]],                             // H
   ];
   for (const [k, sign] of signs.entries()) {
     for (const [i, [a, b]] of sign.entries()) {
@@ -751,7 +752,7 @@ test('an x, a plus and a hash written in strokes stay as written; two lines meet
   assert.deepEqual(items.map((i) => [i.kind, i.shape]), [['shape', 'line'], ['shape', 'line'], ['shape', 'line'], ['shape', 'line']]);
   // In hold mode an x whose strokes are held still to snap is two lines, as asked.
   await page.click('[data-action="snap"][data-value="hold"]');
-  for (const [a, b] of [[[750, 400], [850, 500]], [[850, 400], [750, 500]]]) await drawStroke(page, line(a, b), { holdMs: 650 });
+  for (const [a, b] of [[[750, 420], [850, 520]], [[850, 420], [750, 520]]]) await drawStroke(page, line(a, b), { holdMs: 650 });
   const held = (await settled(page)).slice(before + 4);
   assert.deepEqual(held.map((i) => [i.kind, i.shape]), [['shape', 'line'], ['shape', 'line']]);
   noPageErrors(page);
