@@ -553,27 +553,23 @@ bool corners_drawn_by(const Polyline& outline, const std::vector<Stroke>& stroke
   return true;
 }
 
-// Whether two straight paths (a line's result: its two ends) cross where each is at least
+// Whether a point `on` the straight path `line` (a line's result: its two ends) lies at least
 // kCrossedMiddle of its length from both of its ends.
-bool cross_in_middles(const Polyline& a, const Polyline& b) {
-  const std::optional<Point2> x = segments_cross(a.front(), a.back(), b.front(), b.back());
-  if (!x) return false;
-  auto middle = [&](const Polyline& l) {
-    const double along = distance(l.front(), *x) / std::max(distance(l.front(), l.back()), 1e-12);
-    return along >= kCrossedMiddle && along <= 1 - kCrossedMiddle;
-  };
-  return middle(a) && middle(b);
+bool in_middle(const Polyline& line, Point2 on) {
+  const double along = distance(line.front(), on) / std::max(distance(line.front(), line.back()), 1e-12);
+  return along >= kCrossedMiddle && along <= 1 - kCrossedMiddle;
 }
 
-// Whether `end` lies on the straight path `line` (its two ends) within `reach`, at least
-// kCrossedMiddle of its length from both of its ends.
+// Whether two straight paths cross in both of their middles.
+bool cross_in_middles(const Polyline& a, const Polyline& b) {
+  const std::optional<Point2> x = segments_cross(a.front(), a.back(), b.front(), b.back());
+  return x && in_middle(a, *x) && in_middle(b, *x);
+}
+
+// Whether `end` lies within `reach` of the straight path `line`, beside its middle.
 bool on_middle(Point2 end, const Polyline& line, double reach) {
-  const Point2 a = line.front(), b = line.back();
-  const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
-  if (!(length2 > 0)) return false;
-  const double along = ((end.x - a.x) * dx + (end.y - a.y) * dy) / length2;
-  return along >= kCrossedMiddle && along <= 1 - kCrossedMiddle &&
-         distance(end, {a.x + along * dx, a.y + along * dy}) <= reach;
+  const Point2 foot = nearest_on_segment(end, line.front(), line.back());
+  return in_middle(line, foot) && distance(end, foot) <= reach;
 }
 }  // namespace
 
