@@ -95,8 +95,9 @@ class WasmModel {
 emscripten::val continues_group(const emscripten::val& group_flat, const emscripten::val& group_counts,
                                 const emscripten::val& next_flat);
 emscripten::val group_is_closed(const emscripten::val& group_flat, const emscripten::val& group_counts);
-// Which of some lines (each given as a stroke of its two ends) cross another in their middles:
-// a sign written in strokes, to be left as drawn (core/grouping.hpp leave_crossed_lines).
+// Which of some lines (each given as a stroke of its two ends) cross another in their middles,
+// or join two others there (an H's bar and stems): writing in strokes, to be left as drawn
+// (core/grouping.hpp leave_crossed_lines).
 // {value: [bool, ...]}, one per line.
 emscripten::val crossed_lines(const emscripten::val& lines_flat, const emscripten::val& lines_counts);
 

@@ -25,7 +25,8 @@
 //   model.observations(stroke) / model.decode(obs): diagnostics, the halves of correct()
 //   engine.continuesGroup(groupStrokes, stroke) -> bool;  engine.groupIsClosed(strokes) -> bool
 //   engine.crossedLines([[end, end], ...]) -> [bool, ...]: which lines cross another in their
-//     middles (a sign written in strokes: an x, a plus, a hash; to be left as drawn)
+//     middles or join two others there (writing in strokes: an x, a plus, a hash, an H; to be
+//     left as drawn)
 //   model.dispose()
 //
 // A point is [x, y], [x, y, t] or {x, y, t?}; a missing (or null) t is NaN ("unknown").

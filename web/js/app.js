@@ -87,7 +87,7 @@ const ui = {
   group: null,      // { ids: [item ids], timer, reopened } open strokes that may still become one shape
                     // (reopened: { marks, ids }, the open marks it reopened and their strokes' raw ids)
   chain: [],        // ids of the open marks corrected last (at most CHAIN_MARKS), in order
-  sign: [],         // ids of the lines put back as drawn last for crossing (crossedSign), in order
+  sign: [],         // ids of the lines kept or put back as drawn last as writing (crossedSign), in order
   lastClosed: null, // { id, at } the closed shape made last and when (performance.now())
   faint: null,      // { id, strokes } last correction: the strokes as drawn, shown faintly
   ghost: null,      // completion result + forId (the raw item it completes, null while drawing)

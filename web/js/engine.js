@@ -302,7 +302,8 @@ export class Engine {
     return !!this.wasm.groupIsClosed(groupStrokes.map(pack));
   }
 
-  // Which lines (each [end, end]) cross another in their middles: a sign written in strokes.
+  // Which lines (each [end, end]) cross another in their middles or join two others there:
+  // writing in strokes (an x, an H).
   crossedLines(lines) {
     return Array.from(this.wasm.crossedLines(lines.map(pack)), Boolean);
   }
