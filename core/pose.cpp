@@ -111,6 +111,20 @@ constexpr double kCornerSlack = 0.35, kCornerWeight = 0.1;
 // circle 0.12. Without it a triangle turned to point down fitted the gem (a flat top over a
 // point) better than the triangle, which pays the full turn prior.
 constexpr double kExtraCornerSlack = 0.14, kExtraCornerWeight = 0.2;
+// That slack lets a stroke turning at three corners only onto a shape of four or more when it
+// fits better there: a triangle turned to point down, its top corners drawn round, fitted a
+// gem (a flat top over a point) or a kite tilted 10 degrees better than the triangle, which
+// pays the full turn prior. So a shape whose outline turns at four corners or more (its share
+// at least kCorneredOutline: a square or a rhombus 0.25, a kite 0.20, a gem 0.28, a hexagon
+// 0.32, a star 0.26; not a triangle, 0, a heart, 0.14, a circle's sampled loop, 0.12) also
+// costs kFewCornersWeight times what the stroke's share falls short of kFourthCorner. On the
+// real single strokes (../shared/data, 9 in 10 of each) drawn triangles share 0.16 or less
+// (median 0.07), drawn squares, hexagons and stars 0.13 or more. Quick, Draw!'s and the
+// unistroke triangles mirrored top to bottom: a triangle 77 / 82% -> 85 / 95% of the time;
+// real shapes turned by a random angle, right class +0.4-0.7 points at seeds 1-3 (docs/RESULTS.md,
+// #10's session 25). This alone, not a wider slack: the rounded hexagons (0.13-0.19) paid more
+// on the hexagon, and circles drawn with a tremor were hexagons when they paid less.
+constexpr double kCorneredOutline = 0.17, kFourthCorner = 0.12, kFewCornersWeight = 1.0;
 // And how often it crosses itself: as often as one of the ways the shape is drawn in one
 // stroke (its outlines never; a star also as a pentagram, 5 times), give or take
 // kCrossingSlack (a loop drawn past its start crosses once more), else kCrossingWeight per
@@ -296,7 +310,9 @@ double corner_prior(const Polyline& loop, const Polyline& target) {
 }
 
 double extra_corner_prior(double stroke_extra, const Polyline& target) {
-  return kExtraCornerWeight * std::max(0.0, features_of(target).extra_corners - stroke_extra - kExtraCornerSlack);
+  const double outline = features_of(target).extra_corners;
+  return kExtraCornerWeight * std::max(0.0, outline - stroke_extra - kExtraCornerSlack) +
+         (outline >= kCorneredOutline ? kFewCornersWeight * std::max(0.0, kFourthCorner - stroke_extra) : 0.0);
 }
 
 double crossing_prior(const ShapeSpec& shape, int stroke_crossings) {

@@ -65,6 +65,20 @@ TEST(Perturbations, MirroredFlipsXAboutTheBoxCentre) {
   EXPECT_TRUE(same(mirrored(m), d));
 }
 
+TEST(Perturbations, UpsideDownFlipsYAboutTheBoxCentre) {
+  const Drawing d = hand_made(), u = upside_down(d);
+  ASSERT_EQ(u.size(), d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    ASSERT_EQ(u[i].size(), d[i].size());
+    for (std::size_t k = 0; k < d[i].size(); ++k) {
+      EXPECT_EQ(u[i][k].x, d[i][k].x);
+      EXPECT_DOUBLE_EQ(u[i][k].y, 100 - d[i][k].y);  // centre y 50
+      EXPECT_EQ(u[i][k].t, d[i][k].t);
+    }
+  }
+  EXPECT_TRUE(same(upside_down(u), d));
+}
+
 TEST(Perturbations, SquashedScalesOneSideAboutTheBoxCentre) {
   const Drawing d = hand_made(), h = squashed(d, 1, 0.5), w = squashed(d, 0.6, 1);
   for (std::size_t i = 0; i < d.size(); ++i)
@@ -213,7 +227,7 @@ TEST(Perturbations, TheTableIsDeterministicPerSeedAndGivesValidDrawings) {
   }
   for (const char* asked : {"none", "every 3rd point", "4x points", "jitter 1%", "jitter 2%", "integer pixels 40 px",
                             "integer pixels 80 px", "tremor 1%", "tremor 2%", "squashed x 0.6", "squashed y 0.6",
-                            "reversed", "mirrored", "tiny", "huge"})
+                            "reversed", "mirrored", "upside down", "tiny", "huge"})
     EXPECT_TRUE(names.count(asked)) << asked;
 }
 

@@ -2,6 +2,7 @@
 // found as that shape at their turn; turns near a multiple of snap_deg are snapped onto it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -536,6 +537,13 @@ TEST(PoseSearch, AStrokeMustTurnAtAsManyCornersAsTheShape) {
   EXPECT_EQ(extra_corner_prior(extra_corner_share(triangle), triangle), 0);
   EXPECT_EQ(extra_corner_prior(extra_corner_share(square), gem), 0);
   EXPECT_EQ(extra_corner_prior(extra_corner_share(gem), gem), 0);
+  // Three corners only cost on any shape of four or more (kFourthCorner): on a kite too, whose
+  // share (0.20) is within the slack of a triangle's; a heart's turning is not at corners.
+  const Polyline& kite = targets()[vocabulary().find("diamond")][1];
+  const Polyline& heart = targets()[vocabulary().find("heart")][0];
+  EXPECT_GT(extra_corner_prior(extra_corner_share(triangle), kite), 0.1);
+  EXPECT_GT(extra_corner_prior(0.08, gem), extra_corner_prior(0.11, gem));
+  EXPECT_LT(extra_corner_prior(extra_corner_share(triangle), heart), 0.001);
 
   Rng rng(11);
   HumanStrokeOptions o;
@@ -548,6 +556,49 @@ TEST(PoseSearch, AStrokeMustTurnAtAsManyCornersAsTheShape) {
     triangles += vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name == "triangle";
   }
   EXPECT_GE(triangles, 17);
+}
+
+// A triangle pointing down, its two top corners drawn round (as people draw them with a mouse
+// or in a hurry): a flat top over a point, which a gem or a kite tilted a little fits as well
+// as the triangle. Its turning is at three corners, so it is the triangle at any roundness a
+// person would still call a corner, in either direction; a gem's outline drawn with its round
+// corners stays a diamond. (Without kFourthCorner the rounder ones were diamonds.)
+TEST(PoseSearch, ATrianglePointingDownWithRoundTopCornersIsATriangle) {
+  // The loop through `corners` (y up), the ones marked round cut by a quadratic curve from
+  // `cut` of the side before it to `cut` of the side after.
+  auto rounded = [](const Polyline& corners, const std::vector<bool>& round, double cut) {
+    Polyline loop;
+    const std::size_t n = corners.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 prev = corners[(i + n - 1) % n], at = corners[i], next = corners[(i + 1) % n];
+      if (!round[i]) {
+        loop.push_back(at);
+        continue;
+      }
+      const Point2 a{at.x + cut * (prev.x - at.x), at.y + cut * (prev.y - at.y)};
+      const Point2 b{at.x + cut * (next.x - at.x), at.y + cut * (next.y - at.y)};
+      for (int k = 0; k <= 12; ++k) {
+        const double u = k / 12.0, wa = (1 - u) * (1 - u), wc = 2 * u * (1 - u), wb = u * u;
+        loop.push_back({wa * a.x + wc * at.x + wb * b.x, wa * a.y + wc * at.y + wb * b.y});
+      }
+    }
+    return resample_closed(loop, 200);
+  };
+  auto named = [](const Polyline& screen) {
+    const StrokePoser poser(screen, true);
+    return vocabulary().shapes[poser.fit(vocabulary(), targets(), M).front().shape].name;
+  };
+  for (double cut : {0.2, 0.25, 0.3})      // of each half of the top side and of each slanted side
+    for (double bulge : {0.0, 0.15})        // the top side drawn bulging (its middle that much higher)
+      for (double tilt : {-5.0, 0.0, 5.0})
+        for (bool reverse : {false, true}) {
+          Polyline loop = rounded({{-1, 1}, {0, 1 + bulge}, {1, 1}, {0, -1}}, {true, false, true, false}, cut);
+          if (reverse) std::reverse(loop.begin(), loop.end());
+          EXPECT_EQ(named(on_screen(loop, tilt)), "triangle")
+              << "cut " << cut << " bulge " << bulge << " tilt " << tilt << (reverse ? " reversed" : "");
+        }
+  EXPECT_EQ(named(on_screen(rounded({{-0.5, 1}, {0.5, 1}, {1, 0.4}, {0, -1}, {-1, 0.4}}, {true, true, true, false, true}, 0.2), 0)),
+            "diamond");
 }
 
 // A star drawn as a pentagram crosses itself five times: free on the star (one of its drawn

@@ -135,6 +135,7 @@ Drawing reversed(const Drawing& drawing) {
 }
 
 Drawing mirrored(const Drawing& drawing) { return squashed(drawing, -1, 1); }
+Drawing upside_down(const Drawing& drawing) { return squashed(drawing, 1, -1); }
 
 Drawing scaled_and_moved(const Drawing& drawing, double factor, Point2 offset) {
   return mapped(drawing, [=](Point2 p) { return Point2{factor * p.x + offset.x, factor * p.y + offset.y}; });
@@ -166,6 +167,8 @@ const std::vector<Perturbation>& perturbations() {
       {"reversed", "drawn the other way round: strokes and points in reverse order",
        [](const Drawing& d, Rng&) { return reversed(d); }},
       {"mirrored", "mirrored left to right", [](const Drawing& d, Rng&) { return mirrored(d); }},
+      {"upside down", "mirrored top to bottom: a collection that stores y upwards",
+       [](const Drawing& d, Rng&) { return upside_down(d); }},
       {"tiny", "a hundredth of the size", [](const Drawing& d, Rng&) { return scaled_and_moved(d, 0.01, {0, 0}); }},
       {"huge", "a thousand times the size, 10^6 away",
        [](const Drawing& d, Rng&) { return scaled_and_moved(d, 1000, {3e6, -2e6}); }},

@@ -49,6 +49,9 @@ Drawing squashed(const Drawing& drawing, double fx, double fy);
 Drawing reversed(const Drawing& drawing);
 // Mirrored left to right about the centre of its bounding box.
 Drawing mirrored(const Drawing& drawing);
+// Mirrored top to bottom about the centre of its bounding box: a collection that stores y
+// upwards, shown as the product sees it (a triangle drawn pointing up now points down).
+Drawing upside_down(const Drawing& drawing);
 // Every point p taken to factor * p + offset (tiny and huge coordinates).
 Drawing scaled_and_moved(const Drawing& drawing, double factor, Point2 offset);
 
