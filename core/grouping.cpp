@@ -705,9 +705,20 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
     const std::vector<int>& g = groups[gi];
     DrawingShape whole = std::move(wholes[gi]);
     // Strokes that joined but make no shape together (two lines meeting at a corner) may each
-    // be one on their own.
+    // be one on their own; unless one of them is no shape either (a D's or a P's bowl, a j's
+    // hook, a scribble drawn on from a line's end): then they are one drawing, left as drawn
+    // whole, as the page leaves a group that makes no shape. (A D's stem straightened beside
+    // its bowl as drawn was half a letter corrected: `realeval --written` split 71.4 -> 78.6%.)
     if (g.size() > 1 && (!whole.result || whole.result->confidence < kConfident) && !dotted_group(g)) {
-      for (int i : g) out.push_back(correct_one({i}));
+      std::vector<DrawingShape> parts;
+      for (int i : g) parts.push_back(correct_one({i}));
+      const bool drawing = std::any_of(parts.begin(), parts.end(), [](const DrawingShape& d) {
+        return d.result && d.result->confidence < kConfident;
+      });
+      for (DrawingShape& d : parts) {
+        if (drawing && d.result) d.result->confidence = 0;
+        out.push_back(std::move(d));
+      }
     } else if (whole.result && !whole.result->strokes.empty()) {
       // The shape stands for some of the group's strokes (its outline); the others (a gem's
       // facets, a dot) are shapes or strokes of their own.

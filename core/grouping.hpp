@@ -100,7 +100,9 @@ struct DrawingShape {
 };
 // A whole drawing, shape by shape: split into groups (group_strokes), each corrected as one
 // shape; a group of several strokes that is not confidently a shape is corrected stroke by
-// stroke instead. Results below kConfident are for the caller to leave as drawn.
+// stroke instead (two lines meeting at a corner), unless one of its strokes is no shape by
+// itself either (a D's bowl): then every stroke of it is left as drawn (confidence 0), one
+// drawing. Results below kConfident are for the caller to leave as drawn.
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes,
                                           const ShapeOptions& o = {}, const GroupingRule& rule = {});
 // Lines (open results of one stroke whose path is their two ends) drawn one soon after another

@@ -349,7 +349,10 @@ TEST(Gradients, OutlineDiscriminatorGivenItsClassMatchesFiniteDifferences) {
   EXPECT_EQ(d.layers.front().in, 11);
   Rng rng(8);
   d.init(rng);
-  MatD w = MatD::Random(5, 11);
+  // (its own numbers, not MatD::Random's: those follow every earlier test in the process, and
+  // some draws put a gradient entry near 1e-6, where central differences' rounding is 1e-4 of it)
+  MatD w(5, 11);
+  for (double& v : w.reshaped()) v = rng.uniform(-1, 1);
   for (int b = 0; b < 5; ++b)
     for (int c = 0; c < 3; ++c) w(b, 8 + c) = (b % 3 == c) ? 1.0 : 0.0;
   for (const double label : {0.0, 1.0}) {  // L_D's fake and real terms, and L_G

@@ -429,7 +429,7 @@ TEST(Grouping, TwoStraightLinesSideBySideAreNoRectangle) {
 // without a hand's tremor) is a letter: joined, stem and bowl are a loop that read as a circle,
 // a hexagon, a triangle or a diamond (19 of 20 such D's were one). A polygon's strokes turn at
 // its corners, not along an arc; a circle has no straight stroke a third of its length.
-TEST(Grouping, ADOfAStemAndABowlIsNoShape) {
+TEST(Grouping, ADOfAStemAndABowlIsNoShapeNorAreItsStrokes) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   for (const double width : {35.0, 50.0, 70.0})
     for (const bool stem_first : {true, false})
@@ -448,8 +448,10 @@ TEST(Grouping, ADOfAStemAndABowlIsNoShape) {
         const std::string what = "width " + std::to_string(width) + (stem_first ? " stem first" : " bowl first") + " seed " + std::to_string(seed);
         const ShapeResult r = correct_group(model, d);
         EXPECT_LT(r.confidence, kConfident) << what << ": " << r.shape << " " << r.confidence;
-        for (const DrawingShape& s : correct_drawing(model, d))  // its stem may be a line, never more
-          if (s.result && s.result->confidence >= kConfident) EXPECT_EQ(s.result->shape, "line") << what;
+        // In a drawing its stem is no line either: the bowl joined to it is no shape, and the
+        // two are one letter, left as drawn.
+        for (const DrawingShape& s : correct_drawing(model, d))
+          if (s.result) EXPECT_LT(s.result->confidence, kConfident) << what << ": " << s.result->shape;
       }
   // A circle of two arcs and a triangle of a side and two are still shapes.
   Polyline left, right;
