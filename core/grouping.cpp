@@ -571,20 +571,29 @@ bool on_middle(Point2 end, const Polyline& line, double reach) {
   const Point2 foot = nearest_on_segment(end, line.front(), line.back());
   return in_middle(line, foot) && distance(end, foot) <= reach;
 }
+
+// Whether strokes a and b of `strokes` (the drawing, in order) were drawn soon after each other:
+// fewer than `reach` strokes apart, and the later one begun within rule.max_pause_ms of the
+// earlier one's end where both times are known.
+bool drawn_soon_after(const std::vector<Stroke>& strokes, std::size_t a, std::size_t b, std::size_t reach,
+                      const GroupingRule& rule) {
+  const std::size_t i = std::min(a, b), j = std::max(a, b);
+  const double pause = strokes[j].front().t - strokes[i].back().t;  // (NaN when either is unknown)
+  return j - i < reach && !(pause > rule.max_pause_ms);
+}
+
+// A straight open mark of one stroke of `strokes`: its path is its two ends.
+bool line_of_one_stroke(const DrawingShape& d, const std::vector<Stroke>& strokes) {
+  return d.result && !d.result->closed && d.result->points.size() == 2 && d.strokes.size() == 1 &&
+         static_cast<std::size_t>(d.strokes[0]) < strokes.size();
+}
 }  // namespace
 
 void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
                          const GroupingRule& rule) {
-  // (a straight open mark of one stroke: its path is its two ends)
-  auto line = [&](const DrawingShape& d) {
-    return d.result && !d.result->closed && d.result->points.size() == 2 && d.strokes.size() == 1 &&
-           static_cast<std::size_t>(d.strokes[0]) < strokes.size();
-  };
+  auto line = [&](const DrawingShape& d) { return line_of_one_stroke(d, strokes); };
   auto soon_after = [&](const DrawingShape& a, const DrawingShape& b) {
-    const std::size_t i = static_cast<std::size_t>(std::min(a.strokes[0], b.strokes[0]));
-    const std::size_t j = static_cast<std::size_t>(std::max(a.strokes[0], b.strokes[0]));
-    const double pause = strokes[j].front().t - strokes[i].back().t;  // (NaN when either is unknown)
-    return j - i < reach && !(pause > rule.max_pause_ms);
+    return drawn_soon_after(strokes, static_cast<std::size_t>(a.strokes[0]), static_cast<std::size_t>(b.strokes[0]), reach, rule);
   };
   std::vector<char> crossed(shapes.size(), 0);
   for (std::size_t i = 0; i < shapes.size(); ++i)
@@ -608,6 +617,30 @@ void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<St
   }
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (crossed[i]) shapes[i].result->confidence = 0;
+}
+
+void leave_lines_on_drawings(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
+                             const GroupingRule& rule) {
+  // (left before this rule: the answer does not depend on the order of the shapes)
+  std::vector<char> as_drawn(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) as_drawn[i] = !shapes[i].result || shapes[i].result->confidence < kConfident;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    DrawingShape& d = shapes[i];
+    if (!line_of_one_stroke(d, strokes) || as_drawn[i]) continue;
+    const std::size_t own = static_cast<std::size_t>(d.strokes[0]);
+    const Point2 ends[2] = {first(strokes[own]), last(strokes[own])};
+    const double near = kJoinReach * distance(d.result->points.front(), d.result->points.back());
+    for (std::size_t j = 0; j < shapes.size(); ++j) {
+      if (!as_drawn[j]) continue;
+      for (int k : shapes[j].strokes) {
+        const std::size_t at = static_cast<std::size_t>(k);
+        if (at >= strokes.size() || !drawn_soon_after(strokes, own, at, reach, rule)) continue;
+        const Polyline ink = positions(strokes[at]);
+        for (const Point2& e : ends)
+          if (distance_to_polyline(e, ink) <= near) d.result->confidence = 0;
+      }
+    }
+  }
 }
 
 std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<Stroke>& strokes, const ShapeOptions& o,
@@ -736,6 +769,7 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
     }
   }
   leave_crossed_lines(out, strokes, kMergedRun, rule);
+  leave_lines_on_drawings(out, strokes, kMergedRun, rule);
   return out;
 }
 

@@ -123,6 +123,14 @@ std::vector<DrawingShape> correct_drawing(const Model& model, const std::vector<
 void leave_crossed_lines(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
                          const GroupingRule& rule = {});
 constexpr double kCrossedMiddle = 0.2, kJoinReach = 0.15;
+// A line (as above) one of whose ends lies on the ink of a stroke left as drawn (within
+// kJoinReach of the line's length), drawn soon after it (as above), is part of that drawing
+// and left as drawn too (confidence 0): an E's or an F's bars on the stroke of its stem, an
+// A's bar across the legs of its caret. Lines meeting lines and shapes are not touched: a
+// diagram's connectors end on boxes. correct_drawing does this after leave_crossed_lines
+// (whose lines, left, may hold more), with reach kMergedRun.
+void leave_lines_on_drawings(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
+                             const GroupingRule& rule = {});
 // How many groups in a row correct_drawing weighs as one shape drawn out of order, and how near
 // the ink (of the shape's extent) the corners of such a shape of three groups or more lie.
 constexpr std::size_t kMergedRun = 4;

@@ -835,6 +835,34 @@ TEST(Grouping, LinesCrossingOrJoinedAtTheirMiddlesAreWritingLeftAsDrawn) {
   EXPECT_EQ(shapes[0].result->confidence, 0.9);
 }
 
+// An F written as its top arm and stem in one stroke, then its middle bar from the stem: the
+// stroke is no shape, and the bar, a line whose end lies on it, is part of the letter, left as
+// drawn; so is an A's bar across its caret. A connector from a box's side stays a line, and so
+// does a bar drawn on a stroke left as drawn 5 s before.
+TEST(Grouping, ALineDrawnOnAStrokeLeftAsDrawnIsPartOfIt) {
+  const Model& model = testing_support::shipped_model("gan-cnmp.json");
+  auto confident = [&](const std::vector<Stroke>& strokes) {
+    std::vector<std::string> names;
+    for (const DrawingShape& d : correct_drawing(model, strokes))
+      if (d.result && d.result->confidence >= kConfident) names.push_back(d.result->shape);
+    return names;
+  };
+  const std::vector<Stroke> f = {segment_stroke({{200, 100}, {100, 100}, {100, 200}}, 0),
+                                 segment_stroke({{101, 150}, {170, 150}}, 400)};
+  const std::vector<Stroke> a = {segment_stroke({{100, 200}, {150, 100}, {200, 200}}, 0),
+                                 segment_stroke({{123, 155}, {177, 155}}, 400)};
+  ASSERT_TRUE(confident({f[0]}).empty());  // (the stroke alone is no shape)
+  ASSERT_EQ(confident({f[1]}), std::vector<std::string>{"line"});
+  EXPECT_TRUE(confident(f).empty());
+  EXPECT_TRUE(confident(a).empty());
+  const Stroke box = segment_stroke({{100, 100}, {200, 100}, {200, 200}, {100, 200}, {100, 100}}, 0);
+  const std::vector<std::string> box_and_line = {"square", "line"};
+  EXPECT_EQ(confident({box, segment_stroke({{200, 150}, {320, 150}}, 400)}), box_and_line);
+  std::vector<Stroke> later = f;
+  for (StrokePoint& p : later[1]) p.t += 5000;
+  EXPECT_EQ(confident(later), std::vector<std::string>{"line"});
+}
+
 TEST(Grouping, ALongPauseStartsANewShape) {
   const Stroke a = segment_stroke({{0, 0}, {100, 0}}, 0);
   const Stroke b = segment_stroke({{100, 0}, {100, 100}}, 10000);  // 10 s later
