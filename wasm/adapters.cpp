@@ -358,6 +358,28 @@ val crossed_lines(const val& lines_flat, const val& lines_counts) {
   });
 }
 
+val line_on_drawings(const val& line_flat, const val& ends_flat, const val& drawn_flat, const val& drawn_counts) {
+  return guarded([&] {
+    const Stroke ends = stroke_from_js(ends_flat);
+    const bool finite = std::all_of(ends.begin(), ends.end(), [](const StrokePoint& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+    if (ends.size() != 2 || !finite) throw InputError("the line's path must be its two ends, each a finite [x, y]");
+    std::vector<Stroke> strokes = {stroke_from_js(line_flat)};
+    if (strokes[0].empty()) throw InputError("the line's stroke is empty");
+    for (Stroke& s : strokes_from_js(drawn_flat, drawn_counts)) strokes.push_back(std::move(s));
+    // (the page's order says "soon": its points' times are each from its own stroke's start)
+    for (Stroke& s : strokes)
+      for (StrokePoint& p : s) p.t = NAN;
+    std::vector<DrawingShape> shapes(strokes.size());  // the line, then the strokes left as drawn
+    for (std::size_t i = 0; i < shapes.size(); ++i) shapes[i].strokes = {static_cast<int>(i)};
+    shapes[0].result = ShapeResult{};
+    shapes[0].result->closed = false, shapes[0].result->confidence = 1, shapes[0].result->points = positions(ends);
+    leave_lines_on_drawings(shapes, strokes, strokes.size());
+    val o = val::object();
+    o.set("value", shapes[0].result->confidence == 0);
+    return o;
+  });
+}
+
 val load_profile(const val& utf8) {
   return guarded([&] {
     const std::string json_text = bytes_from_js(utf8);

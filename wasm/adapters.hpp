@@ -100,6 +100,12 @@ emscripten::val group_is_closed(const emscripten::val& group_flat, const emscrip
 // (core/grouping.hpp leave_crossed_lines).
 // {value: [bool, ...]}, one per line.
 emscripten::val crossed_lines(const emscripten::val& lines_flat, const emscripten::val& lines_counts);
+// Whether a line (its stroke as drawn, and its path: its two ends) has an end on the ink of one
+// of the strokes left as drawn just before it (an F's bar on its stem): part of that writing,
+// to be left as drawn (core/grouping.hpp leave_lines_on_drawings; every stroke given counts as
+// drawn soon after). {value: bool}.
+emscripten::val line_on_drawings(const emscripten::val& line_flat, const emscripten::val& ends_flat,
+                                 const emscripten::val& drawn_flat, const emscripten::val& drawn_counts);
 
 // Diagnostics (web/bench/): where loadModel's time goes, by in-WASM timers (ms):
 // {entry (performance.now() on entry, after the string crossed), jsonParseMs (nlohmann

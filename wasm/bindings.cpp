@@ -31,6 +31,7 @@ EMSCRIPTEN_BINDINGS(gancnmp) {
   function("continuesGroup", &gancnmp::wasm::continues_group);
   function("groupIsClosed", &gancnmp::wasm::group_is_closed);
   function("crossedLines", &gancnmp::wasm::crossed_lines);
+  function("lineOnDrawings", &gancnmp::wasm::line_on_drawings);
   function("buildInfo", &gancnmp::wasm::build_info);
   function("loadProfile", &gancnmp::wasm::load_profile);  // diagnostics (web/bench/)
 }

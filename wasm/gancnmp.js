@@ -27,6 +27,9 @@
 //   engine.crossedLines([[end, end], ...]) -> [bool, ...]: which lines cross another in their
 //     middles or join two others there (writing in strokes: an x, a plus, a hash, an H; to be
 //     left as drawn)
+//   engine.lineOnDrawings(lineStroke, [end, end], drawnStrokes) -> bool: whether the line (as
+//     drawn, and its path) has an end on the ink of one of the strokes left as drawn just
+//     before it (an F's bar on its stem: part of that writing, to be left as drawn)
 //   model.dispose()
 //
 // A point is [x, y], [x, y, t] or {x, y, t?}; a missing (or null) t is NaN ("unknown").
@@ -381,6 +384,13 @@ class Engine {
   crossedLines(lines) {
     const g = packGroup(lines, 'lines');
     return unwrap(this.#mod.crossedLines(g.flat, g.counts)).value;
+  }
+
+  lineOnDrawings(lineStroke, ends, drawnStrokes) {
+    const line = packStroke(lineStroke, 'line');
+    const path = packStroke(ends, 'line path');
+    const g = packGroup(drawnStrokes, 'drawn strokes');
+    return unwrap(this.#mod.lineOnDrawings(line, path, g.flat, g.counts)).value;
   }
 }
 

@@ -80,6 +80,20 @@ describe('module', () => {
     throwsError(() => engine.crossedLines([[[0, 0], [NaN, 1]]]), 'line 0 must be its two ends, each a finite [x, y]');
     throwsError(() => engine.crossedLines('nope'), 'lines must be an array of strokes');
   });
+
+  test('lineOnDrawings: a line with an end on a stroke left as drawn (an F\'s bar on its stem) is part of it', () => {
+    const seg = (a, b, n = 20) => Array.from({ length: n + 1 }, (_, i) => [a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n]);
+    const stem = [...seg([200, 100], [100, 100]), ...seg([100, 100], [100, 200]).slice(1)];  // an F's arm and stem
+    const bar = seg([101, 150], [170, 150]);
+    assert.equal(engine.lineOnDrawings(bar, [[101, 150], [170, 150]], [stem]), true);
+    assert.equal(engine.lineOnDrawings(bar, [[101, 150], [170, 150]], []), false);
+    const apart = seg([140, 250], [200, 250]);  // below the F, touching nothing
+    assert.equal(engine.lineOnDrawings(apart, [[140, 250], [200, 250]], [stem]), false);
+    throwsError(() => engine.lineOnDrawings(bar, [[101, 150]], [stem]), "the line's path must be its two ends, each a finite [x, y]");
+    throwsError(() => engine.lineOnDrawings(bar, [[101, 150], [NaN, 1]], [stem]), "the line's path must be its two ends, each a finite [x, y]");
+    throwsError(() => engine.lineOnDrawings([], [[0, 0], [1, 1]], [stem]), "the line's stroke is empty");
+    throwsError(() => engine.lineOnDrawings(bar, [[0, 0], [1, 1]], 'nope'), 'drawn strokes must be an array of strokes');
+  });
 });
 
 describe('broken model files', () => {

@@ -224,7 +224,7 @@ function correctIds(ids, t0, { chained = false } = {}) {
     if (ui.ghost && ids.includes(ui.ghost.forId)) ui.ghost = null;
     return false;
   }
-  if (crossedSign(r, items)) return false;
+  if (crossedSign(r, items) || onWriting(r, items)) return false;
   const shape = shapeItem(r, strokes, items[0]);
   drawing.replace(items.map((it) => it.id), [shape], 'correction');
   if (shape.closed) ui.lastClosed = { id: shape.id, at: performance.now() };
@@ -265,6 +265,21 @@ function crossedSign(r, items) {
   ui.sign = [...kept.map((it) => it.id), ...raws.map((it) => it.id), items[0].id].slice(-CHAIN_MARKS);
   if (ui.ghost && ui.ghost.forId === items[0].id) ui.ghost = null;
   flash('Kept as drawn: lines crossing or joined at their middles are writing (x, +, #, H)');
+  return true;
+}
+
+// A line drawn on a stroke just left as drawn, one of its ends on that stroke's ink (an F's or
+// an E's bar on the stroke of its stem, an A's bar across its caret), is part of that writing,
+// as `gancnmp group` finds (core/grouping.hpp, leave_lines_on_drawings): a line just found
+// (`r`, for the raw `items`) stays as drawn when it is so with the strokes left as drawn among
+// the items just before it. True if it did. Only in auto mode, as crossedSign.
+function onWriting(r, items) {
+  if (settings.snap !== 'auto' || r.closed || r.points.length !== 2 || items.length !== 1) return false;
+  const at = drawing.items.findIndex((it) => it.id === items[0].id);
+  const before = drawing.items.slice(Math.max(0, at - (CHAIN_MARKS - 1)), at).filter((it) => it.kind === 'raw' && !isDot(it.points));
+  if (!before.length || !guarded(() => engine.lineOnDrawings(items[0].points, r.points, before.map((it) => it.points)), false)) return false;
+  if (ui.ghost && ui.ghost.forId === items[0].id) ui.ghost = null;
+  flash('Kept as drawn: a line drawn on writing is part of it (an F\'s bar, an A\'s)');
   return true;
 }
 
@@ -895,7 +910,7 @@ function showVocabulary() {
   );
   const names = shapes.map((s) => s.name);
   $('help-draw').textContent = names.length
-    ? `Draw a ${listOf(names)} — in one stroke or several, at any size and turn. The clean shape replaces it when you lift the pen; the stroke you drew stays faint until your next action. Anything else (a word, a sign like x or + in strokes, a doodle) stays as drawn.`
+    ? `Draw a ${listOf(names)} — in one stroke or several, at any size and turn. The clean shape replaces it when you lift the pen; the stroke you drew stays faint until your next action. Anything else (a word, a letter or a sign like x or + in strokes, a doodle) stays as drawn.`
     : 'No model is loaded: strokes stay as drawn.';
 }
 

@@ -307,4 +307,10 @@ export class Engine {
   crossedLines(lines) {
     return Array.from(this.wasm.crossedLines(lines.map(pack)), Boolean);
   }
+
+  // Whether a line (its stroke, its path [end, end]) has an end on the ink of one of the
+  // strokes left as drawn just before it: part of that writing (an F's bar on its stem).
+  lineOnDrawings(lineStroke, ends, drawnStrokes) {
+    return !!this.wasm.lineOnDrawings(pack(lineStroke), pack(ends), drawnStrokes.map(pack));
+  }
 }

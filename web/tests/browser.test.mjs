@@ -759,6 +759,40 @@ test('an x, a plus, a hash and an H written in strokes stay as written; an L and
   await page.close();
 });
 
+test('an F and an A written in strokes stay as written: a bar drawn on a stroke left as drawn is part of it', async () => {
+  const rand = rng(SEED * 100 + 10);
+  const page = await suite.open();
+  // a stroke through the corners `pts`, its points a little off the path
+  const path = (pts) => pts.slice(1).flatMap((b, k) => {
+    const a = pts[k];
+    return Array.from({ length: 31 }, (_, i) => [a[0] + (i / 30) * (b[0] - a[0]) + (rand() - 0.5) * 1.5,
+      a[1] + (i / 30) * (b[1] - a[1]) + (rand() - 0.5) * 1.5]).slice(k ? 1 : 0);
+  });
+  const letters = [
+    [[[300, 150], [200, 150], [200, 300]], [[202, 225], [280, 225]]],  // F: its arm and stem, then its bar
+    [[[450, 300], [525, 150], [600, 300]], [[487, 230], [563, 230]]],  // A: its caret, then its bar
+  ];
+  for (const [k, strokes] of letters.entries()) {
+    for (const pts of strokes) {
+      await drawStroke(page, path(pts));
+      await page.waitForTimeout(900);
+    }
+    const items = await settled(page);
+    assert.ok(items.every((it) => it.kind === 'raw'), `letter ${k}: kept as drawn: ${JSON.stringify(items.map((i) => [i.kind, i.shape]))}`);
+  }
+  assert.match(await page.locator('#status').textContent(), /writing/i);
+  // A box, then a connector from its side: a square and a line.
+  const before = (await settled(page)).length;
+  await drawStroke(page, path([[200, 400], [350, 400], [350, 520], [200, 520], [200, 400]]));
+  await page.waitForTimeout(900);
+  await drawStroke(page, path([[352, 460], [520, 460]]));
+  await page.waitForTimeout(900);
+  const items = (await settled(page)).slice(before);
+  assert.deepEqual(items.map((i) => [i.kind, i.shape]), [['shape', 'square'], ['shape', 'line']]);
+  noPageErrors(page);
+  await page.close();
+});
+
 test('open shapes stay open through export (SVG, JSON), import and reload', async () => {
   const rand = rng(SEED * 100 + 8);
   const page = await suite.open();
