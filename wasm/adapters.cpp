@@ -364,8 +364,11 @@ val line_on_drawings(const val& line_flat, const val& ends_flat, const val& draw
     const bool finite = std::all_of(ends.begin(), ends.end(), [](const StrokePoint& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
     if (ends.size() != 2 || !finite) throw InputError("the line's path must be its two ends, each a finite [x, y]");
     std::vector<Stroke> strokes = {stroke_from_js(line_flat)};
-    if (strokes[0].empty()) throw InputError("the line's stroke is empty");
-    for (Stroke& s : strokes_from_js(drawn_flat, drawn_counts)) strokes.push_back(std::move(s));
+    validate_stroke(strokes[0], "the line's stroke");
+    for (Stroke& s : strokes_from_js(drawn_flat, drawn_counts)) {
+      validate_stroke(s, ("drawn stroke " + std::to_string(strokes.size() - 1)).c_str());
+      strokes.push_back(std::move(s));
+    }
     // (the page's order says "soon": its points' times are each from its own stroke's start)
     for (Stroke& s : strokes)
       for (StrokePoint& p : s) p.t = NAN;

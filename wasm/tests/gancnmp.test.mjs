@@ -91,7 +91,9 @@ describe('module', () => {
     assert.equal(engine.lineOnDrawings(apart, [[140, 250], [200, 250]], [stem]), false);
     throwsError(() => engine.lineOnDrawings(bar, [[101, 150]], [stem]), "the line's path must be its two ends, each a finite [x, y]");
     throwsError(() => engine.lineOnDrawings(bar, [[101, 150], [NaN, 1]], [stem]), "the line's path must be its two ends, each a finite [x, y]");
-    throwsError(() => engine.lineOnDrawings([], [[0, 0], [1, 1]], [stem]), "the line's stroke is empty");
+    throwsError(() => engine.lineOnDrawings([], [[0, 0], [1, 1]], [stem]), "the line's stroke is empty: it needs at least 2 points");
+    throwsError(() => engine.lineOnDrawings(bar, [[101, 150], [170, 150]], [stem, [[0, 0], [NaN, 1]]]),
+      'drawn stroke 1 point 1 has a coordinate that is not a finite number');
     throwsError(() => engine.lineOnDrawings(bar, [[0, 0], [1, 1]], 'nope'), 'drawn strokes must be an array of strokes');
   });
 });
