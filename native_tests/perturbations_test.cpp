@@ -51,31 +51,28 @@ bool same(const Drawing& a, const Drawing& b) {
   return true;
 }
 
-TEST(Perturbations, MirroredFlipsXAboutTheBoxCentre) {
-  const Drawing d = hand_made(), m = mirrored(d);
-  ASSERT_EQ(m.size(), d.size());
+// `flipped` is `d` mirrored about its box centre (40, 50): in x, in y, or both; times kept.
+void expect_flipped(const Drawing& d, const Drawing& flipped, bool in_x, bool in_y) {
+  ASSERT_EQ(flipped.size(), d.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
-    ASSERT_EQ(m[i].size(), d[i].size());
+    ASSERT_EQ(flipped[i].size(), d[i].size());
     for (std::size_t k = 0; k < d[i].size(); ++k) {
-      EXPECT_DOUBLE_EQ(m[i][k].x, 80 - d[i][k].x);  // centre x 40
-      EXPECT_EQ(m[i][k].y, d[i][k].y);
-      EXPECT_EQ(m[i][k].t, d[i][k].t);
+      EXPECT_DOUBLE_EQ(flipped[i][k].x, in_x ? 80 - d[i][k].x : d[i][k].x);
+      EXPECT_DOUBLE_EQ(flipped[i][k].y, in_y ? 100 - d[i][k].y : d[i][k].y);
+      EXPECT_EQ(flipped[i][k].t, d[i][k].t);
     }
   }
+}
+
+TEST(Perturbations, MirroredFlipsXAboutTheBoxCentre) {
+  const Drawing d = hand_made(), m = mirrored(d);
+  expect_flipped(d, m, true, false);
   EXPECT_TRUE(same(mirrored(m), d));
 }
 
 TEST(Perturbations, UpsideDownFlipsYAboutTheBoxCentre) {
   const Drawing d = hand_made(), u = upside_down(d);
-  ASSERT_EQ(u.size(), d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    ASSERT_EQ(u[i].size(), d[i].size());
-    for (std::size_t k = 0; k < d[i].size(); ++k) {
-      EXPECT_EQ(u[i][k].x, d[i][k].x);
-      EXPECT_DOUBLE_EQ(u[i][k].y, 100 - d[i][k].y);  // centre y 50
-      EXPECT_EQ(u[i][k].t, d[i][k].t);
-    }
-  }
+  expect_flipped(d, u, false, true);
   EXPECT_TRUE(same(upside_down(u), d));
 }
 
