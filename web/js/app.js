@@ -348,11 +348,16 @@ function settleGroup(t0) {
 // Corrects the shape in progress; its open mark, if it is one, may be reopened by the next
 // stroke (ui.chain). When the group reopened marks and the whole is no shape, the marks are put
 // back as they were (in the reopening stroke's step, if nothing came after it), then the strokes
-// after them are corrected.
+// after them are corrected; unless those are no shape either (a D's bowl drawn on from its stem
+// after a pause): then the marks and they are one drawing, left as drawn whole, as `gancnmp
+// group` leaves strokes that join but make no shape when one of them is none.
 function correctGroup(g, t0) {
   if (joinLastShape(g, t0) || correctIds(g.ids, t0, { chained: true }) || !g.reopened) return;
   const { marks, ids, step } = g.reopened;
   if (!ids.every((id) => drawing.get(id))) return;
+  const rest = g.ids.filter((id) => !ids.includes(id)).map((id) => drawing.get(id)).filter((it) => it && it.kind === 'raw' && !isDot(it.points));
+  const r = rest.length ? guarded(() => engine.correct(rest.map((it) => it.points)), null) : null;
+  if (r && !(r.confidence >= settings.threshold)) return;
   // Put back within the reopening stroke's own step when nothing came after it: undo then takes
   // the stroke back, not the marks' strokes as drawn.
   if (!drawing.amendLast(step, ids, marks)) drawing.replace(ids, marks, 'correction');

@@ -759,7 +759,7 @@ test('an x, a plus, a hash and an H written in strokes stay as written; an L and
   await page.close();
 });
 
-test('an F and an A written in strokes stay as written: a bar drawn on a stroke left as drawn is part of it', async () => {
+test('an F, an A and a D written in strokes stay as written: a bar drawn on a stroke left as drawn, a bowl drawn on from a stem, are part of it', async () => {
   const rand = rng(SEED * 100 + 10);
   const page = await suite.open();
   // a stroke through the corners `pts`, its points a little off the path
@@ -781,6 +781,20 @@ test('an F and an A written in strokes stay as written: a bar drawn on a stroke 
     assert.ok(items.every((it) => it.kind === 'raw'), `letter ${k}: kept as drawn: ${JSON.stringify(items.map((i) => [i.kind, i.shape]))}`);
   }
   assert.match(await page.locator('#status').textContent(), /writing/i);
+  // A D written slowly: its stem is a line, then the bowl drawn on from its end reopens it; the
+  // two are no shape, nor is the bowl: one letter, both strokes as drawn.
+  const bowl = Array.from({ length: 41 }, (_, k) => {
+    const a = Math.PI * (0.5 - k / 40);
+    return [700 + 60 * Math.cos(a) + (rand() - 0.5) * 1.5, 225 - 75 * Math.sin(a) + (rand() - 0.5) * 1.5];
+  });
+  const d0 = (await settled(page)).length;
+  await drawStroke(page, path([[700, 150], [700, 300]]));
+  await page.waitForTimeout(900);
+  assert.deepEqual((await settled(page)).slice(d0).map((i) => [i.kind, i.shape]), [['shape', 'line']]);
+  await drawStroke(page, bowl);
+  await page.waitForTimeout(900);
+  const dee = (await settled(page)).slice(d0);
+  assert.deepEqual(dee.map((i) => i.kind), ['raw', 'raw'], `the D: ${JSON.stringify(dee.map((i) => [i.kind, i.shape]))}`);
   // A box, then a connector from its side: a square and a line.
   const before = (await settled(page)).length;
   await drawStroke(page, path([[200, 400], [350, 400], [350, 520], [200, 520], [200, 400]]));
