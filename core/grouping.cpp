@@ -629,6 +629,7 @@ void leave_lines_on_drawings(std::vector<DrawingShape>& shapes, const std::vecto
     if (!line_of_one_stroke(d, strokes) || as_drawn[i]) continue;
     const std::size_t own = static_cast<std::size_t>(d.strokes[0]);
     const Point2 ends[2] = {first(strokes[own]), last(strokes[own])};
+    const Polyline own_ink = positions(strokes[own]);
     const double near = kJoinReach * distance(d.result->points.front(), d.result->points.back());
     for (std::size_t j = 0; j < shapes.size(); ++j) {
       if (!as_drawn[j]) continue;
@@ -638,6 +639,9 @@ void leave_lines_on_drawings(std::vector<DrawingShape>& shapes, const std::vecto
         const Polyline ink = positions(strokes[at]);
         for (const Point2& e : ends)
           if (distance_to_polyline(e, ink) <= near) d.result->confidence = 0;
+        // (or the other's V tip on the line: a K's "<" meets its stem with its corner)
+        if (const std::optional<Point2> tip = v_tip(strokes[at]))
+          if (distance_to_polyline(*tip, own_ink) <= near) d.result->confidence = 0;
       }
     }
   }

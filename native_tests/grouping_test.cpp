@@ -837,8 +837,9 @@ TEST(Grouping, LinesCrossingOrJoinedAtTheirMiddlesAreWritingLeftAsDrawn) {
 
 // An F written as its top arm and stem in one stroke, then its middle bar from the stem: the
 // stroke is no shape, and the bar, a line whose end lies on it, is part of the letter, left as
-// drawn; so is an A's bar across its caret. A connector from a box's side stays a line, and so
-// does a bar drawn on a stroke left as drawn 5 s before.
+// drawn; so is an A's bar across its caret, and a K's stem under the corner of its "<". A
+// connector from a box's side stays a line, and so does a bar drawn on a stroke left as drawn
+// 5 s before.
 TEST(Grouping, ALineDrawnOnAStrokeLeftAsDrawnIsPartOfIt) {
   const Model& model = testing_support::shipped_model("gan-cnmp.json");
   auto confident = [&](const std::vector<Stroke>& strokes) {
@@ -855,6 +856,9 @@ TEST(Grouping, ALineDrawnOnAStrokeLeftAsDrawnIsPartOfIt) {
   ASSERT_EQ(confident({f[1]}), std::vector<std::string>{"line"});
   EXPECT_TRUE(confident(f).empty());
   EXPECT_TRUE(confident(a).empty());
+  // a K: its stem, then its "<" whose corner is on the stem
+  EXPECT_TRUE(confident({segment_stroke({{100, 100}, {100, 200}}, 0),
+                         segment_stroke({{170, 100}, {101, 150}, {170, 200}}, 400)}).empty());
   const Stroke box = segment_stroke({{100, 100}, {200, 100}, {200, 200}, {100, 200}, {100, 100}}, 0);
   const std::vector<std::string> box_and_line = {"square", "line"};
   EXPECT_EQ(confident({box, segment_stroke({{200, 150}, {320, 150}}, 400)}), box_and_line);
