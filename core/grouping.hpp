@@ -127,9 +127,9 @@ constexpr double kCrossedMiddle = 0.2, kJoinReach = 0.15;
 // kJoinReach of the line's length), or on which such a stroke's V tip lies (a stroke bent into
 // a V, v_tip), drawn soon after it (as above), is part of that drawing and left as drawn too
 // (confidence 0): an E's or an F's bars on the stroke of its stem, an A's bar across the legs
-// of its caret, a K's stem under the corner of its "<". Lines meeting lines and shapes are not touched: a
-// diagram's connectors end on boxes. correct_drawing does this after leave_crossed_lines
-// (whose lines, left, may hold more), with reach kMergedRun.
+// of its caret, a K's stem under the corner of its "<". Lines meeting lines and shapes are not
+// touched: a diagram's connectors end on boxes. correct_drawing does this after
+// leave_crossed_lines (the lines that leaves count as left here), with reach kMergedRun.
 void leave_lines_on_drawings(std::vector<DrawingShape>& shapes, const std::vector<Stroke>& strokes, std::size_t reach,
                              const GroupingRule& rule = {});
 // How many groups in a row correct_drawing weighs as one shape drawn out of order, and how near

@@ -120,10 +120,10 @@ constexpr double kExtraCornerSlack = 0.14, kExtraCornerWeight = 0.2;
 // costs kFewCornersWeight times what the stroke's share falls short of kFourthCorner. On the
 // real single strokes (../shared/data, 9 in 10 of each) drawn triangles share 0.16 or less
 // (median 0.07), drawn squares, hexagons and stars 0.13 or more. Quick, Draw!'s and the
-// unistroke triangles mirrored top to bottom: a triangle 77 / 82% -> 85 / 95% of the time;
-// real shapes turned by a random angle, right class +0.4-0.7 points at seeds 1-3 (docs/RESULTS.md,
-// #10's session 25). This alone, not a wider slack: the rounded hexagons (0.13-0.19) paid more
-// on the hexagon, and circles drawn with a tremor were hexagons when they paid less.
+// unistroke triangles mirrored top to bottom: a triangle 77 / 82% -> 87 / 95% of the time;
+// real shapes turned by a random angle, right class +0.5-0.7 points at seeds 1-3 (docs/RESULTS.md,
+// #10's session 25). Beside the slack rule, not in its place: a heavier slack made round
+// hexagons (sharing 0.13-0.19) circles, and without it circles drawn with a tremor were hexagons.
 constexpr double kCorneredOutline = 0.17, kFourthCorner = 0.12, kFewCornersWeight = 1.0;
 // And how often it crosses itself: as often as one of the ways the shape is drawn in one
 // stroke (its outlines never; a star also as a pentagram, 5 times), give or take
