@@ -239,6 +239,10 @@ function correctIds(ids, t0, { chained = false } = {}) {
   return true;
 }
 
+// Whether a correction `r` of the raw `items` is a line of one stroke made in auto mode: what
+// crossedSign and onWriting judge (a stroke held still to snap, in hold mode, is corrected as asked).
+const autoLineOfOneStroke = (r, items) => settings.snap === 'auto' && !r.closed && r.points.length === 2 && items.length === 1;
+
 // Lines crossing in their middles are a sign written in strokes (an x, a plus, a hash), and a
 // line joining two at their middles a letter's (an H's bar), as `gancnmp group` finds
 // (core/grouping.hpp, leave_crossed_lines): a line just found (`r`, for the raw `items`) that is
@@ -247,7 +251,7 @@ function correctIds(ids, t0, { chained = false } = {}) {
 // drawn. True if it did. A line is judged by its ends as drawn.
 // Only in auto mode: a stroke held still to snap (hold mode) is corrected as asked.
 function crossedSign(r, items) {
-  if (settings.snap !== 'auto' || r.closed || r.points.length !== 2 || items.length !== 1) return false;
+  if (!autoLineOfOneStroke(r, items)) return false;
   const ends = (pts) => [pts[0], pts[pts.length - 1]];
   // (a line: an open shape of the vocabulary whose clean path is its two ends)
   const straight = new Set(engine.vocabulary().filter((v) => !v.closed && v.outline.length === 2).map((v) => v.name));
@@ -274,7 +278,7 @@ function crossedSign(r, items) {
 // (`r`, for the raw `items`) stays as drawn when it is so with the strokes left as drawn among
 // the items just before it. True if it did. Only in auto mode, as crossedSign.
 function onWriting(r, items) {
-  if (settings.snap !== 'auto' || r.closed || r.points.length !== 2 || items.length !== 1) return false;
+  if (!autoLineOfOneStroke(r, items)) return false;
   const at = drawing.items.findIndex((it) => it.id === items[0].id);
   const before = drawing.items.slice(Math.max(0, at - (CHAIN_MARKS - 1)), at).filter((it) => it.kind === 'raw' && !isDot(it.points));
   if (!before.length || !guarded(() => engine.lineOnDrawings(items[0].points, r.points, before.map((it) => it.points)), false)) return false;
