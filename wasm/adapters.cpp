@@ -335,13 +335,20 @@ val group_is_closed(const val& group_flat, const val& group_counts) {
   });
 }
 
+namespace {
+// A line's path as the page gives it: two points, each a finite (x, y).
+bool two_finite_ends(const Stroke& ends) {
+  return ends.size() == 2 &&
+         std::all_of(ends.begin(), ends.end(), [](const StrokePoint& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+}
+}  // namespace
+
 val crossed_lines(const val& lines_flat, const val& lines_counts) {
   return guarded([&] {
     std::vector<DrawingShape> lines;
     const std::vector<Stroke> strokes = strokes_from_js(lines_flat, lines_counts);
     for (const Stroke& ends : strokes) {
-      const bool finite = std::all_of(ends.begin(), ends.end(), [](const StrokePoint& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
-      if (ends.size() != 2 || !finite)
+      if (!two_finite_ends(ends))
         throw InputError("line " + std::to_string(lines.size()) + " must be its two ends, each a finite [x, y]");
       DrawingShape d;
       d.result = ShapeResult{};
@@ -361,8 +368,7 @@ val crossed_lines(const val& lines_flat, const val& lines_counts) {
 val line_on_drawings(const val& line_flat, const val& ends_flat, const val& drawn_flat, const val& drawn_counts) {
   return guarded([&] {
     const Stroke ends = stroke_from_js(ends_flat);
-    const bool finite = std::all_of(ends.begin(), ends.end(), [](const StrokePoint& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
-    if (ends.size() != 2 || !finite) throw InputError("the line's path must be its two ends, each a finite [x, y]");
+    if (!two_finite_ends(ends)) throw InputError("the line's path must be its two ends, each a finite [x, y]");
     std::vector<Stroke> strokes = {stroke_from_js(line_flat)};
     validate_stroke(strokes[0], "the line's stroke");
     for (Stroke& s : strokes_from_js(drawn_flat, drawn_counts)) {
